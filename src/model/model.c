@@ -1,0 +1,325 @@
+/* model.c: the DERIVATIVE section of TM-101644's listing as a hybrid system.
+ * Between events the discrete state (hyd_mode) is frozen, so the right-hand side
+ * CVODE sees is smooth; each switching surface has a root function. */
+#include "model.h"
+
+#include <math.h>
+
+const char *const hyd_col_names[HYD_NCOL] = {
+    "t", "ycmd", "yv", "y", "x", "xdot", "xddot", "xg", "pcap", "prod", "pacc",
+    "qcap", "qrod", "qsup", "qret", "qcapg", "qrodg", "qsupg", "qretg", "ql",
+    "stuck", "delvol", "ftotl", "fcf"
+};
+const char *const hyd_col_units[HYD_NCOL] = {
+    "s", "-", "-", "-", "in", "in/s", "in/s^2", "g", "psi", "psi", "psi",
+    "in^3/s", "in^3/s", "in^3/s", "in^3/s", "gpm", "gpm", "gpm", "gpm", "in^3/s",
+    "-", "in^3", "lbf", "lbf"
+};
+
+int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
+{
+    m->p = *p;
+    return hyd_params_derive(&m->p, &m->d, err, n);
+}
+
+/* Signed square-root orifice law, eqs. (11)-(12): sqrt(|dp|) with dp's sign. With
+ * a laminar transition dp_t > 0 it becomes dp / (dp^2 + dp_t^2)^(1/4): linear in dp
+ * for |dp| << dp_t, the square root law for |dp| >> dp_t, smooth everywhere. */
+static double orifice(double dp, double dpt)
+{
+    if (dpt > 0) return dp / sqrt(sqrt(dp * dp + dpt * dpt));
+    return dp >= 0 ? sqrt(dp) : -sqrt(-dp);
+}
+
+/* K Q|Q| line loss, eqs. (19)-(22). */
+static double loss(double k, double q) { return k * q * fabs(q); }
+
+void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
+                    double ycmd, hyd_vars *v)
+{
+    const hyd_params *p = &m->p;
+    const hyd_derived *d = &m->d;
+    const double x = s[HYD_X], xdot = s[HYD_XDOT];
+    const double pcap = s[HYD_PCAP], prod = s[HYD_PROD];
+    const double kq = d->kqser;
+
+    v->ycmd = ycmd;
+    v->ydot = (ycmd - s[HYD_YV]) / p->tau;                        /* eq. (10) */
+    /* Y = DEAD(-DBAND, DBAND, YV), with the side frozen by the mode. */
+    v->y = mode->region > 0 ? s[HYD_YV] - p->dband
+         : mode->region < 0 ? s[HYD_YV] + p->dband : 0.0;
+
+    v->qcap = d->acap * xdot;                                     /* eq. (6) */
+    v->qrod = d->arod * xdot;
+    v->vcap = d->acap * x;
+    v->vrod = d->arod * (p->cystk - x);
+    v->ql = p->kqact * (pcap - prod);                             /* eq. (1) */
+
+    v->pacc = d->kaccm / pow(d->vln20 + s[HYD_DELVOL], p->gamm) - p->atm; /* eq. (18) */
+    /* QSUP/QRET = FCNSW(Y, ...): the listing takes them from the piston motion. */
+    v->qsup = mode->region > 0 ? v->qcap : mode->region < 0 ? -v->qrod : 0.0;
+    v->qret = mode->region > 0 ? v->qrod : mode->region < 0 ? -v->qcap : 0.0;
+    v->psrvp = v->pacc - loss(p->kqsup, v->qsup);                 /* eq. (19) */
+    v->psrvt = p->pret + loss(p->kqret, v->qret);                 /* eq. (22) */
+    v->psrva = prod - loss(p->kqrod, v->qrod);                    /* eq. (21) */
+    v->psrvb = pcap + loss(p->kqcap, v->qcap);                    /* eq. (20) */
+
+    if (mode->region > 0) {        /* FLOW1 supply->cap, FLOW3 rod->return */
+        v->dp_a = v->psrvp - v->psrvb;
+        v->dp_b = v->psrva - v->psrvt;
+        v->qvc = v->y * kq * orifice(v->dp_a, p->laminar_dp);     /* eq. (11) */
+        v->qvr = -v->y * kq * orifice(v->dp_b, p->laminar_dp);    /* eq. (12) */
+    } else if (mode->region < 0) { /* FLOW4 supply->rod, FLOW2 cap->return */
+        v->dp_a = v->psrvp - v->psrva;
+        v->dp_b = v->psrvb - v->psrvt;
+        v->qvr = -v->y * kq * orifice(v->dp_a, p->laminar_dp);
+        v->qvc = v->y * kq * orifice(v->dp_b, p->laminar_dp);
+    } else {
+        v->dp_a = v->dp_b = 0.0;
+        v->qvc = v->qvr = 0.0;
+    }
+
+    v->fcyl = pcap * d->acap - prod * d->arod;                    /* eq. (9) */
+    v->fvisc = p->kfv * xdot;
+    v->ftotl = v->fcyl - v->fvisc - d->fstat;
+    v->fcf = mode->stuck ? -v->ftotl : mode->fasf;                /* FCF = RSW(STUCK, ...) */
+    v->xddot = (v->ftotl + v->fcf) / d->mtotl;
+
+    v->pdcap = (v->qvc - v->qcap - v->ql) * (p->bulk / v->vcap);  /* eq. (7) */
+    v->pdrod = (v->qvr + v->qrod + v->ql) * (p->bulk / v->vrod);  /* eq. (8) */
+}
+
+/* The state index, bounds and unclamped derivative of limited integrator k. */
+static int lim_state(int k)
+{
+    static const int idx[HYD_NLIM] = { HYD_YV, HYD_X, HYD_PCAP, HYD_PROD };
+    return idx[k];
+}
+
+static void lim_bounds(const hyd_model *m, int k, double *lo, double *hi)
+{
+    switch (k) {
+    case HYD_LIM_YV: *lo = -1.0; *hi = 1.0; break;
+    case HYD_LIM_X: *lo = m->p.all; *hi = m->p.aul; break;
+    default: *lo = m->p.ll; *hi = m->p.ul; break;
+    }
+}
+
+static double lim_deriv(int k, const double *s, const hyd_vars *v)
+{
+    switch (k) {
+    case HYD_LIM_YV: return v->ydot;
+    case HYD_LIM_X: return s[HYD_XDOT];
+    case HYD_LIM_PCAP: return v->pdcap;
+    default: return v->pdrod;
+    }
+}
+
+static int inelastic_x(const hyd_model *m, int k)
+{
+    return k == HYD_LIM_X && m->p.end_stop == HYD_STOP_INELASTIC;
+}
+
+void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
+                   double ycmd, double *dydt)
+{
+    hyd_vars v;
+    hyd_model_eval(m, mode, s, ycmd, &v);
+    dydt[HYD_YV] = mode->hold[HYD_LIM_YV] ? 0.0 : v.ydot;
+    dydt[HYD_X] = (mode->hold[HYD_LIM_X] || mode->stop) ? 0.0 : s[HYD_XDOT];
+    dydt[HYD_XDOT] = v.xddot;           /* 0 when stuck: FCF cancels FTOTL */
+    dydt[HYD_PCAP] = mode->hold[HYD_LIM_PCAP] ? 0.0 : v.pdcap;
+    dydt[HYD_PROD] = mode->hold[HYD_LIM_PROD] ? 0.0 : v.pdrod;
+    dydt[HYD_DELVOL] = v.qsup;          /* eq. (16) */
+}
+
+void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
+                     double ycmd, double *g)
+{
+    hyd_vars v;
+    int k;
+    hyd_model_eval(m, mode, s, ycmd, &v);
+
+    /* FIA = RSW(STUCK, ABS(FTOTL) - FSTK, XDOT); against an inelastic stop only a
+     * pull away from it breaks the piston free. */
+    if (mode->stuck)
+        g[HYD_ROOT_FIA] = mode->stop ? -mode->stop * v.ftotl - m->p.fstk
+                                     : fabs(v.ftotl) - m->p.fstk;
+    else
+        g[HYD_ROOT_FIA] = s[HYD_XDOT];
+
+    for (k = 0; k < HYD_NLIM; k++) {
+        double lo, hi, x = s[lim_state(k)];
+        double *gl = &g[HYD_ROOT_LIM + 2 * k], *gh = gl + 1;
+        lim_bounds(m, k, &lo, &hi);
+        if (inelastic_x(m, k)) {
+            *gl = mode->stop ? 1.0 : x - lo;
+            *gh = mode->stop ? 1.0 : hi - x;
+        } else if (mode->hold[k] == 0) {
+            *gl = x - lo;
+            *gh = hi - x;
+        } else {           /* held: released when the derivative turns back */
+            *gl = mode->hold[k] < 0 ? lim_deriv(k, s, &v) : 1.0;
+            *gh = mode->hold[k] > 0 ? lim_deriv(k, s, &v) : 1.0;
+        }
+    }
+
+    g[HYD_ROOT_DB_LO] = s[HYD_YV] + m->p.dband;
+    g[HYD_ROOT_DB_HI] = s[HYD_YV] - m->p.dband;
+    /* The square root is not Lipschitz at dp = 0: restart the integrator there. */
+    if (mode->region != 0 && m->p.laminar_dp <= 0) {
+        g[HYD_ROOT_EDGE_A] = v.dp_a;
+        g[HYD_ROOT_EDGE_B] = v.dp_b;
+    } else {
+        g[HYD_ROOT_EDGE_A] = g[HYD_ROOT_EDGE_B] = 1.0;
+    }
+}
+
+static int classify_region(double yv, double ydot, double dband)
+{
+    if (yv > dband || (yv == dband && ydot > 0)) return 1;
+    if (yv < -dband || (yv == -dband && ydot < 0)) return -1;
+    return 0;
+}
+
+static void rest_on_stop(hyd_mode *mode, double *s, int side, double bound)
+{
+    s[HYD_X] = bound;
+    s[HYD_XDOT] = 0.0;
+    mode->stuck = 1;
+    mode->stop = side;
+    mode->fasf = 0.0;
+}
+
+int hyd_model_event(const hyd_model *m, hyd_mode *mode, double *s, double ycmd,
+                    const int *dir)
+{
+    hyd_vars v;
+    int k, changes = 0;
+    hyd_model_eval(m, mode, s, ycmd, &v);
+
+    if (dir[HYD_ROOT_FIA]) {            /* DISCRETE STICK */
+        if (mode->stuck) {
+            mode->stuck = 0;
+            mode->stop = 0;
+        } else {
+            mode->stuck = fabs(v.ftotl) < m->p.fstk;
+        }
+        mode->fasf = mode->stuck ? 0.0 : copysign(m->p.fcol, -v.ftotl);
+        s[HYD_XDOT] = 0.0;
+        changes++;
+    }
+    for (k = 0; k < HYD_NLIM; k++) {
+        int lo_hit = dir[HYD_ROOT_LIM + 2 * k], hi_hit = dir[HYD_ROOT_LIM + 2 * k + 1];
+        double lo, hi;
+        if (!lo_hit && !hi_hit) continue;
+        lim_bounds(m, k, &lo, &hi);
+        changes++;
+        if (inelastic_x(m, k)) {
+            if (!mode->stop) rest_on_stop(mode, s, lo_hit ? -1 : 1, lo_hit ? lo : hi);
+        } else if (mode->hold[k] == 0) {
+            mode->hold[k] = lo_hit ? -1 : 1;
+            s[lim_state(k)] = lo_hit ? lo : hi;
+        } else {
+            mode->hold[k] = 0;
+        }
+    }
+    for (k = HYD_ROOT_DB_LO; k < HYD_NROOT; k++)
+        if (dir[k]) changes++;          /* region follows from the state below */
+    return changes + hyd_model_refresh(m, mode, s, ycmd);
+}
+
+int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd)
+{
+    hyd_vars v;
+    int k, changes = 0, region;
+    hyd_model_eval(m, mode, s, ycmd, &v);
+
+    region = classify_region(s[HYD_YV], v.ydot, m->p.dband);
+    if (region != mode->region) { mode->region = region; changes++; }
+
+    /* A stuck piston whose net force exceeds the breakaway force is not stuck. */
+    if (mode->stuck && !mode->stop && fabs(v.ftotl) > m->p.fstk) {
+        mode->stuck = 0;
+        mode->fasf = copysign(m->p.fcol, -v.ftotl);
+        changes++;
+    }
+    if (changes) hyd_model_eval(m, mode, s, ycmd, &v);
+
+    for (k = 0; k < HYD_NLIM; k++) {
+        const int i = lim_state(k);
+        double lo, hi, dv = lim_deriv(k, s, &v);
+        /* For x a zero velocity says nothing; the acceleration decides. */
+        double d2 = k == HYD_LIM_X ? v.xddot : 0.0;
+        int out_lo = dv < 0 || (dv == 0 && d2 < 0);
+        int out_hi = dv > 0 || (dv == 0 && d2 > 0);
+        lim_bounds(m, k, &lo, &hi);
+        if (inelastic_x(m, k)) {
+            if (mode->stop) continue;
+            if (s[i] <= lo && out_lo) { rest_on_stop(mode, s, -1, lo); changes++; }
+            else if (s[i] >= hi && out_hi) { rest_on_stop(mode, s, 1, hi); changes++; }
+            continue;
+        }
+        if (mode->hold[k] == 0) {
+            if (s[i] <= lo && out_lo) { mode->hold[k] = -1; s[i] = lo; changes++; }
+            else if (s[i] >= hi && out_hi) { mode->hold[k] = 1; s[i] = hi; changes++; }
+        } else if ((mode->hold[k] < 0 && out_hi) || (mode->hold[k] > 0 && out_lo)) {
+            mode->hold[k] = 0;
+            changes++;
+        }
+    }
+    return changes;
+}
+
+void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mode)
+{
+    int k;
+    s[HYD_YV] = 0.0;
+    s[HYD_X] = m->d.x0;
+    s[HYD_XDOT] = 0.0;
+    s[HYD_PCAP] = m->d.ipcap;
+    s[HYD_PROD] = m->d.iprod;
+    s[HYD_DELVOL] = 0.0;
+    mode->stuck = 1;                    /* STUCK = XDOT .EQ. 0.0 */
+    mode->stop = 0;
+    mode->fasf = 0.0;
+    for (k = 0; k < HYD_NLIM; k++) mode->hold[k] = 0;
+    mode->region = 0;
+    hyd_model_refresh(m, mode, s, ycmd);
+}
+
+void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
+                       const double *s, double ycmd, double *row)
+{
+    hyd_vars v;
+    double dydt[HYD_NSTATE];
+    const double c = m->p.cnvrt;
+    hyd_model_eval(m, mode, s, ycmd, &v);
+    hyd_model_rhs(m, mode, s, ycmd, dydt);
+    row[HYD_COL_T] = t;
+    row[HYD_COL_YCMD] = ycmd;
+    row[HYD_COL_YV] = s[HYD_YV];
+    row[HYD_COL_Y] = v.y;
+    row[HYD_COL_X] = s[HYD_X];
+    row[HYD_COL_XDOT] = s[HYD_XDOT];
+    row[HYD_COL_XDDOT] = dydt[HYD_XDOT];
+    row[HYD_COL_XG] = dydt[HYD_XDOT] / m->p.accg;
+    row[HYD_COL_PCAP] = s[HYD_PCAP];
+    row[HYD_COL_PROD] = s[HYD_PROD];
+    row[HYD_COL_PACC] = v.pacc;
+    /* Cylinder flows positive into the chamber (section 4.1); the listing's QROD
+     * is the flow out of the rod side, hence the sign. */
+    row[HYD_COL_QCAP] = v.qcap;
+    row[HYD_COL_QROD] = -v.qrod;
+    row[HYD_COL_QSUP] = v.qsup;
+    row[HYD_COL_QRET] = v.qret;
+    row[HYD_COL_QCAPG] = v.qcap / c;
+    row[HYD_COL_QRODG] = -v.qrod / c;
+    row[HYD_COL_QSUPG] = v.qsup / c;
+    row[HYD_COL_QRETG] = v.qret / c;
+    row[HYD_COL_QL] = v.ql;
+    row[HYD_COL_STUCK] = mode->stuck ? 1.0 : 0.0;
+    row[HYD_COL_DELVOL] = s[HYD_DELVOL];
+    row[HYD_COL_FTOTL] = v.ftotl;
+    row[HYD_COL_FCF] = v.fcf;
+}

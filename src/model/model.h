@@ -1,0 +1,106 @@
+/* model.h: the hybrid model of TM-101644's listing: continuous states, the
+ * discrete state that is frozen between events, the right-hand side, the root
+ * (switching) functions, the event update and the output columns.
+ * Plain C99 + libm: no Lua, no SUNDIALS. */
+#ifndef HYD_MODEL_H
+#define HYD_MODEL_H
+
+#include "params.h"
+
+/* Continuous states: the listing's INTEG/LIMINT outputs. */
+enum {
+    HYD_YV,      /* spool position, fraction of full opening */
+    HYD_X,       /* piston position, in */
+    HYD_XDOT,    /* piston velocity, in/s */
+    HYD_PCAP,    /* cap-side pressure, psig */
+    HYD_PROD,    /* rod-side pressure, psig */
+    HYD_DELVOL,  /* oil delivered by the accumulator, in^3 */
+    HYD_NSTATE
+};
+
+/* The limited integrators (LIMINT) in root order. */
+enum { HYD_LIM_YV, HYD_LIM_X, HYD_LIM_PCAP, HYD_LIM_PROD, HYD_NLIM };
+
+/* Root functions, one per switching surface. */
+enum {
+    HYD_ROOT_FIA = 0,                       /* SCHEDULE STICK .XZ. FIA */
+    HYD_ROOT_LIM = 1,                       /* 2 per limited state: lower, upper */
+    HYD_ROOT_DB_LO = HYD_ROOT_LIM + 2 * HYD_NLIM,  /* spool at -DBAND */
+    HYD_ROOT_DB_HI,                         /* spool at +DBAND */
+    HYD_ROOT_EDGE_A,                        /* dp across the supply-side metering edge */
+    HYD_ROOT_EDGE_B,                        /* dp across the return-side metering edge */
+    HYD_NROOT
+};
+
+/* Discrete state, constant between events. */
+typedef struct hyd_mode {
+    int stuck;            /* STUCK */
+    int stop;             /* inelastic end stop: -1/+1 resting on the lower/upper stop */
+    double fasf;          /* FASF: Coulomb force set at the last velocity event, lbf */
+    int hold[HYD_NLIM];   /* LIMINT: -1 held at lower bound, +1 at upper, 0 free */
+    int region;           /* spool: -1 below -DBAND, 0 inside the deadband, +1 above */
+} hyd_mode;
+
+/* Everything the DERIVATIVE section computes at one instant. */
+typedef struct hyd_vars {
+    double ycmd, y, ydot;
+    double vcap, vrod;
+    double qcap, qrod;           /* listing signs: ACAP*XDOT, AROD*XDOT */
+    double qsup, qret, ql, qvc, qvr;
+    double pacc, psrvp, psrvt, psrva, psrvb;
+    double dp_a, dp_b;           /* pressure drops across the two active edges */
+    double fcyl, fvisc, ftotl, fcf, xddot;
+    double pdcap, pdrod;         /* unclamped pressure derivatives */
+} hyd_vars;
+
+typedef struct hyd_model {
+    hyd_params p;
+    hyd_derived d;
+} hyd_model;
+
+/* Builds the model from parameters; -1 and a message when they are unusable. */
+int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n);
+
+/* The listing's INITIAL section: initial states and the initial discrete state. */
+void hyd_model_initial(const hyd_model *m, double ycmd, double *y, hyd_mode *mode);
+
+/* Evaluates the DERIVATIVE section at state y with command ycmd. */
+void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
+                    double ycmd, hyd_vars *v);
+
+/* dy/dt for CVODE: the evaluated derivatives with held states frozen. */
+void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
+                   double ycmd, double *dydt);
+
+/* The HYD_NROOT switching functions. Inactive ones return 1. */
+void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
+                     double ycmd, double *g);
+
+/* Updates the discrete state (and resets states such as XDOT, or a limited state
+ * to its bound) for the roots found: dir[i] is +1/-1 where root i was crossed
+ * upward/downward, 0 elsewhere. Then makes the mode consistent with the state.
+ * Returns the number of discrete changes made. */
+int hyd_model_event(const hyd_model *m, hyd_mode *mode, double *y, double ycmd,
+                    const int *dir);
+
+/* Makes the mode consistent with the state at a restart (a limited state at its
+ * bound and pushed outward is held; one pushed inward is released). */
+int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *y, double ycmd);
+
+/* Output columns (DESIGN.md names, then hydlua's extras). */
+enum {
+    HYD_COL_T, HYD_COL_YCMD, HYD_COL_YV, HYD_COL_Y, HYD_COL_X, HYD_COL_XDOT,
+    HYD_COL_XDDOT, HYD_COL_XG, HYD_COL_PCAP, HYD_COL_PROD, HYD_COL_PACC,
+    HYD_COL_QCAP, HYD_COL_QROD, HYD_COL_QSUP, HYD_COL_QRET, HYD_COL_QCAPG,
+    HYD_COL_QRODG, HYD_COL_QSUPG, HYD_COL_QRETG, HYD_COL_QL, HYD_COL_STUCK,
+    HYD_COL_DELVOL, HYD_COL_FTOTL, HYD_COL_FCF,
+    HYD_NCOL
+};
+extern const char *const hyd_col_names[HYD_NCOL];
+extern const char *const hyd_col_units[HYD_NCOL];
+
+/* One output row at time t. */
+void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
+                       const double *y, double ycmd, double *row);
+
+#endif

@@ -1,0 +1,69 @@
+/* params.h: the physical parameters of the servovalve/actuator/accumulator system
+ * (TM-101644 section 2, listing CONSTANT lines) and the quantities the listing's
+ * INITIAL section derives from them. Units: inch, lbf, second, psi, in^3, as the
+ * listing uses them; conversions happen at the Lua edge. Plain C99. */
+#ifndef HYD_PARAMS_H
+#define HYD_PARAMS_H
+
+/* How the piston meets an end of stroke. */
+enum hyd_end_stop {
+    HYD_STOP_LISTING = 0,   /* LIMINT on X: x is held, XDOT keeps integrating */
+    HYD_STOP_INELASTIC = 1  /* x is held and the velocity is zeroed at impact */
+};
+
+typedef struct hyd_params {
+    /* servovalve */
+    double servfl;      /* rated flow, gpm (SERVFL) */
+    double servpr;      /* pressure drop at rated flow, psid (SERVPR) */
+    double dband;       /* overlap deadband, fraction of full opening (DBAND) */
+    double tau;         /* spool time constant, s (TAU = 1/(2 pi f)) */
+    double laminar_dp;  /* psid; 0 = the listing's pure square root law */
+    /* accumulator */
+    double pn2chg;      /* gas precharge, psia (PN2CHG) */
+    double volacc;      /* accumulator volume, gal (VOLACC) */
+    double gamm;        /* ratio of specific heats (GAMM) */
+    /* piping, DP = K Q|Q| */
+    double kqsup, kqret, kqcap, kqrod;   /* lbf s^2/in^8 */
+    /* supply, return, fluid */
+    double poilcg;      /* initial system pressure, psig (POILCG) */
+    double pret;        /* return pressure, psig (PRET) */
+    double bulk;        /* fluid bulk modulus, psi (B) */
+    /* actuator */
+    double cystk;       /* cylinder length, in (CYSTK) */
+    double cydia;       /* bore, in (CYDIA) */
+    double roddia;      /* rod diameter, in (RODDIA) */
+    double wactr;       /* piston and rod weight, lbf (WACTR) */
+    double wload;       /* load weight, lbf (WLOAD) */
+    double kfv;         /* viscous damping, lbf s/in (KFV) */
+    double fstk;        /* breakaway (sticking) force, lbf (FSTK) */
+    double fcol;        /* Coulomb friction force, lbf (FCOL) */
+    double kqact;       /* piston seal leakage, in^5/(lbf s) (KQACT) */
+    double all, aul;    /* stroke limits of the X integrator, in (ALL, AUL) */
+    double ix;          /* initial position, in (IX) */
+    int end_stop;       /* enum hyd_end_stop */
+    /* pressure integrator limits, psig (LL, UL) */
+    double ll, ul;
+    /* constants */
+    double atm;         /* local atmospheric pressure, psia (ATM) */
+    double accg;        /* gravitational acceleration, in/s^2 (ACCG) */
+    double inpgal;      /* in^3 per gallon (INPGAL) */
+    double cnvrt;       /* in^3/s per gpm (CNVRT) */
+} hyd_params;
+
+/* Quantities the listing's INITIAL section computes once. */
+typedef struct hyd_derived {
+    double acap, arod;  /* piston areas, in^2 */
+    double fstat;       /* static (gravity) force, lbf */
+    double mtotl;       /* moving mass, lbf s^2/in */
+    double kqser;       /* valve flow coefficient, in^4/(s lbf^0.5), eq. (13) */
+    double vln20;       /* initial gas volume, in^3 */
+    double kaccm;       /* isentropic constant P V^gamma, eq. (14) */
+    double iprod, ipcap;/* initial chamber pressures balancing the static force */
+    double x0;          /* initial position after the X integrator's limits */
+} hyd_derived;
+
+/* Fills d from p. Returns 0, or -1 with a message in err (size n) when p cannot
+ * describe a system (the Lua layer validates first; this is the last guard). */
+int hyd_params_derive(const hyd_params *p, hyd_derived *d, char *err, int n);
+
+#endif

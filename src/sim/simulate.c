@@ -1,0 +1,277 @@
+/* simulate.c: CVODE driver for the hybrid model (SUNDIALS 6.4). One segment runs
+ * between restarts; a segment ends at a command breakpoint (stop time), at a root
+ * of a switching function (event), or at t_end. */
+#include "simulate.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+typedef struct drv {
+    const hyd_model *m;
+    const hyd_input *cmd;
+    hyd_mode mode;
+    double ts;             /* start of the current segment */
+    int cmd_failed;
+    hyd_result *r;
+} drv;
+
+void hyd_sim_atol_for(double rtol, double *atol)
+{
+    static const double scale[HYD_NSTATE] = { 1.0, 1.0, 10.0, 1000.0, 1000.0, 10.0 };
+    int i;
+    for (i = 0; i < HYD_NSTATE; i++) atol[i] = rtol * scale[i];
+}
+
+void hyd_sim_defaults(hyd_sim_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->t_end = 1.0;
+    o->output_dt = 1e-3;
+    o->method = HYD_METHOD_BDF;
+    o->rtol = 1e-6;
+    hyd_sim_atol_for(o->rtol, o->atol);
+    o->max_steps = 1000000;
+    o->max_events = 100000;
+}
+
+static void setmsg(hyd_result *r, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(r->msg, sizeof r->msg, fmt, ap);
+    va_end(ap);
+}
+
+static int command(drv *d, double t, double *u)
+{
+    if (d->cmd->eval(d->cmd->ctx, t, d->ts, u) != 0) { d->cmd_failed = 1; return -1; }
+    return 0;
+}
+
+static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
+{
+    drv *d = ud;
+    double u;
+    if (command(d, t, &u)) return -1;
+    hyd_model_rhs(d->m, &d->mode, N_VGetArrayPointer(y), u, N_VGetArrayPointer(ydot));
+    return 0;
+}
+
+static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
+{
+    drv *d = ud;
+    double u;
+    if (command(d, t, &u)) return -1;
+    hyd_model_roots(d->m, &d->mode, N_VGetArrayPointer(y), u, g);
+    return 0;
+}
+
+/* CVODE's own words for a failure, kept for the message of the run. */
+static void f_err(int code, const char *module, const char *function, char *msg, void *ud)
+{
+    hyd_result *r = ud;
+    (void)module;
+    if (code < 0) setmsg(r, "%s: %s", function, msg);
+}
+
+static int push_row(drv *d, double t, const double *y)
+{
+    hyd_result *r = d->r;
+    double u;
+    if (r->nrows == r->cap) {
+        size_t cap = r->cap ? 2 * r->cap : 1024;
+        double *p = realloc(r->data, cap * HYD_NCOL * sizeof *p);
+        if (!p) return -1;
+        r->data = p;
+        r->cap = cap;
+    }
+    if (command(d, t, &u)) return -1;
+    hyd_model_outputs(d->m, &d->mode, t, y, u, r->data + r->nrows * HYD_NCOL);
+    r->nrows++;
+    return 0;
+}
+
+/* Samples are k * output_dt, and t_end itself when it is not on that grid. */
+static size_t sample_count(const hyd_sim_opts *o)
+{
+    double n = floor(o->t_end / o->output_dt + 1e-9);
+    return (size_t)n + (fabs(n * o->output_dt - o->t_end) <= 1e-9 * o->output_dt ? 1 : 2);
+}
+
+static double sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp)
+{
+    return k + 1 == nsamp ? o->t_end : (double)k * o->output_dt;
+}
+
+/* Counters restart at each CVodeReInit; fold them into the run's totals. */
+static void add_stats(void *mem, hyd_stats *s)
+{
+    long v;
+    if (CVodeGetNumSteps(mem, &v) == 0) s->steps += v;
+    if (CVodeGetNumRhsEvals(mem, &v) == 0) s->rhs_evals += v;
+    if (CVodeGetNumGEvals(mem, &v) == 0) s->root_evals += v;
+    if (CVodeGetNumErrTestFails(mem, &v) == 0) s->err_test_fails += v;
+    if (CVodeGetNumNonlinSolvConvFails(mem, &v) == 0) s->conv_fails += v;
+    if (CVodeGetNumJacEvals(mem, &v) == 0) s->jac_evals += v;
+    if (CVodeGetNumLinRhsEvals(mem, &v) == 0) s->lin_rhs_evals += v;
+}
+
+int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
+                 hyd_result *r)
+{
+    SUNContext ctx = NULL;
+    N_Vector y = NULL, tmp = NULL, atol = NULL;
+    SUNMatrix A = NULL;
+    SUNLinearSolver LS = NULL;
+    void *mem = NULL;
+    drv d;
+    double u0, t = 0.0;
+    const double eps = 1e-12 * o->t_end;
+    size_t nsamp, k = 0, ib = 0;
+    int rootdir[HYD_NROOT];
+    int flag, i;
+
+    memset(r, 0, sizeof *r);
+    memset(&d, 0, sizeof d);
+    d.m = m; d.cmd = cmd; d.r = r;
+    nsamp = sample_count(o);
+
+#define CHECK(cond, what) do {                               \
+        if (!(cond)) {                                           \
+            flag = -1;                                           \
+            if (!r->msg[0]) setmsg(r, "%s failed", what);        \
+            goto fail;                                           \
+        }                                                        \
+    } while (0)
+
+    CHECK(SUNContext_Create(NULL, &ctx) == 0, "SUNContext_Create");
+    y = N_VNew_Serial(HYD_NSTATE, ctx);
+    tmp = N_VNew_Serial(HYD_NSTATE, ctx);
+    atol = N_VNew_Serial(HYD_NSTATE, ctx);
+    CHECK(y && tmp && atol, "N_VNew_Serial");
+    for (i = 0; i < HYD_NSTATE; i++) NV_Ith_S(atol, i) = o->atol[i];
+
+    if (command(&d, 0.0, &u0)) { flag = -1; setmsg(r, "the command failed at t = 0"); goto fail; }
+    hyd_model_initial(m, u0, N_VGetArrayPointer(y), &d.mode);
+
+    mem = CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx);
+    CHECK(mem, "CVodeCreate");
+    CVodeSetErrHandlerFn(mem, f_err, r);
+    CHECK(CVodeInit(mem, f_rhs, 0.0, y) == 0, "CVodeInit");
+    CHECK(CVodeSVtolerances(mem, o->rtol, atol) == 0, "CVodeSVtolerances");
+    CHECK(CVodeSetUserData(mem, &d) == 0, "CVodeSetUserData");
+    A = SUNDenseMatrix(HYD_NSTATE, HYD_NSTATE, ctx);
+    CHECK(A, "SUNDenseMatrix");
+    LS = SUNLinSol_Dense(y, A, ctx);
+    CHECK(LS, "SUNLinSol_Dense");
+    CHECK(CVodeSetLinearSolver(mem, LS, A) == 0, "CVodeSetLinearSolver");
+    CHECK(CVodeRootInit(mem, HYD_NROOT, f_roots) == 0, "CVodeRootInit");
+    CVodeSetNoInactiveRootWarn(mem);
+    CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
+    if (o->hmax > 0) CHECK(CVodeSetMaxStep(mem, o->hmax) == 0, "CVodeSetMaxStep");
+    if (o->max_order > 0) CHECK(CVodeSetMaxOrd(mem, o->max_order) == 0, "CVodeSetMaxOrd");
+
+    CHECK(push_row(&d, 0.0, N_VGetArrayPointer(y)) == 0, "output");
+    k = 1;
+    while (ib < o->nbreaks && o->breaks[ib] <= eps) ib++;
+
+    while (k < nsamp || t < o->t_end - eps) {
+        double tstop = (ib < o->nbreaks && o->breaks[ib] < o->t_end - eps) ? o->breaks[ib] : o->t_end;
+        double tret;
+        int at_stop, at_root;
+        if (o->h0 > 0) CVodeSetInitStep(mem, o->h0);
+        CHECK(CVodeSetStopTime(mem, tstop) == 0, "CVodeSetStopTime");
+        for (;;) {
+            long nst;
+            flag = CVode(mem, tstop, y, &tret, CV_ONE_STEP);
+            if (flag < 0) {
+                r->t_fail = tret;
+                if (d.cmd_failed) setmsg(r, "the command failed at t = %.9g s", tret);
+                goto fail;
+            }
+            at_root = flag == CV_ROOT_RETURN;
+            at_stop = !at_root && tret >= tstop - eps;
+            /* Samples strictly inside the step come from the interpolant; one at
+             * the step's end waits until the event has been applied. */
+            while (k < nsamp) {
+                double tk = sample_time(o, k, nsamp);
+                if (tk > tret + eps || ((at_root || at_stop) && tk > tret - eps)) break;
+                if (tk > tret) tk = tret;
+                CHECK(CVodeGetDky(mem, tk, 0, tmp) == 0, "CVodeGetDky");
+                CHECK(push_row(&d, tk, N_VGetArrayPointer(tmp)) == 0, "output");
+                k++;
+            }
+            if (at_root || at_stop) break;
+            CVodeGetNumSteps(mem, &nst);
+            if (r->stats.steps + nst >= o->max_steps) {
+                flag = CV_TOO_MUCH_WORK;
+                r->t_fail = tret;
+                setmsg(r, "more than max_steps = %ld steps", o->max_steps);
+                goto fail;
+            }
+        }
+        t = tret;
+        if (at_root) {
+            CHECK(CVodeGetRootInfo(mem, rootdir) == 0, "CVodeGetRootInfo");
+            d.ts = t;
+            if (command(&d, t, &u0)) { flag = -1; r->t_fail = t; setmsg(r, "the command failed at t = %.9g s", t); goto fail; }
+            hyd_model_event(m, &d.mode, N_VGetArrayPointer(y), u0, rootdir);
+            if (++r->stats.events > o->max_events) {
+                flag = -1;
+                r->t_fail = t;
+                setmsg(r, "more than max_events = %ld events (the mode chatters)", o->max_events);
+                goto fail;
+            }
+        } else {
+            t = tstop;
+            d.ts = t;
+            if (command(&d, t, &u0)) { flag = -1; r->t_fail = t; setmsg(r, "the command failed at t = %.9g s", t); goto fail; }
+            hyd_model_refresh(m, &d.mode, N_VGetArrayPointer(y), u0);
+            while (ib < o->nbreaks && o->breaks[ib] <= t + eps) ib++;
+        }
+        /* the sample at the restart time, after the event */
+        while (k < nsamp && sample_time(o, k, nsamp) <= t + eps) {
+            CHECK(push_row(&d, sample_time(o, k, nsamp), N_VGetArrayPointer(y)) == 0, "output");
+            k++;
+        }
+        if (t >= o->t_end - eps) break;
+        add_stats(mem, &r->stats);
+        r->stats.restarts++;
+        CHECK(CVodeReInit(mem, t, y) == 0, "CVodeReInit");
+    }
+    add_stats(mem, &r->stats);
+    flag = 0;
+    goto done;
+
+fail:
+    if (mem) add_stats(mem, &r->stats);
+    r->status = -1;
+    r->flag = flag;
+    if (!r->msg[0]) setmsg(r, "CVode failed with flag %d", flag);
+done:
+#undef CHECK
+    CVodeFree(&mem);
+    SUNLinSolFree(LS);
+    SUNMatDestroy(A);
+    N_VDestroy(atol);
+    N_VDestroy(tmp);
+    N_VDestroy(y);
+    SUNContext_Free(&ctx);
+    return r->status;
+}
+
+void hyd_result_free(hyd_result *r)
+{
+    free(r->data);
+    r->data = NULL;
+    r->nrows = r->cap = 0;
+}
