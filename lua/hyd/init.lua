@@ -1,0 +1,33 @@
+-- hyd: the public module. The C core (hyd.core) integrates; this file ties it to
+-- the pure-Lua half: presets, parameter validation, signals, plotting.
+local core = require("hyd.core")
+local params = require("hyd.params")
+
+local hyd = {
+  core = core,
+  version = core.version,
+  presets = require("hyd.presets"),
+  signal = require("hyd.signal"),
+  params = params,
+  columns = core.columns,
+  units = core.units,
+}
+
+-- hyd.system(params): validates every field (type, range, unknown keys, cross
+-- checks) and returns a hyd.System built from a private copy of the table.
+function hyd.system(p)
+  local ok, msg = params.validate(p)
+  if not ok then error("hyd.system: " .. msg, 2) end
+  return core.system(params.copy(p))
+end
+
+-- Loaded on first use: plotting needs nothing from the core.
+setmetatable(hyd, { __index = function(t, k)
+  if k == "plot" or k == "figures" then
+    local m = require("hyd." .. k)
+    rawset(t, k, m)
+    return m
+  end
+end })
+
+return hyd

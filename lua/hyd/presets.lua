@@ -1,0 +1,49 @@
+-- hyd.presets: parameter sets. tm101644() is NASA TM-101644's system: the
+-- listing's CONSTANT lines with the three values where Table I differs (leakage,
+-- moving mass, valve bandwidth), because section 4's results and story need
+-- them; { variant = "listing" } is the listing exactly as printed.
+local M = {}
+
+local VARIANTS = { table1 = true, listing = true }
+
+function M.tm101644(opts)
+  opts = opts or {}
+  if type(opts) ~= "table" then
+    error("hyd.presets.tm101644: options must be a table, got " .. type(opts), 2)
+  end
+  for k in pairs(opts) do
+    if k ~= "variant" then
+      error("hyd.presets.tm101644: unknown option '" .. tostring(k) .. "' (expected variant)", 2)
+    end
+  end
+  local variant = opts.variant or "table1"
+  if not VARIANTS[variant] then
+    error(string.format("hyd.presets.tm101644: variant = %q: expected \"table1\" or \"listing\"",
+      tostring(variant)), 2)
+  end
+  local listing = variant == "listing"
+  local valve = { rated_flow = 40.0, rated_dp = 1000.0, deadband = 0.02, laminar_dp = 0.0 }
+  if listing then valve.tau = 0.006 else valve.bandwidth_hz = 25.0 end
+  return {
+    name = "tm101644",
+    variant = variant,
+    valve = valve,
+    accumulator = { volume = 5.0, precharge = 1800.0, gamma = 1.4 },
+    piping = { k_supply = 0.0125, k_return = 0.0125, k_cap = 0.0125, k_rod = 0.0125 },
+    supply = { pressure = 3000.0, return_pressure = 25.0 },
+    fluid = { bulk_modulus = 100000.0 },
+    actuator = {
+      length = 17.0, bore = 2.0, rod = 1.375,
+      -- Table I: 2050 lbm of piston and load; the listing: WACTR 500 + WLOAD 2000.
+      weight_piston = listing and 500.0 or 50.0, weight_load = 2000.0,
+      viscous = 50.0, stick_force = 75.0, coulomb = 50.0,
+      leakage = listing and 0.01 or 0.0,              -- Table I: Kq_act 0.0
+      stroke_min = 0.5, stroke_max = 16.5, x0 = 0.0,
+      end_stop = "listing",
+    },
+    limits = { p_min = 5.0, p_max = 5000.0 },
+    constants = { atm = 14.7, g = 386.4, in3_per_gal = 231.0, in3s_per_gpm = 3.85 },
+  }
+end
+
+return M

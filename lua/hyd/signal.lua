@@ -1,0 +1,17 @@
+-- hyd.signal: command signals. The signals themselves live in C (hyd.core,
+-- src/lua/l_signal.c): immutable expression trees evaluated without calling
+-- back into Lua, that tell the solver where their breakpoints are.
+--
+--   S.const(v)    v at all times
+--   S.step(t0)    ACSL STEP: 0 before t0, 1 from t0
+--   S.ramp(t0)    ACSL RAMP: 0 before t0, t - t0 after
+--   S.is_signal(v)
+--
+-- Signals combine with + - * and unary minus, numbers on either side, so the
+-- paper's commands read as in ACSL:
+--   0.3 * (S.step(0.2) - S.step(0.7))
+--   1.5 * (S.ramp(.2) - S.ramp(.4) - S.ramp(.6) + S.ramp(.8))
+-- A signal is called for its value, sig(t), prints as its expression
+-- (tostring), and sig:breakpoints() returns its sorted breakpoint times.
+-- Arguments must be finite numbers; strings are not coerced.
+return require("hyd.core").signal

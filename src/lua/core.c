@@ -1,0 +1,21 @@
+/* core.c: luaopen_hyd_core, the one exported symbol of the C module. Each binding
+ * file adds its part to the module table. */
+#include <lauxlib.h>
+#include <lua.h>
+
+#include "binding.h"
+
+#ifndef HYD_VERSION
+#define HYD_VERSION "0.1.0"
+#endif
+
+int luaopen_hyd_core(lua_State *L)
+{
+    lua_newtable(L);
+    signal_open(L);
+    system_open(L);
+    run_open(L);
+    lua_pushstring(L, HYD_VERSION);
+    lua_setfield(L, -2, "version");
+    return 1;
+}

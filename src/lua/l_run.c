@@ -1,0 +1,314 @@
+/* l_run.c: the hyd.Run userdata: the sampled output columns of one simulation,
+ * their units, look-ups (get, at, max, min), statistics and CSV output. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include "binding.h"
+#include "l_run.h"
+
+run_box *run_push(lua_State *L, hyd_signal *sig)
+{
+    run_box *run = lua_newuserdatauv(L, sizeof *run, 1);
+    memset(run, 0, sizeof *run);
+    run->sig = sig;
+    luaL_setmetatable(L, HYD_RUN_MT);
+    return run;
+}
+
+int run_traceback(lua_State *L)
+{
+    const char *msg = lua_tostring(L, 1);
+    if (!msg) msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+    luaL_traceback(L, L, msg, 1);
+    return 1;
+}
+
+static void setnum(lua_State *L, const char *k, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, k);
+}
+
+static void setint(lua_State *L, const char *k, long v)
+{
+    lua_pushinteger(L, (lua_Integer)v);
+    lua_setfield(L, -2, k);
+}
+
+/* The user value holds the fields of the run: stats, status, message. */
+void run_finish(lua_State *L, run_box *run, double t_end)
+{
+    const hyd_stats *s = &run->r.stats;
+    run->t_end = t_end;
+    lua_createtable(L, 0, 6);
+    lua_createtable(L, 0, 10);
+    setint(L, "steps", s->steps);
+    setint(L, "rhs_evals", s->rhs_evals);
+    setint(L, "jac_evals", s->jac_evals);
+    setint(L, "lin_rhs_evals", s->lin_rhs_evals);
+    setint(L, "root_evals", s->root_evals);
+    setint(L, "err_test_fails", s->err_test_fails);
+    setint(L, "conv_fails", s->conv_fails);
+    setint(L, "events", s->events);
+    setint(L, "restarts", s->restarts);
+    setint(L, "rows", (long)run->r.nrows);
+    lua_setfield(L, -2, "stats");
+    lua_pushstring(L, run->r.status == 0 ? "ok" : "failed");
+    lua_setfield(L, -2, "status");
+    if (run->r.status != 0) {
+        lua_pushfstring(L, "solver failed at t = %f s (CVODE flag %d): %s",
+                        (lua_Number)run->r.t_fail, run->r.flag, run->r.msg);
+        lua_setfield(L, -2, "message");
+        setnum(L, "t_fail", run->r.t_fail);
+        setint(L, "flag", run->r.flag);
+    }
+    setnum(L, "t_end", t_end);
+    lua_setiuservalue(L, -2, 1);
+    run->open = 1;
+}
+
+static run_box *run_check(lua_State *L, int idx)
+{
+    run_box *run = luaL_checkudata(L, idx, HYD_RUN_MT);
+    if (!run->open) luaL_error(L, "hyd.Run: attempt to use a closed run");
+    return run;
+}
+
+static int col_index(lua_State *L, int idx, const char *fn)
+{
+    const char *name = luaL_checkstring(L, idx);
+    int c;
+    for (c = 0; c < HYD_NCOL; c++)
+        if (strcmp(name, hyd_col_names[c]) == 0) return c;
+    return luaL_error(L, "run:%s: unknown column '%s' (see run:columns())", fn, name);
+}
+
+static double cell(const run_box *run, size_t row, int col)
+{
+    return run->r.data[row * HYD_NCOL + col];
+}
+
+static int run_columns(lua_State *L)
+{
+    int c;
+    run_check(L, 1);
+    lua_createtable(L, HYD_NCOL, 0);
+    for (c = 0; c < HYD_NCOL; c++) {
+        lua_pushstring(L, hyd_col_names[c]);
+        lua_rawseti(L, -2, c + 1);
+    }
+    return 1;
+}
+
+static int run_unit(lua_State *L)
+{
+    run_check(L, 1);
+    lua_pushstring(L, hyd_col_units[col_index(L, 2, "unit")]);
+    return 1;
+}
+
+static int run_get(lua_State *L)
+{
+    run_box *run = run_check(L, 1);
+    int c = col_index(L, 2, "get");
+    size_t i;
+    lua_createtable(L, (int)run->r.nrows, 0);
+    for (i = 0; i < run->r.nrows; i++) {
+        lua_pushnumber(L, cell(run, i, c));
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
+/* Linear interpolation between the samples around t. */
+static int run_at(lua_State *L)
+{
+    run_box *run = run_check(L, 1);
+    double t = luaL_checknumber(L, 2);
+    int c = col_index(L, 3, "at");
+    size_t lo = 0, hi = run->r.nrows ? run->r.nrows - 1 : 0;
+    double t0, t1;
+    if (run->r.nrows == 0) return luaL_error(L, "run:at: the run has no samples");
+    t0 = cell(run, 0, HYD_COL_T);
+    t1 = cell(run, hi, HYD_COL_T);
+    if (!(t >= t0 && t <= t1))
+        return luaL_error(L, "run:at: t = %f is outside the run's [%f, %f] s",
+                          (lua_Number)t, (lua_Number)t0, (lua_Number)t1);
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (cell(run, mid, HYD_COL_T) <= t) lo = mid; else hi = mid;
+    }
+    t0 = cell(run, lo, HYD_COL_T);
+    t1 = cell(run, hi, HYD_COL_T);
+    if (t1 <= t0) lua_pushnumber(L, cell(run, lo, c));
+    else {
+        double w = (t - t0) / (t1 - t0);
+        lua_pushnumber(L, (1 - w) * cell(run, lo, c) + w * cell(run, hi, c));
+    }
+    return 1;
+}
+
+/* Extreme value of a column and the time it occurs at. */
+static int run_extreme(lua_State *L, const char *fn, int sign)
+{
+    run_box *run = run_check(L, 1);
+    int c = col_index(L, 2, fn);
+    size_t i, best = 0;
+    if (run->r.nrows == 0) return luaL_error(L, "run:%s: the run has no samples", fn);
+    for (i = 1; i < run->r.nrows; i++)
+        if (sign * cell(run, i, c) > sign * cell(run, best, c)) best = i;
+    lua_pushnumber(L, cell(run, best, c));
+    lua_pushnumber(L, cell(run, best, HYD_COL_T));
+    return 2;
+}
+
+static int run_max(lua_State *L) { return run_extreme(L, "max", 1); }
+static int run_min(lua_State *L) { return run_extreme(L, "min", -1); }
+
+static int run_len(lua_State *L)
+{
+    lua_pushinteger(L, (lua_Integer)run_check(L, 1)->r.nrows);
+    return 1;
+}
+
+/* run:write_csv(path [, names]): a header of `name [unit]` fields, then one row
+ * per sample with 17 significant digits. Written to a temporary file beside path
+ * and renamed, so a failure never leaves a half-written file; raises naming the
+ * path on any I/O error. */
+static int run_write_csv(lua_State *L)
+{
+    run_box *run = run_check(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    int cols[HYD_NCOL * 4], ncols = 0, fd, err = 0;
+    size_t i;
+    char *tmp;
+    FILE *f;
+    if (lua_isnoneornil(L, 3)) {
+        for (ncols = 0; ncols < HYD_NCOL; ncols++) cols[ncols] = ncols;
+    } else {
+        lua_Integer k, n;
+        luaL_checktype(L, 3, LUA_TTABLE);
+        n = luaL_len(L, 3);
+        if (n < 1 || n > (lua_Integer)(sizeof cols / sizeof cols[0]))
+            return luaL_error(L, "run:write_csv: names must list 1 to %d columns", HYD_NCOL * 4);
+        for (k = 1; k <= n; k++) {
+            lua_rawgeti(L, 3, k);
+            cols[ncols++] = col_index(L, -1, "write_csv");
+            lua_pop(L, 1);
+        }
+    }
+    tmp = lua_newuserdatauv(L, strlen(path) + 16, 0);   /* freed by the GC */
+    sprintf(tmp, "%s.tmp-XXXXXX", path);
+    fd = mkstemp(tmp);
+    if (fd < 0)
+        return luaL_error(L, "run:write_csv: cannot write '%s': %s", path, strerror(errno));
+    f = fdopen(fd, "w");
+    if (!f) {
+        err = errno;
+        close(fd);
+        unlink(tmp);
+        return luaL_error(L, "run:write_csv: cannot write '%s': %s", path, strerror(err));
+    }
+    for (i = 0; i < (size_t)ncols; i++)
+        fprintf(f, "%s%s [%s]", i ? "," : "", hyd_col_names[cols[i]], hyd_col_units[cols[i]]);
+    fputc('\n', f);
+    for (i = 0; i < run->r.nrows; i++) {
+        int k;
+        for (k = 0; k < ncols; k++)
+            fprintf(f, "%s%.17g", k ? "," : "", cell(run, i, cols[k]));
+        fputc('\n', f);
+    }
+    if (ferror(f)) err = errno ? errno : EIO;
+    if (fclose(f) != 0 && !err) err = errno;
+    if (!err && rename(tmp, path) != 0) err = errno;
+    if (err) {
+        unlink(tmp);
+        return luaL_error(L, "run:write_csv: cannot write '%s': %s", path, strerror(err));
+    }
+    lua_pushboolean(L, 1);
+    return 1;
+}
+
+/* One idempotent close for close, __gc and __close. */
+static int run_close(lua_State *L)
+{
+    run_box *run = luaL_checkudata(L, 1, HYD_RUN_MT);
+    hyd_result_free(&run->r);
+    hyd_signal_release(run->sig);
+    run->sig = NULL;
+    run->open = 0;
+    return 0;
+}
+
+static const luaL_Reg run_methods[] = {
+    { "columns", run_columns },
+    { "unit", run_unit },
+    { "get", run_get },
+    { "at", run_at },
+    { "max", run_max },
+    { "min", run_min },
+    { "nrows", run_len },
+    { "write_csv", run_write_csv },
+    { "close", run_close },
+    { NULL, NULL }
+};
+
+/* Methods first, then the fields kept in the user value (stats, status, ...). */
+static int run_index(lua_State *L)
+{
+    run_box *run = luaL_checkudata(L, 1, HYD_RUN_MT);
+    lua_pushvalue(L, 2);
+    if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNIL) return 1;
+    if (!run->open) return luaL_error(L, "hyd.Run: attempt to use a closed run");
+    lua_getiuservalue(L, 1, 1);
+    lua_pushvalue(L, 2);
+    lua_rawget(L, -2);
+    return 1;
+}
+
+static int run_tostring(lua_State *L)
+{
+    run_box *run = luaL_checkudata(L, 1, HYD_RUN_MT);
+    if (!run->open) lua_pushstring(L, "hyd.Run (closed)");
+    else lua_pushfstring(L, "hyd.Run (%d rows to t = %f s, %s)", (int)run->r.nrows,
+                         (lua_Number)run->t_end, run->r.status == 0 ? "ok" : "failed");
+    return 1;
+}
+
+static const luaL_Reg run_meta[] = {
+    { "__gc", run_close },
+    { "__close", run_close },
+    { "__len", run_len },
+    { "__tostring", run_tostring },
+    { NULL, NULL }
+};
+
+int run_open(lua_State *L)
+{
+    int c;
+    luaL_newmetatable(L, HYD_RUN_MT);
+    luaL_setfuncs(L, run_meta, 0);
+    luaL_newlib(L, run_methods);
+    lua_pushcclosure(L, run_index, 1);
+    lua_setfield(L, -2, "__index");
+    lua_pop(L, 1);
+    /* core.columns = { names... }, core.units = { name = unit } */
+    lua_createtable(L, HYD_NCOL, 0);
+    lua_createtable(L, 0, HYD_NCOL);
+    for (c = 0; c < HYD_NCOL; c++) {
+        lua_pushstring(L, hyd_col_names[c]);
+        lua_rawseti(L, -3, c + 1);
+        lua_pushstring(L, hyd_col_units[c]);
+        lua_setfield(L, -2, hyd_col_names[c]);
+    }
+    lua_setfield(L, -3, "units");
+    lua_setfield(L, -2, "columns");
+    return 0;
+}
