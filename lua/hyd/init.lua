@@ -23,7 +23,7 @@ end
 
 -- Loaded on first use: plotting needs nothing from the core.
 setmetatable(hyd, { __index = function(t, k)
-  if k == "plot" or k == "figures" then
+  if k == "plot" or k == "figures" or k == "scenario" then
     local m = require("hyd." .. k)
     rawset(t, k, m)
     return m
