@@ -1,0 +1,98 @@
+# hydlua: one build for the C module hyd.core, the hydlua host and the tests.
+cmake_minimum_required(VERSION 3.20)   # FindLua knows 5.4 from 3.18; ctest --test-dir from 3.20
+project(hydlua VERSION 0.1.0 LANGUAGES C)
+
+include(GNUInstallDirs)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(HYD_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -pedantic -Wshadow -Wmissing-prototypes)
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+if(HYD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- dependencies ---------------------------------------------------------
+# Debian's SUNDIALS config exports SUNDIALS::<lib>_shared/_static and makes
+# SUNDIALS::<lib> INTERFACE aliases of the _shared ones; we use the aliases.
+find_package(SUNDIALS REQUIRED)
+find_package(Lua 5.4 REQUIRED)
+find_package(LAPACK REQUIRED)
+foreach(t cvode nvecserial sunmatrixdense sunlinsoldense)
+  if(NOT TARGET SUNDIALS::${t})
+    message(FATAL_ERROR "SUNDIALS config does not provide SUNDIALS::${t}")
+  endif()
+endforeach()
+
+# --- the core: model + sim + binding, compiled once -------------------------
+file(GLOB HYD_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/model/*.c)
+file(GLOB HYD_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.c)
+file(GLOB HYD_LUA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/lua/*.c)
+list(FILTER HYD_LUA_SOURCES EXCLUDE REGEX "/hydlua\\.c$")
+
+add_library(hyd_objs OBJECT
+  ${HYD_MODEL_SOURCES} ${HYD_SIM_SOURCES} ${HYD_LUA_SOURCES})
+set_target_properties(hyd_objs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(hyd_objs PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# Only the binding sees lua.h: a model or sim file including it fails to build.
+set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
+  INCLUDE_DIRECTORIES "${LUA_INCLUDE_DIR}")
+set(HYD_LINK_LIBS
+  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  SUNDIALS::sunlinsoldense ${LAPACK_LIBRARIES} m)
+target_link_libraries(hyd_objs PUBLIC ${HYD_LINK_LIBS})
+
+# Static archive of the same objects for the C tests: they pull only what
+# they use, so a model test needs no Lua symbols.
+add_library(hyd_static STATIC $<TARGET_OBJECTS:hyd_objs>)
+target_include_directories(hyd_static PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hyd_static PUBLIC ${HYD_LINK_LIBS})
+
+# The Lua C module hyd.core -> build/hyd/core.so. Not linked to liblua: the
+# interpreter that loads it (lua5.4 or hydlua) provides the Lua API.
+add_library(hyd_core MODULE $<TARGET_OBJECTS:hyd_objs>)
+target_link_libraries(hyd_core PRIVATE ${HYD_LINK_LIBS})
+set_target_properties(hyd_core PROPERTIES
+  PREFIX "" OUTPUT_NAME core
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/hyd)
+
+# The host: lua.c-style interpreter with hyd.core preloaded.
+set(HYD_LUA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/lua/5.4)   # share/lua/5.4
+# lib/lua/5.4, not ${CMAKE_INSTALL_LIBDIR}: /usr/local/lib/lua/5.4 is on lua5.4's
+# default cpath, a multiarch lib/x86_64-linux-gnu/lua/5.4 under /usr/local is not.
+set(HYD_CMOD_INSTALL_DIR lib/lua/5.4)
+
+add_executable(hydlua ${PROJECT_SOURCE_DIR}/src/lua/hydlua.c $<TARGET_OBJECTS:hyd_objs>)
+target_include_directories(hydlua PRIVATE ${PROJECT_SOURCE_DIR}/src ${LUA_INCLUDE_DIR})
+target_link_libraries(hydlua PRIVATE ${LUA_LIBRARIES} ${HYD_LINK_LIBS})
+target_compile_definitions(hydlua PRIVATE
+  HYD_VERSION="${PROJECT_VERSION}"
+  HYD_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  HYD_SOURCE_LUA_DIR="${PROJECT_SOURCE_DIR}/lua"
+  HYD_INSTALL_LUA_DIR="${CMAKE_INSTALL_PREFIX}/${HYD_LUA_INSTALL_DIR}"
+  HYD_INSTALL_LUA_REL="${HYD_LUA_INSTALL_DIR}"
+  HYD_INSTALL_BIN_REL="${CMAKE_INSTALL_BINDIR}")
+# Export the host's symbols (-Wl,-E) so C modules loaded by hydlua (lfs,
+# system.core used by busted) resolve the Lua API as they do under lua5.4.
+set_target_properties(hydlua PROPERTIES
+  ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# --- install ------------------------------------------------------------------
+install(TARGETS hydlua RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS hyd_core LIBRARY DESTINATION ${HYD_CMOD_INSTALL_DIR}/hyd)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lua/hyd DESTINATION ${HYD_LUA_INSTALL_DIR}
+  FILES_MATCHING PATTERN "*.lua")
+
+# --- tests --------------------------------------------------------------------
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
