@@ -21,6 +21,13 @@ function hyd.system(p)
   return core.system(params.copy(p))
 end
 
+-- Methods of hyd.System written in Lua.
+local linear = require("hyd.linear")
+hyd.linear = linear
+function core.System.linearize(sys, opts)
+  return linear.linearize(sys, opts, hyd.system)
+end
+
 -- Loaded on first use: plotting needs nothing from the core.
 setmetatable(hyd, { __index = function(t, k)
   if k == "plot" or k == "figures" or k == "scenario" then

@@ -14,6 +14,7 @@ int signal_open(lua_State *L);   /* l_signal.c; may raise (memory) */
 int system_open(lua_State *L);   /* l_system.c; may raise (memory) */
 int run_open(lua_State *L);      /* l_run.c; may raise (memory) */
 int fs_open(lua_State *L);       /* l_fs.c; may raise (memory) */
+int linear_open(lua_State *L);   /* l_linear.c; may raise (memory) */
 
 /* A new reference to the signal at idx: a hyd.Signal userdata, or a number taken
  * as a constant signal. Raises "bad argument" naming `what` for any other value;

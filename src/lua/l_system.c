@@ -13,6 +13,8 @@
 #include "binding.h"
 #include "l_run.h"
 #include "../sim/simulate.h"
+#include "../sim/linear.h"
+#include "../model/trim.h"
 
 typedef struct {
     hyd_model m;
@@ -357,6 +359,99 @@ static int system_derived(lua_State *L)
     return 1;
 }
 
+/* Reads { x =, ycmd = 0, direction = 1 } and trims; raises naming the problem. */
+static void trim_args(lua_State *L, int t, const char *what, system_box *b, double *s,
+                      hyd_mode *mode, double *u)
+{
+    static const char *const keys[] = { "x", "ycmd", "direction", "paper_assumptions", NULL };
+    double x, dir = 1;
+    char err[512];
+    luaL_checktype(L, t, LUA_TTABLE);
+    check_keys(L, t, what, keys);
+    if (lua_getfield(L, t, "x") != LUA_TNUMBER)
+        luaL_error(L, "%s: x (the operating position, in) must be a number, got %s", what,
+                   luaL_typename(L, -1));
+    x = (double)lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    *u = 0.0;
+    if (lua_getfield(L, t, "ycmd") == LUA_TNUMBER) *u = (double)lua_tonumber(L, -1);
+    else if (!lua_isnil(L, -1))
+        luaL_error(L, "%s: ycmd must be a number, got %s", what, luaL_typename(L, -1));
+    lua_pop(L, 1);
+    if (lua_getfield(L, t, "direction") == LUA_TNUMBER) dir = (double)lua_tonumber(L, -1);
+    else if (!lua_isnil(L, -1))
+        luaL_error(L, "%s: direction must be 1 or -1, got %s", what, luaL_typename(L, -1));
+    lua_pop(L, 1);
+    if (dir != 1 && dir != -1) luaL_error(L, "%s: direction must be 1 or -1, got %f", what, (lua_Number)dir);
+    if (!isfinite(x) || !isfinite(*u))
+        luaL_error(L, "%s: x and ycmd must be finite numbers", what);
+    if (hyd_model_trim(&b->m, x, *u, (int)dir, s, mode, err, sizeof err) != 0)
+        luaL_error(L, "%s: %s", what, err);
+}
+
+static void push_state(lua_State *L, const double *s, double u)
+{
+    int i;
+    lua_createtable(L, 0, HYD_NSTATE + 1);
+    for (i = 0; i < HYD_NSTATE; i++) {
+        lua_pushnumber(L, s[i]);
+        lua_setfield(L, -2, state_names[i]);
+    }
+    lua_pushnumber(L, u);
+    lua_setfield(L, -2, "ycmd");
+}
+
+/* sys:trim{ x = 8.5, ycmd = 0 }: the state at rest there (see trim.h). */
+static int system_trim(lua_State *L)
+{
+    system_box *b = system_check(L, 1);
+    double s[HYD_NSTATE], u;
+    hyd_mode mode;
+    trim_args(L, 2, "trim", b, s, &mode, &u);
+    push_state(L, s, u);
+    return 1;
+}
+
+/* sys:_jacobian{ x =, ycmd =, direction = }: operating point, A (rows), B and the
+ * state names, for lua/hyd/linear.lua to assemble the linear model from. */
+static int system_jacobian(lua_State *L)
+{
+    system_box *b = system_check(L, 1);
+    double s[HYD_NSTATE], u, A[HYD_NSTATE * HYD_NSTATE], B[HYD_NSTATE];
+    hyd_mode mode;
+    int i, j;
+    trim_args(L, 2, "linearize", b, s, &mode, &u);
+    hyd_jacobian(&b->m, &mode, s, u, A, B);
+    lua_createtable(L, 0, 5);
+    push_state(L, s, u);
+    lua_setfield(L, -2, "op");
+    lua_createtable(L, HYD_NSTATE, 0);
+    for (i = 0; i < HYD_NSTATE; i++) {
+        lua_createtable(L, HYD_NSTATE, 0);
+        for (j = 0; j < HYD_NSTATE; j++) {
+            lua_pushnumber(L, A[i * HYD_NSTATE + j]);
+            lua_rawseti(L, -2, j + 1);
+        }
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "A");
+    lua_createtable(L, HYD_NSTATE, 0);
+    for (i = 0; i < HYD_NSTATE; i++) {
+        lua_pushnumber(L, B[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "B");
+    lua_createtable(L, HYD_NSTATE, 0);
+    for (i = 0; i < HYD_NSTATE; i++) {
+        lua_pushstring(L, state_names[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "states");
+    lua_pushinteger(L, mode.region);
+    lua_setfield(L, -2, "region");
+    return 1;
+}
+
 static int system_close(lua_State *L)
 {
     system_box *b = luaL_checkudata(L, 1, HYD_SYSTEM_MT);
@@ -376,6 +471,8 @@ static const luaL_Reg system_methods[] = {
     { "simulate", system_simulate },
     { "params", system_params },
     { "derived", system_derived },
+    { "trim", system_trim },
+    { "_jacobian", system_jacobian },
     { "close", system_close },
     { NULL, NULL }
 };
@@ -392,7 +489,10 @@ int system_open(lua_State *L)
     luaL_newmetatable(L, HYD_SYSTEM_MT);
     luaL_setfuncs(L, system_meta, 0);
     luaL_newlib(L, system_methods);
-    lua_setfield(L, -2, "__index");
+    lua_pushvalue(L, -1);
+    lua_setfield(L, -3, "__index");
+    /* core.System: the method table, so lua/hyd adds the methods written in Lua */
+    lua_setfield(L, -3, "System");
     lua_pop(L, 1);
     lua_pushcfunction(L, system_new);
     lua_setfield(L, -2, "system");

@@ -1,0 +1,166 @@
+-- hyd.linear: linear analysis about an operating point, as ACSL's ANALYZE gave
+-- the paper its poles: state-space matrices from the C right-hand side's
+-- Jacobian, poles (LAPACK), natural frequencies and damping, Bode data, and with
+-- paper_assumptions the transfer-function figures of section 2.5 (eqs. 23-29).
+local core = require("hyd.core")
+local params = require("hyd.params")
+
+local M = {}
+local Linear = {}
+Linear.__index = Linear
+
+local OUTPUTS = { "x", "xdot", "pcap", "prod" }
+local OPTS = { x = true, ycmd = true, direction = true, paper_assumptions = true }
+
+-- Section 2.5's four assumptions, plus zero leakage (eq. 23 has no leakage term).
+local function paper_params(p)
+  p = params.copy(p)
+  p.actuator.coulomb, p.actuator.stick_force, p.actuator.leakage = 0, 0, 0   -- 1.
+  p.piping.k_supply, p.piping.k_return, p.piping.k_cap, p.piping.k_rod = 0, 0, 0, 0  -- 2.
+  p.valve.deadband = 0                                                        -- 4.
+  return p
+end
+
+-- Eqs. (23)-(26) evaluated for parameter set p at position x.
+function M.paper_figures(p, x)
+  local a = p.actuator
+  local acap = math.pi / 4 * a.bore ^ 2
+  local arod = acap - math.pi / 4 * a.rod ^ 2
+  local vc, vr = acap * x, arod * (a.length - x)
+  local m = (a.weight_piston + a.weight_load) / p.constants.g
+  local b, c = p.fluid.bulk_modulus, a.viscous
+  local kv = p.constants.in3s_per_gpm * p.valve.rated_flow / math.sqrt(p.valve.rated_dp)  -- eq. (13)
+  local psp = p.supply.pressure
+  local wn = math.sqrt(b / m * (arod ^ 2 / vr + acap ^ 2 / vc))               -- eq. (25)
+  local flow_gain = kv * math.sqrt(psp / 2)
+  local tau = p.valve.tau or 1 / (2 * math.pi * p.valve.bandwidth_hz)
+  return {
+    wn = wn, hz = wn / (2 * math.pi),
+    zeta = c / (2 * wn * m),                                                  -- eq. (26)
+    flow_gain = flow_gain,                                                    -- Kv sqrt(Psp/2)
+    gain = b * flow_gain * (arod / vr + acap / vc) / m,                       -- eq. (23) numerator
+    velocity_gain = flow_gain * (arod * vc + acap * vr) / (arod ^ 2 * vc + acap ^ 2 * vr),  -- eq. (24)
+    den = { 1, c / m, b / m * (arod ^ 2 / vr + acap ^ 2 / vc) },              -- S^2 + C/M S + W_N^2
+    tau = tau, mass = m, vcap = vc, vrod = vr, acap = acap, arod = arod, kv = kv,
+  }
+end
+
+local function modes_of(poles)
+  local modes, real = {}, {}
+  for _, p in ipairs(poles) do
+    local mag = math.sqrt(p.re ^ 2 + p.im ^ 2)
+    if p.im > 0 then
+      modes[#modes + 1] = { wn = mag, hz = mag / (2 * math.pi), zeta = -p.re / mag, re = p.re, im = p.im }
+    elseif p.im == 0 then
+      real[#real + 1] = { pole = p.re, tau = p.re ~= 0 and -1 / p.re or math.huge }
+    end
+  end
+  table.sort(modes, function(a, b) return a.wn < b.wn end)
+  table.sort(real, function(a, b) return a.pole > b.pole end)
+  return modes, real
+end
+
+-- sys:linearize{ x = 8.5, ycmd = 0, direction = 1, paper_assumptions = false }
+function M.linearize(sys, opts, make_system)
+  if type(opts) ~= "table" then error("linearize: options must be a table, got " .. type(opts), 2) end
+  for k in pairs(opts) do
+    if not OPTS[k] then
+      error("linearize: unknown option '" .. tostring(k) .. "' (expected x, ycmd, direction, paper_assumptions)", 2)
+    end
+  end
+  local target = sys
+  if opts.paper_assumptions then target = make_system(paper_params(sys:params())) end
+  local ok, j = pcall(target._jacobian, target, { x = opts.x, ycmd = opts.ycmd, direction = opts.direction })
+  if not ok then error(tostring(j):gsub("^[^:]*:%d+: ", ""), 3) end
+  -- Constant supply pressure (assumption 3) takes the accumulator out of the model.
+  local n = opts.paper_assumptions and 5 or #j.states
+  local lin = { states = {}, A = {}, B = {}, C = {}, D = {}, outputs = OUTPUTS, op = j.op,
+    paper_assumptions = opts.paper_assumptions and true or false }
+  for i = 1, n do
+    lin.states[i] = j.states[i]
+    lin.A[i] = table.move(j.A[i], 1, n, 1, {})
+    lin.B[i] = j.B[i]
+  end
+  for r, name in ipairs(OUTPUTS) do
+    lin.C[r] = {}
+    for i = 1, n do lin.C[r][i] = lin.states[i] == name and 1 or 0 end
+    lin.D[r] = 0
+  end
+  lin.poles = core.eig(lin.A)
+  lin.modes, lin.real_poles = modes_of(lin.poles)
+  -- xdot per unit command at low frequency (x itself integrates)
+  local g = core.freqresp(lin.A, lin.B, lin.C, { 1e-9 })[1][2]
+  lin.velocity_gain = math.sqrt(g[1] ^ 2 + g[2] ^ 2)
+  if opts.paper_assumptions then lin.paper = M.paper_figures(target:params(), opts.x) end
+  return setmetatable(lin, Linear)
+end
+
+local function unwrap(deg)
+  for i = 2, #deg do
+    while deg[i] - deg[i - 1] > 180 do deg[i] = deg[i] - 360 end
+    while deg[i] - deg[i - 1] < -180 do deg[i] = deg[i] + 360 end
+  end
+  return deg
+end
+
+-- lin:bode(freqs_hz) -> { f_hz = {...}, x = { mag_db = {...}, phase_deg = {...} }, ... }
+function Linear:bode(freqs)
+  if type(freqs) ~= "table" or #freqs == 0 then error("bode: expected an array of frequencies in Hz", 2) end
+  local w = {}
+  for i, f in ipairs(freqs) do
+    if type(f) ~= "number" or not (f > 0) or f == math.huge then
+      error(string.format("bode: frequency %d = %s: expected a finite number > 0 (Hz)", i, tostring(f)), 2)
+    end
+    if i > 1 and f <= freqs[i - 1] then error("bode: frequencies must increase", 2) end
+    w[i] = 2 * math.pi * f
+  end
+  local resp = core.freqresp(self.A, self.B, self.C, w)
+  local out = { f_hz = table.move(freqs, 1, #freqs, 1, {}) }
+  for r, name in ipairs(self.outputs) do
+    local mag, ph = {}, {}
+    for i = 1, #w do
+      local g = resp[i][r]
+      mag[i] = 20 * math.log(math.sqrt(g[1] ^ 2 + g[2] ^ 2), 10)
+      ph[i] = math.deg(math.atan(g[2], g[1]))
+    end
+    out[name] = { mag_db = mag, phase_deg = unwrap(ph) }
+  end
+  return out
+end
+
+-- Logarithmically spaced frequencies, n per decade, from f0 to f1 Hz.
+function M.logspace(f0, f1, per_decade)
+  local f, n = {}, math.floor(math.log(f1 / f0, 10) * per_decade + 0.5)
+  for i = 0, n do f[#f + 1] = f0 * 10 ^ (i / per_decade) end
+  return f
+end
+
+-- Writes a Bode table as CSV (temporary file, then rename).
+function M.write_bode_csv(bode, path, outputs)
+  outputs = outputs or OUTPUTS
+  local tmp = path .. ".tmp"
+  local f, err = io.open(tmp, "w")
+  if not f then error("write_bode_csv: cannot write '" .. path .. "': " .. err, 2) end
+  local head = { "f [Hz]" }
+  for _, o in ipairs(outputs) do
+    head[#head + 1] = o .. "_mag [dB]"
+    head[#head + 1] = o .. "_phase [deg]"
+  end
+  f:write(table.concat(head, ","), "\n")
+  for i, fr in ipairs(bode.f_hz) do
+    local row = { string.format("%.17g", fr) }
+    for _, o in ipairs(outputs) do
+      row[#row + 1] = string.format("%.17g", bode[o].mag_db[i])
+      row[#row + 1] = string.format("%.17g", bode[o].phase_deg[i])
+    end
+    f:write(table.concat(row, ","), "\n")
+  end
+  local ok, werr = f:close()
+  if not ok then os.remove(tmp); error("write_bode_csv: cannot write '" .. path .. "': " .. tostring(werr), 2) end
+  local rok, rerr = os.rename(tmp, path)
+  if not rok then os.remove(tmp); error("write_bode_csv: cannot write '" .. path .. "': " .. tostring(rerr), 2) end
+  return true
+end
+
+M.Linear = Linear
+return M

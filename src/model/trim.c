@@ -1,0 +1,63 @@
+/* trim.c: static equilibrium at a given position and command. */
+#include "trim.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static int fail(char *err, int n, const char *msg)
+{
+    if (err && n > 0) snprintf(err, (size_t)n, "%s", msg);
+    return -1;
+}
+
+int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
+                   double *s, hyd_mode *mode, char *err, int n)
+{
+    const hyd_params *p = &m->p;
+    const hyd_derived *d = &m->d;
+    double pcap, prod;
+    char buf[256];
+    int k;
+
+    if (!(x > p->all && x < p->aul)) {
+        snprintf(buf, sizeof buf, "x = %.9g in is outside the stroke (%.9g, %.9g) in", x, p->all, p->aul);
+        return fail(err, n, buf);
+    }
+    if (!(fabs(ycmd) <= 1)) {
+        snprintf(buf, sizeof buf, "ycmd = %.9g is outside the spool travel [-1, 1]", ycmd);
+        return fail(err, n, buf);
+    }
+    /* At rest the spool sits at the command (eq. 10 with dy/dt = 0). An open valve
+     * keeps driving flow into a cylinder that cannot move: no equilibrium. */
+    if (fabs(ycmd) > p->dband) {
+        snprintf(buf, sizeof buf, "ycmd = %.9g opens the valve (|ycmd| > deadband %.9g): the "
+                 "piston cannot be at rest there, so there is no equilibrium", ycmd, p->dband);
+        return fail(err, n, buf);
+    }
+    if (p->kqact > 0) {
+        /* Seal leakage equalises the chambers: the rod section carries the load. */
+        pcap = prod = d->fstat / (d->acap - d->arod);
+    } else {
+        /* Any split with PCAP*ACAP - PROD*AROD = FSTAT is at rest; take INITIAL's. */
+        prod = (p->poilcg * d->acap - d->fstat) / (d->arod + d->acap);
+        pcap = p->poilcg - prod;
+    }
+    if (pcap < p->ll || pcap > p->ul || prod < p->ll || prod > p->ul) {
+        snprintf(buf, sizeof buf, "the static chamber pressures (cap %.6g, rod %.6g psig) lie "
+                 "outside the pressure limits [%.6g, %.6g]", pcap, prod, p->ll, p->ul);
+        return fail(err, n, buf);
+    }
+    s[HYD_YV] = ycmd;
+    s[HYD_X] = x;
+    s[HYD_XDOT] = 0.0;
+    s[HYD_PCAP] = pcap;
+    s[HYD_PROD] = prod;
+    s[HYD_DELVOL] = 0.0;
+    mode->stuck = 0;
+    mode->stop = 0;
+    mode->fasf = 0.0;
+    for (k = 0; k < HYD_NLIM; k++) mode->hold[k] = 0;
+    mode->region = ycmd > p->dband ? 1 : ycmd < -p->dband ? -1
+                 : (p->dband == 0 ? (direction < 0 ? -1 : 1) : 0);
+    return 0;
+}

@@ -1,0 +1,85 @@
+/* linear.c: Jacobian, eigenvalues and frequency response. */
+#include "linear.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* LAPACK (Fortran calling convention, column-major). */
+extern void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a,
+                   const int *lda, double *wr, double *wi, double *vl, const int *ldvl,
+                   double *vr, const int *ldvr, double *work, const int *lwork, int *info);
+extern void zgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv,
+                   double *b, const int *ldb, int *info);
+
+void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, double u,
+                  double *A, double *B)
+{
+    static const double scale[HYD_NSTATE] = { 1.0, 1.0, 10.0, 1000.0, 1000.0, 10.0 };
+    double sp[HYD_NSTATE], fp[HYD_NSTATE], fm[HYD_NSTATE];
+    int i, j;
+    for (j = 0; j < HYD_NSTATE; j++) {
+        /* Central differences: error O(h^2); h ~ eps^(1/3) of the state's size. */
+        double h = 6e-6 * (fabs(s[j]) > scale[j] ? fabs(s[j]) : scale[j]);
+        memcpy(sp, s, sizeof sp);
+        sp[j] = s[j] + h;
+        hyd_model_rhs(m, mode, sp, u, fp);
+        sp[j] = s[j] - h;
+        hyd_model_rhs(m, mode, sp, u, fm);
+        for (i = 0; i < HYD_NSTATE; i++) A[i * HYD_NSTATE + j] = (fp[i] - fm[i]) / (2 * h);
+    }
+    {
+        const double h = 1e-6;
+        hyd_model_rhs(m, mode, s, u + h, fp);
+        hyd_model_rhs(m, mode, s, u - h, fm);
+        for (i = 0; i < HYD_NSTATE; i++) B[i] = (fp[i] - fm[i]) / (2 * h);
+    }
+}
+
+int hyd_eig(int n, const double *A, double *wr, double *wi)
+{
+    int i, j, info = 0, lwork = 8 * n + 16, one = 1;
+    double *a = malloc((size_t)(n * n + lwork) * sizeof *a), *work, dummy = 0;
+    if (!a) return -100;
+    work = a + n * n;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < n; j++) a[j * n + i] = A[i * n + j];   /* to column-major */
+    dgeev_("N", "N", &n, a, &n, wr, wi, &dummy, &one, &dummy, &one, work, &lwork, &info);
+    free(a);
+    return info;
+}
+
+int hyd_freqresp(int n, const double *A, const double *B, int ny, const double *C,
+                 const double *D, double w, double *G)
+{
+    int i, j, info = 0, one = 1;
+    double *a = malloc((size_t)(2 * n * n + 2 * n) * sizeof *a);
+    int *ipiv = malloc((size_t)n * sizeof *ipiv);
+    double *b;
+    if (!a || !ipiv) { free(a); free(ipiv); return -100; }
+    b = a + 2 * n * n;
+    /* (jw I - A) in column-major complex, right-hand side B */
+    for (i = 0; i < n; i++) {
+        for (j = 0; j < n; j++) {
+            a[2 * (j * n + i)] = -A[i * n + j];
+            a[2 * (j * n + i) + 1] = i == j ? w : 0.0;
+        }
+        b[2 * i] = B[i];
+        b[2 * i + 1] = 0.0;
+    }
+    zgesv_(&n, &one, a, &n, ipiv, b, &n, &info);
+    if (info == 0) {
+        for (i = 0; i < ny; i++) {
+            double re = D ? D[i] : 0.0, im = 0.0;
+            for (j = 0; j < n; j++) {
+                re += C[i * n + j] * b[2 * j];
+                im += C[i * n + j] * b[2 * j + 1];
+            }
+            G[2 * i] = re;
+            G[2 * i + 1] = im;
+        }
+    }
+    free(a);
+    free(ipiv);
+    return info;
+}
