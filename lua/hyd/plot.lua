@@ -1,0 +1,460 @@
+-- hyd.plot: figures of simulation runs, drawn by Debian's gnuplot (pure Lua).
+--
+--   plot.run(run, path, layout [, opts])    one run
+--   plot.runs(path, layout, runs [, opts])  several runs overlaid, one key entry each
+--
+-- A run is anything with run:columns(), run:get(name) and (optionally) run:unit(name).
+-- A layout is a plain table (see hyd.figures for the paper's):
+--   { title = "...", panels = { { title = "...", left = {"ycmd"}, right = {"x"},
+--                                 left_label = "...", right_label = "..." }, ... } }
+-- Panels are stacked top to bottom; the x axis is always t. Axis labels default to
+-- "name [unit]". The output type follows the extension of path: .png (pngcairo) or .svg.
+-- opts: width, height (pixels; default 900 x 300 per panel), title (overrides
+-- layout.title), labels (one key label per run), gnuplot (executable; default env
+-- HYD_GNUPLOT, then "gnuplot").
+--
+-- Errors follow luaposix's two regimes:
+--   * misuse raises: a bad layout, an unknown column, a bad or unknown option key, a
+--     path without .png/.svg, a run without the methods above, ragged data;
+--   * runtime failure returns nil, message: gnuplot missing or failing, the target
+--     directory missing or not writable. On success the path is returned.
+-- The output is atomic: gnuplot writes path .. ".tmp-XXXXXX" in the same directory,
+-- renamed over path only on success; on failure an existing file at path is untouched.
+-- Directories are not created: that is the caller's job.
+
+local M = {}
+
+-- Okabe-Ito palette: distinguishable for colour-blind readers and in greyscale.
+-- Exposed so specs can look for the series' pixels in a rendered PNG.
+M.colors = { "#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9",
+  "#000000", "#f0e442" }
+
+M.default_width = 900
+M.panel_height = 300            -- default height per panel, pixels
+M.install_hint = "gnuplot not found: install it with `apt-get install gnuplot-nox`"
+
+local OPTION_KEYS = { width = true, height = true, title = true, labels = true,
+  gnuplot = true }
+local LAYOUT_KEYS = { title = true, panels = true }
+local PANEL_KEYS = { title = true, left = true, right = true, left_label = true,
+  right_label = true }
+
+local fmt = string.format
+
+-- Misuse raises a tagged error; the public functions re-raise its text at their
+-- caller's line, whatever depth of checker found it.
+local MISUSE = {}
+local function misuse(msg, ...)
+  error(setmetatable({ msg = "hyd.plot: " .. fmt(msg, ...) }, MISUSE), 0)
+end
+
+local function sorted_keys(t)
+  local ks = {}
+  for k in pairs(t) do ks[#ks + 1] = tostring(k) end
+  table.sort(ks)
+  return ks
+end
+
+local function check_keys(t, allowed, where)
+  for k in pairs(t) do
+    if not allowed[k] then
+      misuse("%s: unknown key '%s' (expected one of: %s)", where, tostring(k),
+        table.concat(sorted_keys(allowed), ", "))
+    end
+  end
+end
+
+local function check_string(v, where, optional)
+  if v == nil and optional then return end
+  if type(v) ~= "string" then
+    misuse("%s: expected a string, got %s", where, type(v))
+  end
+end
+
+local function check_names(v, where)
+  if v == nil then return {} end
+  if type(v) ~= "table" then
+    misuse("%s: expected an array of column names, got %s", where, type(v))
+  end
+  local n = #v
+  for k in pairs(v) do
+    if math.type(k) ~= "integer" or k < 1 or k > n then
+      misuse("%s: expected an array of column names, got key '%s'", where, tostring(k))
+    end
+  end
+  for i = 1, n do
+    if type(v[i]) ~= "string" then
+      misuse("%s[%d]: expected a column name (string), got %s", where, i, type(v[i]))
+    end
+  end
+  return v
+end
+
+local function check_layout(layout)
+  if type(layout) ~= "table" then
+    misuse("layout: expected a table, got %s", type(layout))
+  end
+  check_keys(layout, LAYOUT_KEYS, "layout")
+  check_string(layout.title, "layout.title", true)
+  local panels = layout.panels
+  if type(panels) ~= "table" or #panels == 0 then
+    misuse("layout.panels: expected a non-empty array of panels, got %s",
+      type(panels) == "table" and "an empty table" or type(panels))
+  end
+  for i, p in ipairs(panels) do
+    local where = fmt("layout.panels[%d]", i)
+    if type(p) ~= "table" then misuse("%s: expected a table, got %s", where, type(p)) end
+    check_keys(p, PANEL_KEYS, where)
+    check_string(p.title, where .. ".title", true)
+    check_string(p.left_label, where .. ".left_label", true)
+    check_string(p.right_label, where .. ".right_label", true)
+    local left = check_names(p.left, where .. ".left")
+    local right = check_names(p.right, where .. ".right")
+    if #left + #right == 0 then
+      misuse("%s: no series (left and right are both empty)", where)
+    end
+  end
+end
+
+local function check_opts(opts, nruns)
+  if opts == nil then return {} end
+  if type(opts) ~= "table" then misuse("opts: expected a table, got %s", type(opts)) end
+  check_keys(opts, OPTION_KEYS, "opts")
+  for _, k in ipairs({ "width", "height" }) do
+    local v = opts[k]
+    if v ~= nil and (math.type(v) ~= "integer" or v < 16 or v > 20000) then
+      misuse("opts.%s: expected an integer number of pixels in [16, 20000], got %s",
+        k, tostring(v))
+    end
+  end
+  check_string(opts.title, "opts.title", true)
+  check_string(opts.gnuplot, "opts.gnuplot", true)
+  if opts.gnuplot == "" then misuse("opts.gnuplot: expected an executable, got ''") end
+  if opts.labels ~= nil then
+    check_names(opts.labels, "opts.labels")
+    if #opts.labels ~= nruns then
+      misuse("opts.labels: expected %d label(s), one per run, got %d", nruns, #opts.labels)
+    end
+  end
+  return opts
+end
+
+local function check_path(path)
+  if type(path) ~= "string" or path == "" then
+    misuse("path: expected a file name, got %s", type(path) == "string" and "''" or type(path))
+  end
+  local ext = path:match("%.([%w]+)$")
+  ext = ext and ext:lower()
+  if ext ~= "png" and ext ~= "svg" then
+    misuse("path '%s': unsupported extension, expected .png or .svg", path)
+  end
+  return ext
+end
+
+local function check_run(run, where)
+  local ok = (type(run) == "table" or type(run) == "userdata")
+    and pcall(function() return run.columns and run.get end)
+  if not ok or type(run.columns) ~= "function" or type(run.get) ~= "function" then
+    misuse("%s: expected a run (with :columns() and :get()), got %s", where, type(run))
+  end
+end
+
+-- The columns the layout needs, "t" first, each once, in order of appearance.
+local function needed_columns(layout)
+  local names, seen = { "t" }, { t = true }
+  for _, p in ipairs(layout.panels) do
+    for _, side in ipairs({ p.left or {}, p.right or {} }) do
+      for _, name in ipairs(side) do
+        if not seen[name] then seen[name] = true; names[#names + 1] = name end
+      end
+    end
+  end
+  return names
+end
+
+-- Fetches the needed columns of one run; raises for an unknown column (naming it and
+-- listing the valid ones) or for data that is not a same-length array of numbers.
+local function fetch(run, where, names)
+  local valid = run:columns()
+  if type(valid) ~= "table" then misuse("%s:columns(): expected an array, got %s",
+    where, type(valid)) end
+  local has = {}
+  for _, v in ipairs(valid) do has[v] = true end
+  for _, name in ipairs(names) do
+    if not has[name] then
+      misuse("unknown column '%s' in %s (valid columns: %s)", name, where,
+        table.concat(valid, " "))
+    end
+  end
+  local cols = {}
+  for i, name in ipairs(names) do
+    local c = run:get(name)
+    if type(c) ~= "table" then
+      misuse("%s:get('%s'): expected an array of numbers, got %s", where, name, type(c))
+    end
+    if i > 1 and #c ~= #cols[1] then
+      misuse("%s: column '%s' has %d values, 't' has %d", where, name, #c, #cols[1])
+    end
+    cols[i] = c
+  end
+  return cols
+end
+
+local function unit_of(run, name)
+  if type(run.unit) ~= "function" then return nil end
+  local ok, u = pcall(run.unit, run, name)
+  if ok and type(u) == "string" and u ~= "" then return u end
+  return nil
+end
+
+local function label_of(run, names)
+  local parts = {}
+  for i, name in ipairs(names) do
+    local u = unit_of(run, name)
+    parts[i] = u and fmt("%s [%s]", name, u) or name
+  end
+  return table.concat(parts, ", ")
+end
+
+-- A number as gnuplot reads it back exactly; non-finite values become NaN, which
+-- gnuplot treats as a missing point (a gap in the line) instead of wrecking autoscale.
+local function num(v, where, name, row)
+  if type(v) ~= "number" then
+    misuse("%s: column '%s' row %d: expected a number, got %s", where, name, row, type(v))
+  end
+  if v ~= v or v == math.huge or v == -math.huge then return "NaN" end
+  return fmt("%.17g", v)
+end
+
+-- Strings: gnuplot single quotes (only '' is special) and POSIX shell single quotes.
+local function gq(s) return "'" .. s:gsub("'", "''") .. "'" end
+local function sq(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
+
+local function read_all(p)
+  local f = io.open(p, "rb")
+  if not f then return "" end
+  local s = f:read("a") or ""
+  f:close()
+  return s
+end
+
+local function file_size(p)
+  local f = io.open(p, "rb")
+  if not f then return nil end
+  local n = f:seek("end")
+  f:close()
+  return n
+end
+
+local function write_file(p, s)
+  local f, err = io.open(p, "wb")
+  if not f then return nil, err end
+  local ok, werr = f:write(s)
+  local cok, cerr = f:close()
+  if not ok then return nil, werr end
+  if not cok then return nil, cerr end
+  return true
+end
+
+local function dirname(p)
+  return p:match("^(.*)/[^/]*$") or "."
+end
+
+-- The gnuplot script for blocks of data in `datafile` (block k = run k; column 1 = t,
+-- column i = names[i]).
+local function script(ext, out, datafile, layout, opts, runs, names, width, height)
+  local L = {}
+  local function add(...) L[#L + 1] = fmt(...) end
+  local col = {}
+  for i, n in ipairs(names) do col[n] = i end
+  local multi = #runs > 1
+  local first = runs[1]
+
+  if ext == "png" then
+    add("set terminal pngcairo size %d,%d noenhanced font 'sans,10' linewidth 1", width, height)
+  else
+    add("set terminal svg size %d,%d noenhanced font 'sans,10' linewidth 1 background rgb 'white'",
+      width, height)
+  end
+  add("set output %s", gq(out))
+  add("DATA = %s", gq(datafile))
+  add("set datafile missing 'NaN'")
+  local title = opts.title or layout.title
+  local np = #layout.panels
+  if title then
+    add("set multiplot layout %d,1 title %s font 'sans,12'", np, gq(title))
+  else
+    add("set multiplot layout %d,1", np)
+  end
+  -- Fixed side margins (in character widths) line the panels up under each other.
+  add("set lmargin 12")
+  add("set rmargin 12")
+  add("set autoscale xfix")
+  add("set grid xtics ytics lt 1 lc rgb '#d0d0d0' lw 1")
+  add("set border lw 1")
+  add("set ytics nomirror")
+  -- The key sits above the plot area, under the panel title: never over the data.
+  add("set key below center horizontal samplen 3 spacing 1 font 'sans,9'")
+  add("set xlabel %s", gq("t [" .. (unit_of(first, "t") or "s") .. "]"))
+
+  for pi, p in ipairs(layout.panels) do
+    local left, right = p.left or {}, p.right or {}
+    add("# panel %d", pi)
+    add("set title %s", gq(p.title or ""))
+    -- Colour an axis like its series when it carries exactly one (single-run plots).
+    local series = {}
+    for _, n in ipairs(left) do series[#series + 1] = { name = n, axis = "x1y1" } end
+    for _, n in ipairs(right) do series[#series + 1] = { name = n, axis = "x1y2" } end
+    for si, s in ipairs(series) do
+      s.color = M.colors[((multi and 1 or si) - 1) % #M.colors + 1]
+    end
+    local function axis_color(side)
+      if multi or #side ~= 1 then return "black" end
+      for _, s in ipairs(series) do if s.name == side[1] then return s.color end end
+    end
+    local ll = p.left_label or label_of(first, left)
+    add("set ylabel %s textcolor rgb '%s'", gq(ll), axis_color(left))
+    add("set ytics textcolor rgb '%s'", axis_color(left))
+    if #right > 0 then
+      local rl = p.right_label or label_of(first, right)
+      add("set y2label %s textcolor rgb '%s'", gq(rl), axis_color(right))
+      add("set y2tics textcolor rgb '%s'", axis_color(right))
+    else
+      add("unset y2label")
+      add("unset y2tics")
+    end
+    local items = {}
+    for ri = 1, #runs do
+      local rlabel = multi and (opts.labels and opts.labels[ri] or ("run " .. ri))
+        or (opts.labels and opts.labels[1])
+      for si, s in ipairs(series) do
+        local color = multi and M.colors[(ri - 1) % #M.colors + 1] or s.color
+        -- Several runs: colour by run, dash by series; one run: colour by series.
+        local dt = multi and si or 1
+        local side = s.axis == "x1y1" and "left" or "right"
+        local key = fmt("%s (%s)", s.name, side)
+        if rlabel then key = rlabel .. ": " .. key end
+        items[#items + 1] = fmt("DATA index %d using 1:%d axes %s with lines lw 1.5 dt %d lc rgb '%s' title %s",
+          ri - 1, col[s.name], s.axis, dt, color, gq(key))
+      end
+    end
+    add("plot %s", table.concat(items, ", \\\n     "))
+  end
+  add("unset multiplot")
+  add("unset output")
+  return table.concat(L, "\n") .. "\n"
+end
+
+-- Cleanup for temporary files, closed on every exit (Lua 5.4 to-be-closed variable).
+local function tempfiles()
+  local list = {}
+  return setmetatable(list, { __close = function(t)
+    for _, p in ipairs(t) do os.remove(p) end
+  end })
+end
+
+local function gnuplot_exe(opts)
+  local exe = opts.gnuplot or os.getenv("HYD_GNUPLOT")
+  if exe == nil or exe == "" then exe = "gnuplot" end
+  return exe
+end
+
+-- Validates everything and fetches the data; raises (tagged) on misuse.
+local function prepare(path, layout, runs, opts)
+  local ext = check_path(path)
+  check_layout(layout)
+  if type(runs) ~= "table" or #runs == 0 then
+    misuse("runs: expected a non-empty array of runs, got %s", type(runs))
+  end
+  opts = check_opts(opts, #runs)
+  local names = needed_columns(layout)
+  local data = {}
+  for ri, run in ipairs(runs) do
+    local where = #runs > 1 and fmt("runs[%d]", ri) or "run"
+    check_run(run, where)
+    data[ri] = { where = where, cols = fetch(run, where, names) }
+    if #data[ri].cols[1] == 0 then misuse("%s: no rows to plot", where) end
+  end
+  -- Data: one block per run, blocks separated by two blank lines (gnuplot's `index`).
+  local buf = {}
+  for ri, d in ipairs(data) do
+    if ri > 1 then buf[#buf + 1] = "\n\n" end
+    local cols = d.cols
+    for row = 1, #cols[1] do
+      local fields = {}
+      for i, c in ipairs(cols) do fields[i] = num(c[row], d.where, names[i], row) end
+      buf[#buf + 1] = table.concat(fields, " ") .. "\n"
+    end
+  end
+  return ext, opts, names, table.concat(buf)
+end
+
+local function draw(path, layout, runs, opts)
+  local ok, ext, names, data
+  ok, ext, opts, names, data = pcall(prepare, path, layout, runs, opts)
+  if not ok then
+    if getmetatable(ext) == MISUSE then error(ext.msg, 3) end
+    error(ext, 0)
+  end
+  local width = opts.width or M.default_width
+  local height = opts.height or M.panel_height * #layout.panels
+
+  -- Runtime from here on: failures return nil, message.
+  local exe = gnuplot_exe(opts)
+  if not os.execute("command -v " .. sq(exe) .. " >/dev/null 2>&1") then
+    return nil, fmt("hyd.plot: %s (tried '%s'; override with opts.gnuplot or HYD_GNUPLOT)",
+      M.install_hint, exe)
+  end
+
+  local tmp <close> = tempfiles()
+  local datafile = os.tmpname(); tmp[#tmp + 1] = datafile
+  local scriptfile = os.tmpname(); tmp[#tmp + 1] = scriptfile
+  local logfile = os.tmpname(); tmp[#tmp + 1] = logfile
+
+  -- Reserve the output's temporary name beside path (rename is atomic only within one
+  -- file system); the tmpname's random tail makes it unique.
+  local dir = dirname(path)
+  local out = path .. ".tmp-" .. scriptfile:match("([^/_.]+)$")
+  local err
+  ok, err = write_file(out, "")
+  if not ok then
+    return nil, fmt("hyd.plot: cannot write in directory '%s' (%s); create it first", dir, err)
+  end
+  tmp[#tmp + 1] = out
+
+  ok, err = write_file(datafile, data)
+  if not ok then return nil, "hyd.plot: cannot write data file: " .. tostring(err) end
+  local text = script(ext, out, datafile, layout, opts, runs, names, width, height)
+  ok, err = write_file(scriptfile, text)
+  if not ok then return nil, "hyd.plot: cannot write gnuplot script: " .. tostring(err) end
+
+  local cmd = fmt("%s %s", sq(exe), sq(scriptfile))
+  local okx, how, code = os.execute(cmd .. " >" .. sq(logfile) .. " 2>&1")
+  local log = read_all(logfile):gsub("%s+$", "")
+  if not okx then
+    return nil, fmt("hyd.plot: `%s` failed (%s %s)%s", cmd, tostring(how), tostring(code),
+      log ~= "" and (": " .. log) or "")
+  end
+  if (file_size(out) or 0) == 0 then
+    return nil, fmt("hyd.plot: `%s` produced no output%s", cmd,
+      log ~= "" and (": " .. log) or "")
+  end
+  local rok, rerr = os.rename(out, path)
+  if not rok then
+    return nil, fmt("hyd.plot: cannot rename '%s' to '%s': %s", out, path, tostring(rerr))
+  end
+  tmp[#tmp] = nil  -- renamed: nothing left to remove
+  return path
+end
+
+--- Plots one run into path (.png or .svg) with layout; returns path, or nil, message.
+function M.run(run, path, layout, opts)
+  return draw(path, layout, { run }, opts)
+end
+
+--- Plots several runs overlaid (key labels from opts.labels, else "run N").
+function M.runs(path, layout, runs, opts)
+  return draw(path, layout, runs, opts)
+end
+
+return M
