@@ -15,9 +15,12 @@
 --
 -- Errors follow luaposix's two regimes:
 --   * misuse raises: a bad layout, an unknown column, a bad or unknown option key, a
---     path without .png/.svg, a run without the methods above, ragged data;
---   * runtime failure returns nil, message: gnuplot missing or failing, the target
---     directory missing or not writable. On success the path is returned.
+--     path without .png/.svg, a run without the methods above, empty, ragged or
+--     non-numeric data;
+--   * runtime failure returns nil, message (one line): gnuplot missing ("gnuplot not
+--     found: install it with ..."), gnuplot failing (the command and gnuplot's own
+--     messages), the target directory missing or not writable.
+-- On success the path is returned. NaN and infinities are plotted as gaps.
 -- The output is atomic: gnuplot writes path .. ".tmp-XXXXXX" in the same directory,
 -- renamed over path only on success; on failure an existing file at path is untouched.
 -- Directories are not created: that is the caller's job.
@@ -256,6 +259,24 @@ local function write_file(p, s)
   return true
 end
 
+-- gnuplot's log on one line (hydlua reports errors on one line): its own messages
+-- ("<script>" line N: ...) with the deleted script's name dropped; without any, every
+-- non-blank line. The echoed command and its caret marker are left out.
+local function summarize(log, scriptfile)
+  local prefix = '"' .. scriptfile .. '" '
+  local own, all, seen = {}, {}, {}
+  for line in log:gmatch("[^\n]+") do
+    line = line:gsub("%s+$", "")
+    if line:find(prefix, 1, true) == 1 then
+      line = line:sub(#prefix + 1)
+      if not seen[line] then seen[line] = true; own[#own + 1] = line end
+    elseif line:find("%S") and not line:find("^%s*%^$") then
+      all[#all + 1] = line:gsub("^%s+", "")
+    end
+  end
+  return table.concat(#own > 0 and own or all, "; ")
+end
+
 local function dirname(p)
   return p:match("^(.*)/[^/]*$") or "."
 end
@@ -430,7 +451,7 @@ local function draw(path, layout, runs, opts)
 
   local cmd = fmt("%s %s", sq(exe), sq(scriptfile))
   local okx, how, code = os.execute(cmd .. " >" .. sq(logfile) .. " 2>&1")
-  local log = read_all(logfile):gsub("%s+$", "")
+  local log = summarize(read_all(logfile), scriptfile)
   if not okx then
     return nil, fmt("hyd.plot: `%s` failed (%s %s)%s", cmd, tostring(how), tostring(code),
       log ~= "" and (": " .. log) or "")
@@ -449,12 +470,16 @@ end
 
 --- Plots one run into path (.png or .svg) with layout; returns path, or nil, message.
 function M.run(run, path, layout, opts)
-  return draw(path, layout, { run }, opts)
+  local ok, err = draw(path, layout, { run }, opts)  -- not a tail call: error levels
+  if ok then return ok end
+  return nil, err
 end
 
 --- Plots several runs overlaid (key labels from opts.labels, else "run N").
 function M.runs(path, layout, runs, opts)
-  return draw(path, layout, runs, opts)
+  local ok, err = draw(path, layout, runs, opts)
+  if ok then return ok end
+  return nil, err
 end
 
 return M
