@@ -46,8 +46,11 @@ function M.paper_figures(p, x)
 end
 
 local function modes_of(poles)
-  local modes, real = {}, {}
+  local modes, real, big = {}, {}, 0
+  for _, p in ipairs(poles) do big = math.max(big, math.sqrt(p.re ^ 2 + p.im ^ 2)) end
   for _, p in ipairs(poles) do
+    -- an integrator's pole comes out of dgeev as +-1e-18 or so: it is zero
+    if math.abs(p.re) <= 1e-12 * big and p.im == 0 then p.re = 0 end
     local mag = math.sqrt(p.re ^ 2 + p.im ^ 2)
     if p.im > 0 then
       modes[#modes + 1] = { wn = mag, hz = mag / (2 * math.pi), zeta = -p.re / mag, re = p.re, im = p.im }

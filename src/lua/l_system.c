@@ -363,7 +363,7 @@ static int system_derived(lua_State *L)
 static void trim_args(lua_State *L, int t, const char *what, system_box *b, double *s,
                       hyd_mode *mode, double *u)
 {
-    static const char *const keys[] = { "x", "ycmd", "direction", "paper_assumptions", NULL };
+    static const char *const keys[] = { "x", "ycmd", "direction", NULL };
     double x, dir = 1;
     char err[512];
     luaL_checktype(L, t, LUA_TTABLE);
