@@ -238,8 +238,10 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
     region = classify_region(s[HYD_YV], v.ydot, m->p.dband);
     if (region != mode->region) { mode->region = region; changes++; }
 
-    /* A stuck piston whose net force exceeds the breakaway force is not stuck. */
-    if (mode->stuck && !mode->stop && fabs(v.ftotl) > m->p.fstk) {
+    /* A stuck piston whose net force exceeds the breakaway force is not stuck; on
+     * an inelastic stop only a pull away from the stop counts. */
+    if (mode->stuck && (mode->stop ? -mode->stop * v.ftotl : fabs(v.ftotl)) > m->p.fstk) {
+        mode->stop = 0;
         mode->stuck = 0;
         mode->fasf = copysign(m->p.fcol, -v.ftotl);
         changes++;
