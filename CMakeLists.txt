@@ -91,6 +91,9 @@ install(TARGETS hyd_core LIBRARY DESTINATION ${HYD_CMOD_INSTALL_DIR}/hyd)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lua/hyd DESTINATION ${HYD_LUA_INSTALL_DIR}
   FILES_MATCHING PATTERN "*.lua")
 
+# --- benchmarks (bench/rhs.c; the Lua ones run under hydlua) ----------------
+add_subdirectory(bench)
+
 # --- tests --------------------------------------------------------------------
 include(CTest)
 if(BUILD_TESTING)

@@ -180,7 +180,9 @@ static int eval_function(void *ctx, double t, double ts, double *v)
 
 static const char *const sim_keys[] = { "command", "t_end", "output_dt", "solver", NULL };
 static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
-    "max_events", "h0", "hmax", "max_order", NULL };
+    "max_events", "h0", "hmax", "max_order", "dt", NULL };
+/* CVODE's options, which the fixed-step RK4 has no use for. */
+static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
 static const char *const state_names[HYD_NSTATE] = { "yv", "x", "xdot", "pcap", "prod", "delvol" };
 
 /* Raises on a key of table t not in keys (LuaFileSystem's checkfieldnames). */
@@ -233,13 +235,38 @@ static void read_solver(lua_State *L, int t, hyd_sim_opts *o)
     check_keys(L, t, what, solver_keys);
     lua_getfield(L, t, "method");
     if (!lua_isnil(L, -1)) {
-        const char *m = lua_tostring(L, -1);
-        if (lua_type(L, -1) == LUA_TSTRING && strcmp(m, "bdf") == 0) o->method = HYD_METHOD_BDF;
-        else if (lua_type(L, -1) == LUA_TSTRING && strcmp(m, "adams") == 0) o->method = HYD_METHOD_ADAMS;
-        else luaL_error(L, "%s: method must be \"bdf\" or \"adams\", got %s", what,
+        const char *m = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+        if (strcmp(m, "bdf") == 0) o->method = HYD_METHOD_BDF;
+        else if (strcmp(m, "adams") == 0) o->method = HYD_METHOD_ADAMS;
+        else if (strcmp(m, "rk4") == 0) o->method = HYD_METHOD_RK4;
+        else luaL_error(L, "%s: method must be \"bdf\", \"adams\" or \"rk4\", got %s", what,
                         luaL_tolstring(L, -1, NULL));
     }
     lua_pop(L, 1);
+    if (o->method == HYD_METHOD_RK4) {
+        int i;
+        for (i = 0; cvode_only[i]; i++) {
+            if (lua_getfield(L, t, cvode_only[i]) != LUA_TNIL)
+                luaL_error(L, "%s: %s is not used by method \"rk4\" (a fixed step: set dt)",
+                           what, cvode_only[i]);
+            lua_pop(L, 1);
+        }
+        o->dt = o->t_end < 1e-4 ? o->t_end : 1e-4;     /* ACSL-like default */
+        opt_num(L, t, what, "dt", 0, &o->dt);
+        if (o->dt > o->t_end)
+            luaL_error(L, "%s: dt must be <= t_end (%f), got %f", what, (lua_Number)o->t_end,
+                       (lua_Number)o->dt);
+        if (o->t_end / o->dt > 1e9)
+            luaL_error(L, "%s: t_end / dt = %f steps is more than 1e9", what,
+                       (lua_Number)(o->t_end / o->dt));
+        /* the default budget covers the grid (the user's max_steps, read below, wins) */
+        if (o->max_steps < (long)(o->t_end / o->dt) + 1000)
+            o->max_steps = (long)(o->t_end / o->dt) + 1000;
+    } else if (lua_getfield(L, t, "dt") != LUA_TNIL) {
+        luaL_error(L, "%s: dt is used only by method \"rk4\" (CVODE chooses its steps)", what);
+    } else {
+        lua_pop(L, 1);
+    }
     if (opt_num(L, t, what, "rtol", 0, &o->rtol)) hyd_sim_atol_for(o->rtol, o->atol);
     ty = lua_getfield(L, t, "atol");
     if (ty == LUA_TNUMBER) {
@@ -268,7 +295,8 @@ static void read_solver(lua_State *L, int t, hyd_sim_opts *o)
 }
 
 /* sys:simulate{ command = sig|number|function, t_end = 1, output_dt = 1e-3,
- * solver = { method, rtol, atol, max_steps, max_events, h0, hmax, max_order } }
+ * solver = { method = "bdf"|"adams", rtol, atol, max_steps, max_events, h0, hmax,
+ * max_order } or { method = "rk4", dt = 1e-4, max_steps, max_events } }
  * Returns a hyd.Run. A solver failure does not raise: the run carries
  * status "failed", the message, and the rows computed before it. */
 static int system_simulate(lua_State *L)

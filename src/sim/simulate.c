@@ -83,10 +83,9 @@ static void f_err(int code, const char *module, const char *function, char *msg,
     if (code < 0) setmsg(r, "%s: %s", function, msg);
 }
 
-static int push_row(drv *d, double t, const double *y)
+int hyd_result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, double t,
+                    const double *y, double u)
 {
-    hyd_result *r = d->r;
-    double u;
     if (r->nrows == r->cap) {
         size_t cap = r->cap ? 2 * r->cap : 1024;
         double *p = realloc(r->data, cap * HYD_NCOL * sizeof *p);
@@ -94,20 +93,26 @@ static int push_row(drv *d, double t, const double *y)
         r->data = p;
         r->cap = cap;
     }
-    if (command(d, t, &u)) return -1;
-    hyd_model_outputs(d->m, &d->mode, t, y, u, r->data + r->nrows * HYD_NCOL);
+    hyd_model_outputs(m, mode, t, y, u, r->data + r->nrows * HYD_NCOL);
     r->nrows++;
     return 0;
 }
 
+static int push_row(drv *d, double t, const double *y)
+{
+    double u;
+    if (command(d, t, &u)) return -1;
+    return hyd_result_push(d->r, d->m, &d->mode, t, y, u);
+}
+
 /* Samples are k * output_dt, and t_end itself when it is not on that grid. */
-static size_t sample_count(const hyd_sim_opts *o)
+size_t hyd_sim_sample_count(const hyd_sim_opts *o)
 {
     double n = floor(o->t_end / o->output_dt + 1e-9);
     return (size_t)n + (fabs(n * o->output_dt - o->t_end) <= 1e-9 * o->output_dt ? 1 : 2);
 }
 
-static double sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp)
+double hyd_sim_sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp)
 {
     return k + 1 == nsamp ? o->t_end : (double)k * o->output_dt;
 }
@@ -140,10 +145,11 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
     int rootdir[HYD_NROOT];
     int flag, i;
 
+    if (o->method == HYD_METHOD_RK4) return hyd_simulate_rk4(m, cmd, o, r);
     memset(r, 0, sizeof *r);
     memset(&d, 0, sizeof d);
     d.m = m; d.cmd = cmd; d.r = r;
-    nsamp = sample_count(o);
+    nsamp = hyd_sim_sample_count(o);
 
 #define CHECK(cond, what) do {                               \
         if (!(cond)) {                                           \
@@ -203,7 +209,7 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
             /* Samples strictly inside the step come from the interpolant; one at
              * the step's end waits until the event has been applied. */
             while (k < nsamp) {
-                double tk = sample_time(o, k, nsamp);
+                double tk = hyd_sim_sample_time(o, k, nsamp);
                 if (tk > tret + eps || ((at_root || at_stop) && tk > tret - eps)) break;
                 if (tk > tret) tk = tret;
                 CHECK(CVodeGetDky(mem, tk, 0, tmp) == 0, "CVodeGetDky");
@@ -239,8 +245,8 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
             while (ib < o->nbreaks && o->breaks[ib] <= t + eps) ib++;
         }
         /* the sample at the restart time, after the event */
-        while (k < nsamp && sample_time(o, k, nsamp) <= t + eps) {
-            CHECK(push_row(&d, sample_time(o, k, nsamp), N_VGetArrayPointer(y)) == 0, "output");
+        while (k < nsamp && hyd_sim_sample_time(o, k, nsamp) <= t + eps) {
+            CHECK(push_row(&d, hyd_sim_sample_time(o, k, nsamp), N_VGetArrayPointer(y)) == 0, "output");
             k++;
         }
         if (t >= o->t_end - eps) break;

@@ -1,6 +1,6 @@
-/* simulate.h: the solver driver. Integrates a hyd_model with CVODE between
- * events and command breakpoints, samples the outputs at a fixed interval from
- * CVODE's interpolant, and reports statistics. Knows SUNDIALS, not Lua; never
+/* simulate.h: the solver driver. Integrates a hyd_model with CVODE (BDF/Adams)
+ * or fixed-step RK4 between events and command breakpoints, samples the outputs
+ * at a fixed interval from the method's interpolant, and reports statistics. Knows SUNDIALS, not Lua; never
  * prints: failures come back as a status and a message. */
 #ifndef HYD_SIMULATE_H
 #define HYD_SIMULATE_H
@@ -15,7 +15,7 @@ typedef struct hyd_input {
     void *ctx;
 } hyd_input;
 
-enum hyd_method { HYD_METHOD_BDF = 0, HYD_METHOD_ADAMS = 1 };
+enum hyd_method { HYD_METHOD_BDF = 0, HYD_METHOD_ADAMS = 1, HYD_METHOD_RK4 = 2 };
 
 typedef struct hyd_sim_opts {
     double t_end;          /* s, > 0 */
@@ -28,6 +28,7 @@ typedef struct hyd_sim_opts {
     double h0;             /* initial step at each restart; 0 = CVODE's choice */
     double hmax;           /* 0 = unlimited */
     int max_order;         /* 0 = the method's maximum */
+    double dt;             /* RK4's step, s, in (0, t_end]; unused by CVODE */
     const double *breaks;  /* sorted times where the command has corners */
     size_t nbreaks;
 } hyd_sim_opts;
@@ -60,5 +61,19 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
                  hyd_result *r);
 
 void hyd_result_free(hyd_result *r);
+
+/* Shared by the drivers (simulate.c, rk4.c). */
+
+/* Output samples: k * output_dt for k = 0, 1, ..., and t_end when it is off that grid. */
+size_t hyd_sim_sample_count(const hyd_sim_opts *o);
+double hyd_sim_sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp);
+
+/* Appends one output row (state y, command u, the current mode). -1 when out of memory. */
+int hyd_result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, double t,
+                    const double *y, double u);
+
+/* The RK4 driver behind hyd_simulate for HYD_METHOD_RK4 (rk4.c). */
+int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
+                     hyd_result *r);
 
 #endif

@@ -1,0 +1,4 @@
+# bench/: benchmark programs (they measure and print; they are not tests).
+add_executable(bench_rhs ${CMAKE_CURRENT_SOURCE_DIR}/rhs.c)
+target_link_libraries(bench_rhs PRIVATE hyd_static)
+set_target_properties(bench_rhs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

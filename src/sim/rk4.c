@@ -1,0 +1,286 @@
+/* rk4.c: ACSL's default integrator, classical fixed-step RK4, behind hyd_simulate.
+ * Steps end on the grid n * dt, and are cut short at command breakpoints. The
+ * switching functions are checked at each step's end; a sign change is located on
+ * the step's cubic Hermite interpolant (modified regula falsi, as CVODE's
+ * rootfinder), the event is applied there and the integration restarts. Outputs
+ * come from the same interpolant. Plain C: no SUNDIALS. */
+#include "simulate.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#define N HYD_NSTATE
+
+typedef struct rk {
+    const hyd_model *m;
+    const hyd_input *cmd;
+    hyd_mode mode;
+    double ts;             /* start of the current segment (signal left limits) */
+    hyd_result *r;
+} rk;
+
+static void setmsg(hyd_result *r, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(r->msg, sizeof r->msg, fmt, ap);
+    va_end(ap);
+}
+
+static int command(rk *k, double t, double *u)
+{
+    if (k->cmd->eval(k->cmd->ctx, t, k->ts, u) == 0) return 0;
+    setmsg(k->r, "the command failed at t = %.9g s", t);
+    k->r->t_fail = t;
+    return -1;
+}
+
+static int rhs(rk *k, double t, const double *y, double *f)
+{
+    double u;
+    if (command(k, t, &u)) return -1;
+    hyd_model_rhs(k->m, &k->mode, y, u, f);
+    k->r->stats.rhs_evals++;
+    return 0;
+}
+
+static int roots(rk *k, double t, const double *y, double *g)
+{
+    double u;
+    if (command(k, t, &u)) return -1;
+    hyd_model_roots(k->m, &k->mode, y, u, g);
+    k->r->stats.root_evals++;
+    return 0;
+}
+
+/* One step's dense output: y0, f0 at t0 and y1, f1 at t0 + h. */
+typedef struct step {
+    double t0, h;
+    const double *y0, *f0, *y1, *f1;
+} step;
+
+/* Cubic Hermite interpolant at t: 4th-order accurate like the step itself. */
+static void interp(const step *s, double t, double *y)
+{
+    const double th = (t - s->t0) / s->h, a = 1.0 - th;
+    const double h00 = (1.0 + 2.0 * th) * a * a, h10 = th * a * a * s->h;
+    const double h01 = th * th * (3.0 - 2.0 * th), h11 = -th * th * a * s->h;
+    int i;
+    if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * N); return; }
+    for (i = 0; i < N; i++)
+        y[i] = h00 * s->y0[i] + h10 * s->f0[i] + h01 * s->y1[i] + h11 * s->f1[i];
+}
+
+/* A root function starting exactly at zero has no side yet: it is not crossed. */
+static int crossed(double ga, double gb)
+{
+    return (ga < 0 && gb >= 0) || (ga > 0 && gb <= 0);
+}
+
+static int any_crossed(const double *ga, const double *gb)
+{
+    int i;
+    for (i = 0; i < HYD_NROOT; i++)
+        if (crossed(ga[i], gb[i])) return 1;
+    return 0;
+}
+
+/* Locates the first root in (t0, t0 + h] given g at both ends (CVODE's cvRootfind:
+ * regula falsi on the component crossing first, the Illinois weight against
+ * stalling, safeguards near the ends). Returns the time just past the root in
+ * *troot with the state there in yr and each component's crossing in dir. */
+static int locate(rk *k, const step *s, const double *g0, const double *g1,
+                  double *troot, double *yr, int *dir)
+{
+    double ga[HYD_NROOT], gb[HYD_NROOT], gm[HYD_NROOT];
+    double ta = s->t0, tb = s->t0 + s->h, alpha = 1.0;
+    const double ttol = 100.0 * DBL_EPSILON * (fabs(s->t0) + s->h);
+    int side = 0, sideprev = -1, it, i;
+
+    memcpy(ga, g0, sizeof ga);
+    memcpy(gb, g1, sizeof gb);
+    for (it = 0; it < 200 && tb - ta > ttol; it++) {
+        double tm, maxfrac = -1.0;
+        int imax = 0;
+        for (i = 0; i < HYD_NROOT; i++)
+            if (crossed(ga[i], gb[i])) {
+                double frac = fabs(gb[i] / (gb[i] - ga[i]));
+                if (frac > maxfrac) { maxfrac = frac; imax = i; }
+            }
+        if (sideprev == side) alpha = side == 2 ? 2.0 * alpha : 0.5 * alpha;
+        else alpha = 1.0;
+        tm = tb - (tb - ta) * gb[imax] / (gb[imax] - alpha * ga[imax]);
+        if (!(tm - ta >= 0.5 * ttol)) {        /* also catches NaN */
+            double fi = (tb - ta) / ttol;
+            tm = ta + (fi > 5.0 ? 0.1 : 0.5 / fi) * (tb - ta);
+        }
+        if (tb - tm < 0.5 * ttol) {
+            double fi = (tb - ta) / ttol;
+            tm = tb - (fi > 5.0 ? 0.1 : 0.5 / fi) * (tb - ta);
+        }
+        interp(s, tm, yr);
+        if (roots(k, tm, yr, gm)) return -1;
+        sideprev = side;
+        if (any_crossed(ga, gm)) { tb = tm; memcpy(gb, gm, sizeof gb); side = 1; }
+        else { ta = tm; memcpy(ga, gm, sizeof ga); side = 2; }
+    }
+    for (i = 0; i < HYD_NROOT; i++)
+        dir[i] = crossed(ga[i], gb[i]) ? (gb[i] > ga[i] ? 1 : -1) : 0;
+    *troot = tb;
+    interp(s, tb, yr);
+    return 0;
+}
+
+static int finite_state(const double *y)
+{
+    int i;
+    for (i = 0; i < N; i++)
+        if (!isfinite(y[i])) return 0;
+    return 1;
+}
+
+int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
+                     hyd_result *r)
+{
+    rk k;
+    double y[N], f0[N], y1[N], f1[N], ys[N], ka[N], kb[N], kc[N];
+    double g0[HYD_NROOT], g1[HYD_NROOT], gs[HYD_NROOT];
+    const double dt = o->dt, eps = 1e-12 * o->t_end;
+    double t = 0.0, u;
+    size_t nsamp = hyd_sim_sample_count(o), ks = 0, ib = 0;
+    int dir[HYD_NROOT], restart = 1, i;
+
+    memset(r, 0, sizeof *r);
+    memset(&k, 0, sizeof k);
+    k.m = m; k.cmd = cmd; k.r = r;
+    if (!(dt > 0) || !isfinite(dt)) {
+        setmsg(r, "rk4: dt must be a finite number > 0, got %g", dt);
+        r->status = -1;
+        r->flag = -1;
+        return -1;
+    }
+    if (command(&k, 0.0, &u)) goto fail;
+    hyd_model_initial(m, u, y, &k.mode);
+    if (hyd_result_push(r, m, &k.mode, 0.0, y, u)) goto nomem;
+    ks = 1;
+    while (ib < o->nbreaks && o->breaks[ib] <= eps) ib++;
+
+    while (t < o->t_end - eps) {
+        const double tstop = (ib < o->nbreaks && o->breaks[ib] < o->t_end - eps)
+                           ? o->breaks[ib] : o->t_end;
+        double t1, h, tend, troot = 0.0;
+        int at_root = 0, at_stop;
+        step s;
+
+        if (restart) {
+            if (rhs(&k, t, y, f0) || roots(&k, t, y, g0)) goto fail;
+            restart = 0;
+        }
+        /* The next grid point, skipping one within 1e-6 dt of t. */
+        t1 = (floor(t / dt + 1e-6) + 1.0) * dt;
+        if (t1 > tstop - eps) t1 = tstop;
+        h = t1 - t;
+        at_stop = t1 == tstop;
+
+        /* Classical RK4. */
+        for (i = 0; i < N; i++) ys[i] = y[i] + 0.5 * h * f0[i];
+        if (rhs(&k, t + 0.5 * h, ys, ka)) goto fail;
+        for (i = 0; i < N; i++) ys[i] = y[i] + 0.5 * h * ka[i];
+        if (rhs(&k, t + 0.5 * h, ys, kb)) goto fail;
+        for (i = 0; i < N; i++) ys[i] = y[i] + h * kb[i];
+        if (rhs(&k, t1, ys, kc)) goto fail;
+        for (i = 0; i < N; i++)
+            y1[i] = y[i] + h / 6.0 * (f0[i] + 2.0 * (ka[i] + kb[i]) + kc[i]);
+        r->stats.steps++;
+        if (!finite_state(y1)) {
+            setmsg(r, "rk4: the state is not finite at t = %.9g s (dt = %g s is too "
+                   "large for stability?)", t1, dt);
+            r->t_fail = t1;
+            goto fail;
+        }
+        if (rhs(&k, t1, y1, f1) || roots(&k, t1, y1, g1)) goto fail;
+
+        s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1;
+        /* A function at zero where the segment starts (e.g. XDOT = 0 just after
+         * breakaway) takes its side from a point just inside the step. */
+        for (i = 0; i < HYD_NROOT && g0[i] != 0.0; i++) {}
+        if (i < HYD_NROOT) {
+            double tz = t + 1e-6 * h;
+            interp(&s, tz, ys);
+            if (roots(&k, tz, ys, gs)) goto fail;
+            for (i = 0; i < HYD_NROOT; i++)
+                if (g0[i] == 0.0) g0[i] = gs[i];
+        }
+        if (any_crossed(g0, g1)) {
+            if (locate(&k, &s, g0, g1, &troot, ys, dir)) goto fail;
+            at_root = 1;
+        }
+        tend = at_root ? troot : t1;
+
+        /* Samples inside the step from the interpolant; one at a restart waits
+         * until the event (or the breakpoint's refresh) has been applied. */
+        while (ks < nsamp) {
+            double tk = hyd_sim_sample_time(o, ks, nsamp);
+            if (tk > tend + eps || ((at_root || at_stop) && tk > tend - eps)) break;
+            if (tk >= t1 - eps) memcpy(kc, y1, sizeof kc);
+            else interp(&s, tk, kc);
+            if (command(&k, tk, &u)) goto fail;
+            if (hyd_result_push(r, m, &k.mode, tk, kc, u)) goto nomem;
+            ks++;
+        }
+
+        if (at_root) {
+            t = troot;
+            memcpy(y, ys, sizeof y);
+            k.ts = t;
+            if (command(&k, t, &u)) goto fail;
+            hyd_model_event(m, &k.mode, y, u, dir);
+            if (++r->stats.events > o->max_events) {
+                setmsg(r, "more than max_events = %ld events (the mode chatters)", o->max_events);
+                r->t_fail = t;
+                goto fail;
+            }
+            restart = 1;
+        } else if (at_stop) {
+            t = tstop;
+            memcpy(y, y1, sizeof y);
+            k.ts = t;
+            if (command(&k, t, &u)) goto fail;
+            hyd_model_refresh(m, &k.mode, y, u);
+            while (ib < o->nbreaks && o->breaks[ib] <= t + eps) ib++;
+            restart = 1;
+        } else {
+            t = t1;
+            memcpy(y, y1, sizeof y);
+            memcpy(f0, f1, sizeof f0);
+            memcpy(g0, g1, sizeof g0);
+        }
+        if (restart) {
+            while (ks < nsamp && hyd_sim_sample_time(o, ks, nsamp) <= t + eps) {
+                double tk = hyd_sim_sample_time(o, ks, nsamp);
+                if (command(&k, tk, &u)) goto fail;
+                if (hyd_result_push(r, m, &k.mode, tk, y, u)) goto nomem;
+                ks++;
+            }
+            if (t < o->t_end - eps) r->stats.restarts++;
+        }
+        if (r->stats.steps >= o->max_steps && t < o->t_end - eps) {
+            setmsg(r, "more than max_steps = %ld steps", o->max_steps);
+            r->t_fail = t;
+            goto fail;
+        }
+    }
+    return 0;
+
+nomem:
+    setmsg(r, "output: out of memory");
+    r->t_fail = t;
+fail:
+    r->status = -1;
+    r->flag = -1;
+    if (!r->msg[0]) setmsg(r, "rk4 failed at t = %.9g s", t);
+    return -1;
+}

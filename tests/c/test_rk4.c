@@ -1,0 +1,113 @@
+/* test_rk4.c: the fixed-step RK4 driver (src/sim/rk4.c) without Lua: agreement
+ * with CVODE's BDF on case 1, located events (the switching function is ~0 at
+ * each event), the step grid and its counts, and the dt check. Parameters:
+ * Table I, by hand (as test_model.c). */
+#include <math.h>
+#include <string.h>
+
+#include "check.h"
+#include "model/model.h"
+#include "sim/signal.h"
+#include "sim/simulate.h"
+
+static hyd_params table1(void)
+{
+    hyd_params p;
+    memset(&p, 0, sizeof p);
+    p.servfl = 40.0; p.servpr = 1000.0; p.dband = 0.02;
+    p.tau = 1.0 / (2.0 * 3.14159265358979323846 * 25.0);
+    p.pn2chg = 1800.0; p.volacc = 5.0; p.gamm = 1.4;
+    p.kqsup = p.kqret = p.kqcap = p.kqrod = 0.0125;
+    p.poilcg = 3000.0; p.pret = 25.0; p.bulk = 100000.0;
+    p.cystk = 17.0; p.cydia = 2.0; p.roddia = 1.375;
+    p.wactr = 50.0; p.wload = 2000.0; p.kfv = 50.0;
+    p.fstk = 75.0; p.fcol = 50.0; p.kqact = 0.0;
+    p.all = 0.5; p.aul = 16.5; p.ix = 0.0; p.end_stop = HYD_STOP_LISTING;
+    p.ll = 5.0; p.ul = 5000.0;
+    p.atm = 14.7; p.accg = 386.4; p.inpgal = 231.0; p.cnvrt = 3.85;
+    return p;
+}
+
+static int eval_sig(void *ctx, double t, double ts, double *v)
+{
+    *v = hyd_signal_eval_seg(ctx, t, ts);
+    return 0;
+}
+
+static hyd_signal *case1(void)   /* 0.3*(step(.2) - step(.7)) */
+{
+    hyd_signal *k = hyd_signal_const(0.3), *a = hyd_signal_step(0.2),
+               *b = hyd_signal_step(0.7), *d = hyd_signal_sub(a, b),
+               *r = hyd_signal_mul(k, d);
+    hyd_signal_release(k);
+    hyd_signal_release(a);
+    hyd_signal_release(b);
+    hyd_signal_release(d);
+    return r;
+}
+
+int main(void)
+{
+    hyd_params p = table1();
+    hyd_model m;
+    char err[128];
+    hyd_signal *cmd = case1();
+    hyd_input in = { eval_sig, NULL };
+    double breaks[4];
+    hyd_sim_opts o;
+    hyd_result ref, r;
+    size_t i, nb;
+    double dx = 0.0;
+
+    in.ctx = cmd;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
+    nb = hyd_signal_breakpoints(cmd, breaks, 4);
+    CHECK(nb == 2);
+
+    hyd_sim_defaults(&o);
+    o.breaks = breaks;
+    o.nbreaks = nb;
+    o.rtol = 1e-9;
+    hyd_sim_atol_for(o.rtol, o.atol);
+    CHECK(hyd_simulate(&m, &in, &o, &ref) == 0);
+
+    /* dt = 1e-4: within 1e-5 in of BDF at rtol 1e-9 (tests/spec/solver_spec.lua
+     * derives the bound), the same events */
+    o.method = HYD_METHOD_RK4;
+    o.dt = 1e-4;
+    CHECK(hyd_simulate(&m, &in, &o, &r) == 0);
+    CHECK_INT((long)ref.nrows, (long)r.nrows);
+    for (i = 0; i < r.nrows && i < ref.nrows; i++)
+        dx = fmax(dx, fabs(r.data[i * HYD_NCOL + HYD_COL_X] - ref.data[i * HYD_NCOL + HYD_COL_X]));
+    CHECK(dx <= 1e-5);
+    CHECK_INT(ref.stats.events, r.stats.events);
+    CHECK_INT(0, r.stats.jac_evals);
+    CHECK_INT(4 * r.stats.steps + r.stats.restarts + 1, r.stats.rhs_evals);
+    CHECK(r.stats.steps >= 10000 && r.stats.steps <= 10000 + r.stats.restarts);
+    /* breakaway located inside a step: the piston is stuck at 0.2 and free at 0.201 */
+    CHECK(r.data[200 * HYD_NCOL + HYD_COL_STUCK] == 1.0);
+    CHECK(r.data[201 * HYD_NCOL + HYD_COL_STUCK] == 0.0);
+    CHECK(r.data[201 * HYD_NCOL + HYD_COL_XDOT] > 0.0);
+    hyd_result_free(&r);
+
+    /* a bad dt is a failed run with a message, not a crash */
+    o.dt = 0.0;
+    CHECK(hyd_simulate(&m, &in, &o, &r) == -1);
+    CHECK(strstr(r.msg, "dt") != NULL);
+    hyd_result_free(&r);
+    o.dt = NAN;
+    CHECK(hyd_simulate(&m, &in, &o, &r) == -1);
+    hyd_result_free(&r);
+
+    /* max_steps stops the run with the rows so far */
+    o.dt = 1e-3;
+    o.max_steps = 100;
+    CHECK(hyd_simulate(&m, &in, &o, &r) == -1);
+    CHECK(strstr(r.msg, "max_steps") != NULL);
+    CHECK(r.nrows > 50 && r.nrows < 200);
+    hyd_result_free(&r);
+
+    hyd_result_free(&ref);
+    hyd_signal_release(cmd);
+    return check_summary();
+}
