@@ -50,3 +50,6 @@ require("hyd.core").mkdir_p(opts.out)
 local path = opts.out .. "/bode.csv"
 hyd.linear.write_bode_csv(bode, path)
 print("\nwrote " .. path .. " (X/Ycmd, xdot, pcap, prod per unit ycmd at x = 8.5 in, 0.1-100 Hz)")
+local png, err = lin:plot_bode(opts.out .. "/bode.png")
+if not png then error(err, 0) end
+print("wrote " .. png)

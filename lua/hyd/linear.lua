@@ -165,5 +165,44 @@ function M.write_bode_csv(bode, path, outputs)
   return true
 end
 
+-- A Bode table seen as a run (columns, get, unit), so hyd.plot can draw it.
+function M.bode_run(bode, outputs)
+  local cols, data, units = { "f_hz" }, { f_hz = bode.f_hz }, { f_hz = "Hz" }
+  for _, o in ipairs(outputs or OUTPUTS) do
+    if not bode[o] then error("bode_run: no output '" .. tostring(o) .. "' in the Bode table", 2) end
+    cols[#cols + 1], data[o .. "_mag"], units[o .. "_mag"] = o .. "_mag", bode[o].mag_db, "dB"
+    cols[#cols + 1], data[o .. "_phase"], units[o .. "_phase"] = o .. "_phase", bode[o].phase_deg, "deg"
+  end
+  return {
+    columns = function() return cols end,
+    get = function(_, name) return data[name] end,
+    unit = function(_, name) return units[name] end,
+  }
+end
+
+-- lin:plot_bode(path [, { freqs = {...}, outputs = {"x", ...}, title = ... }]):
+-- magnitude and phase of each output per unit command, one panel each (gnuplot;
+-- returns the path, or nil and a message as hyd.plot does).
+function Linear:plot_bode(path, opts)
+  opts = opts or {}
+  for k in pairs(opts) do
+    if k ~= "freqs" and k ~= "outputs" and k ~= "title" then
+      error("plot_bode: unknown option '" .. tostring(k) .. "' (expected freqs, outputs, title)", 2)
+    end
+  end
+  local outputs = opts.outputs or { "x", "xdot" }
+  local freqs = opts.freqs or M.logspace(0.1, 100, 50)
+  local panels = {}
+  for i, o in ipairs(outputs) do
+    panels[i] = { title = o .. " / ycmd", left = { o .. "_mag" }, right = { o .. "_phase" },
+      left_label = "magnitude [dB]", right_label = "phase [deg]" }
+  end
+  local title = opts.title or string.format("Bode plot at x = %g in%s", self.op.x,
+    self.paper_assumptions and " (paper's assumptions)" or "")
+  local layout = { title = title, x = "f_hz", x_label = "f [Hz]", logx = true, panels = panels }
+  return require("hyd.plot").run(M.bode_run(self:bode(freqs), outputs), path, layout,
+    { height = 60 + 300 * #outputs })
+end
+
 M.Linear = Linear
 return M

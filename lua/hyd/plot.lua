@@ -7,8 +7,9 @@
 -- A layout is a plain table (see hyd.figures for the paper's):
 --   { title = "...", panels = { { title = "...", left = {"ycmd"}, right = {"x"},
 --                                 left_label = "...", right_label = "..." }, ... } }
--- Panels are stacked top to bottom; the x axis is always t. Axis labels default to
--- "name [unit]". The output type follows the extension of path: .png (pngcairo) or .svg.
+-- Panels are stacked top to bottom; the x axis is t unless layout.x names another
+-- column (layout.x_label labels it, layout.logx = true makes it logarithmic, as for
+-- Bode plots). Axis labels default to "name [unit]". The output type follows the extension of path: .png (pngcairo) or .svg.
 -- opts: width, height (pixels; default 900 x 300 per panel), title (overrides
 -- layout.title), labels (one key label per run), gnuplot (executable; default env
 -- HYD_GNUPLOT, then "gnuplot").
@@ -38,7 +39,7 @@ M.install_hint = "gnuplot not found: install it with `apt-get install gnuplot-no
 
 local OPTION_KEYS = { width = true, height = true, title = true, labels = true,
   gnuplot = true }
-local LAYOUT_KEYS = { title = true, panels = true }
+local LAYOUT_KEYS = { title = true, panels = true, x = true, x_label = true, logx = true }
 local PANEL_KEYS = { title = true, left = true, right = true, left_label = true,
   right_label = true }
 
@@ -99,6 +100,11 @@ local function check_layout(layout)
   end
   check_keys(layout, LAYOUT_KEYS, "layout")
   check_string(layout.title, "layout.title", true)
+  check_string(layout.x, "layout.x", true)
+  check_string(layout.x_label, "layout.x_label", true)
+  if layout.logx ~= nil and type(layout.logx) ~= "boolean" then
+    misuse("layout.logx: expected a boolean, got %s", type(layout.logx))
+  end
   local panels = layout.panels
   if type(panels) ~= "table" or #panels == 0 then
     misuse("layout.panels: expected a non-empty array of panels, got %s",
@@ -162,9 +168,10 @@ local function check_run(run, where)
   end
 end
 
--- The columns the layout needs, "t" first, each once, in order of appearance.
+-- The columns the layout needs, the x column first, each once, in order of appearance.
 local function needed_columns(layout)
-  local names, seen = { "t" }, { t = true }
+  local x = layout.x or "t"
+  local names, seen = { x }, { [x] = true }
   for _, p in ipairs(layout.panels) do
     for _, side in ipairs({ p.left or {}, p.right or {} }) do
       for _, name in ipairs(side) do
@@ -316,7 +323,9 @@ local function script(ext, out, datafile, layout, opts, runs, names, width, heig
   add("set ytics nomirror")
   -- The key sits above the plot area, under the panel title: never over the data.
   add("set key below center horizontal samplen 3 spacing 1 font 'sans,9'")
-  add("set xlabel %s", gq("t [" .. (unit_of(first, "t") or "s") .. "]"))
+  local x = layout.x or "t"
+  add("set xlabel %s", gq(layout.x_label or (x .. " [" .. (unit_of(first, x) or (x == "t" and "s" or "-")) .. "]")))
+  if layout.logx then add("set logscale x") end
 
   for pi, p in ipairs(layout.panels) do
     local left, right = p.left or {}, p.right or {}
