@@ -1,14 +1,9 @@
 -- bench/common.lua: shared by the Lua benchmarks: the paper's three commands,
 -- timing (median/min/max of in-process runs) and max |dx| against a reference.
 local hyd = require("hyd")
-local S = hyd.signal
 local M = {}
 
-M.cases = {
-  { name = "case1", command = 0.3 * (S.step(0.2) - S.step(0.7)), t_end = 1.0 },
-  { name = "case2", command = 1.5 * (S.ramp(0.2) - S.ramp(0.4) - S.ramp(0.6) + S.ramp(0.8)), t_end = 1.0 },
-  { name = "case3", command = 0.6 * (S.ramp(0.1) - S.ramp(0.6) - S.ramp(0.7) + S.ramp(1.2)), t_end = 1.5 },
-}
+M.cases = hyd.presets.tm101644_cases()
 
 function M.median(t)
   local s = { table.unpack(t) }

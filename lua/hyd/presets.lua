@@ -46,4 +46,18 @@ function M.tm101644(opts)
   }
 end
 
+-- The paper's three servovalve commands (Table I, the listing's YCMD lines) with
+-- the time the valve is back at neutral and the run length the scripts use.
+function M.tm101644_cases()
+  local S = require("hyd.signal")
+  return {
+    { name = "case1", figure = 3, what = "step", t_end = 1.0, t_open = 0.2, t_hold = { 0.25, 0.7 }, t_close = 0.7,
+      command = 0.3 * (S.step(0.2) - S.step(0.7)) },
+    { name = "case2", figure = 4, what = "steep ramp", t_end = 1.0, t_open = 0.2, t_hold = { 0.4, 0.6 }, t_close = 0.8,
+      command = 1.5 * (S.ramp(0.2) - S.ramp(0.4) - S.ramp(0.6) + S.ramp(0.8)) },
+    { name = "case3", figure = 5, what = "shallow ramp", t_end = 1.5, t_open = 0.1, t_hold = { 0.6, 0.7 }, t_close = 1.2,
+      command = 0.6 * (S.ramp(0.1) - S.ramp(0.6) - S.ramp(0.7) + S.ramp(1.2)) },
+  }
+end
+
 return M
