@@ -8,6 +8,7 @@ local hyd = {
   version = core.version,
   presets = require("hyd.presets"),
   signal = require("hyd.signal"),
+  controller = require("hyd.controller"),
   params = params,
   columns = core.columns,
   units = core.units,
@@ -21,11 +22,22 @@ function hyd.system(p)
   return core.system(params.copy(p))
 end
 
+local tools = require("hyd.tools")
+hyd.merge = tools.merge
+hyd.describe = tools.describe
+require("hyd.run")   -- adds run:summary and run:slice to core.Run
+
 -- Methods of hyd.System written in Lua.
 local linear = require("hyd.linear")
 hyd.linear = linear
 function core.System.linearize(sys, opts)
   return linear.linearize(sys, opts, hyd.system)
+end
+
+-- run:plot(path [, layout [, opts]]): the run drawn with hyd.plot; the paper's
+-- five-panel layout when none is given. Returns the path, or nil and a message.
+function core.Run.plot(run, path, layout, opts)
+  return require("hyd.plot").run(run, path, layout or require("hyd.figures").tm101644(), opts)
 end
 
 -- Loaded on first use: plotting needs nothing from the core.

@@ -2,6 +2,7 @@
 --
 --   plot.run(run, path, layout [, opts])    one run
 --   plot.runs(path, layout, runs [, opts])  several runs overlaid, one key entry each
+--   plot(path, layout, runs [, opts])       the same, calling the module
 --
 -- A run is anything with run:columns(), run:get(name) and (optionally) run:unit(name).
 -- A layout is a plain table (see hyd.figures for the paper's):
@@ -491,4 +492,5 @@ function M.runs(path, layout, runs, opts)
   return nil, err
 end
 
-return M
+-- hyd.plot(path, layout, runs [, opts]) is plot.runs.
+return setmetatable(M, { __call = function(_, ...) return M.runs(...) end })

@@ -296,6 +296,7 @@ int run_open(lua_State *L)
     luaL_newmetatable(L, HYD_RUN_MT);
     luaL_setfuncs(L, run_meta, 0);
     luaL_newlib(L, run_methods);
+    lua_pushvalue(L, -1), lua_setfield(L, -4, "Run");   /* core.Run: methods added in Lua */
     lua_pushcclosure(L, run_index, 1);
     lua_setfield(L, -2, "__index");
     lua_pop(L, 1);

@@ -48,4 +48,60 @@ int hyd_signal_next_breakpoint(const hyd_signal *s, double t, double *bp);
  * (when cap > 0); returns the full length, which may be >= cap. */
 size_t hyd_signal_format(const hyd_signal *s, char *buf, size_t cap);
 
+/* The signal library (issue 3). Constructors return a new reference, or NULL
+ * when out of memory or when an argument breaks the rule given beside it (the
+ * Lua binding checks the rules first, to name the argument in its message).
+ * Time arguments are finite. Every kind is 0 before its start unless noted. */
+
+/* amp on [t0, t0 + width), 0 elsewhere; width > 0. */
+hyd_signal *hyd_signal_pulse(double t0, double width, double amp);
+/* amp*sin(2 pi f (t - t0) + phase) from t0 (phase in radians); f >= 0. */
+hyd_signal *hyd_signal_sine(double amp, double freq_hz, double phase, double t0);
+/* From t0: +amp for the first duty of each period 1/f, -amp for the rest;
+ * f > 0, 0 < duty < 1. Breakpoints at every edge: infinitely many (periodic). */
+hyd_signal *hyd_signal_square(double amp, double freq_hz, double duty, double t0);
+/* amp*sin(phi(t - t0)) on [t0, t1), 0 elsewhere; the frequency sweeps from f0
+ * at t0 to f1 at t1, linearly (log_sweep = 0; f0, f1 >= 0) or exponentially
+ * (log_sweep = 1; f0, f1 > 0). t1 > t0. */
+hyd_signal *hyd_signal_chirp(double amp, double f0_hz, double f1_hz, double t0, double t1,
+                             int log_sweep);
+/* Piecewise linear through the knots (t[i], v[i]), held at the ends; n >= 1,
+ * t non-decreasing (two equal times make a jump; the later knot holds from
+ * that time). Copies the arrays. */
+hyd_signal *hyd_signal_table(const double *t, const double *v, size_t n);
+/* min(max(a, lo), hi); lo <= hi, either may be infinite, neither NaN. */
+hyd_signal *hyd_signal_clamp(hyd_signal *a, double lo, double hi);
+/* a(t - dt), dt >= 0: the whole signal, breakpoints included, dt later. */
+hyd_signal *hyd_signal_delay(hyd_signal *a, double dt);
+/* a with its slope limited to +-rate (rate > 0), starting at rest on a: the
+ * exact solution of y' = rate*sign(a - y) (y' = a' while y = a and |a'| <=
+ * rate), in closed form. a must be piecewise linear (see below). The
+ * trajectory is computed here, over a's first HYD_SIGNAL_BP_LIMIT breakpoints
+ * (beyond them, each evaluation walks on from there): the node stays
+ * immutable, so evaluation is thread-safe like every other kind. */
+hyd_signal *hyd_signal_rate_limit(hyd_signal *a, double rate);
+
+/* 1 if s is piecewise linear between its breakpoints (no sine, chirp, or product
+ * of two non-constant pieces): what rate_limit accepts. */
+int hyd_signal_piecewise_linear(const hyd_signal *s);
+
+/* Evaluation, breakpoints, printing and release recurse over the tree, so its
+ * depth is bounded: a constructor whose result would be deeper than this
+ * returns NULL (check hyd_signal_depth first to tell that from no memory). */
+#define HYD_SIGNAL_MAX_DEPTH 5000
+size_t hyd_signal_depth(const hyd_signal *s);   /* a leaf is 1 */
+
+/* 1 if s has infinitely many breakpoints (it contains a square wave). */
+int hyd_signal_periodic(const hyd_signal *s);
+
+/* hyd_signal_breakpoints stops after this many for a periodic signal (the
+ * count returned is then at most this); use _until for a run. Evaluation is
+ * exact at every breakpoint, listed or not. */
+#define HYD_SIGNAL_BP_LIMIT 100000
+
+/* As hyd_signal_breakpoints, for the breakpoints b <= t_end only: what a
+ * solver run to t_end needs, finite for every signal. */
+size_t hyd_signal_breakpoints_until(const hyd_signal *s, double t_end, double *out,
+                                    size_t cap);
+
 #endif

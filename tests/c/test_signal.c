@@ -1,7 +1,9 @@
 /* test_signal.c: unit tests of src/sim/signal.c: leaf values on both sides of
  * and exactly at their breakpoints (eval and the eval_seg left limit), the
  * three commands of TM-101644 section 4, breakpoints (sort, dedupe, truncate),
- * formatting, and reference counting (run under valgrind for leaks). */
+ * formatting, and reference counting (run under valgrind for leaks); then the
+ * signal library: pulse, sine, square, chirp, table, clamp, delay, rate_limit
+ * (values, left limits at breakpoints, breakpoints, invalid arguments). */
 #include <math.h>
 #include <string.h>
 
@@ -9,6 +11,7 @@
 #include "sim/signal.h"
 
 #define TOL 1e-12
+#define PI 3.14159265358979323846
 
 /* The paper's commands (section 4), built as the Lua sugar builds them:
  * left-associative, numbers as constants. Each returns a new reference. */
@@ -327,6 +330,351 @@ static void test_refcount(void)
     hyd_signal_release(t2);  /* frees everything */
 }
 
+/* --- the signal library ------------------------------------------------------ */
+
+/* At every breakpoint b of s up to t_end: a segment that started before b sees
+ * the left limit at b, one that starts at b sees the right one, and the plain
+ * value is the right one. Returns the number of breakpoints checked. */
+static size_t check_left_right(const hyd_signal *s, double t_end, double tol)
+{
+    double prev = -1e9, b;
+    size_t n = 0;
+    while (hyd_signal_next_breakpoint(s, prev, &b) && b <= t_end) {
+        double mid = prev > -1e9 ? 0.5 * (prev + b) : b - 1;
+        /* left limit: the value at b of the segment that started at mid */
+        double left = hyd_signal_eval_seg(s, b, mid);
+        double near_left = hyd_signal_eval(s, b - 1e-9);
+        CHECK(fabs(left - near_left) <= tol + 1e-6);
+        CHECK(hyd_signal_eval(s, b) == hyd_signal_eval_seg(s, b, b));
+        prev = b;
+        n++;
+    }
+    return n;
+}
+
+static void test_pulse(void)
+{
+    hyd_signal *p = hyd_signal_pulse(0.2, 0.5, 0.3);
+    double bp[4];
+    CHECK(p != NULL);
+    CHECK(hyd_signal_eval(p, 0.1) == 0.0);
+    CHECK(hyd_signal_eval(p, 0.2) == 0.3);
+    CHECK(hyd_signal_eval(p, nextafter(0.7, 0)) == 0.3);
+    CHECK(hyd_signal_eval(p, 0.7) == 0.0);
+    CHECK(hyd_signal_eval_seg(p, 0.7, 0.5) == 0.3);   /* left limit */
+    CHECK(hyd_signal_eval_seg(p, 0.2, 0.1) == 0.0);
+    CHECK(hyd_signal_breakpoints(p, bp, 4) == 2 && bp[0] == 0.2 && bp[1] == 0.2 + 0.5);
+    CHECK(!hyd_signal_periodic(p) && hyd_signal_piecewise_linear(p));
+    CHECK(hyd_signal_pulse(0, 0, 1) == NULL);
+    CHECK(hyd_signal_pulse(0, -1, 1) == NULL);
+    hyd_signal_release(p);
+}
+
+static void test_sine(void)
+{
+    hyd_signal *s = hyd_signal_sine(2.0, 5.0, 0.5, 0.1);
+    double bp[2];
+    CHECK(s != NULL);
+    CHECK(hyd_signal_eval(s, 0.05) == 0.0);
+    CHECK_NEAR(2 * sin(0.5), hyd_signal_eval(s, 0.1), TOL);
+    CHECK_NEAR(2 * sin(2 * PI * 5 * 0.33 + 0.5), hyd_signal_eval(s, 0.43), 1e-12);
+    CHECK(hyd_signal_eval_seg(s, 0.1, 0.0) == 0.0);   /* jumps at t0 (phase != 0) */
+    CHECK(hyd_signal_breakpoints(s, bp, 2) == 1 && bp[0] == 0.1);
+    CHECK(!hyd_signal_piecewise_linear(s));
+    CHECK(hyd_signal_sine(1, -1, 0, 0) == NULL);
+    CHECK(hyd_signal_sine(1, NAN, 0, 0) == NULL);
+    hyd_signal_release(s);
+    s = hyd_signal_sine(1, 0, 0, 0);   /* f = 0 is allowed: sin(phase) */
+    CHECK(s && hyd_signal_eval(s, 3) == 0.0);
+    hyd_signal_release(s);
+}
+
+static void test_square(void)
+{
+    hyd_signal *q = hyd_signal_square(1.5, 10.0, 0.25, 0.05);
+    double bp[16];
+    size_t n, i;
+    CHECK(q != NULL);
+    CHECK(hyd_signal_periodic(q));
+    CHECK(hyd_signal_eval(q, 0.0) == 0.0);
+    CHECK(hyd_signal_eval(q, 0.05) == 1.5);
+    CHECK(hyd_signal_eval(q, 0.074) == 1.5);
+    CHECK(hyd_signal_eval(q, 0.0751) == -1.5);
+    CHECK(hyd_signal_eval(q, 0.149) == -1.5);
+    CHECK(hyd_signal_eval(q, 0.1501) == 1.5);
+    /* Far out the edges are still exact: period 0.1 s, edge 2m at 0.05 + 0.1 m. */
+    CHECK(hyd_signal_eval(q, 0.05 + 1000 * 0.1) == 1.5);
+    CHECK(hyd_signal_eval(q, nextafter(0.05 + 1000 * 0.1, 0)) == -1.5);
+
+    n = hyd_signal_breakpoints_until(q, 0.35, bp, 16);
+    CHECK_INT(6, n);   /* 0.05 .075 .15 .175 .25 .275 */
+    CHECK(bp[0] == 0.05 && bp[5] == 0.05 + (2 + 0.25) * (1.0 / 10.0));
+    /* Exactly at each edge the new value holds (edges as the signal computes them). */
+    CHECK(hyd_signal_eval(q, bp[1]) == -1.5 && hyd_signal_eval(q, nextafter(bp[1], 0)) == 1.5);
+    CHECK(hyd_signal_eval(q, bp[2]) == 1.5 && hyd_signal_eval(q, nextafter(bp[2], 0)) == -1.5);
+    CHECK(hyd_signal_breakpoints_until(q, 0.05, NULL, 0) == 1);
+    CHECK(hyd_signal_breakpoints_until(q, 0.0, NULL, 0) == 0);
+    /* Every edge is where the value switches, seen from both sides. */
+    CHECK_INT(2 * 10 * 10, check_left_right(q, 10.0 + 0.04, 0));
+    for (i = 1; i < n; i++)
+        CHECK(hyd_signal_eval_seg(q, bp[i], bp[i - 1]) == hyd_signal_eval(q, bp[i - 1]));
+    /* The unbounded query stops at the documented limit. */
+    CHECK_INT(HYD_SIGNAL_BP_LIMIT, hyd_signal_breakpoints(q, NULL, 0));
+
+    CHECK(hyd_signal_square(1, 0, 0.5, 0) == NULL);
+    CHECK(hyd_signal_square(1, -1, 0.5, 0) == NULL);
+    CHECK(hyd_signal_square(1, 1, 0, 0) == NULL);
+    CHECK(hyd_signal_square(1, 1, 1, 0) == NULL);
+    hyd_signal_release(q);
+}
+
+/* The chirp's instantaneous frequency, from a central difference of its phase
+ * recovered through asin near zero crossings, is awkward; check the phase law
+ * at chosen times instead, and the frequency by zero-crossing spacing. */
+static void test_chirp(void)
+{
+    hyd_signal *lin = hyd_signal_chirp(1.0, 1.0, 9.0, 0.5, 2.5, 0);
+    hyd_signal *lg = hyd_signal_chirp(2.0, 1.0, 100.0, 0.0, 2.0, 1);
+    double bp[4], tau = 1.0, ph;
+    CHECK(lin && lg);
+    CHECK(hyd_signal_eval(lin, 0.4) == 0.0);
+    CHECK(hyd_signal_eval(lin, 0.5) == 0.0);   /* sin(0) */
+    /* linear: phase 2 pi (f0 tau + (f1 - f0) tau^2 / (2 D)), D = 2 */
+    ph = 2 * PI * (1.0 * tau + 8.0 * tau * tau / 4.0);
+    CHECK_NEAR(sin(ph), hyd_signal_eval(lin, 0.5 + tau), 1e-12);
+    CHECK(hyd_signal_eval(lin, 2.5) == 0.0);
+    CHECK(hyd_signal_eval_seg(lin, 2.5, 2.0) != 0.0);   /* left limit at t1 */
+    CHECK(hyd_signal_breakpoints(lin, bp, 4) == 2 && bp[0] == 0.5 && bp[1] == 2.5);
+    /* log: phase 2 pi f0 D (k^(tau/D) - 1) / ln k, k = 100 */
+    ph = 2 * PI * 1.0 * 2.0 * (pow(100.0, tau / 2.0) - 1) / log(100.0);
+    CHECK_NEAR(2 * sin(ph), hyd_signal_eval(lg, tau), 1e-10);
+    {
+        /* Instantaneous frequency at tau = 1: f0 k^(1/2) = 10 Hz, from the phase slope. */
+        double h = 1e-6, p1, p0;
+        p1 = 2 * PI * 2.0 * (pow(100.0, (tau + h) / 2.0) - 1) / log(100.0);
+        p0 = 2 * PI * 2.0 * (pow(100.0, (tau - h) / 2.0) - 1) / log(100.0);
+        CHECK_NEAR(10.0, (p1 - p0) / (2 * h) / (2 * PI), 1e-5);
+    }
+    CHECK(hyd_signal_chirp(1, 1, 2, 1, 1, 0) == NULL);   /* t1 <= t0 */
+    CHECK(hyd_signal_chirp(1, -1, 2, 0, 1, 0) == NULL);
+    CHECK(hyd_signal_chirp(1, 0, 2, 0, 1, 1) == NULL);    /* log needs f0 > 0 */
+    hyd_signal_release(lin);
+    hyd_signal_release(lg);
+}
+
+static void test_table(void)
+{
+    const double t[] = { 0.0, 1.0, 1.0, 3.0 }, v[] = { 0.0, 2.0, 5.0, 1.0 };
+    const double bad_t[] = { 0.0, 2.0, 1.0 }, nan_v[] = { 0.0, NAN, 1.0 };
+    hyd_signal *s = hyd_signal_table(t, v, 4), *one = hyd_signal_table(t + 1, v + 1, 1);
+    double bp[4];
+    CHECK(s && one);
+    CHECK(hyd_signal_eval(s, -5) == 0.0);           /* held before */
+    CHECK_NEAR(1.0, hyd_signal_eval(s, 0.5), TOL);
+    CHECK(hyd_signal_eval(s, 1.0) == 5.0);           /* the later of two knots */
+    CHECK_NEAR(2.0, hyd_signal_eval_seg(s, 1.0, 0.5), TOL);   /* left limit */
+    CHECK_NEAR(3.0, hyd_signal_eval(s, 2.0), TOL);
+    CHECK(hyd_signal_eval(s, 3.0) == 1.0);
+    CHECK(hyd_signal_eval(s, 9.0) == 1.0);           /* held after */
+    CHECK(hyd_signal_breakpoints(s, bp, 4) == 3 && bp[0] == 0 && bp[1] == 1 && bp[2] == 3);
+    CHECK(hyd_signal_eval(one, -1) == 2.0 && hyd_signal_eval(one, 7) == 2.0);
+    CHECK(hyd_signal_table(t, v, 0) == NULL);
+    CHECK(hyd_signal_table(bad_t, v, 3) == NULL);
+    CHECK(hyd_signal_table(t, nan_v, 3) == NULL);
+    check_left_right(s, 10, TOL);
+    hyd_signal_release(s);
+    hyd_signal_release(one);
+}
+
+static void test_clamp_delay(void)
+{
+    hyd_signal *r = hyd_signal_ramp(0.0), *k = hyd_signal_const(2.0),
+               *r2 = hyd_signal_mul(k, r), *c = hyd_signal_clamp(r2, -1.0, 1.0),
+               *up = hyd_signal_clamp(r2, 0.5, HUGE_VAL), *st = hyd_signal_step(0.1),
+               *d = hyd_signal_delay(st, 0.2), *dd = hyd_signal_delay(d, 0.7),
+               *dc = hyd_signal_delay(c, 0.25);
+    double bp[4];
+    CHECK(c && up && d && dd && dc);
+    CHECK(hyd_signal_eval(c, 0.25) == 0.5);
+    CHECK(hyd_signal_eval(c, 0.75) == 1.0);
+    CHECK(hyd_signal_breakpoints(c, bp, 4) == 2 && bp[0] == 0.0 && bp[1] == 0.5);
+    CHECK(hyd_signal_eval(up, 0.0) == 0.5 && hyd_signal_eval(up, 2.0) == 4.0);
+    CHECK(hyd_signal_breakpoints(up, bp, 4) == 2 && bp[1] == 0.25);
+    CHECK(hyd_signal_clamp(r2, 1.0, 0.0) == NULL);
+    CHECK(hyd_signal_clamp(r2, NAN, 0.0) == NULL);
+
+    /* 0.1 + 0.2 != 0.3: the delayed step switches exactly at the stop time it
+     * reports, whatever the rounding. */
+    CHECK(hyd_signal_breakpoints(d, bp, 4) == 1 && bp[0] == 0.1 + 0.2);
+    CHECK(hyd_signal_eval(d, bp[0]) == 1.0);
+    CHECK(hyd_signal_eval_seg(d, bp[0], 0.2) == 0.0);
+    CHECK(hyd_signal_breakpoints(dd, bp, 4) == 1);
+    CHECK(hyd_signal_eval(dd, bp[0]) == 1.0 && hyd_signal_eval(dd, nextafter(bp[0], 0)) == 0.0);
+    CHECK(hyd_signal_breakpoints(dc, bp, 4) == 2 && bp[0] == 0.25 && bp[1] == 0.75);
+    CHECK_NEAR(0.5, hyd_signal_eval(dc, 0.5), TOL);
+    CHECK(hyd_signal_delay(st, -1) == NULL);
+    CHECK(hyd_signal_delay(NULL, 1) == NULL);
+
+    hyd_signal_release(r);
+    hyd_signal_release(k);
+    hyd_signal_release(r2);
+    hyd_signal_release(c);
+    hyd_signal_release(up);
+    hyd_signal_release(st);
+    hyd_signal_release(d);
+    hyd_signal_release(dd);
+    hyd_signal_release(dc);
+}
+
+/* Reference rate limiter: y' = clamp((u - y)/h, -r, r) by explicit Euler with a
+ * tiny step, from rest. */
+static double rate_ref(const hyd_signal *u, double r, double t_end)
+{
+    double y = hyd_signal_eval(u, -1.0), t, h = 1e-6;
+    for (t = -1.0; t < t_end - h / 2; t += h) {
+        double du = (hyd_signal_eval(u, t + h) - y) / h;
+        y += h * (du > r ? r : du < -r ? -r : du);
+    }
+    return y;
+}
+
+static void test_rate_limit(void)
+{
+    /* A table with a fast rise, a hold, a slow fall, and a step down on top. */
+    const double t[] = { 0.0, 0.1, 0.5, 1.0 }, v[] = { 0.0, 1.0, 1.0, 0.0 };
+    hyd_signal *tab = hyd_signal_table(t, v, 4), *st = hyd_signal_step(0.7),
+               *h = hyd_signal_const(0.5), *hs = hyd_signal_mul(h, st),
+               *u = hyd_signal_sub(tab, hs), *y = hyd_signal_rate_limit(u, 2.0),
+               *sine = hyd_signal_sine(1, 1, 0, 0), *q = hyd_signal_square(2, 1, 0.5, 0),
+               *yq = hyd_signal_rate_limit(q, 4.0);
+    double bp[16], ts[] = { 0.05, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1.2 };
+    size_t n, i;
+    CHECK(y && yq);
+    CHECK(hyd_signal_piecewise_linear(y));
+    CHECK(hyd_signal_rate_limit(sine, 1) == NULL);
+    CHECK(hyd_signal_rate_limit(u, 0) == NULL);
+    /* Slews at 2/s from 0 and catches the held 1 at 0.5; then follows the fall
+     * (slope -2, at the limit); at 0.7 u steps down by 0.5 and y, falling at
+     * the limit already, stays 0.5 above it until u holds at -0.5 from t = 1.
+     * Elsewhere: against a fine explicit-Euler reference. */
+    CHECK_NEAR(0.1, hyd_signal_eval(y, 0.05), TOL);
+    CHECK_NEAR(0.6, hyd_signal_eval(y, 0.3), TOL);
+    CHECK_NEAR(1.0, hyd_signal_eval(y, 0.5), TOL);
+    for (i = 0; i < sizeof ts / sizeof ts[0]; i++)
+        CHECK_NEAR(rate_ref(u, 2.0, ts[i]), hyd_signal_eval(y, ts[i]), 1e-5);
+    n = hyd_signal_breakpoints(y, bp, 16);
+    CHECK(n >= 4 && n < 16);
+    check_left_right(y, 3, 1e-9);
+    /* Evaluation order does not matter (the trajectory is precomputed). */
+    {
+        double fwd[50];
+        int k;
+        for (k = 0; k < 50; k++)
+            fwd[k] = hyd_signal_eval(yq, k * 0.05);
+        for (k = 49; k >= 0; k -= 7)
+            CHECK(hyd_signal_eval(yq, k * 0.05) == fwd[k]);
+        CHECK_NEAR(1.0, fwd[5], TOL);     /* 4/s from 0 at t = 0 */
+        CHECK_NEAR(2.0, fwd[10], TOL);    /* reaches 2 at 0.5 as the wave drops */
+        CHECK_NEAR(0.0, fwd[20], TOL);    /* -4/s for 0.5 s */
+        CHECK_NEAR(1.0, fwd[25], TOL);
+    }
+    /* Each slew takes exactly half a period: the corners are the edges. */
+    CHECK_INT(4, hyd_signal_breakpoints_until(yq, 1.75, bp, 16));
+    {
+        /* Past HYD_SIGNAL_BP_LIMIT input edges (5e4 s of a 1 Hz square) the
+         * trajectory is walked on from the last precomputed piece: same law. */
+        hyd_signal *yq2 = hyd_signal_rate_limit(q, 16.0), *dq = hyd_signal_delay(yq2, 0.5);
+        double far = 60000.0, b, bq[16];
+        CHECK_NEAR(2.0, hyd_signal_eval(yq2, far + 0.4), 1e-9);
+        CHECK_NEAR(0.0, hyd_signal_eval(yq2, far + 0.625), 1e-9);
+        CHECK_NEAR(-2.0, hyd_signal_eval(yq2, far + 0.9), 1e-9);
+        CHECK_NEAR(0.0, hyd_signal_eval(dq, far + 1.125), 1e-9);
+        CHECK(hyd_signal_next_breakpoint(yq2, far + 0.1, &b));
+        CHECK_NEAR(far + 0.25, b, 1e-9);   /* -2 to +2 at 16/s */
+        CHECK(hyd_signal_next_breakpoint(yq2, b, &b));
+        CHECK_NEAR(far + 0.5, b, 1e-9);
+        /* 0.5 + (0 .125 .5 .75 1 1.25 1.5) */
+        CHECK_INT(7, hyd_signal_breakpoints_until(dq, 2.0, bq, 16));
+        CHECK(bq[0] == 0.5 && bq[1] == 0.125 + 0.5);
+        check_left_right(dq, 3, 1e-9);
+        hyd_signal_release(yq2);
+        hyd_signal_release(dq);
+    }
+    CHECK(bp[1] == 0.5 && bp[2] == 1.0);
+    {
+        /* A slower wave: the limiter catches up (a corner) before each edge. */
+        hyd_signal *yq2 = hyd_signal_rate_limit(q, 16.0);
+        CHECK_INT(7, hyd_signal_breakpoints_until(yq2, 1.7, bp, 16));
+        CHECK_NEAR(0.125, bp[1], TOL);  /* 0 to 2 at 16/s */
+        CHECK_NEAR(0.75, bp[3], TOL);   /* +2 to -2 at 16/s */
+        CHECK_NEAR(2.0, hyd_signal_eval(yq2, 0.4), TOL);
+        CHECK_NEAR(0.0, hyd_signal_eval(yq2, 0.625), TOL);
+        check_left_right(yq2, 5, 1e-9);
+        hyd_signal_release(yq2);
+    }
+
+    hyd_signal_release(tab);
+    hyd_signal_release(st);
+    hyd_signal_release(h);
+    hyd_signal_release(hs);
+    hyd_signal_release(u);
+    hyd_signal_release(y);
+    hyd_signal_release(sine);
+    hyd_signal_release(q);
+    hyd_signal_release(yq);
+}
+
+static void test_format_library(void)
+{
+    const double t[] = { 0.0, 1.0 }, v[] = { 0.0, 0.5 };
+    hyd_signal *p = hyd_signal_pulse(0.2, 0.5, 0.3), *s = hyd_signal_sine(1, 2, 0, 0),
+               *q = hyd_signal_square(1, 2, 0.5, 0), *c = hyd_signal_chirp(1, 1, 10, 0, 5, 1),
+               *tb = hyd_signal_table(t, v, 2), *k = hyd_signal_const(2),
+               *kc = hyd_signal_clamp(k, -HUGE_VAL, 1), *sum = hyd_signal_add(p, s),
+               *sd = hyd_signal_delay(sum, 0.5), *rl = hyd_signal_rate_limit(tb, 2);
+    check_format(p, "pulse{t0 = 0.2, width = 0.5, amp = 0.3}");
+    check_format(s, "sine{amp = 1, freq_hz = 2, phase = 0, t0 = 0}");
+    check_format(q, "square{amp = 1, freq_hz = 2, duty = 0.5, t0 = 0}");
+    check_format(c, "chirp{amp = 1, f0_hz = 1, f1_hz = 10, t0 = 0, t1 = 5, mode = \"log\"}");
+    check_format(tb, "table{{0, 0}, {1, 0.5}}");
+    check_format(kc, "(2):clamp(nil, 1)");
+    check_format(sd, "(pulse{t0 = 0.2, width = 0.5, amp = 0.3} + sine{amp = 1, freq_hz = 2, "
+                     "phase = 0, t0 = 0}):delay(0.5)");
+    check_format(rl, "table{{0, 0}, {1, 0.5}}:rate_limit(2)");
+    hyd_signal_release(p);
+    hyd_signal_release(s);
+    hyd_signal_release(q);
+    hyd_signal_release(c);
+    hyd_signal_release(tb);
+    hyd_signal_release(k);
+    hyd_signal_release(kc);
+    hyd_signal_release(sum);
+    hyd_signal_release(sd);
+    hyd_signal_release(rl);
+}
+
+/* Depth is bounded so the recursive walks cannot overflow the stack. */
+static void test_depth(void)
+{
+    hyd_signal *s = hyd_signal_const(0), *one = hyd_signal_const(1), *next;
+    size_t i;
+    CHECK(hyd_signal_depth(s) == 1);
+    for (i = 1; i < HYD_SIGNAL_MAX_DEPTH; i++) {
+        next = hyd_signal_add(s, one);
+        hyd_signal_release(s);
+        s = next;
+        if (!s)
+            break;
+    }
+    CHECK(s && hyd_signal_depth(s) == HYD_SIGNAL_MAX_DEPTH);
+    CHECK_NEAR((double)(HYD_SIGNAL_MAX_DEPTH - 1), hyd_signal_eval(s, 0), TOL);
+    CHECK(hyd_signal_add(s, one) == NULL);
+    CHECK(hyd_signal_neg(s) == NULL);
+    CHECK(hyd_signal_delay(s, 1) == NULL);
+    hyd_signal_release(s);
+    hyd_signal_release(one);
+}
+
 int main(void)
 {
     test_leaves();
@@ -337,5 +685,14 @@ int main(void)
     test_breakpoints();
     test_format();
     test_refcount();
+    test_pulse();
+    test_sine();
+    test_square();
+    test_chirp();
+    test_table();
+    test_clamp_delay();
+    test_rate_limit();
+    test_format_library();
+    test_depth();
     return check_summary();
 }

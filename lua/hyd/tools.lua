@@ -1,0 +1,120 @@
+-- hyd.tools: helpers for parameter sets, on top of hyd.params' schema.
+--
+--   tools.merge(params, overrides) -> a new parameter table
+--     A deep copy of params with overrides merged in, section by section:
+--       hyd.merge(p, { valve = { bandwidth_hz = 50 }, accumulator = { volume = 10 } })
+--     A key may also be a dotted path: { ["valve.bandwidth_hz"] = 50 }.
+--     Keys the parameter schema does not have are refused, with a suggestion:
+--       hyd.merge: unknown parameter valve.bandwith_hz; did you mean valve.bandwidth_hz?
+--     valve.tau and valve.bandwidth_hz are alternatives: overriding one drops the
+--     other from the copy. Values are not range-checked here (hyd.system does
+--     that); replacing a section by a non-table is refused. Neither argument is
+--     modified.
+--
+--   tools.describe(params [, file]) -> text
+--     Every parameter of the schema, one line each in schema order: its path,
+--     value ("(unset)" if absent), unit, listing name and meaning, like the
+--     comment block of the paper's listing.
+--     Written to file (default io.stdout; false writes nothing); returned too.
+local params = require("hyd.params")
+
+local M = {}
+
+local function show(v)
+  if type(v) == "string" then return string.format("%q", v) end
+  if type(v) == "number" then
+    if v ~= v then return "nan" end
+    if math.type(v) == "float" and v == math.floor(v) and math.abs(v) < 1e15 then
+      return string.format("%.1f", v)
+    end
+    return string.format("%.10g", v)
+  end
+  return tostring(v)
+end
+
+local SECTIONS = {}
+for _, s in ipairs(params.sections) do SECTIONS[s] = true end
+
+local ALTERNATIVES = { tau = "bandwidth_hz", bandwidth_hz = "tau" }
+
+-- Applies one override (section, key, value) to the copy c.
+local function put(c, section, key, value)
+  local sec = c[section]
+  if type(sec) ~= "table" then
+    -- an unknown section: validation below names it
+    sec = {}
+    c[section] = sec
+  end
+  if section == "valve" and ALTERNATIVES[key] and value ~= nil then
+    sec[ALTERNATIVES[key]] = nil
+  end
+  sec[key] = params.copy(value)
+end
+
+function M.merge(p, overrides)
+  if type(p) ~= "table" then
+    error("hyd.merge: params must be a table, got " .. type(p), 2)
+  end
+  if overrides ~= nil and type(overrides) ~= "table" then
+    error("hyd.merge: overrides must be a table, got " .. type(overrides), 2)
+  end
+  local c = params.copy(p)
+  for k, v in pairs(overrides or {}) do
+    local section, key = nil, nil
+    if type(k) == "string" then section, key = k:match("^([^.]+)%.(.+)$") end
+    if section then
+      put(c, section, key, v)
+    elseif type(v) == "table" then
+      if c[k] ~= nil and type(c[k]) ~= "table" then
+        error(string.format("hyd.merge: %s = %s: a table cannot replace the value %s",
+          tostring(k), tostring(v), show(c[k])), 2)
+      end
+      for kk, vv in pairs(v) do put(c, k, kk, vv) end
+    elseif type(c[k]) == "table" or SECTIONS[k] then
+      error(string.format("hyd.merge: %s = %s: expected a table of overrides for the section",
+        tostring(k), show(v)), 2)
+    else
+      c[k] = v   -- a top-level field such as name or variant
+    end
+  end
+  -- The schema decides which keys exist; validate reports unknown keys before
+  -- any value problem, with its "did you mean".
+  local ok, msg = params.validate(c)
+  if not ok and (msg:match("^unknown parameter") or msg:match(": expected a table of parameters$")
+      or msg:match(": expected a string$")) then
+    error("hyd.merge: " .. msg, 2)
+  end
+  return c
+end
+
+function M.describe(p, file)
+  if type(p) ~= "table" then
+    error("hyd.describe: params must be a table, got " .. type(p), 2)
+  end
+  if file ~= nil and file ~= false and io.type(file) ~= "file" then
+    error("hyd.describe: file must be an open file or false, got " .. type(file), 2)
+  end
+  local rows, w = {}, { #"parameter", #"value", #"unit", #"listing" }
+  for _, row in ipairs(params.schema) do
+    local sec = p[row[1]]
+    local v = type(sec) == "table" and sec[row[2]] or nil
+    local cells = { row[1] .. "." .. row[2], v == nil and "(unset)" or show(v), row[3], row[4], row[5] }
+    for i = 1, 4 do w[i] = math.max(w[i], #cells[i]) end
+    rows[#rows + 1] = cells
+  end
+  local out = {}
+  local title = "hyd parameters"
+  if p.name then title = title .. " " .. tostring(p.name) end
+  if p.variant then title = title .. " (variant " .. tostring(p.variant) .. ")" end
+  out[#out + 1] = title
+  local fmt = string.format("  %%-%ds %%-%ds %%-%ds %%-%ds %%s", w[1], w[2], w[3], w[4])
+  out[#out + 1] = string.format(fmt, "parameter", "value", "unit", "listing", "meaning")
+  for _, cells in ipairs(rows) do
+    out[#out + 1] = (string.format(fmt, table.unpack(cells)):gsub("%s+$", ""))
+  end
+  local text = table.concat(out, "\n") .. "\n"
+  if file ~= false then (file or io.stdout):write(text) end
+  return text
+end
+
+return M
