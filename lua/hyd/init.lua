@@ -8,7 +8,6 @@ local hyd = {
   version = core.version,
   presets = require("hyd.presets"),
   signal = require("hyd.signal"),
-  controller = require("hyd.controller"),
   params = params,
   columns = core.columns,
   units = core.units,
