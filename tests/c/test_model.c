@@ -7,28 +7,10 @@
 
 #include "check.h"
 #include "model/model.h"
+#include "fixtures.h"
 
 static const double PI = 3.14159265358979323846;
 
-/* Table I: the listing's CONSTANT lines with Kq_act = 0, 2050 lb moving weight
- * (50 piston + 2000 load) and a 25 Hz valve. */
-static hyd_params table1(void)
-{
-    hyd_params p;
-    memset(&p, 0, sizeof p);
-    p.servfl = 40.0; p.servpr = 1000.0; p.dband = 0.02;
-    p.tau = 1.0 / (2.0 * PI * 25.0); p.laminar_dp = 0.0;
-    p.pn2chg = 1800.0; p.volacc = 5.0; p.gamm = 1.4;
-    p.kqsup = p.kqret = p.kqcap = p.kqrod = 0.0125;
-    p.poilcg = 3000.0; p.pret = 25.0; p.bulk = 100000.0;
-    p.cystk = 17.0; p.cydia = 2.0; p.roddia = 1.375;
-    p.wactr = 50.0; p.wload = 2000.0; p.kfv = 50.0;
-    p.fstk = 75.0; p.fcol = 50.0; p.kqact = 0.0;
-    p.all = 0.5; p.aul = 16.5; p.ix = 0.0; p.end_stop = HYD_STOP_LISTING;
-    p.ll = 5.0; p.ul = 5000.0;
-    p.atm = 14.7; p.accg = 386.4; p.inpgal = 231.0; p.cnvrt = 3.85;
-    return p;
-}
 
 static hyd_model model_of(const hyd_params *p)
 {
