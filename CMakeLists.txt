@@ -26,6 +26,7 @@ endif()
 find_package(SUNDIALS REQUIRED)
 find_package(Lua 5.4 REQUIRED)
 find_package(LAPACK REQUIRED)
+find_package(Threads REQUIRED)   # src/sim/sweep.c's worker pool
 foreach(t cvode nvecserial sunmatrixdense sunlinsoldense)
   if(NOT TARGET SUNDIALS::${t})
     message(FATAL_ERROR "SUNDIALS config does not provide SUNDIALS::${t}")
@@ -47,7 +48,7 @@ set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
   INCLUDE_DIRECTORIES "${LUA_INCLUDE_DIR}")
 set(HYD_LINK_LIBS
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-  SUNDIALS::sunlinsoldense ${LAPACK_LIBRARIES} m)
+  SUNDIALS::sunlinsoldense ${LAPACK_LIBRARIES} Threads::Threads m)
 target_link_libraries(hyd_objs PUBLIC ${HYD_LINK_LIBS})
 
 # Static archive of the same objects for the C tests: they pull only what

@@ -8,14 +8,29 @@ local hyd = {
   version = core.version,
   presets = require("hyd.presets"),
   signal = require("hyd.signal"),
+  controller = require("hyd.controller"),
   params = params,
   columns = core.columns,
-  units = core.units,
+  units = require("hyd.units"),   -- conversions; hyd.units.<column> is still the column's unit
 }
 
 -- hyd.system(params): validates every field (type, range, unknown keys, cross
 -- checks) and returns a hyd.System built from a private copy of the table.
+-- A set with units = "si" is converted to the core's inch-lbf units first (hyd.units),
+-- and the system's runs come back in SI.
 function hyd.system(p)
+  local units = type(p) == "table" and p.units
+  if units then
+    if units ~= "si" and units ~= "in-lbf" then
+      error(string.format("hyd.system: units = %s: expected \"si\" or \"in-lbf\"",
+        type(units) == "string" and string.format("%q", units) or tostring(units)), 2)
+    end
+    local ip = units == "si" and hyd.units.params_from_si(p) or params.copy(p)
+    ip.units = nil
+    local ok, msg = params.validate(ip)
+    if not ok then error("hyd.system: " .. (units == "si" and hyd.units.si_message(msg, p) or msg), 2) end
+    return core.system(ip, units)
+  end
   local ok, msg = params.validate(p)
   if not ok then error("hyd.system: " .. msg, 2) end
   return core.system(params.copy(p))
@@ -25,6 +40,10 @@ local tools = require("hyd.tools")
 hyd.merge = tools.merge
 hyd.describe = tools.describe
 require("hyd.run")   -- adds run:summary and run:slice to core.Run
+local sweep = require("hyd.sweep")
+hyd.sweep = sweep                   -- hyd.sweep{...}; hyd.sweep.merge, .read_csv, .args, .shard_path
+hyd.montecarlo = sweep.montecarlo
+hyd.dist = sweep.dist
 
 -- Methods of hyd.System written in Lua.
 local linear = require("hyd.linear")

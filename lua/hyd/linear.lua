@@ -71,6 +71,9 @@ function M.linearize(sys, opts, make_system)
       error("linearize: unknown option '" .. tostring(k) .. "' (expected x, ycmd, direction, paper_assumptions)", 2)
     end
   end
+  if opts.paper_assumptions ~= nil and type(opts.paper_assumptions) ~= "boolean" then
+    error("linearize: paper_assumptions must be a boolean, got " .. type(opts.paper_assumptions), 2)
+  end
   local target = sys
   if opts.paper_assumptions then target = make_system(paper_params(sys:params())) end
   local ok, j = pcall(target._jacobian, target, { x = opts.x, ycmd = opts.ycmd, direction = opts.direction })

@@ -4,7 +4,8 @@
 local M = {}
 
 -- One row per field: section, key, unit, listing name, meaning, rule.
--- Rules: "pos" (> 0), "nonneg" (>= 0), "frac" ([0, 1)), "any" (finite), "gt1" (> 1).
+-- Rules: "pos" (> 0), "nonneg" (>= 0), "frac" ([0, 1)), "any" (finite), "gt1" (> 1),
+-- "gamma" ((1, 2]). Cross-field rules follow the table in check().
 M.schema = {
   { "valve", "rated_flow", "gpm", "SERVFL", "servovalve flow at rated pressure drop", "pos" },
   { "valve", "rated_dp", "psid", "SERVPR", "servovalve pressure drop at rated flow", "pos" },
@@ -14,7 +15,7 @@ M.schema = {
   { "valve", "laminar_dp", "psid", "-", "laminar transition of the orifice law; 0 = pure square root", "nonneg" },
   { "accumulator", "volume", "gal", "VOLACC", "accumulator volume", "pos" },
   { "accumulator", "precharge", "psia", "PN2CHG", "initial nitrogen charge", "pos" },
-  { "accumulator", "gamma", "-", "GAMM", "ratio of specific heats of the gas", "gt1" },
+  { "accumulator", "gamma", "-", "GAMM", "ratio of specific heats of the gas", "gamma" },
   { "piping", "k_supply", "lbf s^2/in^8", "KQSUP", "supply line loss, DP = K Q|Q|", "nonneg" },
   { "piping", "k_return", "lbf s^2/in^8", "KQRET", "return line loss", "nonneg" },
   { "piping", "k_cap", "lbf s^2/in^8", "KQCAP", "cap line loss", "nonneg" },
@@ -43,6 +44,24 @@ M.schema = {
   { "constants", "in3s_per_gpm", "(in^3/s)/gpm", "CNVRT", "in^3/s per gal/min", "pos" },
 }
 
+-- The cross-field rules check() applies after every field passed its own rule, in
+-- words (for docs and messages; the code below is the definition).
+M.cross_rules = {
+  "exactly one of valve.tau and valve.bandwidth_hz",
+  "actuator.rod < actuator.bore",
+  "actuator.stroke_min < actuator.stroke_max < actuator.length",
+  "0 <= actuator.x0 <= actuator.length",
+  "actuator.weight_piston + actuator.weight_load > 0",
+  "actuator.coulomb <= actuator.stick_force",
+  "supply.return_pressure < supply.pressure",
+  "accumulator.precharge < supply.pressure + constants.atm (absolute)",
+  "limits.p_min >= -constants.atm (no pressure below vacuum)",
+  "limits.p_min < limits.p_max",
+  "constants.in3s_per_gpm = constants.in3_per_gal / 60 (within 1 %)",
+  "the derived areas, mass, valve coefficient, gas volume and P V^gamma finite and > 0",
+  "the initial chamber pressures (INITIAL's IPROD, IPCAP) within [limits.p_min, limits.p_max]",
+}
+
 local META = { name = "string", variant = "string" }
 
 local rules = {
@@ -50,6 +69,9 @@ local rules = {
   nonneg = { "a finite number >= 0", function(v) return v >= 0 end },
   frac = { "a number in [0, 1)", function(v) return v >= 0 and v < 1 end },
   gt1 = { "a finite number > 1", function(v) return v > 1 end },
+  -- 1.4 for nitrogen; 5/3 (monatomic ideal gas) is the physical ceiling, 2 leaves room
+  -- for real-gas fits while keeping VLN20^GAMM (eq. 14) far from overflow.
+  gamma = { "a number in (1, 2]", function(v) return v > 1 and v <= 2 end },
   any = { "a finite number", function() return true end },
 }
 
@@ -148,42 +170,86 @@ function check(p)
       fail(string.format("%s = %s: expected %s (%s)", path, show(v), rules[rule][1], row[3]))
     end
   end
-  local a, v = p.actuator, p.valve
+  local v = p.valve
+  -- Cross-field rules on float copies: integer fields must not wrap (maxinteger + 1).
+  local f = {}
+  for _, row in ipairs(M.schema) do
+    local x = p[row[1]][row[2]]
+    f[row[1]] = f[row[1]] or {}
+    if type(x) == "number" then f[row[1]][row[2]] = x + 0.0 end
+  end
+  local a, c = f.actuator, f.constants
   if (v.tau == nil) == (v.bandwidth_hz == nil) then
     fail(string.format("valve.tau = %s, valve.bandwidth_hz = %s: expected exactly one of them",
       show(v.tau), show(v.bandwidth_hz)))
   end
-  if a.rod >= a.bore then
-    fail(string.format("actuator.rod = %s: expected less than actuator.bore = %s", show(a.rod), show(a.bore)))
+  local function below(name, x, what, y, rel)
+    fail(string.format("%s = %s: expected %s %s = %s", name, show(x), rel or "less than", what, show(y)))
   end
+  if a.rod >= a.bore then below("actuator.rod", a.rod, "actuator.bore", a.bore) end
   if a.stroke_min >= a.stroke_max then
-    fail(string.format("actuator.stroke_min = %s: expected less than actuator.stroke_max = %s",
-      show(a.stroke_min), show(a.stroke_max)))
+    below("actuator.stroke_min", a.stroke_min, "actuator.stroke_max", a.stroke_max)
   end
-  if a.stroke_max > a.length then
-    fail(string.format("actuator.stroke_max = %s: expected at most actuator.length = %s",
-      show(a.stroke_max), show(a.length)))
+  -- Strictly: at x = length the rod chamber has no volume and eq. (8) divides by it.
+  if a.stroke_max >= a.length then below("actuator.stroke_max", a.stroke_max, "actuator.length", a.length) end
+  if a.x0 < 0 or a.x0 > a.length then
+    fail(string.format("actuator.x0 = %s: expected a position in the cylinder, [0, actuator.length = %s]",
+      show(a.x0), show(a.length)))
   end
   if a.weight_piston + a.weight_load <= 0 then
     fail(string.format("actuator.weight_piston + actuator.weight_load = %s: expected > 0",
       show(a.weight_piston + a.weight_load)))
   end
-  local pabs = p.supply.pressure + p.constants.atm
-  if p.accumulator.precharge >= pabs then
+  -- Kinetic friction above the breakaway force would push the piston against the
+  -- net force that freed it (and chatter at every velocity reversal).
+  if a.coulomb > a.stick_force then
+    below("actuator.coulomb", a.coulomb, "actuator.stick_force", a.stick_force, "at most")
+  end
+  if f.supply.return_pressure >= f.supply.pressure then
+    below("supply.return_pressure", f.supply.return_pressure, "supply.pressure", f.supply.pressure)
+  end
+  local pabs = f.supply.pressure + c.atm
+  if f.accumulator.precharge >= pabs then
     fail(string.format("accumulator.precharge = %s psia: expected below the absolute system pressure %s psia",
       show(p.accumulator.precharge), show(pabs)))
   end
-  if p.limits.p_min >= p.limits.p_max then
-    fail(string.format("limits.p_min = %s: expected less than limits.p_max = %s",
-      show(p.limits.p_min), show(p.limits.p_max)))
+  if f.limits.p_min < -c.atm then
+    fail(string.format("limits.p_min = %s: expected at least -constants.atm = %s (absolute vacuum)",
+      show(f.limits.p_min), show(-c.atm)))
   end
-  -- The INITIAL section's chamber pressures must lie inside the pressure limits.
+  if f.limits.p_min >= f.limits.p_max then
+    below("limits.p_min", f.limits.p_min, "limits.p_max", f.limits.p_max)
+  end
+  -- CNVRT converts gal/min to in^3/s: it is INPGAL / 60 (3.85 = 231 / 60).
+  if math.abs(c.in3s_per_gpm - c.in3_per_gal / 60) > 1e-2 * (c.in3_per_gal / 60) then
+    fail(string.format("constants.in3s_per_gpm = %s: expected constants.in3_per_gal / 60 = %s (within 1 %%)",
+      show(c.in3s_per_gpm), show(c.in3_per_gal / 60)))
+  end
+  -- What INITIAL derives must be finite: fields far beyond physics overflow.
   local acap = math.pi / 4 * a.bore ^ 2
   local arod = acap - math.pi / 4 * a.rod ^ 2
-  local iprod = (p.supply.pressure * acap - (a.weight_piston + a.weight_load)) / (arod + acap)
-  local ipcap = p.supply.pressure - iprod
-  for name, pr in pairs { rod = iprod, cap = ipcap } do
-    if pr < p.limits.p_min or pr > p.limits.p_max then
+  local vln20 = f.accumulator.volume * c.in3_per_gal * f.accumulator.precharge / pabs
+  local derived = {
+    { "piston area (actuator.bore)", acap },
+    { "rod-side area (actuator.bore, actuator.rod)", arod },
+    { "moving mass (actuator.weight_piston + actuator.weight_load) / constants.g",
+      (a.weight_piston + a.weight_load) / c.g },
+    { "valve coefficient (valve.rated_flow, valve.rated_dp, eq. 13)",
+      c.in3s_per_gpm * f.valve.rated_flow / math.sqrt(f.valve.rated_dp) },
+    { "initial gas volume (accumulator.volume, accumulator.precharge, eq. 14)", vln20 },
+    { "accumulator constant P V^gamma (accumulator.*, eq. 14)", pabs * vln20 ^ f.accumulator.gamma },
+  }
+  for _, d in ipairs(derived) do
+    if not (d[2] > 0 and d[2] < math.huge) then
+      fail(string.format("derived %s = %s: expected a finite number > 0", d[1], show(d[2])))
+    end
+  end
+  -- The INITIAL section's chamber pressures must lie inside the pressure limits.
+  local iprod = (f.supply.pressure * acap - (a.weight_piston + a.weight_load)) / (arod + acap)
+  local ipcap = f.supply.pressure - iprod
+  for _, x in ipairs { { "rod", iprod }, { "cap", ipcap } } do
+    local name, pr = x[1], x[2]
+    if not (pr >= f.limits.p_min and pr <= f.limits.p_max) then
       fail(string.format("initial %s pressure %.6g psig (from supply.pressure and the weights): expected within limits [%s, %s]",
         name, pr, show(p.limits.p_min), show(p.limits.p_max)))
     end

@@ -12,9 +12,17 @@ function M.tm101644(opts)
     error("hyd.presets.tm101644: options must be a table, got " .. type(opts), 2)
   end
   for k in pairs(opts) do
-    if k ~= "variant" then
-      error("hyd.presets.tm101644: unknown option '" .. tostring(k) .. "' (expected variant)", 2)
+    if k ~= "variant" and k ~= "units" then
+      error("hyd.presets.tm101644: unknown option '" .. tostring(k) .. "' (expected variant, units)", 2)
     end
+  end
+  -- units = "si": the same set in SI (hyd.units.params_to_si)
+  if opts.units ~= nil and opts.units ~= "si" and opts.units ~= "in-lbf" then
+    error(string.format("hyd.presets.tm101644: units = %s: expected \"si\" or \"in-lbf\"",
+      tostring(opts.units)), 2)
+  end
+  if opts.units == "si" then
+    return require("hyd.units").params_to_si(M.tm101644{ variant = opts.variant })
   end
   local variant = opts.variant or "table1"
   if not VARIANTS[variant] then

@@ -17,6 +17,7 @@ int luaopen_hyd_core(lua_State *L)
     run_open(L);
     fs_open(L);
     linear_open(L);
+    sweep_open(L);
     lua_pushstring(L, HYD_VERSION);
     lua_setfield(L, -2, "version");
     return 1;

@@ -17,6 +17,8 @@ static int fs_mkdir_p(lua_State *L)
     const char *path = luaL_checklstring(L, 1, &n);
     char *buf = lua_newuserdatauv(L, n + 1, 0);
     struct stat st;
+    if (n == 0 || strlen(path) != n)
+        return luaL_error(L, "mkdir_p: path must be a non-empty string without NUL bytes");
     memcpy(buf, path, n + 1);
     for (i = 1; i <= n; i++) {
         if (buf[i] != '/' && buf[i] != '\0') continue;

@@ -20,8 +20,8 @@ static void read_matrix(lua_State *L, int idx, const char *name, int r, int c, d
         if (lua_rawgeti(L, idx, i + 1) != LUA_TTABLE)
             luaL_error(L, "%s: row %d must be a table", name, i + 1);
         for (j = 0; j < c; j++) {
-            if (lua_rawgeti(L, -1, j + 1) != LUA_TNUMBER)
-                luaL_error(L, "%s[%d][%d] must be a number", name, i + 1, j + 1);
+            if (lua_rawgeti(L, -1, j + 1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1)))
+                luaL_error(L, "%s[%d][%d] must be a finite number", name, i + 1, j + 1);
             out[i * c + j] = (double)lua_tonumber(L, -1);
             lua_pop(L, 1);
         }
@@ -34,8 +34,8 @@ static void read_vector(lua_State *L, int idx, const char *name, int n, double *
     int i;
     luaL_checktype(L, idx, LUA_TTABLE);
     for (i = 0; i < n; i++) {
-        if (lua_rawgeti(L, idx, i + 1) != LUA_TNUMBER)
-            luaL_error(L, "%s[%d] must be a number", name, i + 1);
+        if (lua_rawgeti(L, idx, i + 1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1)))
+            luaL_error(L, "%s[%d] must be a finite number", name, i + 1);
         out[i] = (double)lua_tonumber(L, -1);
         lua_pop(L, 1);
     }
@@ -88,7 +88,8 @@ static int linear_freqresp(lua_State *L)
     for (k = 1; k <= nw; k++) {
         double w;
         int info;
-        if (lua_rawgeti(L, 4, k) != LUA_TNUMBER) return luaL_error(L, "freqresp: w[%d] must be a number", k);
+        if (lua_rawgeti(L, 4, k) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1)))
+            return luaL_error(L, "freqresp: w[%d] must be a finite number", (int)k);
         w = (double)lua_tonumber(L, -1);
         lua_pop(L, 1);
         info = hyd_freqresp(n, A, B, ny, C, NULL, w, G);

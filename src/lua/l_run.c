@@ -5,6 +5,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
 #include <unistd.h>
 
 #include <lauxlib.h>
@@ -42,11 +44,58 @@ static void setint(lua_State *L, const char *k, long v)
     lua_setfield(L, -2, k);
 }
 
+/* SI columns: each model column's unit and factor (core -> SI). The *g flows stay
+ * in gal/min, with *_lpm beside them. */
+static const struct si_col { const char *unit; double scale; } si_cols[HYD_NCOL] = {
+    { "s", 1 }, { "-", 1 }, { "-", 1 }, { "-", 1 },
+    { "m", HYD_M_PER_IN }, { "m/s", HYD_M_PER_IN }, { "m/s^2", HYD_M_PER_IN }, { "g", 1 },
+    { "Pa", HYD_PA_PER_PSI }, { "Pa", HYD_PA_PER_PSI }, { "Pa", HYD_PA_PER_PSI },
+    { "m^3/s", HYD_M3_PER_IN3 }, { "m^3/s", HYD_M3_PER_IN3 }, { "m^3/s", HYD_M3_PER_IN3 },
+    { "m^3/s", HYD_M3_PER_IN3 },
+    { "gpm", 1 }, { "gpm", 1 }, { "gpm", 1 }, { "gpm", 1 },
+    { "m^3/s", HYD_M3_PER_IN3 }, { "-", 1 }, { "m^3", HYD_M3_PER_IN3 },
+    { "N", HYD_N_PER_LBF }, { "N", HYD_N_PER_LBF },
+};
+static const struct { const char *name; int src; } lpm_cols[4] = {
+    { "qcap_lpm", HYD_COL_QCAP }, { "qrod_lpm", HYD_COL_QROD },
+    { "qsup_lpm", HYD_COL_QSUP }, { "qret_lpm", HYD_COL_QRET },
+};
+
+static void add_col(run_box *run, const char *name, const char *unit, int src, double scale)
+{
+    run_col *c = &run->col[run->ncol++];
+    c->name = name;
+    c->unit = unit;
+    c->src = src;
+    c->scale = scale;
+}
+
+/* The columns the run shows: the model's (in SI with run->si), then a closed
+ * loop's reference (in the units the script gave it) and controller output. */
+static void run_columns_init(run_box *run)
+{
+    int c, k;
+    run->ncol = 0;
+    for (c = 0; c < HYD_NCOL; c++) {
+        if (run->si) add_col(run, hyd_col_names[c], si_cols[c].unit, c, si_cols[c].scale);
+        else add_col(run, hyd_col_names[c], hyd_col_units[c], c, 1.0);
+        if (run->si && c == HYD_COL_QRETG)
+            for (k = 0; k < 4; k++)
+                add_col(run, lpm_cols[k].name, "L/min", lpm_cols[k].src, HYD_M3_PER_IN3 * 1000.0 * 60.0);
+    }
+    if (run->r.closed) {
+        add_col(run, hyd_xcol_names[HYD_XCOL_REF], run->si ? "m" : hyd_xcol_units[HYD_XCOL_REF],
+                HYD_NCOL + HYD_XCOL_REF, 1.0);
+        add_col(run, hyd_xcol_names[HYD_XCOL_U], hyd_xcol_units[HYD_XCOL_U], HYD_NCOL + HYD_XCOL_U, 1.0);
+    }
+}
+
 /* The user value holds the fields of the run: stats, status, message. */
 void run_finish(lua_State *L, run_box *run, double t_end)
 {
     const hyd_stats *s = &run->r.stats;
     run->t_end = t_end;
+    run_columns_init(run);
     lua_createtable(L, 0, 6);
     lua_createtable(L, 0, 10);
     setint(L, "steps", s->steps);
@@ -58,10 +107,15 @@ void run_finish(lua_State *L, run_box *run, double t_end)
     setint(L, "conv_fails", s->conv_fails);
     setint(L, "events", s->events);
     setint(L, "restarts", s->restarts);
+    setint(L, "samples", s->samples);
     setint(L, "rows", (long)run->r.nrows);
     lua_setfield(L, -2, "stats");
     lua_pushstring(L, run->r.status == 0 ? "ok" : "failed");
     lua_setfield(L, -2, "status");
+    lua_pushstring(L, run->si ? "si" : "in-lbf");
+    lua_setfield(L, -2, "units");
+    lua_pushboolean(L, run->r.closed);
+    lua_setfield(L, -2, "closed_loop");
     if (run->r.status != 0) {
         lua_pushfstring(L, "solver failed at t = %f s (CVODE flag %d): %s",
                         (lua_Number)run->r.t_fail, run->r.flag, run->r.msg);
@@ -81,27 +135,31 @@ static run_box *run_check(lua_State *L, int idx)
     return run;
 }
 
-static int col_index(lua_State *L, int idx, const char *fn)
+static int col_index(lua_State *L, const run_box *run, int idx, const char *fn)
 {
     const char *name = luaL_checkstring(L, idx);
     int c;
-    for (c = 0; c < HYD_NCOL; c++)
-        if (strcmp(name, hyd_col_names[c]) == 0) return c;
+    for (c = 0; c < run->ncol; c++)
+        if (strcmp(name, run->col[c].name) == 0) return c;
     return luaL_error(L, "run:%s: unknown column '%s' (see run:columns())", fn, name);
 }
 
+/* Column col (an index into run->col) of row: the stored value times its scale. */
 static double cell(const run_box *run, size_t row, int col)
 {
-    return run->r.data[row * HYD_NCOL + col];
+    const run_col *c = &run->col[col];
+    double v = c->src < HYD_NCOL ? run->r.data[row * HYD_NCOL + c->src]
+                                 : run->r.xdata[row * HYD_NXCOL + (c->src - HYD_NCOL)];
+    return v * c->scale;
 }
 
 static int run_columns(lua_State *L)
 {
     int c;
-    run_check(L, 1);
-    lua_createtable(L, HYD_NCOL, 0);
-    for (c = 0; c < HYD_NCOL; c++) {
-        lua_pushstring(L, hyd_col_names[c]);
+    run_box *run = run_check(L, 1);
+    lua_createtable(L, run->ncol, 0);
+    for (c = 0; c < run->ncol; c++) {
+        lua_pushstring(L, run->col[c].name);
         lua_rawseti(L, -2, c + 1);
     }
     return 1;
@@ -109,15 +167,15 @@ static int run_columns(lua_State *L)
 
 static int run_unit(lua_State *L)
 {
-    run_check(L, 1);
-    lua_pushstring(L, hyd_col_units[col_index(L, 2, "unit")]);
+    run_box *run = run_check(L, 1);
+    lua_pushstring(L, run->col[col_index(L, run, 2, "unit")].unit);
     return 1;
 }
 
 static int run_get(lua_State *L)
 {
     run_box *run = run_check(L, 1);
-    int c = col_index(L, 2, "get");
+    int c = col_index(L, run, 2, "get");
     size_t i;
     lua_createtable(L, (int)run->r.nrows, 0);
     for (i = 0; i < run->r.nrows; i++) {
@@ -132,7 +190,7 @@ static int run_at(lua_State *L)
 {
     run_box *run = run_check(L, 1);
     double t = luaL_checknumber(L, 2);
-    int c = col_index(L, 3, "at");
+    int c = col_index(L, run, 3, "at");
     size_t lo = 0, hi = run->r.nrows ? run->r.nrows - 1 : 0;
     double t0, t1;
     if (run->r.nrows == 0) return luaL_error(L, "run:at: the run has no samples");
@@ -159,7 +217,7 @@ static int run_at(lua_State *L)
 static int run_extreme(lua_State *L, const char *fn, int sign)
 {
     run_box *run = run_check(L, 1);
-    int c = col_index(L, 2, fn);
+    int c = col_index(L, run, 2, fn);
     size_t i, best = 0;
     if (run->r.nrows == 0) return luaL_error(L, "run:%s: the run has no samples", fn);
     for (i = 1; i < run->r.nrows; i++)
@@ -185,30 +243,38 @@ static int run_len(lua_State *L)
 static int run_write_csv(lua_State *L)
 {
     run_box *run = run_check(L, 1);
-    const char *path = luaL_checkstring(L, 2);
-    int cols[HYD_NCOL * 4], ncols = 0, fd, err = 0;
+    size_t plen;
+    const char *path = luaL_checklstring(L, 2, &plen);
+    int cols[RUN_MAXCOL * 4], ncols = 0, fd, err = 0;
     size_t i;
     char *tmp;
     FILE *f;
+    mode_t mask;
+    if (plen == 0 || strlen(path) != plen)
+        return luaL_error(L, "run:write_csv: path must be a non-empty string without NUL bytes");
     if (lua_isnoneornil(L, 3)) {
-        for (ncols = 0; ncols < HYD_NCOL; ncols++) cols[ncols] = ncols;
+        for (ncols = 0; ncols < run->ncol; ncols++) cols[ncols] = ncols;
     } else {
         lua_Integer k, n;
         luaL_checktype(L, 3, LUA_TTABLE);
         n = luaL_len(L, 3);
         if (n < 1 || n > (lua_Integer)(sizeof cols / sizeof cols[0]))
-            return luaL_error(L, "run:write_csv: names must list 1 to %d columns", HYD_NCOL * 4);
+            return luaL_error(L, "run:write_csv: names must list 1 to %d columns", RUN_MAXCOL * 4);
         for (k = 1; k <= n; k++) {
             lua_rawgeti(L, 3, k);
-            cols[ncols++] = col_index(L, -1, "write_csv");
+            cols[ncols++] = col_index(L, run, -1, "write_csv");
             lua_pop(L, 1);
         }
     }
-    tmp = lua_newuserdatauv(L, strlen(path) + 16, 0);   /* freed by the GC */
-    sprintf(tmp, "%s.tmp-XXXXXX", path);
+    tmp = lua_newuserdatauv(L, plen + 16, 0);   /* freed by the GC */
+    snprintf(tmp, plen + 16, "%s.tmp-XXXXXX", path);
     fd = mkstemp(tmp);
     if (fd < 0)
         return luaL_error(L, "run:write_csv: cannot write '%s': %s", path, strerror(errno));
+    /* mkstemp makes the file 0600; the CSV gets what fopen would give it. */
+    mask = umask(0);
+    umask(mask);
+    (void)fchmod(fd, 0666 & ~mask);
     f = fdopen(fd, "w");
     if (!f) {
         err = errno;
@@ -217,7 +283,7 @@ static int run_write_csv(lua_State *L)
         return luaL_error(L, "run:write_csv: cannot write '%s': %s", path, strerror(err));
     }
     for (i = 0; i < (size_t)ncols; i++)
-        fprintf(f, "%s%s [%s]", i ? "," : "", hyd_col_names[cols[i]], hyd_col_units[cols[i]]);
+        fprintf(f, "%s%s [%s]", i ? "," : "", run->col[cols[i]].name, run->col[cols[i]].unit);
     fputc('\n', f);
     for (i = 0; i < run->r.nrows; i++) {
         int k;

@@ -19,7 +19,10 @@
 typedef struct {
     hyd_model m;
     int open;
+    int si;          /* the parameter set was given in SI: runs come back in SI */
 } system_box;
+
+#define HYD_PID_MT "hyd.PID"
 
 /* Where each field of the Lua parameter table lands in hyd_params. */
 static const struct pfield {
@@ -85,7 +88,7 @@ static double getnum(lua_State *L, int t, const char *section, const char *key)
     return v;
 }
 
-static void read_params(lua_State *L, int t, hyd_params *p)
+void read_params(lua_State *L, int t, hyd_params *p)
 {
     size_t i;
     const char *stop;
@@ -116,17 +119,29 @@ static system_box *system_check(lua_State *L, int idx)
     return b;
 }
 
-/* core.system(params): params already validated by lua/hyd/params.lua. The table
- * is kept in the user value so sys:params() can give it back. */
+/* core.system(params [, "in-lbf" | "si"]): params already validated by
+ * lua/hyd/params.lua, in the core's inch-lbf units (hyd.system converts an SI set
+ * first). The table is kept in the user value so sys:params() can give it back. */
 static int system_new(lua_State *L)
 {
+    static const char *const unit_names[] = { "in-lbf", "si", NULL };
     system_box *b;
     hyd_params p;
     char err[256];
+    int si;
     luaL_checktype(L, 1, LUA_TTABLE);
+    /* core.system(params [, units]): params in inch-lbf; "si" makes its runs SI */
+    si = luaL_checkoption(L, 2, "in-lbf", unit_names);
+    lua_settop(L, 1);
+    /* read_params reads end_stop with lua_tostring: refuse what is no string here */
+    if (pushfield(L, 1, "actuator", "end_stop") != LUA_TNIL && lua_type(L, -1) != LUA_TSTRING)
+        return luaL_error(L, "hyd.system: parameter actuator.end_stop must be \"listing\" or "
+                          "\"inelastic\", got %s", luaL_typename(L, -1));
+    lua_pop(L, 1);
     read_params(L, 1, &p);
     b = lua_newuserdatauv(L, sizeof *b, 1);
-    b->open = 0;
+    memset(b, 0, sizeof *b);
+    b->si = si;
     luaL_setmetatable(L, HYD_SYSTEM_MT);
     if (hyd_model_init(&b->m, &p, err, sizeof err) != 0)
         return luaL_error(L, "hyd.system: %s", err);
@@ -140,8 +155,9 @@ static int system_new(lua_State *L)
 
 typedef struct {
     lua_State *L;
-    hyd_signal *sig;       /* the command, when it is a signal */
+    hyd_signal *sig;       /* the command (or reference), when it is a signal */
     int fn;                /* registry ref of a Lua function command */
+    const char *what;      /* "command" or "reference" */
     char err[1024];
 } cmd_ctx;
 
@@ -169,21 +185,24 @@ static int eval_function(void *ctx, double t, double ts, double *v)
         return 0;
     }
     if (ok)
-        snprintf(c->err, sizeof c->err, "command function returned %s at t = %.9g s, "
-                 "expected a finite number", luaL_typename(L, -1), t);
+        snprintf(c->err, sizeof c->err, "%s function returned %s at t = %.9g s, "
+                 "expected a finite number", c->what, luaL_typename(L, -1), t);
     else
-        snprintf(c->err, sizeof c->err, "command function failed at t = %.9g s: %s", t,
+        snprintf(c->err, sizeof c->err, "%s function failed at t = %.9g s: %s", c->what, t,
                  lua_tostring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)");
     lua_pop(L, 2);
     return -1;
 }
 
-static const char *const sim_keys[] = { "command", "t_end", "output_dt", "solver", NULL };
+static const char *const sim_keys[] = { "command", "reference", "controller", "t_end",
+    "output_dt", "solver", NULL };
 static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
     "max_events", "h0", "hmax", "max_order", "dt", NULL };
 /* CVODE's options, which the fixed-step RK4 has no use for. */
 static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
-static const char *const state_names[HYD_NSTATE] = { "yv", "x", "xdot", "pcap", "prod", "delvol" };
+/* NULL-terminated, as check_keys walks it. */
+static const char *const state_names[HYD_NSTATE + 1] = { "yv", "x", "xdot", "pcap", "prod",
+    "delvol", NULL };
 
 /* Raises on a key of table t not in keys (LuaFileSystem's checkfieldnames). */
 static void check_keys(lua_State *L, int t, const char *what, const char *const *keys)
@@ -224,6 +243,15 @@ static int opt_num(lua_State *L, int t, const char *what, const char *key, int z
         luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
                    zero_ok ? ">=" : ">", (lua_Number)v);
     *out = v;
+    return 1;
+}
+
+/* An optional count: an integer in [1, 2^53], so the cast to long is exact. */
+static int opt_count(lua_State *L, int t, const char *what, const char *key, double *out)
+{
+    if (!opt_num(L, t, what, key, 0, out)) return 0;
+    if (*out != floor(*out) || *out > 9007199254740992.0)
+        luaL_error(L, "%s: %s must be an integer in [1, 2^53], got %f", what, key, (lua_Number)*out);
     return 1;
 }
 
@@ -282,8 +310,8 @@ static void read_solver(lua_State *L, int t, hyd_sim_opts *o)
                    what, luaL_typename(L, -1));
     }
     lua_pop(L, 1);
-    if (opt_num(L, t, what, "max_steps", 0, &v)) o->max_steps = (long)v;
-    if (opt_num(L, t, what, "max_events", 0, &v)) o->max_events = (long)v;
+    if (opt_count(L, t, what, "max_steps", &v)) o->max_steps = (long)v;
+    if (opt_count(L, t, what, "max_events", &v)) o->max_events = (long)v;
     if (opt_num(L, t, what, "max_order", 0, &v)) {
         int maxo = o->method == HYD_METHOD_ADAMS ? 12 : 5;
         if (v != floor(v) || v > maxo)
@@ -294,9 +322,331 @@ static void read_solver(lua_State *L, int t, hyd_sim_opts *o)
     opt_num(L, t, what, "hmax", 0, &o->hmax);
 }
 
+/* --- controllers ------------------------------------------------------------
+ * hyd.controller.pid{...} is a hyd.PID userdata: a checked, immutable hyd_pid_cfg.
+ * A Lua controller is a plain table { rate_hz, init, update }, checked by
+ * simulate. Either runs behind a hyd_controller whose per-run state the driver
+ * keeps, so one controller may serve many runs. */
+
+static const char *const pid_keys[] = { "kp", "ki", "kd", "rate_hz", "out_min", "out_max",
+    "anti_windup", "d_filter_hz", NULL };
+static const char *const luactl_keys[] = { "rate_hz", "init", "update", NULL };
+
+/* An optional finite number field of table t (any sign). */
+static int opt_finite(lua_State *L, int t, const char *what, const char *key, double *out)
+{
+    int ty = lua_getfield(L, t, key);
+    double v;
+    if (ty == LUA_TNIL) { lua_pop(L, 1); return 0; }
+    if (ty != LUA_TNUMBER)
+        luaL_error(L, "%s: %s must be a number, got %s", what, key, luaL_typename(L, -1));
+    v = (double)lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    if (!isfinite(v)) luaL_error(L, "%s: %s must be a finite number, got %f", what, key, (lua_Number)v);
+    *out = v;
+    return 1;
+}
+
+/* The hyd.PID userdata: a configuration with nothing to free; closing it only
+ * makes later use raise, as for every hyd.* object. */
+typedef struct {
+    hyd_pid_cfg c;
+    int open;
+} pid_box;
+
+static pid_box *pid_check(lua_State *L, int idx)
+{
+    pid_box *b = luaL_checkudata(L, idx, HYD_PID_MT);
+    if (!b->open) luaL_error(L, "hyd.PID: attempt to use a closed controller");
+    return b;
+}
+
+/* hyd.controller.pid{ kp, ki = 0, kd = 0, rate_hz = 1000, out_min = -1, out_max = 1,
+ * anti_windup = true, d_filter_hz } (controller.h gives the algorithm). */
+static int pid_new(lua_State *L)
+{
+    const char *what = "hyd.controller.pid";
+    hyd_pid_cfg c;
+    pid_box *ud;
+    char err[256];
+    int ty;
+    luaL_checktype(L, 1, LUA_TTABLE);
+    check_keys(L, 1, what, pid_keys);
+    hyd_pid_defaults(&c);
+    if (!opt_finite(L, 1, what, "kp", &c.kp))
+        luaL_error(L, "%s: kp is required (proportional gain: valve opening per unit of "
+                   "position error, 1/in or 1/m)", what);
+    opt_finite(L, 1, what, "ki", &c.ki);
+    opt_finite(L, 1, what, "kd", &c.kd);
+    opt_finite(L, 1, what, "rate_hz", &c.rate_hz);
+    opt_finite(L, 1, what, "out_min", &c.out_min);
+    opt_finite(L, 1, what, "out_max", &c.out_max);
+    if (opt_finite(L, 1, what, "d_filter_hz", &c.d_filter_hz) && !(c.d_filter_hz > 0))
+        luaL_error(L, "%s: d_filter_hz must be > 0 (omit it for no filter), got %f", what,
+                   (lua_Number)c.d_filter_hz);
+    ty = lua_getfield(L, 1, "anti_windup");
+    if (ty == LUA_TBOOLEAN) c.anti_windup = lua_toboolean(L, -1);
+    else if (ty != LUA_TNIL)
+        luaL_error(L, "%s: anti_windup must be a boolean, got %s", what, luaL_typename(L, -1));
+    lua_pop(L, 1);
+    if (hyd_pid_check(&c, err, sizeof err) != 0) luaL_error(L, "%s: %s", what, err);
+    ud = lua_newuserdatauv(L, sizeof *ud, 0);
+    ud->c = c;
+    ud->open = 1;
+    luaL_setmetatable(L, HYD_PID_MT);
+    return 1;
+}
+
+/* One idempotent close for close, __gc and __close. */
+static int pid_close(lua_State *L)
+{
+    pid_box *b = luaL_checkudata(L, 1, HYD_PID_MT);
+    b->open = 0;
+    return 0;
+}
+
+/* pid.kp, pid.rate_hz, ...: the configuration, read-only; pid:close(). */
+static int pid_index(lua_State *L)
+{
+    const char *k = luaL_checkstring(L, 2);
+    const hyd_pid_cfg *c;
+    if (strcmp(k, "close") == 0) { lua_pushcfunction(L, pid_close); return 1; }
+    c = &pid_check(L, 1)->c;
+    if (strcmp(k, "kp") == 0) lua_pushnumber(L, c->kp);
+    else if (strcmp(k, "ki") == 0) lua_pushnumber(L, c->ki);
+    else if (strcmp(k, "kd") == 0) lua_pushnumber(L, c->kd);
+    else if (strcmp(k, "rate_hz") == 0) lua_pushnumber(L, c->rate_hz);
+    else if (strcmp(k, "out_min") == 0) lua_pushnumber(L, c->out_min);
+    else if (strcmp(k, "out_max") == 0) lua_pushnumber(L, c->out_max);
+    else if (strcmp(k, "anti_windup") == 0) lua_pushboolean(L, c->anti_windup);
+    else if (strcmp(k, "d_filter_hz") == 0) {
+        if (c->d_filter_hz > 0) lua_pushnumber(L, c->d_filter_hz); else lua_pushnil(L);
+    } else if (strcmp(k, "kind") == 0) lua_pushliteral(L, "pid");
+    else lua_pushnil(L);
+    return 1;
+}
+
+static int pid_newindex(lua_State *L)
+{
+    luaL_checkudata(L, 1, HYD_PID_MT);
+    return luaL_error(L, "hyd.PID: a controller is immutable (make a new one with "
+                      "hyd.controller.pid{...})");
+}
+
+static int pid_tostring(lua_State *L)
+{
+    const pid_box *b = luaL_checkudata(L, 1, HYD_PID_MT);
+    const hyd_pid_cfg *c = &b->c;
+    char buf[320];
+    if (!b->open) { lua_pushliteral(L, "hyd.PID (closed)"); return 1; }
+    snprintf(buf, sizeof buf, "hyd.PID{ kp = %.15g, ki = %.15g, kd = %.15g, rate_hz = %.15g, "
+             "out_min = %.15g, out_max = %.15g, anti_windup = %s", c->kp, c->ki, c->kd,
+             c->rate_hz, c->out_min, c->out_max, c->anti_windup ? "true" : "false");
+    lua_pushstring(L, buf);
+    if (c->d_filter_hz > 0) lua_pushfstring(L, ", d_filter_hz = %f }", (lua_Number)c->d_filter_hz);
+    else lua_pushliteral(L, " }");
+    lua_concat(L, 2);
+    return 1;
+}
+
+/* The controller of one simulate call. Measurements come from the driver in the
+ * core's inch-lbf units and are handed on in the system's (scale). */
+typedef struct {
+    lua_State *L;
+    int is_pid;
+    hyd_pid_cfg pid;             /* the C PID (a copy of the hyd.PID) */
+    int init, update, state;     /* a Lua controller: registry refs */
+    double len, pres, force;     /* core -> the system's units */
+    char err[4096];
+} ctl_ctx;
+
+static void scale_meas(const ctl_ctx *c, const hyd_meas *m, hyd_meas *s)
+{
+    s->ref = m->ref;             /* the reference is already in the system's units */
+    s->x = m->x * c->len;
+    s->xdot = m->xdot * c->len;
+    s->pcap = m->pcap * c->pres;
+    s->prod = m->prod * c->pres;
+    s->pacc = m->pacc * c->pres;
+    s->ftotl = m->ftotl * c->force;
+}
+
+static int ctl_pid_update(const void *ctx, void *state, double t, const hyd_meas *m, double *u)
+{
+    const ctl_ctx *c = ctx;
+    hyd_meas s;
+    (void)t;
+    scale_meas(c, m, &s);
+    *u = hyd_pid_step(&c->pid, state, s.ref - s.x, s.x);
+    return 0;
+}
+
+static int ctl_pid_start(const void *ctx, void *state)
+{
+    (void)ctx;
+    memset(state, 0, sizeof(hyd_pid_state));
+    return 0;
+}
+
+/* What ctl_call (run inside lua_pcall) needs. */
+typedef struct {
+    ctl_ctx *c;
+    double t;
+    const hyd_meas *m;
+} ctl_args;
+
+#define SETNUM(L, k, v) (lua_pushnumber(L, (v)), lua_setfield(L, -2, k))
+
+/* Protected: update(t, meas, state); meas is a fresh table each sample, so an
+ * update may keep it. */
+static int ctl_call(lua_State *L)
+{
+    ctl_args *a = lua_touserdata(L, 1);
+    hyd_meas s;
+    scale_meas(a->c, a->m, &s);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, a->c->update);
+    lua_pushnumber(L, a->t);
+    lua_createtable(L, 0, 8);
+    SETNUM(L, "x", s.x);
+    SETNUM(L, "xdot", s.xdot);
+    SETNUM(L, "pcap", s.pcap);
+    SETNUM(L, "prod", s.prod);
+    SETNUM(L, "pacc", s.pacc);
+    SETNUM(L, "ftotl", s.ftotl);
+    SETNUM(L, "ref", s.ref);
+    SETNUM(L, "err", s.ref - s.x);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, a->c->state);
+    lua_call(L, 3, 1);
+    return 1;
+}
+
+/* Protected: init(state). */
+static int ctl_init_call(lua_State *L)
+{
+    ctl_ctx *c = lua_touserdata(L, 1);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, c->init);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, c->state);
+    lua_call(L, 1, 0);
+    return 0;
+}
+
+static const char *errtext(lua_State *L)
+{
+    const char *m = lua_tostring(L, -1);
+    return m ? m : "(error object is not a string)";
+}
+
+/* A Lua controller, called through a protected call: an error is kept with its
+ * traceback and the time, the driver stops, and simulate raises it afterwards. */
+static int ctl_lua_update(const void *ctx, void *state, double t, const hyd_meas *m, double *u)
+{
+    ctl_ctx *c = (ctl_ctx *)ctx;   /* ours: simulate's, writable */
+    lua_State *L = c->L;
+    ctl_args a;
+    int base;
+    (void)state;
+    a.c = c; a.t = t; a.m = m;
+    lua_pushcfunction(L, run_traceback);
+    base = lua_gettop(L);
+    lua_pushcfunction(L, ctl_call);
+    lua_pushlightuserdata(L, &a);
+    if (lua_pcall(L, 1, 1, base) != LUA_OK) {
+        snprintf(c->err, sizeof c->err, "controller update failed at t = %.9g s: %s", t, errtext(L));
+        lua_pop(L, 2);
+        return -1;
+    }
+    if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(lua_tonumber(L, -1))) {
+        snprintf(c->err, sizeof c->err, "controller update returned %s at t = %.9g s, "
+                 "expected a finite number (the valve command)",
+                 lua_type(L, -1) == LUA_TNUMBER ? "a non-finite number" : luaL_typename(L, -1), t);
+        lua_pop(L, 2);
+        return -1;
+    }
+    *u = (double)lua_tonumber(L, -1);
+    lua_pop(L, 2);
+    return 0;
+}
+
+static int ctl_lua_start(const void *ctx, void *state)
+{
+    ctl_ctx *c = (ctl_ctx *)ctx;
+    lua_State *L = c->L;
+    int base;
+    (void)state;
+    if (c->init == LUA_NOREF) return 0;
+    lua_pushcfunction(L, run_traceback);
+    base = lua_gettop(L);
+    lua_pushcfunction(L, ctl_init_call);
+    lua_pushlightuserdata(L, c);
+    if (lua_pcall(L, 1, 0, base) != LUA_OK) {
+        snprintf(c->err, sizeof c->err, "controller init failed: %s", errtext(L));
+        lua_pop(L, 2);
+        return -1;
+    }
+    lua_pop(L, 1);
+    return 0;
+}
+
+/* Checks the controller at idx (a hyd.PID or a table { rate_hz, init, update })
+ * and fills c and ctl; takes no references yet (ctl_ref does). Raises. */
+static void ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl)
+{
+    const char *what = "simulate: controller";
+    memset(ctl, 0, sizeof *ctl);
+    ctl->ctx = c;
+    c->init = c->update = c->state = LUA_NOREF;
+    if (luaL_testudata(L, idx, HYD_PID_MT)) {
+        c->is_pid = 1;
+        c->pid = pid_check(L, idx)->c;
+        ctl->rate_hz = c->pid.rate_hz;
+        ctl->state_size = sizeof(hyd_pid_state);
+        ctl->start = ctl_pid_start;
+        ctl->update = ctl_pid_update;
+        return;
+    }
+    if (!lua_istable(L, idx))
+        luaL_error(L, "%s must be a hyd.controller.pid{...} or a table { rate_hz = , init = "
+                   "function(state), update = function(t, meas, state) }, got %s", what,
+                   luaL_typename(L, idx));
+    check_keys(L, idx, what, luactl_keys);
+    ctl->rate_hz = 1000.0;
+    opt_num(L, idx, what, "rate_hz", 0, &ctl->rate_hz);
+    if (lua_getfield(L, idx, "update") != LUA_TFUNCTION)
+        luaL_error(L, "%s: update must be a function(t, meas, state) returning the valve "
+                   "command, got %s", what, luaL_typename(L, -1));
+    lua_pop(L, 1);
+    if (lua_getfield(L, idx, "init") != LUA_TFUNCTION && !lua_isnil(L, -1))
+        luaL_error(L, "%s: init must be a function(state) or nil, got %s", what, luaL_typename(L, -1));
+    lua_pop(L, 1);
+    ctl->start = ctl_lua_start;
+    ctl->update = ctl_lua_update;
+}
+
+/* A Lua controller's functions and a fresh state table, referenced for the run. */
+static void ctl_ref(lua_State *L, int idx, ctl_ctx *c)
+{
+    if (c->is_pid) return;
+    lua_getfield(L, idx, "update");
+    c->update = luaL_ref(L, LUA_REGISTRYINDEX);
+    if (lua_getfield(L, idx, "init") == LUA_TFUNCTION) c->init = luaL_ref(L, LUA_REGISTRYINDEX);
+    else lua_pop(L, 1);
+    lua_newtable(L);
+    c->state = luaL_ref(L, LUA_REGISTRYINDEX);
+}
+
+static void ctl_unref(lua_State *L, ctl_ctx *c)
+{
+    luaL_unref(L, LUA_REGISTRYINDEX, c->update);
+    luaL_unref(L, LUA_REGISTRYINDEX, c->init);
+    luaL_unref(L, LUA_REGISTRYINDEX, c->state);
+    c->update = c->init = c->state = LUA_NOREF;
+}
+
 /* sys:simulate{ command = sig|number|function, t_end = 1, output_dt = 1e-3,
  * solver = { method = "bdf"|"adams", rtol, atol, max_steps, max_events, h0, hmax,
  * max_order } or { method = "rk4", dt = 1e-4, max_steps, max_events } }
+ * Closed loop: reference = sig|number|function and controller = hyd.PID or
+ * { rate_hz, init, update } instead of command.
  * Returns a hyd.Run. A solver failure does not raise: the run carries
  * status "failed", the message, and the rows computed before it. */
 static int system_simulate(lua_State *L)
@@ -304,11 +654,13 @@ static int system_simulate(lua_State *L)
     system_box *b = system_check(L, 1);
     hyd_sim_opts o;
     cmd_ctx c;
+    ctl_ctx *cc = NULL;
+    hyd_controller ctl;
     hyd_input in;
     run_box *run;
     double *breaks = NULL;
     size_t nb = 0;
-    int ok;
+    int ok, closed, src, ictl;
 
     luaL_checktype(L, 2, LUA_TTABLE);
     check_keys(L, 2, "simulate", sim_keys);
@@ -327,15 +679,49 @@ static int system_simulate(lua_State *L)
         luaL_error(L, "simulate: solver must be a table, got %s", luaL_typename(L, -1));
     lua_pop(L, 1);
 
+    /* Open loop: command. Closed loop: reference and controller, not command. */
+    lua_getfield(L, 2, "controller");
+    ictl = lua_gettop(L);
+    closed = !lua_isnil(L, ictl);
+    lua_getfield(L, 2, closed ? "reference" : "command");
+    src = lua_gettop(L);
+    if (closed) {
+        if (lua_getfield(L, 2, "command") != LUA_TNIL)
+            luaL_error(L, "simulate: give either command (open loop) or reference and "
+                       "controller (closed loop), not both");
+        lua_pop(L, 1);
+        if (lua_isnil(L, src))
+            luaL_error(L, "simulate: a controller needs a reference (the position to "
+                       "follow: a signal, number or function)");
+        /* userdata, not a Lua local: freed by the GC whatever raises later */
+        cc = lua_newuserdatauv(L, sizeof *cc, 0);
+        memset(cc, 0, sizeof *cc);
+        cc->L = L;
+        cc->len = b->si ? HYD_M_PER_IN : 1.0;
+        cc->pres = b->si ? HYD_PA_PER_PSI : 1.0;
+        cc->force = b->si ? HYD_N_PER_LBF : 1.0;
+        ctl_read(L, ictl, cc, &ctl);
+        if (o.t_end * ctl.rate_hz > 1e7)
+            luaL_error(L, "simulate: t_end * controller rate_hz = %f samples is more than 1e7",
+                       (lua_Number)(o.t_end * ctl.rate_hz));
+        o.ctl = &ctl;
+    } else {
+        if (lua_getfield(L, 2, "reference") != LUA_TNIL)
+            luaL_error(L, "simulate: reference needs a controller (closed loop); an open "
+                       "loop takes command");
+        lua_pop(L, 1);
+        if (lua_isnil(L, src))
+            luaL_error(L, "simulate: command is required (a signal, number or function)");
+    }
+
     memset(&c, 0, sizeof c);
     c.L = L;
     c.fn = LUA_NOREF;
-    lua_getfield(L, 2, "command");
-    if (lua_isfunction(L, -1)) {
+    c.what = closed ? "reference" : "command";
+    if (lua_isfunction(L, src)) {
         in.eval = eval_function;
     } else {
-        if (lua_isnil(L, -1)) luaL_error(L, "simulate: command is required (a signal, number or function)");
-        c.sig = signal_take(L, -1, "command");
+        c.sig = signal_take(L, src, c.what);
         in.eval = eval_signal;
     }
     in.ctx = &c;
@@ -343,26 +729,37 @@ static int system_simulate(lua_State *L)
     /* The run exists (closed) before anything is allocated: an error from here on
      * is collected by its __gc. The signal is parked in its user value. */
     run = run_push(L, c.sig);
+    run->si = b->si;
     if (c.sig) {
-        size_t n = hyd_signal_breakpoints(c.sig, NULL, 0);
+        size_t n = hyd_signal_breakpoints_until(c.sig, o.t_end, NULL, 0);
         breaks = n ? malloc(n * sizeof *breaks) : NULL;
         if (n && !breaks) return luaL_error(L, "simulate: not enough memory");
-        nb = hyd_signal_breakpoints(c.sig, breaks, n);
+        nb = hyd_signal_breakpoints_until(c.sig, o.t_end, breaks, n);
     } else {
-        lua_pushvalue(L, -2);                       /* the function */
+        lua_pushvalue(L, src);                      /* the function */
         c.fn = luaL_ref(L, LUA_REGISTRYINDEX);
     }
+    if (cc) ctl_ref(L, ictl, cc);
     o.breaks = breaks;
     o.nbreaks = nb;
     hyd_simulate(&b->m, &in, &o, &run->r);
     free(breaks);
     if (c.fn != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, c.fn);
-    ok = c.err[0] == 0;
+    if (cc) ctl_unref(L, cc);
+    ok = c.err[0] == 0 && !(cc && cc->err[0]);
     if (!ok) {
         hyd_result_free(&run->r);
-        return luaL_error(L, "simulate: %s", c.err);
+        return luaL_error(L, "simulate: %s", c.err[0] ? c.err : cc->err);
     }
     run_finish(L, run, o.t_end);
+    return 1;
+}
+
+/* sys:units(): "si" when the system was built from an SI set (its runs are SI). */
+static int system_units(lua_State *L)
+{
+    system_box *b = system_check(L, 1);
+    lua_pushstring(L, b->si ? "si" : "in-lbf");
     return 1;
 }
 
@@ -498,6 +895,7 @@ static int system_tostring(lua_State *L)
 static const luaL_Reg system_methods[] = {
     { "simulate", system_simulate },
     { "params", system_params },
+    { "units", system_units },
     { "derived", system_derived },
     { "trim", system_trim },
     { "_jacobian", system_jacobian },
@@ -512,8 +910,23 @@ static const luaL_Reg system_meta[] = {
     { NULL, NULL }
 };
 
+static const luaL_Reg pid_meta[] = {
+    { "__gc", pid_close },
+    { "__close", pid_close },
+    { "__index", pid_index },
+    { "__newindex", pid_newindex },
+    { "__tostring", pid_tostring },
+    { NULL, NULL }
+};
+
 int system_open(lua_State *L)
 {
+    /* core.pid{...}: hyd.controller.pid */
+    luaL_newmetatable(L, HYD_PID_MT);
+    luaL_setfuncs(L, pid_meta, 0);
+    lua_pop(L, 1);
+    lua_pushcfunction(L, pid_new);
+    lua_setfield(L, -2, "pid");
     luaL_newmetatable(L, HYD_SYSTEM_MT);
     luaL_setfuncs(L, system_meta, 0);
     luaL_newlib(L, system_methods);

@@ -131,6 +131,11 @@ void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
     dydt[HYD_PCAP] = mode->hold[HYD_LIM_PCAP] ? 0.0 : v.pdcap;
     dydt[HYD_PROD] = mode->hold[HYD_LIM_PROD] ? 0.0 : v.pdrod;
     dydt[HYD_DELVOL] = v.qsup;          /* eq. (16) */
+    /* Eq. (18) needs gas left. QSUP comes from the piston's motion, so oil driven
+     * back (motion against the valve) can exceed the gas volume, where PACC would
+     * be NaN. No physical state is there: a NaN derivative makes the solver refuse
+     * the step, so the run fails at that time instead of sampling NaN. */
+    if (!(m->d.vln20 + s[HYD_DELVOL] > 0)) dydt[HYD_DELVOL] = NAN;
 }
 
 void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,

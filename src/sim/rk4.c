@@ -1,5 +1,6 @@
 /* rk4.c: ACSL's default integrator, classical fixed-step RK4, behind hyd_simulate.
- * Steps end on the grid n * dt, and are cut short at command breakpoints. The
+ * Steps end on the grid n * dt, and are cut short at command breakpoints and at
+ * the controller's sample instants (closed loop). The
  * switching functions are checked at each step's end; a sign change is located on
  * the step's cubic Hermite interpolant (modified regula falsi, as CVODE's
  * rootfinder), the event is applied there and the integration restarts. Outputs
@@ -15,10 +16,7 @@
 #define N HYD_NSTATE
 
 typedef struct rk {
-    const hyd_model *m;
-    const hyd_input *cmd;
-    hyd_mode mode;
-    double ts;             /* start of the current segment (signal left limits) */
+    hyd_drive d;           /* mode, command, breakpoints, controller (simulate.c) */
     hyd_result *r;
 } rk;
 
@@ -30,19 +28,11 @@ static void setmsg(hyd_result *r, const char *fmt, ...)
     va_end(ap);
 }
 
-static int command(rk *k, double t, double *u)
-{
-    if (k->cmd->eval(k->cmd->ctx, t, k->ts, u) == 0) return 0;
-    setmsg(k->r, "the command failed at t = %.9g s", t);
-    k->r->t_fail = t;
-    return -1;
-}
-
 static int rhs(rk *k, double t, const double *y, double *f)
 {
     double u;
-    if (command(k, t, &u)) return -1;
-    hyd_model_rhs(k->m, &k->mode, y, u, f);
+    if (hyd_drive_input(&k->d, t, &u)) return -1;
+    hyd_model_rhs(k->d.m, &k->d.mode, y, u, f);
     k->r->stats.rhs_evals++;
     return 0;
 }
@@ -50,8 +40,8 @@ static int rhs(rk *k, double t, const double *y, double *f)
 static int roots(rk *k, double t, const double *y, double *g)
 {
     double u;
-    if (command(k, t, &u)) return -1;
-    hyd_model_roots(k->m, &k->mode, y, u, g);
+    if (hyd_drive_input(&k->d, t, &u)) return -1;
+    hyd_model_roots(k->d.m, &k->d.mode, y, u, g);
     k->r->stats.root_evals++;
     return 0;
 }
@@ -149,28 +139,25 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
     double y[N], f0[N], y1[N], f1[N], ys[N], ka[N], kb[N], kc[N];
     double g0[HYD_NROOT], g1[HYD_NROOT], gs[HYD_NROOT];
     const double dt = o->dt, eps = 1e-12 * o->t_end;
-    double t = 0.0, u;
-    size_t nsamp = hyd_sim_sample_count(o), ks = 0, ib = 0;
+    double t = 0.0;
+    size_t nsamp = hyd_sim_sample_count(o), ks = 0;
     int dir[HYD_NROOT], restart = 1, i;
 
     memset(r, 0, sizeof *r);
     memset(&k, 0, sizeof k);
-    k.m = m; k.cmd = cmd; k.r = r;
+    k.r = r;
     if (!(dt > 0) || !isfinite(dt)) {
         setmsg(r, "rk4: dt must be a finite number > 0, got %g", dt);
         r->status = -1;
         r->flag = -1;
         return -1;
     }
-    if (command(&k, 0.0, &u)) goto fail;
-    hyd_model_initial(m, u, y, &k.mode);
-    if (hyd_result_push(r, m, &k.mode, 0.0, y, u)) goto nomem;
+    /* the initial state, the controller's first sample and the row at t = 0 */
+    if (hyd_drive_begin(&k.d, m, cmd, o, r, y)) goto fail;
     ks = 1;
-    while (ib < o->nbreaks && o->breaks[ib] <= eps) ib++;
 
     while (t < o->t_end - eps) {
-        const double tstop = (ib < o->nbreaks && o->breaks[ib] < o->t_end - eps)
-                           ? o->breaks[ib] : o->t_end;
+        const double tstop = hyd_drive_tstop(&k.d);
         double t1, h, tend, troot = 0.0;
         int at_root = 0, at_stop;
         step s;
@@ -227,30 +214,15 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
             if (tk > tend + eps || ((at_root || at_stop) && tk > tend - eps)) break;
             if (tk >= t1 - eps) memcpy(kc, y1, sizeof kc);
             else interp(&s, tk, kc);
-            if (command(&k, tk, &u)) goto fail;
-            if (hyd_result_push(r, m, &k.mode, tk, kc, u)) goto nomem;
+            if (hyd_drive_push(&k.d, tk, kc)) goto fail;
             ks++;
         }
 
-        if (at_root) {
-            t = troot;
-            memcpy(y, ys, sizeof y);
-            k.ts = t;
-            if (command(&k, t, &u)) goto fail;
-            hyd_model_event(m, &k.mode, y, u, dir);
-            if (++r->stats.events > o->max_events) {
-                setmsg(r, "more than max_events = %ld events (the mode chatters)", o->max_events);
-                r->t_fail = t;
-                goto fail;
-            }
-            restart = 1;
-        } else if (at_stop) {
-            t = tstop;
-            memcpy(y, y1, sizeof y);
-            k.ts = t;
-            if (command(&k, t, &u)) goto fail;
-            hyd_model_refresh(m, &k.mode, y, u);
-            while (ib < o->nbreaks && o->breaks[ib] <= t + eps) ib++;
+        if (at_root || at_stop) {
+            t = at_root ? troot : tstop;
+            memcpy(y, at_root ? ys : y1, sizeof y);
+            /* the event or the breakpoint's refresh, and the controller's sample */
+            if (hyd_drive_restart(&k.d, t, y, at_root ? dir : NULL)) goto fail;
             restart = 1;
         } else {
             t = t1;
@@ -260,9 +232,7 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
         }
         if (restart) {
             while (ks < nsamp && hyd_sim_sample_time(o, ks, nsamp) <= t + eps) {
-                double tk = hyd_sim_sample_time(o, ks, nsamp);
-                if (command(&k, tk, &u)) goto fail;
-                if (hyd_result_push(r, m, &k.mode, tk, y, u)) goto nomem;
+                if (hyd_drive_push(&k.d, hyd_sim_sample_time(o, ks, nsamp), y)) goto fail;
                 ks++;
             }
             if (t < o->t_end - eps) r->stats.restarts++;
@@ -273,12 +243,11 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
             goto fail;
         }
     }
+    hyd_drive_end(&k.d);
     return 0;
 
-nomem:
-    setmsg(r, "output: out of memory");
-    r->t_fail = t;
 fail:
+    hyd_drive_end(&k.d);
     r->status = -1;
     r->flag = -1;
     if (!r->msg[0]) setmsg(r, "rk4 failed at t = %.9g s", t);

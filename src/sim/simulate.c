@@ -15,14 +15,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-typedef struct drv {
-    const hyd_model *m;
-    const hyd_input *cmd;
-    hyd_mode mode;
-    double ts;             /* start of the current segment */
-    int cmd_failed;
-    hyd_result *r;
-} drv;
+const char *const hyd_xcol_names[HYD_NXCOL] = { "ref", "u" };
+const char *const hyd_xcol_units[HYD_NXCOL] = { "in", "-" };
 
 void hyd_sim_atol_for(double rtol, double *atol)
 {
@@ -51,26 +45,20 @@ static void setmsg(hyd_result *r, const char *fmt, ...)
     va_end(ap);
 }
 
-static int command(drv *d, double t, double *u)
-{
-    if (d->cmd->eval(d->cmd->ctx, t, d->ts, u) != 0) { d->cmd_failed = 1; return -1; }
-    return 0;
-}
-
 static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
 {
-    drv *d = ud;
+    hyd_drive *d = ud;
     double u;
-    if (command(d, t, &u)) return -1;
+    if (hyd_drive_input(d, t, &u)) return -1;
     hyd_model_rhs(d->m, &d->mode, N_VGetArrayPointer(y), u, N_VGetArrayPointer(ydot));
     return 0;
 }
 
 static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 {
-    drv *d = ud;
+    hyd_drive *d = ud;
     double u;
-    if (command(d, t, &u)) return -1;
+    if (hyd_drive_input(d, t, &u)) return -1;
     hyd_model_roots(d->m, &d->mode, N_VGetArrayPointer(y), u, g);
     return 0;
 }
@@ -84,25 +72,158 @@ static void f_err(int code, const char *module, const char *function, char *msg,
 }
 
 int hyd_result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, double t,
-                    const double *y, double u)
+                    const double *y, double u, double ref)
 {
     if (r->nrows == r->cap) {
         size_t cap = r->cap ? 2 * r->cap : 1024;
         double *p = realloc(r->data, cap * HYD_NCOL * sizeof *p);
         if (!p) return -1;
         r->data = p;
+        if (r->closed) {
+            p = realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
+            if (!p) return -1;
+            r->xdata = p;
+        }
         r->cap = cap;
     }
     hyd_model_outputs(m, mode, t, y, u, r->data + r->nrows * HYD_NCOL);
+    if (r->closed) {
+        r->xdata[r->nrows * HYD_NXCOL + HYD_XCOL_REF] = ref;
+        r->xdata[r->nrows * HYD_NXCOL + HYD_XCOL_U] = u;
+    }
     r->nrows++;
     return 0;
 }
 
-static int push_row(drv *d, double t, const double *y)
+/* --- the discrete side, shared with rk4.c ---------------------------------- */
+
+static int drive_fail(hyd_drive *d, int why, double t, const char *what)
 {
+    d->failed = why;
+    d->r->t_fail = t;
+    setmsg(d->r, "the %s failed at t = %.9g s", what, t);
+    return -1;
+}
+
+/* The command (open loop) or the reference (closed loop) at t. */
+static int drive_signal(hyd_drive *d, double t, double *v)
+{
+    if (d->cmd->eval(d->cmd->ctx, t, d->ts, v) == 0) return 0;
+    return drive_fail(d, 1, t, d->o->ctl ? "reference" : "command");
+}
+
+int hyd_drive_input(hyd_drive *d, double t, double *u)
+{
+    if (d->o->ctl) { *u = d->u; return 0; }
+    return drive_signal(d, t, u);
+}
+
+static double next_sample(const hyd_drive *d)
+{
+    return d->o->ctl ? hyd_ctl_sample_time(d->o->ctl->rate_hz, d->kc) : HUGE_VAL;
+}
+
+/* The controller's sample at t (state y): a new held output, then the mode made
+ * consistent with it. */
+static int drive_sample(hyd_drive *d, double t, double *y)
+{
+    const hyd_controller *c = d->o->ctl;
+    hyd_vars v;
+    hyd_meas meas;
+    double ref;
+    if (drive_signal(d, t, &ref)) return -1;
+    hyd_model_eval(d->m, &d->mode, y, d->u, &v);
+    meas.ref = ref;
+    meas.x = y[HYD_X];
+    meas.xdot = y[HYD_XDOT];
+    meas.pcap = y[HYD_PCAP];
+    meas.prod = y[HYD_PROD];
+    meas.pacc = v.pacc;
+    meas.ftotl = v.ftotl;
+    if (c->update(c->ctx, d->cstate, t, &meas, &d->u) != 0)
+        return drive_fail(d, 2, t, "controller");
+    if (!isfinite(d->u)) {
+        drive_fail(d, 2, t, "controller");
+        setmsg(d->r, "the controller returned %g at t = %.9g s", d->u, t);
+        return -1;
+    }
+    d->r->stats.samples++;
+    d->kc++;
+    hyd_model_refresh(d->m, &d->mode, y, d->u);
+    return 0;
+}
+
+int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
+                    const hyd_sim_opts *o, hyd_result *r, double *y)
+{
+    double u0 = 0.0;
+    memset(d, 0, sizeof *d);
+    d->m = m; d->cmd = cmd; d->o = o; d->r = r;
+    d->eps = 1e-12 * o->t_end;
+    r->closed = o->ctl != NULL;
+    if (o->ctl) {
+        if (o->ctl->state_size) {
+            d->cstate = calloc(1, o->ctl->state_size);
+            if (!d->cstate) { setmsg(r, "controller: out of memory"); return -1; }
+        }
+        if (o->ctl->start && o->ctl->start(o->ctl->ctx, d->cstate) != 0)
+            return drive_fail(d, 2, 0.0, "controller");
+    } else if (drive_signal(d, 0.0, &u0)) {
+        return -1;
+    }
+    hyd_model_initial(m, u0, y, &d->mode);
+    if (o->ctl && drive_sample(d, 0.0, y)) return -1;
+    while (d->ib < o->nbreaks && o->breaks[d->ib] <= d->eps) d->ib++;
+    return hyd_drive_push(d, 0.0, y);
+}
+
+void hyd_drive_end(hyd_drive *d)
+{
+    free(d->cstate);
+    d->cstate = NULL;
+}
+
+double hyd_drive_tstop(const hyd_drive *d)
+{
+    const hyd_sim_opts *o = d->o;
+    double t = o->t_end, ts = next_sample(d);
+    if (d->ib < o->nbreaks && o->breaks[d->ib] < t - d->eps) t = o->breaks[d->ib];
+    if (ts < t - d->eps) t = ts;
+    return t;
+}
+
+int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
+{
+    const hyd_sim_opts *o = d->o;
     double u;
-    if (command(d, t, &u)) return -1;
-    return hyd_result_push(d->r, d->m, &d->mode, t, y, u);
+    d->ts = t;
+    if (hyd_drive_input(d, t, &u)) return -1;
+    if (dir) {
+        hyd_model_event(d->m, &d->mode, y, u, dir);
+        if (++d->r->stats.events > o->max_events) {
+            d->r->t_fail = t;
+            setmsg(d->r, "more than max_events = %ld events (the mode chatters)", o->max_events);
+            return -1;
+        }
+    } else {
+        hyd_model_refresh(d->m, &d->mode, y, u);
+        /* only a stop passes a breakpoint: a segment restarted by an event just
+         * before one must still stop there, to switch the signal's branch */
+        while (d->ib < o->nbreaks && o->breaks[d->ib] <= t + d->eps) d->ib++;
+    }
+    if (o->ctl && next_sample(d) <= t + d->eps && drive_sample(d, t, y)) return -1;
+    return 0;
+}
+
+int hyd_drive_push(hyd_drive *d, double t, const double *y)
+{
+    double u, ref = 0.0;
+    if (hyd_drive_input(d, t, &u)) return -1;
+    if (d->o->ctl && drive_signal(d, t, &ref)) return -1;
+    if (hyd_result_push(d->r, d->m, &d->mode, t, y, u, ref) == 0) return 0;
+    d->r->t_fail = t;
+    setmsg(d->r, "output: out of memory");
+    return -1;
 }
 
 /* Samples are k * output_dt, and t_end itself when it is not on that grid. */
@@ -138,18 +259,17 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
     SUNMatrix A = NULL;
     SUNLinearSolver LS = NULL;
     void *mem = NULL;
-    drv d;
-    double u0, t = 0.0;
-    const double eps = 1e-12 * o->t_end;
-    size_t nsamp, k = 0, ib = 0;
+    hyd_drive d;
+    double t = 0.0, eps;
+    size_t nsamp, k = 0;
     int rootdir[HYD_NROOT];
     int flag, i;
 
     if (o->method == HYD_METHOD_RK4) return hyd_simulate_rk4(m, cmd, o, r);
     memset(r, 0, sizeof *r);
     memset(&d, 0, sizeof d);
-    d.m = m; d.cmd = cmd; d.r = r;
     nsamp = hyd_sim_sample_count(o);
+    eps = 1e-12 * o->t_end;
 
 #define CHECK(cond, what) do {                               \
         if (!(cond)) {                                           \
@@ -158,6 +278,7 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
             goto fail;                                           \
         }                                                        \
     } while (0)
+#define DRIVE(call) do { if ((call) != 0) { flag = -1; goto fail; } } while (0)
 
     CHECK(SUNContext_Create(NULL, &ctx) == 0, "SUNContext_Create");
     y = N_VNew_Serial(HYD_NSTATE, ctx);
@@ -166,8 +287,8 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
     CHECK(y && tmp && atol, "N_VNew_Serial");
     for (i = 0; i < HYD_NSTATE; i++) NV_Ith_S(atol, i) = o->atol[i];
 
-    if (command(&d, 0.0, &u0)) { flag = -1; setmsg(r, "the command failed at t = 0"); goto fail; }
-    hyd_model_initial(m, u0, N_VGetArrayPointer(y), &d.mode);
+    /* the initial state, the controller's first sample and the row at t = 0 */
+    DRIVE(hyd_drive_begin(&d, m, cmd, o, r, N_VGetArrayPointer(y)));
 
     mem = CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx);
     CHECK(mem, "CVodeCreate");
@@ -185,13 +306,10 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
     CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
     if (o->hmax > 0) CHECK(CVodeSetMaxStep(mem, o->hmax) == 0, "CVodeSetMaxStep");
     if (o->max_order > 0) CHECK(CVodeSetMaxOrd(mem, o->max_order) == 0, "CVodeSetMaxOrd");
-
-    CHECK(push_row(&d, 0.0, N_VGetArrayPointer(y)) == 0, "output");
     k = 1;
-    while (ib < o->nbreaks && o->breaks[ib] <= eps) ib++;
 
     while (k < nsamp || t < o->t_end - eps) {
-        double tstop = (ib < o->nbreaks && o->breaks[ib] < o->t_end - eps) ? o->breaks[ib] : o->t_end;
+        double tstop = hyd_drive_tstop(&d);
         double tret;
         int at_stop, at_root;
         if (o->h0 > 0) CVodeSetInitStep(mem, o->h0);
@@ -201,7 +319,9 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
             flag = CVode(mem, tstop, y, &tret, CV_ONE_STEP);
             if (flag < 0) {
                 r->t_fail = tret;
-                if (d.cmd_failed) setmsg(r, "the command failed at t = %.9g s", tret);
+                /* CVODE's message (f_err) said the RHS failed; ours says why */
+                if (d.failed) setmsg(r, "the %s failed at t = %.9g s",
+                                     o->ctl ? "reference" : "command", tret);
                 goto fail;
             }
             at_root = flag == CV_ROOT_RETURN;
@@ -213,7 +333,7 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
                 if (tk > tret + eps || ((at_root || at_stop) && tk > tret - eps)) break;
                 if (tk > tret) tk = tret;
                 CHECK(CVodeGetDky(mem, tk, 0, tmp) == 0, "CVodeGetDky");
-                CHECK(push_row(&d, tk, N_VGetArrayPointer(tmp)) == 0, "output");
+                DRIVE(hyd_drive_push(&d, tk, N_VGetArrayPointer(tmp)));
                 k++;
             }
             if (at_root || at_stop) break;
@@ -225,28 +345,13 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
                 goto fail;
             }
         }
-        t = tret;
-        if (at_root) {
-            CHECK(CVodeGetRootInfo(mem, rootdir) == 0, "CVodeGetRootInfo");
-            d.ts = t;
-            if (command(&d, t, &u0)) { flag = -1; r->t_fail = t; setmsg(r, "the command failed at t = %.9g s", t); goto fail; }
-            hyd_model_event(m, &d.mode, N_VGetArrayPointer(y), u0, rootdir);
-            if (++r->stats.events > o->max_events) {
-                flag = -1;
-                r->t_fail = t;
-                setmsg(r, "more than max_events = %ld events (the mode chatters)", o->max_events);
-                goto fail;
-            }
-        } else {
-            t = tstop;
-            d.ts = t;
-            if (command(&d, t, &u0)) { flag = -1; r->t_fail = t; setmsg(r, "the command failed at t = %.9g s", t); goto fail; }
-            hyd_model_refresh(m, &d.mode, N_VGetArrayPointer(y), u0);
-            while (ib < o->nbreaks && o->breaks[ib] <= t + eps) ib++;
-        }
+        t = at_root ? tret : tstop;
+        if (at_root) CHECK(CVodeGetRootInfo(mem, rootdir) == 0, "CVodeGetRootInfo");
+        /* the event or the breakpoint's refresh, and the controller's sample */
+        DRIVE(hyd_drive_restart(&d, t, N_VGetArrayPointer(y), at_root ? rootdir : NULL));
         /* the sample at the restart time, after the event */
         while (k < nsamp && hyd_sim_sample_time(o, k, nsamp) <= t + eps) {
-            CHECK(push_row(&d, hyd_sim_sample_time(o, k, nsamp), N_VGetArrayPointer(y)) == 0, "output");
+            DRIVE(hyd_drive_push(&d, hyd_sim_sample_time(o, k, nsamp), N_VGetArrayPointer(y)));
             k++;
         }
         if (t >= o->t_end - eps) break;
@@ -265,6 +370,8 @@ fail:
     if (!r->msg[0]) setmsg(r, "CVode failed with flag %d", flag);
 done:
 #undef CHECK
+#undef DRIVE
+    hyd_drive_end(&d);
     CVodeFree(&mem);
     SUNLinSolFree(LS);
     SUNMatDestroy(A);
@@ -278,6 +385,8 @@ done:
 void hyd_result_free(hyd_result *r)
 {
     free(r->data);
+    free(r->xdata);
     r->data = NULL;
+    r->xdata = NULL;
     r->nrows = r->cap = 0;
 }

@@ -1,15 +1,18 @@
 /* simulate.h: the solver driver. Integrates a hyd_model with CVODE (BDF/Adams)
- * or fixed-step RK4 between events and command breakpoints, samples the outputs
- * at a fixed interval from the method's interpolant, and reports statistics. Knows SUNDIALS, not Lua; never
+ * or fixed-step RK4 between events, command breakpoints and (closed loop) the
+ * controller's sample instants, samples the outputs at a fixed interval from the
+ * method's interpolant, and reports statistics. Knows SUNDIALS, not Lua; never
  * prints: failures come back as a status and a message. */
 #ifndef HYD_SIMULATE_H
 #define HYD_SIMULATE_H
 
 #include <stddef.h>
 #include "../model/model.h"
+#include "controller.h"
 
-/* The servovalve command. eval returns 0 and the value at t for a segment that
- * started at ts, or nonzero when it failed (its message is the caller's). */
+/* The servovalve command (open loop) or the position reference (closed loop).
+ * eval returns 0 and the value at t for a segment that started at ts, or nonzero
+ * when it failed (its message is the caller's). */
 typedef struct hyd_input {
     int (*eval)(void *ctx, double t, double ts, double *value);
     void *ctx;
@@ -31,16 +34,31 @@ typedef struct hyd_sim_opts {
     double dt;             /* RK4's step, s, in (0, t_end]; unused by CVODE */
     const double *breaks;  /* sorted times where the command has corners */
     size_t nbreaks;
+    /* Closed loop: NULL for open loop. The input is then the reference; the valve
+     * command is the controller's output, held between its sample instants, which
+     * are stop times like the breakpoints. Read-only: the per-run state of the
+     * controller lives in the driver, so runs may share it. */
+    const hyd_controller *ctl;
 } hyd_sim_opts;
 
 typedef struct hyd_stats {
     long steps, rhs_evals, jac_evals, lin_rhs_evals, root_evals;
     long err_test_fails, conv_fails;
     long events, restarts;
+    long samples;          /* controller updates (closed loop) */
 } hyd_stats;
+
+/* Columns a closed-loop run adds to the model's, kept beside them (xdata) so that
+ * data keeps its HYD_NCOL layout whatever the loop. */
+enum { HYD_XCOL_REF, HYD_XCOL_U, HYD_NXCOL };
+extern const char *const hyd_xcol_names[HYD_NXCOL];   /* "ref", "u" */
+extern const char *const hyd_xcol_units[HYD_NXCOL];   /* core units: "in", "-" */
 
 typedef struct hyd_result {
     double *data;          /* nrows x HYD_NCOL, row-major */
+    double *xdata;         /* closed loop: nrows x HYD_NXCOL (reference, controller
+                            * output); NULL in open loop */
+    int closed;            /* 1: a closed-loop run (xdata is kept) */
     size_t nrows, cap;
     hyd_stats stats;
     int status;            /* 0 finished; -1 failed (rows up to t_fail are kept) */
@@ -68,9 +86,49 @@ void hyd_result_free(hyd_result *r);
 size_t hyd_sim_sample_count(const hyd_sim_opts *o);
 double hyd_sim_sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp);
 
-/* Appends one output row (state y, command u, the current mode). -1 when out of memory. */
+/* Appends one output row (state y, command u, the current mode; with r->closed,
+ * ref and u also go to xdata). -1 when out of memory. */
 int hyd_result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, double t,
-                    const double *y, double u);
+                    const double *y, double u, double ref);
+
+/* The discrete side of a run, which both drivers share: the mode, the command or
+ * reference, the breakpoints and controller samples still ahead, the held
+ * controller output. Each function returns 0, or -1 with r->msg and r->t_fail set. */
+typedef struct hyd_drive {
+    const hyd_model *m;
+    const hyd_input *cmd;
+    const hyd_sim_opts *o;
+    hyd_result *r;
+    hyd_mode mode;
+    double ts;             /* start of the current segment (signal left limits) */
+    double eps;            /* time tolerance: 1e-12 t_end */
+    size_t ib;             /* next breakpoint */
+    long kc;               /* next controller sample */
+    double u;              /* closed loop: the output held since the last sample */
+    void *cstate;          /* closed loop: the controller's per-run state */
+    int failed;            /* 1 the command/reference failed, 2 the controller */
+} hyd_drive;
+
+/* Sets up d, the initial state y and mode, runs the controller's first sample and
+ * pushes the row at t = 0. hyd_drive_end must follow, whatever it returns. */
+int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
+                    const hyd_sim_opts *o, hyd_result *r, double *y);
+void hyd_drive_end(hyd_drive *d);
+
+/* Where the segment from the current restart must end: the next breakpoint or
+ * sample instant before t_end, or t_end. */
+double hyd_drive_tstop(const hyd_drive *d);
+
+/* The valve command at t in the current segment. */
+int hyd_drive_input(hyd_drive *d, double t, double *u);
+
+/* A restart at t with state y: applies the event of the roots crossed in dir (or,
+ * dir NULL, the refresh at a stop time), passes the breakpoints at t, and runs the
+ * controller when a sample instant is due. */
+int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir);
+
+/* Appends the output row at t. */
+int hyd_drive_push(hyd_drive *d, double t, const double *y);
 
 /* The RK4 driver behind hyd_simulate for HYD_METHOD_RK4 (rk4.c). */
 int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,

@@ -1,0 +1,558 @@
+/* l_sweep.c: core.sweep(sets, opts), the C half of hyd.sweep and hyd.montecarlo:
+ * reads every parameter set and option on the calling thread, runs the sets on
+ * the thread pool of src/sim/sweep.c and returns one result table per set.
+ * lua/hyd/sweep.lua expands the design, validates each set and builds the rows.
+ * Also core.cpu_count(), core.clock() and core.stat_names. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include "binding.h"
+#include "l_run.h"
+#include "../sim/sweep.h"
+
+#define SWEEP_GUARD_MT "hyd.SweepGuard"
+
+/* Owns what a sweep holds that Lua's GC does not: the command's reference. An
+ * error anywhere before the end leaves the release to __gc. */
+typedef struct {
+    hyd_signal *sig;
+} sweep_guard;
+
+static int guard_gc(lua_State *L)
+{
+    sweep_guard *g = luaL_checkudata(L, 1, SWEEP_GUARD_MT);
+    hyd_signal_release(g->sig);
+    g->sig = NULL;
+    return 0;
+}
+
+/* --- options: what sys:simulate reads, read the same way (l_system.c) ------- */
+
+static const char *const sweep_keys[] = { "command", "t_end", "output_dt", "solver",
+    "outputs", "workers", "progress", NULL };
+static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
+    "max_events", "h0", "hmax", "max_order", "dt", NULL };
+static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
+static const char *const state_names[HYD_NSTATE + 1] = { "yv", "x", "xdot", "pcap", "prod", "delvol", NULL };
+
+static void check_keys(lua_State *L, int t, const char *what, const char *const *keys)
+{
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        int i, known = 0;
+        lua_pop(L, 1);
+        if (lua_type(L, -1) == LUA_TSTRING)
+            for (i = 0; keys[i]; i++)
+                if (strcmp(lua_tostring(L, -1), keys[i]) == 0) known = 1;
+        if (!known) {
+            luaL_Buffer b;
+            luaL_buffinit(L, &b);
+            for (i = 0; keys[i]; i++) {
+                if (i) luaL_addstring(&b, ", ");
+                luaL_addstring(&b, keys[i]);
+            }
+            luaL_pushresult(&b);
+            luaL_error(L, "%s: unknown option '%s' (expected one of %s)", what,
+                       luaL_tolstring(L, -2, NULL), lua_tostring(L, -1));
+        }
+    }
+}
+
+static int opt_num(lua_State *L, int t, const char *what, const char *key, int zero_ok,
+                   double *out)
+{
+    int ty = lua_getfield(L, t, key);
+    double v;
+    if (ty == LUA_TNIL) { lua_pop(L, 1); return 0; }
+    if (ty != LUA_TNUMBER)
+        luaL_error(L, "%s: %s must be a number, got %s", what, key, luaL_typename(L, -1));
+    v = (double)lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    if (!isfinite(v) || v < 0 || (v == 0 && !zero_ok))
+        luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
+                   zero_ok ? ">=" : ">", (lua_Number)v);
+    *out = v;
+    return 1;
+}
+
+/* A count option as a long: an integer in [1, 1e15] (a plain (long) cast of 0.5
+ * or 1e30 would be 0 or undefined). */
+static long opt_count(lua_State *L, const char *what, const char *key, double v)
+{
+    if (v != floor(v) || v < 1 || v > 1e15)
+        luaL_error(L, "%s: %s must be an integer in [1, 1e15], got %f", what, key, (lua_Number)v);
+    return (long)v;
+}
+
+/* The solver table, with sys:simulate's defaults and rules (read_solver). */
+static void read_solver(lua_State *L, int t, hyd_sim_opts *o)
+{
+    const char *what = "hyd.sweep: solver";
+    double v;
+    int ty;
+    check_keys(L, t, what, solver_keys);
+    lua_getfield(L, t, "method");
+    if (!lua_isnil(L, -1)) {
+        const char *m = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+        if (strcmp(m, "bdf") == 0) o->method = HYD_METHOD_BDF;
+        else if (strcmp(m, "adams") == 0) o->method = HYD_METHOD_ADAMS;
+        else if (strcmp(m, "rk4") == 0) o->method = HYD_METHOD_RK4;
+        else luaL_error(L, "%s: method must be \"bdf\", \"adams\" or \"rk4\", got %s", what,
+                        luaL_tolstring(L, -1, NULL));
+    }
+    lua_pop(L, 1);
+    if (o->method == HYD_METHOD_RK4) {
+        int i;
+        for (i = 0; cvode_only[i]; i++) {
+            if (lua_getfield(L, t, cvode_only[i]) != LUA_TNIL)
+                luaL_error(L, "%s: %s is not used by method \"rk4\" (a fixed step: set dt)",
+                           what, cvode_only[i]);
+            lua_pop(L, 1);
+        }
+        o->dt = o->t_end < 1e-4 ? o->t_end : 1e-4;
+        opt_num(L, t, what, "dt", 0, &o->dt);
+        if (o->dt > o->t_end)
+            luaL_error(L, "%s: dt must be <= t_end (%f), got %f", what, (lua_Number)o->t_end,
+                       (lua_Number)o->dt);
+        if (o->t_end / o->dt > 1e9)
+            luaL_error(L, "%s: t_end / dt = %f steps is more than 1e9", what,
+                       (lua_Number)(o->t_end / o->dt));
+        if (o->max_steps < (long)(o->t_end / o->dt) + 1000)
+            o->max_steps = (long)(o->t_end / o->dt) + 1000;
+    } else if (lua_getfield(L, t, "dt") != LUA_TNIL) {
+        luaL_error(L, "%s: dt is used only by method \"rk4\" (CVODE chooses its steps)", what);
+    } else {
+        lua_pop(L, 1);
+    }
+    if (opt_num(L, t, what, "rtol", 0, &o->rtol)) hyd_sim_atol_for(o->rtol, o->atol);
+    ty = lua_getfield(L, t, "atol");
+    if (ty == LUA_TNUMBER) {
+        int i;
+        opt_num(L, t, what, "atol", 0, &v);
+        for (i = 0; i < HYD_NSTATE; i++) o->atol[i] = v;
+    } else if (ty == LUA_TTABLE) {
+        int i, at = lua_gettop(L);
+        check_keys(L, at, "hyd.sweep: solver.atol", state_names);
+        for (i = 0; i < HYD_NSTATE; i++)
+            opt_num(L, at, "hyd.sweep: solver.atol", state_names[i], 0, &o->atol[i]);
+    } else if (ty != LUA_TNIL) {
+        luaL_error(L, "%s: atol must be a number or a table of per-state values, got %s",
+                   what, luaL_typename(L, -1));
+    }
+    lua_pop(L, 1);
+    if (opt_num(L, t, what, "max_steps", 0, &v)) o->max_steps = opt_count(L, what, "max_steps", v);
+    if (opt_num(L, t, what, "max_events", 0, &v)) o->max_events = opt_count(L, what, "max_events", v);
+    if (opt_num(L, t, what, "max_order", 0, &v)) {
+        int maxo = o->method == HYD_METHOD_ADAMS ? 12 : 5;
+        if (v != floor(v) || v > maxo)
+            luaL_error(L, "%s: max_order must be an integer in [1, %d], got %f", what, maxo,
+                       (lua_Number)v);
+        o->max_order = (int)v;
+    }
+    opt_num(L, t, what, "h0", 0, &o->h0);
+    opt_num(L, t, what, "hmax", 0, &o->hmax);
+}
+
+static void read_sim_opts(lua_State *L, int t, hyd_sim_opts *o)
+{
+    hyd_sim_defaults(o);
+    opt_num(L, t, "hyd.sweep", "t_end", 0, &o->t_end);
+    o->output_dt = o->t_end / 1000.0;
+    opt_num(L, t, "hyd.sweep", "output_dt", 0, &o->output_dt);
+    if (o->output_dt > o->t_end)
+        luaL_error(L, "hyd.sweep: output_dt must be <= t_end (%f), got %f",
+                   (lua_Number)o->t_end, (lua_Number)o->output_dt);
+    if (o->t_end / o->output_dt > 1e8)
+        luaL_error(L, "hyd.sweep: t_end / output_dt = %f samples is more than 1e8",
+                   (lua_Number)(o->t_end / o->output_dt));
+    if (lua_getfield(L, t, "solver") == LUA_TTABLE) read_solver(L, lua_gettop(L), o);
+    else if (!lua_isnil(L, -1))
+        luaL_error(L, "hyd.sweep: solver must be a table, got %s", luaL_typename(L, -1));
+    lua_pop(L, 1);
+}
+
+/* --- reductions --------------------------------------------------------------- */
+
+static const char *const op_names[] = { "max", "min", "absmax", "ptp", "mean", "rms",
+    "tmax", "tmin", "final", "at", "stat", NULL };
+
+static int find_name(const char *s, const char *const *names, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (names[i] && strcmp(s, names[i]) == 0) return i;
+    return -1;
+}
+
+/* outputs = { { op = "max", col = "xg" [, t0 =, t1 =] }, ... } as sweep.lua
+ * parses them from "max:xg:t0:t1"; checked again here. */
+static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, size_t *n)
+{
+    hyd_reduction *red;
+    size_t k, nred;
+    int ty = lua_getfield(L, t, "outputs");
+    if (ty == LUA_TNIL) { lua_pop(L, 1); *n = 0; return NULL; }
+    if (ty != LUA_TTABLE)
+        luaL_error(L, "hyd.sweep: outputs must be an array of reductions, got %s",
+                   luaL_typename(L, -1));
+    nred = (size_t)luaL_len(L, -1);
+    red = lua_newuserdatauv(L, (nred ? nred : 1) * sizeof *red, 0);  /* collected by GC */
+    lua_insert(L, -2);
+    for (k = 0; k < nred; k++) {
+        hyd_reduction *d = &red[k];
+        const char *op, *col;
+        int has0, has1;
+        memset(d, 0, sizeof *d);
+        if (lua_rawgeti(L, -1, (lua_Integer)k + 1) != LUA_TTABLE)
+            luaL_error(L, "hyd.sweep: outputs[%d] must be a table", (int)k + 1);
+        lua_getfield(L, -1, "op");
+        lua_getfield(L, -2, "col");
+        op = lua_tostring(L, -2);
+        col = lua_tostring(L, -1);
+        if (!op || (d->op = find_name(op, op_names, 11)) < 0)
+            luaL_error(L, "hyd.sweep: outputs[%d]: unknown reduction '%s'", (int)k + 1,
+                       op ? op : "?");
+        if (!col) luaL_error(L, "hyd.sweep: outputs[%d]: col must be a string", (int)k + 1);
+        d->col = d->op == HYD_RED_STAT ? find_name(col, hyd_stat_names, HYD_NSTAT)
+                                       : find_name(col, hyd_col_names, HYD_NCOL);
+        if (d->col < 0)
+            luaL_error(L, "hyd.sweep: outputs[%d]: unknown %s '%s'", (int)k + 1,
+                       d->op == HYD_RED_STAT ? "statistic" : "column", col);
+        lua_pop(L, 2);
+        has0 = lua_getfield(L, -1, "t0") == LUA_TNUMBER;
+        d->t0 = has0 ? (double)lua_tonumber(L, -1) : 0;
+        has1 = lua_getfield(L, -2, "t1") == LUA_TNUMBER;
+        d->t1 = has1 ? (double)lua_tonumber(L, -1) : o->t_end;
+        lua_pop(L, 3);
+        if (d->op == HYD_RED_AT) {
+            if (!has0 || !(d->t0 >= 0 && d->t0 <= o->t_end))
+                luaL_error(L, "hyd.sweep: outputs[%d]: at needs a time in [0, t_end = %f]",
+                           (int)k + 1, (lua_Number)o->t_end);
+        } else if (has0 || has1) {
+            if (!(isfinite(d->t0) && isfinite(d->t1) && d->t0 <= d->t1))
+                luaL_error(L, "hyd.sweep: outputs[%d]: the window must be finite with "
+                           "t0 <= t1", (int)k + 1);
+            d->window = 1;
+        }
+    }
+    lua_pop(L, 1);      /* outputs; the reductions' userdata stays on the stack */
+    *n = nred;
+    return red;
+}
+
+/* --- commands ------------------------------------------------------------------ */
+
+typedef struct {
+    lua_State *L;
+    hyd_signal *sig;
+    int fn;             /* registry ref of a Lua function command */
+    char err[1024];
+} cmd_ctx;
+
+/* Reads only the tree, which is immutable (signal.h): safe from every worker at once. */
+static int eval_signal(void *ctx, double t, double ts, double *v)
+{
+    *v = hyd_signal_eval_seg(((const cmd_ctx *)ctx)->sig, t, ts);
+    return 0;
+}
+
+/* As l_system.c's: a protected call; an error is kept and the run fails. */
+static int eval_function(void *ctx, double t, double ts, double *v)
+{
+    cmd_ctx *c = ctx;
+    lua_State *L = c->L;
+    int ok;
+    (void)ts;
+    lua_pushcfunction(L, run_traceback);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, c->fn);
+    lua_pushnumber(L, t);
+    ok = lua_pcall(L, 1, 1, -3) == LUA_OK;
+    if (ok && lua_type(L, -1) == LUA_TNUMBER && isfinite(lua_tonumber(L, -1))) {
+        *v = (double)lua_tonumber(L, -1);
+        lua_pop(L, 2);
+        return 0;
+    }
+    if (ok)
+        snprintf(c->err, sizeof c->err, "command function returned %s at t = %.9g s, "
+                 "expected a finite number", luaL_typename(L, -1), t);
+    else
+        snprintf(c->err, sizeof c->err, "command function failed at t = %.9g s: %s", t,
+                 lua_tostring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)");
+    lua_pop(L, 2);
+    return -1;
+}
+
+/* --- progress -------------------------------------------------------------------- */
+
+/* Progress covers the whole sweep, which sweep.lua runs in chunks: it passes
+ * the runs done before this chunk, the grand total and the time they took. */
+typedef struct {
+    size_t before, total;
+    double elapsed;
+    int on;
+} progress_ctx;
+
+static void print_progress(void *ctx, size_t done, size_t total, double elapsed)
+{
+    progress_ctx *p = ctx;
+    size_t d = p->before + done, n = p->total > d ? p->total : d;
+    double t = p->elapsed + elapsed, rate = t > 0 ? (double)d / t : 0;
+    double left = rate > 0 ? (double)(n - d) / rate : 0;
+    (void)total;
+    fprintf(stderr, "\rhyd.sweep: %zu/%zu runs, %.1f runs/s, %d:%02d left   ", d, n, rate,
+            (int)(left / 60), (int)fmod(left, 60));
+    if (d >= n) fputc('\n', stderr);
+    fflush(stderr);
+}
+
+/* --- core.sweep ---------------------------------------------------------------- */
+
+/* Protected: read_params raises naming the field; that fails one run only. */
+static int read_one(lua_State *L)
+{
+    hyd_params *p = lua_touserdata(L, 1);
+    if (!lua_istable(L, 2))
+        return luaL_error(L, "hyd.system: parameters must be a table, got %s",
+                          luaL_typename(L, 2));
+    read_params(L, 2, p);
+    return 0;
+}
+
+static void push_job(lua_State *L, const hyd_sweep_job *j, const hyd_reduction *red,
+                     size_t nred)
+{
+    size_t k;
+    lua_createtable(L, (int)nred, 4);
+    if (j->status == 0) {
+        lua_pushliteral(L, "ok");
+        lua_setfield(L, -2, "status");
+        for (k = 0; k < nred; k++) {
+            if (red[k].op == HYD_RED_STAT)   /* counts, as in run.stats */
+                lua_pushinteger(L, (lua_Integer)j->values[k]);
+            else
+                lua_pushnumber(L, j->values[k]);
+            lua_rawseti(L, -2, (lua_Integer)k + 1);
+        }
+        return;
+    }
+    lua_pushliteral(L, "failed");
+    lua_setfield(L, -2, "status");
+    if (j->skip) {
+        /* skip marks a message that is final: parameters C could not use, or the
+         * error of a Lua function command */
+        lua_pushstring(L, j->msg);
+    } else {
+        /* The words of run.message (l_run.c run_finish). */
+        lua_pushfstring(L, "solver failed at t = %f s (CVODE flag %d): %s",
+                        (lua_Number)j->t_fail, j->flag, j->msg);
+        lua_pushnumber(L, j->t_fail);
+        lua_setfield(L, -3, "t_fail");
+    }
+    lua_setfield(L, -2, "message");
+}
+
+/* core.sweep(sets, { command =, t_end =, output_dt =, solver =, outputs =,
+ * workers = N, progress = false | { before =, total =, elapsed = } })
+ * -> results, info. sets is an array of validated parameter tables; results[k]
+ * is { status = "ok", v1, v2, ... } (one value per output) or { status =
+ * "failed", message =, t_fail = }; info is { workers =, elapsed =, note = }.
+ * Raises on bad options (before any run); a run's failure is its result's. */
+static int sweep_run(lua_State *L)
+{
+    hyd_sim_opts o;
+    hyd_sweep s;
+    hyd_sweep_job *jobs;
+    hyd_reduction *red;
+    double *values, *breaks = NULL, w = 0;
+    size_t njobs, nred, k, nb = 0;
+    cmd_ctx c;
+    hyd_input in;
+    sweep_guard *g;
+    progress_ctx pc;
+    const char *note = NULL;
+    int workers = 1;
+
+    luaL_checktype(L, 1, LUA_TTABLE);
+    luaL_checktype(L, 2, LUA_TTABLE);
+    lua_settop(L, 2);
+    check_keys(L, 2, "hyd.sweep", sweep_keys);
+    read_sim_opts(L, 2, &o);
+    red = read_outputs(L, 2, &o, &nred);
+    if (opt_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
+        if (w != floor(w) || w < 1 || w > 1024)
+            luaL_error(L, "hyd.sweep: workers must be an integer in [1, 1024], got %f",
+                       (lua_Number)w);
+        workers = (int)w;
+    }
+    memset(&pc, 0, sizeof pc);
+    if (lua_getfield(L, 2, "progress") == LUA_TTABLE) {
+        double v = 0;
+        int t = lua_gettop(L);
+        pc.on = isatty(fileno(stderr));
+        if (opt_num(L, t, "hyd.sweep: progress", "before", 1, &v)) pc.before = (size_t)v;
+        if (opt_num(L, t, "hyd.sweep: progress", "total", 1, &v)) pc.total = (size_t)v;
+        opt_num(L, t, "hyd.sweep: progress", "elapsed", 1, &pc.elapsed);
+    } else if (lua_toboolean(L, -1)) {
+        pc.on = isatty(fileno(stderr));
+    }
+    lua_pop(L, 1);
+
+    g = lua_newuserdatauv(L, sizeof *g, 0);
+    g->sig = NULL;
+    luaL_setmetatable(L, SWEEP_GUARD_MT);
+    memset(&c, 0, sizeof c);
+    c.L = L;
+    c.fn = LUA_NOREF;
+    lua_getfield(L, 2, "command");
+    if (lua_isfunction(L, -1)) {
+        in.eval = eval_function;
+        workers = 1;
+        note = "the command is a Lua function, which only the calling thread may call: "
+               "the runs went one by one on that thread";
+    } else {
+        if (lua_isnil(L, -1))
+            luaL_error(L, "hyd.sweep: command is required (a signal, number or function)");
+        g->sig = c.sig = signal_take(L, -1, "command");
+        in.eval = eval_signal;
+    }
+    lua_pop(L, 1);
+    in.ctx = &c;
+    if (c.sig) {
+        /* as sys:simulate takes them: the corners up to t_end */
+        size_t n = hyd_signal_breakpoints_until(c.sig, o.t_end, NULL, 0);
+        breaks = lua_newuserdatauv(L, (n ? n : 1) * sizeof *breaks, 0);
+        nb = hyd_signal_breakpoints_until(c.sig, o.t_end, breaks, n);
+    }
+    o.breaks = breaks;
+    o.nbreaks = nb;
+
+    /* Every set is read here, on the calling thread, before any worker starts. */
+    njobs = (size_t)luaL_len(L, 1);
+    jobs = lua_newuserdatauv(L, (njobs ? njobs : 1) * sizeof *jobs, 0);
+    values = lua_newuserdatauv(L, (njobs * nred > 0 ? njobs * nred : 1) * sizeof *values, 0);
+    for (k = 0; k < njobs; k++) {
+        hyd_sweep_job *j = &jobs[k];
+        hyd_params p;
+        char err[256];
+        memset(j, 0, sizeof *j);
+        j->values = values + k * nred;
+        lua_pushcfunction(L, read_one);
+        lua_pushlightuserdata(L, &p);
+        lua_rawgeti(L, 1, (lua_Integer)k + 1);
+        if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
+            const char *m = lua_tostring(L, -1);
+            snprintf(j->msg, sizeof j->msg, "%s", m ? m : "hyd.system: unreadable parameters");
+            lua_pop(L, 1);
+            j->skip = 1;
+        } else if (hyd_model_init(&j->m, &p, err, sizeof err) != 0) {
+            snprintf(j->msg, sizeof j->msg, "hyd.system: %s", err);
+            j->skip = 1;
+        }
+        if (j->skip) j->status = -1;
+    }
+
+    memset(&s, 0, sizeof s);
+    s.cmd = &in;
+    s.opts = &o;
+    s.red = red;
+    s.nred = nred;
+    s.jobs = jobs;
+    s.njobs = njobs;
+    s.workers = workers;
+    s.progress = pc.on ? print_progress : NULL;
+    s.progress_ctx = &pc;
+    s.interval = 0.5;
+    if (c.sig) {
+        hyd_sweep_run(&s);
+    } else {
+        /* A Lua function: one run after another here, each error in its own row. */
+        double t0 = hyd_sweep_clock(), last = t0;
+        size_t done = 0, total = 0;
+        lua_pushvalue(L, 2);
+        lua_getfield(L, -1, "command");
+        c.fn = luaL_ref(L, LUA_REGISTRYINDEX);
+        lua_pop(L, 1);
+        for (k = 0; k < njobs; k++) total += !jobs[k].skip;
+        for (k = 0; k < njobs; k++) {
+            if (jobs[k].skip) continue;
+            c.err[0] = '\0';
+            hyd_sweep_job_run(&s, &jobs[k]);
+            if (c.err[0]) {
+                jobs[k].status = -1;
+                jobs[k].skip = 1;             /* report the message as it stands */
+                snprintf(jobs[k].msg, sizeof jobs[k].msg, "simulate: %.480s", c.err);
+            }
+            done++;
+            if (s.progress && hyd_sweep_clock() - last >= s.interval) {
+                last = hyd_sweep_clock();
+                s.progress(&pc, done, total, last - t0);
+            }
+        }
+        luaL_unref(L, LUA_REGISTRYINDEX, c.fn);
+        s.workers_used = 1;
+        s.elapsed = hyd_sweep_clock() - t0;
+        if (s.progress) s.progress(&pc, total, total, s.elapsed);
+    }
+    hyd_signal_release(g->sig);
+    g->sig = c.sig = NULL;
+
+    lua_createtable(L, (int)njobs, 0);
+    for (k = 0; k < njobs; k++) {
+        push_job(L, &jobs[k], red, nred);
+        lua_rawseti(L, -2, (lua_Integer)k + 1);
+    }
+    lua_createtable(L, 0, 3);
+    lua_pushinteger(L, s.workers_used);
+    lua_setfield(L, -2, "workers");
+    lua_pushnumber(L, s.elapsed);
+    lua_setfield(L, -2, "elapsed");
+    if (note) {
+        lua_pushstring(L, note);
+        lua_setfield(L, -2, "note");
+    }
+    return 2;
+}
+
+/* core.cpu_count(): processors online (at least 1). */
+static int sweep_cpu_count(lua_State *L)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    lua_pushinteger(L, n > 0 ? (lua_Integer)n : 1);
+    return 1;
+}
+
+/* core.clock(): wall-clock seconds on a monotonic clock (os.clock is CPU time,
+ * summed over the threads: useless for rates). */
+static int sweep_clock(lua_State *L)
+{
+    lua_pushnumber(L, hyd_sweep_clock());
+    return 1;
+}
+
+int sweep_open(lua_State *L)
+{
+    int i;
+    luaL_newmetatable(L, SWEEP_GUARD_MT);
+    lua_pushcfunction(L, guard_gc);
+    lua_setfield(L, -2, "__gc");
+    lua_pop(L, 1);
+    lua_pushcfunction(L, sweep_run);
+    lua_setfield(L, -2, "sweep");
+    lua_pushcfunction(L, sweep_cpu_count);
+    lua_setfield(L, -2, "cpu_count");
+    lua_pushcfunction(L, sweep_clock);
+    lua_setfield(L, -2, "clock");
+    lua_createtable(L, HYD_NSTAT, 0);
+    for (i = 0; i < HYD_NSTAT; i++) {
+        lua_pushstring(L, hyd_stat_names[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "stat_names");
+    return 0;
+}

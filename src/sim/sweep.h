@@ -1,0 +1,95 @@
+/* sweep.h: many runs of the solver driver on a pool of POSIX threads, each run
+ * reduced to a few numbers (max, min, final value, ...) and its result freed.
+ * Knows the driver (simulate.h), not Lua; never prints: progress goes to a
+ * callback on the calling thread, failures into each job's status and message.
+ *
+ * Threads share the command (hyd_input) and the options read-only: the input's
+ * eval must be safe to call from several threads at once (a signal tree is; a
+ * Lua function is not: run those with workers = 1, which uses the calling
+ * thread only). Each run creates its own CVODE instance and SUNContext inside
+ * hyd_simulate, so runs share no solver state. Jobs are handed out in index
+ * order, and each result lands in its own job, so the results do not depend on
+ * the number of workers. */
+#ifndef HYD_SWEEP_H
+#define HYD_SWEEP_H
+
+#include <stddef.h>
+#include "simulate.h"
+
+/* What one output column of a sweep reduces a run to. */
+enum hyd_reduce_op {
+    HYD_RED_MAX,      /* largest sample (as run:max) */
+    HYD_RED_MIN,      /* smallest sample (as run:min) */
+    HYD_RED_ABSMAX,   /* largest |sample| */
+    HYD_RED_PTP,      /* max - min (peak to peak) */
+    HYD_RED_MEAN,     /* mean of the samples */
+    HYD_RED_RMS,      /* sqrt(mean of squares) */
+    HYD_RED_TMAX,     /* time of the largest sample (the first, as run:max) */
+    HYD_RED_TMIN,     /* time of the smallest sample */
+    HYD_RED_FINAL,    /* the last sample */
+    HYD_RED_AT,       /* linear interpolation at time t0 (as run:at) */
+    HYD_RED_STAT      /* a solver statistic (col is an enum hyd_stat) */
+};
+
+/* Solver statistics HYD_RED_STAT can report. */
+enum hyd_stat {
+    HYD_STAT_STEPS, HYD_STAT_RHS_EVALS, HYD_STAT_JAC_EVALS, HYD_STAT_ROOT_EVALS,
+    HYD_STAT_ERR_TEST_FAILS, HYD_STAT_CONV_FAILS, HYD_STAT_EVENTS, HYD_STAT_RESTARTS,
+    HYD_STAT_ROWS, HYD_NSTAT
+};
+extern const char *const hyd_stat_names[HYD_NSTAT];
+
+typedef struct hyd_reduction {
+    int op;           /* enum hyd_reduce_op */
+    int col;          /* HYD_COL_*, or enum hyd_stat for HYD_RED_STAT */
+    int window;       /* 1: only samples with t0 <= t <= t1 count */
+    double t0, t1;    /* the window, or (HYD_RED_AT) the time in t0 */
+} hyd_reduction;
+
+/* One run of a sweep: its model in, its reductions and status out. */
+typedef struct hyd_sweep_job {
+    hyd_model m;
+    int skip;         /* 1: not run (the caller already failed it) */
+    int status;       /* 0 finished, -1 failed */
+    int flag;         /* as hyd_result */
+    double t_fail;
+    hyd_stats stats;
+    size_t nrows;
+    double *values;   /* nred values, filled when status == 0 (NaN: no sample) */
+    char msg[512];
+} hyd_sweep_job;
+
+typedef struct hyd_sweep {
+    const hyd_input *cmd;         /* shared by all runs (see above) */
+    const hyd_sim_opts *opts;     /* shared by all runs */
+    const hyd_reduction *red;
+    size_t nred;
+    hyd_sweep_job *jobs;
+    size_t njobs;
+    int workers;                  /* threads; 1 = the calling thread only */
+    /* Called on the calling thread about every interval seconds while runs go on
+     * (and once at the end) with the jobs finished so far; NULL for none. */
+    void (*progress)(void *ctx, size_t done, size_t total, double elapsed);
+    void *progress_ctx;
+    double interval;
+    /* out */
+    int workers_used;             /* threads that actually ran jobs */
+    double elapsed;               /* wall-clock seconds of hyd_sweep_run */
+} hyd_sweep;
+
+/* Reduces a finished run to out[0..nred-1]. A window with no sample gives NaN. */
+void hyd_reduce(const hyd_result *r, const hyd_reduction *red, size_t nred, double *out);
+
+/* Runs every job not skipped, on s->workers threads (fewer when fewer can be
+ * started; the calling thread when none can, or when workers <= 1). Per-run
+ * failures are in the jobs: a sweep as a whole cannot fail. */
+void hyd_sweep_run(hyd_sweep *s);
+
+/* Runs job j alone (on the calling thread), start to freed result: what each
+ * worker does. Touches only j and what s shares read-only. */
+void hyd_sweep_job_run(const hyd_sweep *s, hyd_sweep_job *j);
+
+/* Wall-clock seconds on a monotonic clock (for rates). */
+double hyd_sweep_clock(void);
+
+#endif

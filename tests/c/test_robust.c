@@ -1,0 +1,232 @@
+/* test_robust.c: the C core's own guards, without Lua (issue 7). hyd_model_init
+ * refuses every non-finite field and parameters whose derived constants overflow;
+ * the right-hand side turns an exhausted accumulator into a refused step, never a
+ * NaN sample; the solver drivers report failure with the rows so far and can be
+ * freed on every path (ASan/valgrind in .ci/run watch this binary too).
+ * Parameters: Table I, by hand (as test_model.c). */
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#include "check.h"
+#include "model/model.h"
+#include "sim/signal.h"
+#include "sim/simulate.h"
+
+static hyd_params table1(void)
+{
+    hyd_params p;
+    memset(&p, 0, sizeof p);
+    p.servfl = 40.0; p.servpr = 1000.0; p.dband = 0.02;
+    p.tau = 1.0 / (2.0 * 3.14159265358979323846 * 25.0);
+    p.pn2chg = 1800.0; p.volacc = 5.0; p.gamm = 1.4;
+    p.kqsup = p.kqret = p.kqcap = p.kqrod = 0.0125;
+    p.poilcg = 3000.0; p.pret = 25.0; p.bulk = 100000.0;
+    p.cystk = 17.0; p.cydia = 2.0; p.roddia = 1.375;
+    p.wactr = 50.0; p.wload = 2000.0; p.kfv = 50.0;
+    p.fstk = 75.0; p.fcol = 50.0; p.kqact = 0.0;
+    p.all = 0.5; p.aul = 16.5; p.ix = 0.0; p.end_stop = HYD_STOP_LISTING;
+    p.ll = 5.0; p.ul = 5000.0;
+    p.atm = 14.7; p.accg = 386.4; p.inpgal = 231.0; p.cnvrt = 3.85;
+    return p;
+}
+
+/* Every double of hyd_params and the name its error message must carry. */
+static const struct { size_t off; const char *name; } fields[] = {
+    { offsetof(hyd_params, servfl), "valve.rated_flow" },
+    { offsetof(hyd_params, servpr), "valve.rated_dp" },
+    { offsetof(hyd_params, dband), "valve.deadband" },
+    { offsetof(hyd_params, tau), "valve.tau" },
+    { offsetof(hyd_params, laminar_dp), "valve.laminar_dp" },
+    { offsetof(hyd_params, pn2chg), "accumulator.precharge" },
+    { offsetof(hyd_params, volacc), "accumulator.volume" },
+    { offsetof(hyd_params, gamm), "accumulator.gamma" },
+    { offsetof(hyd_params, kqsup), "piping.k_supply" },
+    { offsetof(hyd_params, kqret), "piping.k_return" },
+    { offsetof(hyd_params, kqcap), "piping.k_cap" },
+    { offsetof(hyd_params, kqrod), "piping.k_rod" },
+    { offsetof(hyd_params, poilcg), "supply.pressure" },
+    { offsetof(hyd_params, pret), "supply.return_pressure" },
+    { offsetof(hyd_params, bulk), "fluid.bulk_modulus" },
+    { offsetof(hyd_params, cystk), "actuator.length" },
+    { offsetof(hyd_params, cydia), "actuator.bore" },
+    { offsetof(hyd_params, roddia), "actuator.rod" },
+    { offsetof(hyd_params, wactr), "actuator.weight_piston" },
+    { offsetof(hyd_params, wload), "actuator.weight_load" },
+    { offsetof(hyd_params, kfv), "actuator.viscous" },
+    { offsetof(hyd_params, fstk), "actuator.stick_force" },
+    { offsetof(hyd_params, fcol), "actuator.coulomb" },
+    { offsetof(hyd_params, kqact), "actuator.leakage" },
+    { offsetof(hyd_params, all), "actuator.stroke_min" },
+    { offsetof(hyd_params, aul), "actuator.stroke_max" },
+    { offsetof(hyd_params, ix), "actuator.x0" },
+    { offsetof(hyd_params, ll), "limits.p_min" },
+    { offsetof(hyd_params, ul), "limits.p_max" },
+    { offsetof(hyd_params, atm), "constants.atm" },
+    { offsetof(hyd_params, accg), "constants.g" },
+    { offsetof(hyd_params, inpgal), "constants.in3_per_gal" },
+    { offsetof(hyd_params, cnvrt), "constants.in3s_per_gpm" },
+};
+
+static void test_nonfinite_fields(void)
+{
+    const double bad[] = { NAN, INFINITY, -INFINITY };
+    size_t i, k;
+    for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+        for (k = 0; k < 3; k++) {
+            hyd_params p = table1();
+            hyd_model m;
+            char err[256] = "";
+            *(double *)((char *)&p + fields[i].off) = bad[k];
+            if (!CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1))
+                fprintf(stderr, "  %s = %g accepted\n", fields[i].name, bad[k]);
+            else if (!CHECK(strstr(err, fields[i].name) != NULL))
+                fprintf(stderr, "  %s: message \"%s\"\n", fields[i].name, err);
+        }
+    }
+}
+
+static void test_out_of_range(void)
+{
+    hyd_params p;
+    hyd_model m;
+    char err[256];
+    p = table1(); p.bulk = 0;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "fluid.bulk_modulus"));
+    p = table1(); p.accg = 0;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "constants.g"));
+    p = table1(); p.dband = 1.0;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "valve.deadband"));
+    p = table1(); p.gamm = 1.0;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "accumulator.gamma"));
+    p = table1(); p.ll = 6000.0;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "p_min"));
+    /* the upper stroke limit at the cylinder's end leaves the rod chamber no volume */
+    p = table1(); p.aul = p.cystk;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "stroke"));
+    /* finite fields whose derived constants overflow */
+    p = table1(); p.volacc = 1e300;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "KACCM"));
+    p = table1(); p.accg = 1e-320;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "moving mass"));
+    p = table1(); p.cydia = 1e200; p.roddia = 1.0;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "area"));
+    p = table1();
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
+}
+
+/* Eq. (18) with no gas left: the derivative is NaN (the solver refuses the step). */
+static void test_exhausted_accumulator(void)
+{
+    hyd_params p = table1();
+    hyd_model m;
+    hyd_mode mode;
+    double s[HYD_NSTATE], dydt[HYD_NSTATE];
+    char err[128];
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
+    hyd_model_initial(&m, 0.0, s, &mode);
+    hyd_model_rhs(&m, &mode, s, 0.0, dydt);
+    CHECK(isfinite(dydt[HYD_DELVOL]));
+    s[HYD_DELVOL] = -m.d.vln20 - 1.0;
+    hyd_model_rhs(&m, &mode, s, 0.0, dydt);
+    CHECK(isnan(dydt[HYD_DELVOL]));
+}
+
+static int eval_sig(void *ctx, double t, double ts, double *v)
+{
+    *v = hyd_signal_eval_seg(ctx, t, ts);
+    return 0;
+}
+
+/* A command that fails after t_bad: the driver stops and says so. */
+static double t_bad;
+static int eval_failing(void *ctx, double t, double ts, double *v)
+{
+    (void)ts;
+    if (t > t_bad) return -1;
+    *v = hyd_signal_eval_seg(ctx, t, ts);
+    return 0;
+}
+
+static int all_finite(const hyd_result *r)
+{
+    size_t i;
+    for (i = 0; i < r->nrows * HYD_NCOL; i++)
+        if (!isfinite(r->data[i])) return 0;
+    return 1;
+}
+
+static void test_failures(int method)
+{
+    hyd_params p = table1();
+    hyd_model m;
+    char err[128];
+    hyd_signal *k = hyd_signal_const(0.3), *a = hyd_signal_step(0.2),
+               *b = hyd_signal_step(0.7), *d = hyd_signal_sub(a, b),
+               *cmd = hyd_signal_mul(k, d);
+    hyd_input in = { eval_sig, NULL };
+    double breaks[2] = { 0.2, 0.7 };
+    hyd_sim_opts o;
+    hyd_result r;
+    in.ctx = cmd;
+    hyd_sim_defaults(&o);
+    o.method = method;
+    o.dt = 1e-4;
+    o.breaks = breaks;
+    o.nbreaks = 2;
+
+    /* Coulomb friction far above the breakaway force (hyd.params refuses it;
+     * hyd.core.system does not): the piston is flung back, oil returns to the
+     * accumulator until no gas is left. It fails there, without a NaN row. */
+    p.fcol = 1e6;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
+    o.max_steps = 20000;          /* Adams creeps towards the end of the gas */
+    hyd_simulate(&m, &in, &o, &r);
+    CHECK(all_finite(&r));
+    CHECK(r.nrows >= 1);
+    hyd_result_free(&r);
+
+    /* a tiny step budget: failed, rows up to t_fail, a message */
+    p = table1();
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
+    o.max_steps = 10;
+    CHECK(hyd_simulate(&m, &in, &o, &r) == -1);
+    CHECK(r.status == -1 && r.flag < 0 && r.t_fail > 0);
+    CHECK(strstr(r.msg, "max_steps") != NULL);
+    CHECK(r.nrows >= 1 && r.data[(r.nrows - 1) * HYD_NCOL + HYD_COL_T] <= r.t_fail + 1e-12);
+    CHECK(all_finite(&r));
+    hyd_result_free(&r);
+    hyd_result_free(&r);                      /* idempotent */
+    CHECK(r.data == NULL && r.nrows == 0);
+
+    /* the command fails mid-run: failed at that time, everything freed */
+    o.max_steps = 1000000;
+    t_bad = 0.3;
+    in.eval = eval_failing;
+    CHECK(hyd_simulate(&m, &in, &o, &r) == -1);
+    /* t_fail is the solver's time when it gave up: the step that tried t > 0.3 */
+    if (!CHECK(r.t_fail > 0.25 && r.t_fail <= 0.31))
+        fprintf(stderr, "  method %d: t_fail %.9g, %s\n", method, r.t_fail, r.msg);
+    CHECK(all_finite(&r));
+    hyd_result_free(&r);
+    t_bad = -1.0;                             /* ... and at once */
+    CHECK(hyd_simulate(&m, &in, &o, &r) == -1);
+    hyd_result_free(&r);
+
+    hyd_signal_release(k);
+    hyd_signal_release(a);
+    hyd_signal_release(b);
+    hyd_signal_release(d);
+    hyd_signal_release(cmd);
+}
+
+int main(void)
+{
+    test_nonfinite_fields();
+    test_out_of_range();
+    test_exhausted_accumulator();
+    test_failures(HYD_METHOD_BDF);
+    test_failures(HYD_METHOD_ADAMS);
+    test_failures(HYD_METHOD_RK4);
+    return check_summary();
+}
