@@ -96,6 +96,7 @@ local function distance(a, b)
   return prev[#b]
 end
 
+-- "; did you mean X?" for the candidate nearest to name, or "" when none is near.
 local function suggest(name, candidates)
   local best, bd = nil, math.huge
   for _, c in ipairs(candidates) do
@@ -105,6 +106,8 @@ local function suggest(name, candidates)
   if best and bd <= math.max(2, #name // 3) then return "; did you mean " .. best .. "?" end
   return ""
 end
+
+M.suggest = suggest
 
 -- Problems travel as an error object that validate() turns into nil, message.
 local Problem = {}

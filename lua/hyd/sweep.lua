@@ -90,30 +90,11 @@ for _, row in ipairs(params.schema) do
   UNIT[path] = row[3]
 end
 
-local function distance(a, b)
-  local prev, cur = {}, {}
-  for j = 0, #b do prev[j] = j end
-  for i = 1, #a do
-    cur[0] = i
-    for j = 1, #b do
-      local cost = a:byte(i) == b:byte(j) and 0 or 1
-      cur[j] = math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
-    end
-    prev, cur = cur, prev
-  end
-  return prev[#b]
-end
-
 local function check_path(path, what)
   if type(path) ~= "string" then bad("%s: parameter path must be a string, got %s", what, type(path)) end
   if UNIT[path] then return path end
-  local best, bd = nil, math.huge
-  for _, p in ipairs(PATHS) do
-    local d = distance(path, p)
-    if d < bd then best, bd = p, d end
-  end
   bad("%s: unknown parameter %s (expected section.key from hyd.params.schema%s)", what, show(path),
-    bd <= math.max(2, #path // 3) and ("; did you mean " .. best .. "?") or "")
+    params.suggest(path, PATHS))
 end
 
 -- Sets p[section][key]; valve.tau and valve.bandwidth_hz replace each other

@@ -6,6 +6,7 @@
 #include <lua.h>
 #include "../sim/signal.h"
 #include "../model/params.h"
+#include "../sim/simulate.h"
 
 #define HYD_SIGNAL_MT "hyd.Signal"
 #define HYD_SYSTEM_MT "hyd.System"
@@ -31,5 +32,23 @@ void read_params(lua_State *L, int t, hyd_params *p);
 
 /* Opens the core module (hyd.core); the host preloads it, lua5.4 loads the .so. */
 int luaopen_hyd_core(lua_State *L);
+
+/* l_command.c: the command (or reference) of a run as a hyd_input's context. */
+typedef struct cmd_ctx {
+    lua_State *L;
+    hyd_signal *sig;       /* the command, when it is a signal */
+    int fn;                /* registry ref of a Lua function command, or LUA_NOREF */
+    const char *what;      /* "command" or "reference", for messages */
+    char err[1024];
+} cmd_ctx;
+int cmd_eval_signal(void *ctx, double t, double ts, double *v);     /* never raises */
+int cmd_eval_function(void *ctx, double t, double ts, double *v);   /* never raises */
+
+/* l_options.c: option tables (all may raise, naming `what` and the field). */
+extern const char *const opts_state_names[HYD_NSTATE + 1];   /* NULL-terminated */
+void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys);
+int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok, double *out);
+int opts_count(lua_State *L, int t, const char *what, const char *key, double *out);
+void opts_read_run(lua_State *L, int t, const char *what, hyd_sim_opts *o);
 
 #endif

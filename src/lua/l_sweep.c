@@ -36,147 +36,6 @@ static int guard_gc(lua_State *L)
 
 static const char *const sweep_keys[] = { "command", "t_end", "output_dt", "solver",
     "outputs", "workers", "progress", NULL };
-static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
-    "max_events", "h0", "hmax", "max_order", "dt", NULL };
-static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
-static const char *const state_names[HYD_NSTATE + 1] = { "yv", "x", "xdot", "pcap", "prod", "delvol", NULL };
-
-static void check_keys(lua_State *L, int t, const char *what, const char *const *keys)
-{
-    lua_pushnil(L);
-    while (lua_next(L, t)) {
-        int i, known = 0;
-        lua_pop(L, 1);
-        if (lua_type(L, -1) == LUA_TSTRING)
-            for (i = 0; keys[i]; i++)
-                if (strcmp(lua_tostring(L, -1), keys[i]) == 0) known = 1;
-        if (!known) {
-            luaL_Buffer b;
-            luaL_buffinit(L, &b);
-            for (i = 0; keys[i]; i++) {
-                if (i) luaL_addstring(&b, ", ");
-                luaL_addstring(&b, keys[i]);
-            }
-            luaL_pushresult(&b);
-            luaL_error(L, "%s: unknown option '%s' (expected one of %s)", what,
-                       luaL_tolstring(L, -2, NULL), lua_tostring(L, -1));
-        }
-    }
-}
-
-static int opt_num(lua_State *L, int t, const char *what, const char *key, int zero_ok,
-                   double *out)
-{
-    int ty = lua_getfield(L, t, key);
-    double v;
-    if (ty == LUA_TNIL) { lua_pop(L, 1); return 0; }
-    if (ty != LUA_TNUMBER)
-        luaL_error(L, "%s: %s must be a number, got %s", what, key, luaL_typename(L, -1));
-    v = (double)lua_tonumber(L, -1);
-    lua_pop(L, 1);
-    if (!isfinite(v) || v < 0 || (v == 0 && !zero_ok))
-        luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
-                   zero_ok ? ">=" : ">", (lua_Number)v);
-    *out = v;
-    return 1;
-}
-
-/* A count option as a long: an integer in [1, 1e15] (a plain (long) cast of 0.5
- * or 1e30 would be 0 or undefined). */
-static long opt_count(lua_State *L, const char *what, const char *key, double v)
-{
-    if (v != floor(v) || v < 1 || v > 1e15)
-        luaL_error(L, "%s: %s must be an integer in [1, 1e15], got %f", what, key, (lua_Number)v);
-    return (long)v;
-}
-
-/* The solver table, with sys:simulate's defaults and rules (read_solver). */
-static void read_solver(lua_State *L, int t, hyd_sim_opts *o)
-{
-    const char *what = "hyd.sweep: solver";
-    double v;
-    int ty;
-    check_keys(L, t, what, solver_keys);
-    lua_getfield(L, t, "method");
-    if (!lua_isnil(L, -1)) {
-        const char *m = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
-        if (strcmp(m, "bdf") == 0) o->method = HYD_METHOD_BDF;
-        else if (strcmp(m, "adams") == 0) o->method = HYD_METHOD_ADAMS;
-        else if (strcmp(m, "rk4") == 0) o->method = HYD_METHOD_RK4;
-        else luaL_error(L, "%s: method must be \"bdf\", \"adams\" or \"rk4\", got %s", what,
-                        luaL_tolstring(L, -1, NULL));
-    }
-    lua_pop(L, 1);
-    if (o->method == HYD_METHOD_RK4) {
-        int i;
-        for (i = 0; cvode_only[i]; i++) {
-            if (lua_getfield(L, t, cvode_only[i]) != LUA_TNIL)
-                luaL_error(L, "%s: %s is not used by method \"rk4\" (a fixed step: set dt)",
-                           what, cvode_only[i]);
-            lua_pop(L, 1);
-        }
-        o->dt = o->t_end < 1e-4 ? o->t_end : 1e-4;
-        opt_num(L, t, what, "dt", 0, &o->dt);
-        if (o->dt > o->t_end)
-            luaL_error(L, "%s: dt must be <= t_end (%f), got %f", what, (lua_Number)o->t_end,
-                       (lua_Number)o->dt);
-        if (o->t_end / o->dt > 1e9)
-            luaL_error(L, "%s: t_end / dt = %f steps is more than 1e9", what,
-                       (lua_Number)(o->t_end / o->dt));
-        if (o->max_steps < (long)(o->t_end / o->dt) + 1000)
-            o->max_steps = (long)(o->t_end / o->dt) + 1000;
-    } else if (lua_getfield(L, t, "dt") != LUA_TNIL) {
-        luaL_error(L, "%s: dt is used only by method \"rk4\" (CVODE chooses its steps)", what);
-    } else {
-        lua_pop(L, 1);
-    }
-    if (opt_num(L, t, what, "rtol", 0, &o->rtol)) hyd_sim_atol_for(o->rtol, o->atol);
-    ty = lua_getfield(L, t, "atol");
-    if (ty == LUA_TNUMBER) {
-        int i;
-        opt_num(L, t, what, "atol", 0, &v);
-        for (i = 0; i < HYD_NSTATE; i++) o->atol[i] = v;
-    } else if (ty == LUA_TTABLE) {
-        int i, at = lua_gettop(L);
-        check_keys(L, at, "hyd.sweep: solver.atol", state_names);
-        for (i = 0; i < HYD_NSTATE; i++)
-            opt_num(L, at, "hyd.sweep: solver.atol", state_names[i], 0, &o->atol[i]);
-    } else if (ty != LUA_TNIL) {
-        luaL_error(L, "%s: atol must be a number or a table of per-state values, got %s",
-                   what, luaL_typename(L, -1));
-    }
-    lua_pop(L, 1);
-    if (opt_num(L, t, what, "max_steps", 0, &v)) o->max_steps = opt_count(L, what, "max_steps", v);
-    if (opt_num(L, t, what, "max_events", 0, &v)) o->max_events = opt_count(L, what, "max_events", v);
-    if (opt_num(L, t, what, "max_order", 0, &v)) {
-        int maxo = o->method == HYD_METHOD_ADAMS ? 12 : 5;
-        if (v != floor(v) || v > maxo)
-            luaL_error(L, "%s: max_order must be an integer in [1, %d], got %f", what, maxo,
-                       (lua_Number)v);
-        o->max_order = (int)v;
-    }
-    opt_num(L, t, what, "h0", 0, &o->h0);
-    opt_num(L, t, what, "hmax", 0, &o->hmax);
-}
-
-static void read_sim_opts(lua_State *L, int t, hyd_sim_opts *o)
-{
-    hyd_sim_defaults(o);
-    opt_num(L, t, "hyd.sweep", "t_end", 0, &o->t_end);
-    o->output_dt = o->t_end / 1000.0;
-    opt_num(L, t, "hyd.sweep", "output_dt", 0, &o->output_dt);
-    if (o->output_dt > o->t_end)
-        luaL_error(L, "hyd.sweep: output_dt must be <= t_end (%f), got %f",
-                   (lua_Number)o->t_end, (lua_Number)o->output_dt);
-    if (o->t_end / o->output_dt > 1e8)
-        luaL_error(L, "hyd.sweep: t_end / output_dt = %f samples is more than 1e8",
-                   (lua_Number)(o->t_end / o->output_dt));
-    if (lua_getfield(L, t, "solver") == LUA_TTABLE) read_solver(L, lua_gettop(L), o);
-    else if (!lua_isnil(L, -1))
-        luaL_error(L, "hyd.sweep: solver must be a table, got %s", luaL_typename(L, -1));
-    lua_pop(L, 1);
-}
-
 /* --- reductions --------------------------------------------------------------- */
 
 static const char *const op_names[] = { "max", "min", "absmax", "ptp", "mean", "rms",
@@ -247,46 +106,6 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, s
 }
 
 /* --- commands ------------------------------------------------------------------ */
-
-typedef struct {
-    lua_State *L;
-    hyd_signal *sig;
-    int fn;             /* registry ref of a Lua function command */
-    char err[1024];
-} cmd_ctx;
-
-/* Reads only the tree, which is immutable (signal.h): safe from every worker at once. */
-static int eval_signal(void *ctx, double t, double ts, double *v)
-{
-    *v = hyd_signal_eval_seg(((const cmd_ctx *)ctx)->sig, t, ts);
-    return 0;
-}
-
-/* As l_system.c's: a protected call; an error is kept and the run fails. */
-static int eval_function(void *ctx, double t, double ts, double *v)
-{
-    cmd_ctx *c = ctx;
-    lua_State *L = c->L;
-    int ok;
-    (void)ts;
-    lua_pushcfunction(L, run_traceback);
-    lua_rawgeti(L, LUA_REGISTRYINDEX, c->fn);
-    lua_pushnumber(L, t);
-    ok = lua_pcall(L, 1, 1, -3) == LUA_OK;
-    if (ok && lua_type(L, -1) == LUA_TNUMBER && isfinite(lua_tonumber(L, -1))) {
-        *v = (double)lua_tonumber(L, -1);
-        lua_pop(L, 2);
-        return 0;
-    }
-    if (ok)
-        snprintf(c->err, sizeof c->err, "command function returned %s at t = %.9g s, "
-                 "expected a finite number", luaL_typename(L, -1), t);
-    else
-        snprintf(c->err, sizeof c->err, "command function failed at t = %.9g s: %s", t,
-                 lua_tostring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)");
-    lua_pop(L, 2);
-    return -1;
-}
 
 /* --- progress -------------------------------------------------------------------- */
 
@@ -381,10 +200,10 @@ static int sweep_run(lua_State *L)
     luaL_checktype(L, 1, LUA_TTABLE);
     luaL_checktype(L, 2, LUA_TTABLE);
     lua_settop(L, 2);
-    check_keys(L, 2, "hyd.sweep", sweep_keys);
-    read_sim_opts(L, 2, &o);
+    opts_check_keys(L, 2, "hyd.sweep", sweep_keys);
+    opts_read_run(L, 2, "hyd.sweep", &o);
     red = read_outputs(L, 2, &o, &nred);
-    if (opt_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
+    if (opts_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
         if (w != floor(w) || w < 1 || w > 1024)
             luaL_error(L, "hyd.sweep: workers must be an integer in [1, 1024], got %f",
                        (lua_Number)w);
@@ -395,9 +214,9 @@ static int sweep_run(lua_State *L)
         double v = 0;
         int t = lua_gettop(L);
         pc.on = isatty(fileno(stderr));
-        if (opt_num(L, t, "hyd.sweep: progress", "before", 1, &v)) pc.before = (size_t)v;
-        if (opt_num(L, t, "hyd.sweep: progress", "total", 1, &v)) pc.total = (size_t)v;
-        opt_num(L, t, "hyd.sweep: progress", "elapsed", 1, &pc.elapsed);
+        if (opts_num(L, t, "hyd.sweep: progress", "before", 1, &v)) pc.before = (size_t)v;
+        if (opts_num(L, t, "hyd.sweep: progress", "total", 1, &v)) pc.total = (size_t)v;
+        opts_num(L, t, "hyd.sweep: progress", "elapsed", 1, &pc.elapsed);
     } else if (lua_toboolean(L, -1)) {
         pc.on = isatty(fileno(stderr));
     }
@@ -407,11 +226,12 @@ static int sweep_run(lua_State *L)
     g->sig = NULL;
     luaL_setmetatable(L, SWEEP_GUARD_MT);
     memset(&c, 0, sizeof c);
+    c.what = "command";
     c.L = L;
     c.fn = LUA_NOREF;
     lua_getfield(L, 2, "command");
     if (lua_isfunction(L, -1)) {
-        in.eval = eval_function;
+        in.eval = cmd_eval_function;
         workers = 1;
         note = "the command is a Lua function, which only the calling thread may call: "
                "the runs went one by one on that thread";
@@ -419,7 +239,7 @@ static int sweep_run(lua_State *L)
         if (lua_isnil(L, -1))
             luaL_error(L, "hyd.sweep: command is required (a signal, number or function)");
         g->sig = c.sig = signal_take(L, -1, "command");
-        in.eval = eval_signal;
+        in.eval = cmd_eval_signal;
     }
     lua_pop(L, 1);
     in.ctx = &c;

@@ -153,175 +153,8 @@ static int system_new(lua_State *L)
 
 /* --- simulate ---------------------------------------------------------- */
 
-typedef struct {
-    lua_State *L;
-    hyd_signal *sig;       /* the command (or reference), when it is a signal */
-    int fn;                /* registry ref of a Lua function command */
-    const char *what;      /* "command" or "reference" */
-    char err[1024];
-} cmd_ctx;
-
-static int eval_signal(void *ctx, double t, double ts, double *v)
-{
-    *v = hyd_signal_eval_seg(((cmd_ctx *)ctx)->sig, t, ts);
-    return 0;
-}
-
-/* A Lua function command, called through a protected call: an error is kept and
- * reported after the solver has returned, never thrown through CVODE. */
-static int eval_function(void *ctx, double t, double ts, double *v)
-{
-    cmd_ctx *c = ctx;
-    lua_State *L = c->L;
-    int ok;
-    (void)ts;
-    lua_pushcfunction(L, run_traceback);
-    lua_rawgeti(L, LUA_REGISTRYINDEX, c->fn);
-    lua_pushnumber(L, t);
-    ok = lua_pcall(L, 1, 1, -3) == LUA_OK;
-    if (ok && lua_type(L, -1) == LUA_TNUMBER && isfinite(lua_tonumber(L, -1))) {
-        *v = (double)lua_tonumber(L, -1);
-        lua_pop(L, 2);
-        return 0;
-    }
-    if (ok)
-        snprintf(c->err, sizeof c->err, "%s function returned %s at t = %.9g s, "
-                 "expected a finite number", c->what, luaL_typename(L, -1), t);
-    else
-        snprintf(c->err, sizeof c->err, "%s function failed at t = %.9g s: %s", c->what, t,
-                 lua_tostring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)");
-    lua_pop(L, 2);
-    return -1;
-}
-
 static const char *const sim_keys[] = { "command", "reference", "controller", "t_end",
     "output_dt", "solver", NULL };
-static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
-    "max_events", "h0", "hmax", "max_order", "dt", NULL };
-/* CVODE's options, which the fixed-step RK4 has no use for. */
-static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
-/* NULL-terminated, as check_keys walks it. */
-static const char *const state_names[HYD_NSTATE + 1] = { "yv", "x", "xdot", "pcap", "prod",
-    "delvol", NULL };
-
-/* Raises on a key of table t not in keys (LuaFileSystem's checkfieldnames). */
-static void check_keys(lua_State *L, int t, const char *what, const char *const *keys)
-{
-    lua_pushnil(L);
-    while (lua_next(L, t)) {
-        int i, known = 0;
-        lua_pop(L, 1);
-        if (lua_type(L, -1) == LUA_TSTRING)
-            for (i = 0; keys[i]; i++)
-                if (strcmp(lua_tostring(L, -1), keys[i]) == 0) known = 1;
-        if (!known) {
-            luaL_Buffer b;
-            luaL_buffinit(L, &b);
-            for (i = 0; keys[i]; i++) {
-                if (i) luaL_addstring(&b, ", ");
-                luaL_addstring(&b, keys[i]);
-            }
-            luaL_pushresult(&b);
-            luaL_error(L, "%s: unknown option '%s' (expected one of %s)", what,
-                       luaL_tolstring(L, -2, NULL), lua_tostring(L, -1));
-        }
-    }
-}
-
-/* An optional number field of table t: positive (or >= 0 when zero_ok). */
-static int opt_num(lua_State *L, int t, const char *what, const char *key, int zero_ok,
-                   double *out)
-{
-    int ty = lua_getfield(L, t, key);
-    double v;
-    if (ty == LUA_TNIL) { lua_pop(L, 1); return 0; }
-    if (ty != LUA_TNUMBER)
-        luaL_error(L, "%s: %s must be a number, got %s", what, key, luaL_typename(L, -1));
-    v = (double)lua_tonumber(L, -1);
-    lua_pop(L, 1);
-    if (!isfinite(v) || v < 0 || (v == 0 && !zero_ok))
-        luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
-                   zero_ok ? ">=" : ">", (lua_Number)v);
-    *out = v;
-    return 1;
-}
-
-/* An optional count: an integer in [1, 2^53], so the cast to long is exact. */
-static int opt_count(lua_State *L, int t, const char *what, const char *key, double *out)
-{
-    if (!opt_num(L, t, what, key, 0, out)) return 0;
-    if (*out != floor(*out) || *out > 9007199254740992.0)
-        luaL_error(L, "%s: %s must be an integer in [1, 2^53], got %f", what, key, (lua_Number)*out);
-    return 1;
-}
-
-static void read_solver(lua_State *L, int t, hyd_sim_opts *o)
-{
-    const char *what = "simulate: solver";
-    double v;
-    int ty;
-    check_keys(L, t, what, solver_keys);
-    lua_getfield(L, t, "method");
-    if (!lua_isnil(L, -1)) {
-        const char *m = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
-        if (strcmp(m, "bdf") == 0) o->method = HYD_METHOD_BDF;
-        else if (strcmp(m, "adams") == 0) o->method = HYD_METHOD_ADAMS;
-        else if (strcmp(m, "rk4") == 0) o->method = HYD_METHOD_RK4;
-        else luaL_error(L, "%s: method must be \"bdf\", \"adams\" or \"rk4\", got %s", what,
-                        luaL_tolstring(L, -1, NULL));
-    }
-    lua_pop(L, 1);
-    if (o->method == HYD_METHOD_RK4) {
-        int i;
-        for (i = 0; cvode_only[i]; i++) {
-            if (lua_getfield(L, t, cvode_only[i]) != LUA_TNIL)
-                luaL_error(L, "%s: %s is not used by method \"rk4\" (a fixed step: set dt)",
-                           what, cvode_only[i]);
-            lua_pop(L, 1);
-        }
-        o->dt = o->t_end < 1e-4 ? o->t_end : 1e-4;     /* ACSL-like default */
-        opt_num(L, t, what, "dt", 0, &o->dt);
-        if (o->dt > o->t_end)
-            luaL_error(L, "%s: dt must be <= t_end (%f), got %f", what, (lua_Number)o->t_end,
-                       (lua_Number)o->dt);
-        if (o->t_end / o->dt > 1e9)
-            luaL_error(L, "%s: t_end / dt = %f steps is more than 1e9", what,
-                       (lua_Number)(o->t_end / o->dt));
-        /* the default budget covers the grid (the user's max_steps, read below, wins) */
-        if (o->max_steps < (long)(o->t_end / o->dt) + 1000)
-            o->max_steps = (long)(o->t_end / o->dt) + 1000;
-    } else if (lua_getfield(L, t, "dt") != LUA_TNIL) {
-        luaL_error(L, "%s: dt is used only by method \"rk4\" (CVODE chooses its steps)", what);
-    } else {
-        lua_pop(L, 1);
-    }
-    if (opt_num(L, t, what, "rtol", 0, &o->rtol)) hyd_sim_atol_for(o->rtol, o->atol);
-    ty = lua_getfield(L, t, "atol");
-    if (ty == LUA_TNUMBER) {
-        int i;
-        opt_num(L, t, what, "atol", 0, &v);
-        for (i = 0; i < HYD_NSTATE; i++) o->atol[i] = v;
-    } else if (ty == LUA_TTABLE) {
-        int i, at = lua_gettop(L);
-        check_keys(L, at, "simulate: solver.atol", state_names);
-        for (i = 0; i < HYD_NSTATE; i++) opt_num(L, at, "simulate: solver.atol", state_names[i], 0, &o->atol[i]);
-    } else if (ty != LUA_TNIL) {
-        luaL_error(L, "%s: atol must be a number or a table of per-state values, got %s",
-                   what, luaL_typename(L, -1));
-    }
-    lua_pop(L, 1);
-    if (opt_count(L, t, what, "max_steps", &v)) o->max_steps = (long)v;
-    if (opt_count(L, t, what, "max_events", &v)) o->max_events = (long)v;
-    if (opt_num(L, t, what, "max_order", 0, &v)) {
-        int maxo = o->method == HYD_METHOD_ADAMS ? 12 : 5;
-        if (v != floor(v) || v > maxo)
-            luaL_error(L, "%s: max_order must be an integer in [1, %d], got %f", what, maxo, (lua_Number)v);
-        o->max_order = (int)v;
-    }
-    opt_num(L, t, what, "h0", 0, &o->h0);
-    opt_num(L, t, what, "hmax", 0, &o->hmax);
-}
-
 /* --- controllers ------------------------------------------------------------
  * hyd.controller.pid{...} is a hyd.PID userdata: a checked, immutable hyd_pid_cfg.
  * A Lua controller is a plain table { rate_hz, init, update }, checked by
@@ -371,7 +204,7 @@ static int pid_new(lua_State *L)
     char err[256];
     int ty;
     luaL_checktype(L, 1, LUA_TTABLE);
-    check_keys(L, 1, what, pid_keys);
+    opts_check_keys(L, 1, what, pid_keys);
     hyd_pid_defaults(&c);
     if (!opt_finite(L, 1, what, "kp", &c.kp))
         luaL_error(L, "%s: kp is required (proportional gain: valve opening per unit of "
@@ -608,9 +441,9 @@ static void ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl)
         luaL_error(L, "%s must be a hyd.controller.pid{...} or a table { rate_hz = , init = "
                    "function(state), update = function(t, meas, state) }, got %s", what,
                    luaL_typename(L, idx));
-    check_keys(L, idx, what, luactl_keys);
+    opts_check_keys(L, idx, what, luactl_keys);
     ctl->rate_hz = 1000.0;
-    opt_num(L, idx, what, "rate_hz", 0, &ctl->rate_hz);
+    opts_num(L, idx, what, "rate_hz", 0, &ctl->rate_hz);
     if (lua_getfield(L, idx, "update") != LUA_TFUNCTION)
         luaL_error(L, "%s: update must be a function(t, meas, state) returning the valve "
                    "command, got %s", what, luaL_typename(L, -1));
@@ -663,21 +496,8 @@ static int system_simulate(lua_State *L)
     int ok, closed, src, ictl;
 
     luaL_checktype(L, 2, LUA_TTABLE);
-    check_keys(L, 2, "simulate", sim_keys);
-    hyd_sim_defaults(&o);
-    opt_num(L, 2, "simulate", "t_end", 0, &o.t_end);
-    o.output_dt = o.t_end / 1000.0;
-    opt_num(L, 2, "simulate", "output_dt", 0, &o.output_dt);
-    if (o.output_dt > o.t_end)
-        luaL_error(L, "simulate: output_dt must be <= t_end (%f), got %f",
-                   (lua_Number)o.t_end, (lua_Number)o.output_dt);
-    if (o.t_end / o.output_dt > 1e8)
-        luaL_error(L, "simulate: t_end / output_dt = %f samples is more than 1e8",
-                   (lua_Number)(o.t_end / o.output_dt));
-    if (lua_getfield(L, 2, "solver") == LUA_TTABLE) read_solver(L, lua_gettop(L), &o);
-    else if (!lua_isnil(L, -1))
-        luaL_error(L, "simulate: solver must be a table, got %s", luaL_typename(L, -1));
-    lua_pop(L, 1);
+    opts_check_keys(L, 2, "simulate", sim_keys);
+    opts_read_run(L, 2, "simulate", &o);
 
     /* Open loop: command. Closed loop: reference and controller, not command. */
     lua_getfield(L, 2, "controller");
@@ -719,10 +539,10 @@ static int system_simulate(lua_State *L)
     c.fn = LUA_NOREF;
     c.what = closed ? "reference" : "command";
     if (lua_isfunction(L, src)) {
-        in.eval = eval_function;
+        in.eval = cmd_eval_function;
     } else {
         c.sig = signal_take(L, src, c.what);
-        in.eval = eval_signal;
+        in.eval = cmd_eval_signal;
     }
     in.ctx = &c;
 
@@ -792,7 +612,7 @@ static void trim_args(lua_State *L, int t, const char *what, system_box *b, doub
     double x, dir = 1;
     char err[512];
     luaL_checktype(L, t, LUA_TTABLE);
-    check_keys(L, t, what, keys);
+    opts_check_keys(L, t, what, keys);
     if (lua_getfield(L, t, "x") != LUA_TNUMBER)
         luaL_error(L, "%s: x (the operating position, in) must be a number, got %s", what,
                    luaL_typename(L, -1));
@@ -820,7 +640,7 @@ static void push_state(lua_State *L, const double *s, double u)
     lua_createtable(L, 0, HYD_NSTATE + 1);
     for (i = 0; i < HYD_NSTATE; i++) {
         lua_pushnumber(L, s[i]);
-        lua_setfield(L, -2, state_names[i]);
+        lua_setfield(L, -2, opts_state_names[i]);
     }
     lua_pushnumber(L, u);
     lua_setfield(L, -2, "ycmd");
@@ -868,7 +688,7 @@ static int system_jacobian(lua_State *L)
     lua_setfield(L, -2, "B");
     lua_createtable(L, HYD_NSTATE, 0);
     for (i = 0; i < HYD_NSTATE; i++) {
-        lua_pushstring(L, state_names[i]);
+        lua_pushstring(L, opts_state_names[i]);
         lua_rawseti(L, -2, i + 1);
     }
     lua_setfield(L, -2, "states");

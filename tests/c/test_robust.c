@@ -12,24 +12,8 @@
 #include "model/model.h"
 #include "sim/signal.h"
 #include "sim/simulate.h"
+#include "fixtures.h"
 
-static hyd_params table1(void)
-{
-    hyd_params p;
-    memset(&p, 0, sizeof p);
-    p.servfl = 40.0; p.servpr = 1000.0; p.dband = 0.02;
-    p.tau = 1.0 / (2.0 * 3.14159265358979323846 * 25.0);
-    p.pn2chg = 1800.0; p.volacc = 5.0; p.gamm = 1.4;
-    p.kqsup = p.kqret = p.kqcap = p.kqrod = 0.0125;
-    p.poilcg = 3000.0; p.pret = 25.0; p.bulk = 100000.0;
-    p.cystk = 17.0; p.cydia = 2.0; p.roddia = 1.375;
-    p.wactr = 50.0; p.wload = 2000.0; p.kfv = 50.0;
-    p.fstk = 75.0; p.fcol = 50.0; p.kqact = 0.0;
-    p.all = 0.5; p.aul = 16.5; p.ix = 0.0; p.end_stop = HYD_STOP_LISTING;
-    p.ll = 5.0; p.ul = 5000.0;
-    p.atm = 14.7; p.accg = 386.4; p.inpgal = 231.0; p.cnvrt = 3.85;
-    return p;
-}
 
 /* Every double of hyd_params and the name its error message must carry. */
 static const struct { size_t off; const char *name; } fields[] = {
@@ -130,12 +114,6 @@ static void test_exhausted_accumulator(void)
     s[HYD_DELVOL] = -m.d.vln20 - 1.0;
     hyd_model_rhs(&m, &mode, s, 0.0, dydt);
     CHECK(isnan(dydt[HYD_DELVOL]));
-}
-
-static int eval_sig(void *ctx, double t, double ts, double *v)
-{
-    *v = hyd_signal_eval_seg(ctx, t, ts);
-    return 0;
 }
 
 /* A command that fails after t_bad: the driver stops and says so. */

@@ -1,0 +1,159 @@
+/* l_options.c: the run options that sys:simulate and hyd.sweep share (t_end,
+ * output_dt, the solver table), read and checked in one place, and the checks
+ * every option table uses (unknown keys, positive numbers, counts). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include "binding.h"
+
+static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
+    "max_events", "h0", "hmax", "max_order", "dt", NULL };
+/* CVODE's options, which the fixed-step RK4 has no use for. */
+static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
+/* NULL-terminated, as check_keys walks it. */
+const char *const opts_state_names[HYD_NSTATE + 1] = { "yv", "x", "xdot", "pcap", "prod",
+    "delvol", NULL };
+
+/* Raises on a key of table t not in keys (LuaFileSystem's checkfieldnames). */
+void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys)
+{
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        int i, known = 0;
+        lua_pop(L, 1);
+        if (lua_type(L, -1) == LUA_TSTRING)
+            for (i = 0; keys[i]; i++)
+                if (strcmp(lua_tostring(L, -1), keys[i]) == 0) known = 1;
+        if (!known) {
+            luaL_Buffer b;
+            luaL_buffinit(L, &b);
+            for (i = 0; keys[i]; i++) {
+                if (i) luaL_addstring(&b, ", ");
+                luaL_addstring(&b, keys[i]);
+            }
+            luaL_pushresult(&b);
+            luaL_error(L, "%s: unknown option '%s' (expected one of %s)", what,
+                       luaL_tolstring(L, -2, NULL), lua_tostring(L, -1));
+        }
+    }
+}
+
+/* An optional number field of table t: positive (or >= 0 when zero_ok). */
+int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok,
+                   double *out)
+{
+    int ty = lua_getfield(L, t, key);
+    double v;
+    if (ty == LUA_TNIL) { lua_pop(L, 1); return 0; }
+    if (ty != LUA_TNUMBER)
+        luaL_error(L, "%s: %s must be a number, got %s", what, key, luaL_typename(L, -1));
+    v = (double)lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    if (!isfinite(v) || v < 0 || (v == 0 && !zero_ok))
+        luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
+                   zero_ok ? ">=" : ">", (lua_Number)v);
+    *out = v;
+    return 1;
+}
+
+/* An optional count: an integer in [1, 2^53], so the cast to long is exact. */
+int opts_count(lua_State *L, int t, const char *what, const char *key, double *out)
+{
+    if (!opts_num(L, t, what, key, 0, out)) return 0;
+    if (*out != floor(*out) || *out > 9007199254740992.0)
+        luaL_error(L, "%s: %s must be an integer in [1, 2^53], got %f", what, key, (lua_Number)*out);
+    return 1;
+}
+
+static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts *o)
+{
+    char what[64], atol_what[80];
+    double v;
+    int ty;
+    snprintf(what, sizeof what, "%s: solver", run_what);
+    snprintf(atol_what, sizeof atol_what, "%s: solver.atol", run_what);
+    opts_check_keys(L, t, what, solver_keys);
+    lua_getfield(L, t, "method");
+    if (!lua_isnil(L, -1)) {
+        const char *m = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+        if (strcmp(m, "bdf") == 0) o->method = HYD_METHOD_BDF;
+        else if (strcmp(m, "adams") == 0) o->method = HYD_METHOD_ADAMS;
+        else if (strcmp(m, "rk4") == 0) o->method = HYD_METHOD_RK4;
+        else luaL_error(L, "%s: method must be \"bdf\", \"adams\" or \"rk4\", got %s", what,
+                        luaL_tolstring(L, -1, NULL));
+    }
+    lua_pop(L, 1);
+    if (o->method == HYD_METHOD_RK4) {
+        int i;
+        for (i = 0; cvode_only[i]; i++) {
+            if (lua_getfield(L, t, cvode_only[i]) != LUA_TNIL)
+                luaL_error(L, "%s: %s is not used by method \"rk4\" (a fixed step: set dt)",
+                           what, cvode_only[i]);
+            lua_pop(L, 1);
+        }
+        o->dt = o->t_end < 1e-4 ? o->t_end : 1e-4;     /* ACSL-like default */
+        opts_num(L, t, what, "dt", 0, &o->dt);
+        if (o->dt > o->t_end)
+            luaL_error(L, "%s: dt must be <= t_end (%f), got %f", what, (lua_Number)o->t_end,
+                       (lua_Number)o->dt);
+        if (o->t_end / o->dt > 1e9)
+            luaL_error(L, "%s: t_end / dt = %f steps is more than 1e9", what,
+                       (lua_Number)(o->t_end / o->dt));
+        /* the default budget covers the grid (the user's max_steps, read below, wins) */
+        if (o->max_steps < (long)(o->t_end / o->dt) + 1000)
+            o->max_steps = (long)(o->t_end / o->dt) + 1000;
+    } else if (lua_getfield(L, t, "dt") != LUA_TNIL) {
+        luaL_error(L, "%s: dt is used only by method \"rk4\" (CVODE chooses its steps)", what);
+    } else {
+        lua_pop(L, 1);
+    }
+    if (opts_num(L, t, what, "rtol", 0, &o->rtol)) hyd_sim_atol_for(o->rtol, o->atol);
+    ty = lua_getfield(L, t, "atol");
+    if (ty == LUA_TNUMBER) {
+        int i;
+        opts_num(L, t, what, "atol", 0, &v);
+        for (i = 0; i < HYD_NSTATE; i++) o->atol[i] = v;
+    } else if (ty == LUA_TTABLE) {
+        int i, at = lua_gettop(L);
+        opts_check_keys(L, at, atol_what, opts_state_names);
+        for (i = 0; i < HYD_NSTATE; i++) opts_num(L, at, atol_what, opts_state_names[i], 0, &o->atol[i]);
+    } else if (ty != LUA_TNIL) {
+        luaL_error(L, "%s: atol must be a number or a table of per-state values, got %s",
+                   what, luaL_typename(L, -1));
+    }
+    lua_pop(L, 1);
+    if (opts_count(L, t, what, "max_steps", &v)) o->max_steps = (long)v;
+    if (opts_count(L, t, what, "max_events", &v)) o->max_events = (long)v;
+    if (opts_num(L, t, what, "max_order", 0, &v)) {
+        int maxo = o->method == HYD_METHOD_ADAMS ? 12 : 5;
+        if (v != floor(v) || v > maxo)
+            luaL_error(L, "%s: max_order must be an integer in [1, %d], got %f", what, maxo, (lua_Number)v);
+        o->max_order = (int)v;
+    }
+    opts_num(L, t, what, "h0", 0, &o->h0);
+    opts_num(L, t, what, "hmax", 0, &o->hmax);
+}
+
+/* t_end (default 1 s), output_dt (default t_end / 1000) and the solver table of an
+ * options table, with what ("simulate", "hyd.sweep") naming the caller in errors. */
+void opts_read_run(lua_State *L, int t, const char *what, hyd_sim_opts *o)
+{
+    hyd_sim_defaults(o);
+    opts_num(L, t, what, "t_end", 0, &o->t_end);
+    o->output_dt = o->t_end / 1000.0;
+    opts_num(L, t, what, "output_dt", 0, &o->output_dt);
+    if (o->output_dt > o->t_end)
+        luaL_error(L, "%s: output_dt must be <= t_end (%f), got %f", what,
+                   (lua_Number)o->t_end, (lua_Number)o->output_dt);
+    if (o->t_end / o->output_dt > 1e8)
+        luaL_error(L, "%s: t_end / output_dt = %f samples is more than 1e8", what,
+                   (lua_Number)(o->t_end / o->output_dt));
+    if (lua_getfield(L, t, "solver") == LUA_TTABLE) read_solver(L, lua_gettop(L), what, o);
+    else if (!lua_isnil(L, -1))
+        luaL_error(L, "%s: solver must be a table, got %s", what, luaL_typename(L, -1));
+    lua_pop(L, 1);
+}
