@@ -40,16 +40,10 @@ local tools = require("hyd.tools")
 hyd.merge = tools.merge
 hyd.describe = tools.describe
 require("hyd.run")   -- adds run:summary and run:slice to core.Run
-local sweep = require("hyd.sweep")
-hyd.sweep = sweep                   -- hyd.sweep{...}; hyd.sweep.merge, .read_csv, .args, .shard_path
-hyd.montecarlo = sweep.montecarlo
-hyd.dist = sweep.dist
 
 -- Methods of hyd.System written in Lua.
-local linear = require("hyd.linear")
-hyd.linear = linear
 function core.System.linearize(sys, opts)
-  return linear.linearize(sys, opts, hyd.system)
+  return require("hyd.linear").linearize(sys, opts, hyd.system)
 end
 
 -- run:plot(path [, layout [, opts]]): the run drawn with hyd.plot; the paper's
@@ -58,12 +52,18 @@ function core.Run.plot(run, path, layout, opts)
   return require("hyd.plot").run(run, path, layout or require("hyd.figures").tm101644(), opts)
 end
 
--- Loaded on first use: plotting needs nothing from the core.
+-- Loaded on first use, so a script pays only for what it uses: hyd.plot,
+-- hyd.figures, hyd.scenario, hyd.linear, and hyd.sweep (with hyd.montecarlo and
+-- hyd.dist from the same module).
+local LAZY = { plot = "hyd.plot", figures = "hyd.figures", scenario = "hyd.scenario",
+  linear = "hyd.linear", sweep = "hyd.sweep" }
 setmetatable(hyd, { __index = function(t, k)
-  if k == "plot" or k == "figures" or k == "scenario" then
-    local m = require("hyd." .. k)
+  if LAZY[k] then
+    local m = require(LAZY[k])
     rawset(t, k, m)
     return m
+  elseif k == "montecarlo" or k == "dist" then
+    return t.sweep[k]
   end
 end })
 
