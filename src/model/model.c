@@ -120,17 +120,16 @@ static int inelastic_x(const hyd_model *m, int k)
     return k == HYD_LIM_X && m->p.end_stop == HYD_STOP_INELASTIC;
 }
 
-void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
-                   double ycmd, double *dydt)
+/* dy/dt from an evaluated DERIVATIVE section, with held states frozen. */
+static void rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
+                   const hyd_vars *v, double *dydt)
 {
-    hyd_vars v;
-    hyd_model_eval(m, mode, s, ycmd, &v);
-    dydt[HYD_YV] = mode->hold[HYD_LIM_YV] ? 0.0 : v.ydot;
+    dydt[HYD_YV] = mode->hold[HYD_LIM_YV] ? 0.0 : v->ydot;
     dydt[HYD_X] = (mode->hold[HYD_LIM_X] || mode->stop) ? 0.0 : s[HYD_XDOT];
-    dydt[HYD_XDOT] = v.xddot;           /* 0 when stuck: FCF cancels FTOTL */
-    dydt[HYD_PCAP] = mode->hold[HYD_LIM_PCAP] ? 0.0 : v.pdcap;
-    dydt[HYD_PROD] = mode->hold[HYD_LIM_PROD] ? 0.0 : v.pdrod;
-    dydt[HYD_DELVOL] = v.qsup;          /* eq. (16) */
+    dydt[HYD_XDOT] = v->xddot;           /* 0 when stuck: FCF cancels FTOTL */
+    dydt[HYD_PCAP] = mode->hold[HYD_LIM_PCAP] ? 0.0 : v->pdcap;
+    dydt[HYD_PROD] = mode->hold[HYD_LIM_PROD] ? 0.0 : v->pdrod;
+    dydt[HYD_DELVOL] = v->qsup;          /* eq. (16) */
     /* Eq. (18) needs gas left. QSUP comes from the piston's motion, so oil driven
      * back (motion against the valve) can exceed the gas volume, where PACC would
      * be NaN. No physical state is there: a NaN derivative makes the solver refuse
@@ -138,18 +137,17 @@ void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
     if (!(m->d.vln20 + s[HYD_DELVOL] > 0)) dydt[HYD_DELVOL] = NAN;
 }
 
-void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
-                     double ycmd, double *g)
+/* The switching functions from an evaluated DERIVATIVE section. */
+static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
+                     const hyd_vars *v, double *g)
 {
-    hyd_vars v;
     int k;
-    hyd_model_eval(m, mode, s, ycmd, &v);
 
     /* FIA = RSW(STUCK, ABS(FTOTL) - FSTK, XDOT); against an inelastic stop only a
      * pull away from it breaks the piston free. */
     if (mode->stuck)
-        g[HYD_ROOT_FIA] = mode->stop ? -mode->stop * v.ftotl - m->p.fstk
-                                     : fabs(v.ftotl) - m->p.fstk;
+        g[HYD_ROOT_FIA] = mode->stop ? -mode->stop * v->ftotl - m->p.fstk
+                                     : fabs(v->ftotl) - m->p.fstk;
     else
         g[HYD_ROOT_FIA] = s[HYD_XDOT];
 
@@ -164,8 +162,8 @@ void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
             *gl = x - lo;
             *gh = hi - x;
         } else {           /* held: released when the derivative turns back */
-            *gl = mode->hold[k] < 0 ? lim_deriv(k, s, &v) : 1.0;
-            *gh = mode->hold[k] > 0 ? lim_deriv(k, s, &v) : 1.0;
+            *gl = mode->hold[k] < 0 ? lim_deriv(k, s, v) : 1.0;
+            *gh = mode->hold[k] > 0 ? lim_deriv(k, s, v) : 1.0;
         }
     }
 
@@ -173,11 +171,36 @@ void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
     g[HYD_ROOT_DB_HI] = s[HYD_YV] - m->p.dband;
     /* The square root is not Lipschitz at dp = 0: restart the integrator there. */
     if (mode->region != 0 && m->p.laminar_dp <= 0) {
-        g[HYD_ROOT_EDGE_A] = v.dp_a;
-        g[HYD_ROOT_EDGE_B] = v.dp_b;
+        g[HYD_ROOT_EDGE_A] = v->dp_a;
+        g[HYD_ROOT_EDGE_B] = v->dp_b;
     } else {
         g[HYD_ROOT_EDGE_A] = g[HYD_ROOT_EDGE_B] = 1.0;
     }
+}
+
+void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
+                   double ycmd, double *dydt)
+{
+    hyd_vars v;
+    hyd_model_eval(m, mode, s, ycmd, &v);
+    rhs_of(m, mode, s, &v, dydt);
+}
+
+void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
+                     double ycmd, double *g)
+{
+    hyd_vars v;
+    hyd_model_eval(m, mode, s, ycmd, &v);
+    roots_of(m, mode, s, &v, g);
+}
+
+void hyd_model_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
+                         double ycmd, double *dydt, double *g)
+{
+    hyd_vars v;
+    hyd_model_eval(m, mode, s, ycmd, &v);
+    rhs_of(m, mode, s, &v, dydt);
+    roots_of(m, mode, s, &v, g);
 }
 
 static int classify_region(double yv, double ydot, double dband)
@@ -302,7 +325,7 @@ void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
     double dydt[HYD_NSTATE];
     const double c = m->p.cnvrt;
     hyd_model_eval(m, mode, s, ycmd, &v);
-    hyd_model_rhs(m, mode, s, ycmd, dydt);
+    rhs_of(m, mode, s, &v, dydt);
     row[HYD_COL_T] = t;
     row[HYD_COL_YCMD] = ycmd;
     row[HYD_COL_YV] = s[HYD_YV];

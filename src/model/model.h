@@ -76,6 +76,11 @@ void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
 void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
                      double ycmd, double *g);
 
+/* Both of the above from one evaluation (a fixed-step method needs both at
+ * every step's end). */
+void hyd_model_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
+                         double ycmd, double *dydt, double *g);
+
 /* Updates the discrete state (and resets states such as XDOT, or a limited state
  * to its bound) for the roots found: dir[i] is +1/-1 where root i was crossed
  * upward/downward, 0 elsewhere. Then makes the mode consistent with the state.

@@ -46,6 +46,17 @@ static int roots(rk *k, double t, const double *y, double *g)
     return 0;
 }
 
+/* Derivatives and switching functions from one evaluation of the model. */
+static int rhs_roots(rk *k, double t, const double *y, double *f, double *g)
+{
+    double u;
+    if (hyd_drive_input(&k->d, t, &u)) return -1;
+    hyd_model_rhs_roots(k->d.m, &k->d.mode, y, u, f, g);
+    k->r->stats.rhs_evals++;
+    k->r->stats.root_evals++;
+    return 0;
+}
+
 /* One step's dense output: y0, f0 at t0 and y1, f1 at t0 + h. */
 typedef struct step {
     double t0, h;
@@ -163,7 +174,7 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
         step s;
 
         if (restart) {
-            if (rhs(&k, t, y, f0) || roots(&k, t, y, g0)) goto fail;
+            if (rhs_roots(&k, t, y, f0, g0)) goto fail;
             restart = 0;
         }
         /* The next grid point, skipping one within 1e-6 dt of t. */
@@ -188,7 +199,7 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
             r->t_fail = t1;
             goto fail;
         }
-        if (rhs(&k, t1, y1, f1) || roots(&k, t1, y1, g1)) goto fail;
+        if (rhs_roots(&k, t1, y1, f1, g1)) goto fail;
 
         s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1;
         /* A function at zero where the segment starts (e.g. XDOT = 0 just after
