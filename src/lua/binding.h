@@ -47,6 +47,7 @@ int cmd_eval_function(void *ctx, double t, double ts, double *v);   /* never rai
 /* l_options.c: option tables (all may raise, naming `what` and the field). */
 extern const char *const opts_state_names[HYD_NSTATE + 1];   /* NULL-terminated */
 void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys);
+int opts_finite(lua_State *L, int t, const char *what, const char *key, double *out);
 int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok, double *out);
 int opts_count(lua_State *L, int t, const char *what, const char *key, double *out);
 void opts_read_run(lua_State *L, int t, const char *what, hyd_sim_opts *o);

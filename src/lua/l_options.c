@@ -42,9 +42,9 @@ void opts_check_keys(lua_State *L, int t, const char *what, const char *const *k
     }
 }
 
-/* An optional number field of table t: positive (or >= 0 when zero_ok). */
-int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok,
-                   double *out)
+/* An optional finite number field of table t (any sign): 1 and *out, or 0 when
+ * the field is absent. */
+int opts_finite(lua_State *L, int t, const char *what, const char *key, double *out)
 {
     int ty = lua_getfield(L, t, key);
     double v;
@@ -53,7 +53,22 @@ int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok
         luaL_error(L, "%s: %s must be a number, got %s", what, key, luaL_typename(L, -1));
     v = (double)lua_tonumber(L, -1);
     lua_pop(L, 1);
-    if (!isfinite(v) || v < 0 || (v == 0 && !zero_ok))
+    if (!isfinite(v)) luaL_error(L, "%s: %s must be a finite number, got %f", what, key, (lua_Number)v);
+    *out = v;
+    return 1;
+}
+
+/* An optional number field of table t: positive (or >= 0 when zero_ok). */
+int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok,
+             double *out)
+{
+    double v;
+    if (lua_getfield(L, t, key) == LUA_TNUMBER && !isfinite(lua_tonumber(L, -1)))
+        luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
+                   zero_ok ? ">=" : ">", (lua_Number)lua_tonumber(L, -1));
+    lua_pop(L, 1);
+    if (!opts_finite(L, t, what, key, &v)) return 0;
+    if (v < 0 || (v == 0 && !zero_ok))
         luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
                    zero_ok ? ">=" : ">", (lua_Number)v);
     *out = v;

@@ -165,20 +165,6 @@ static const char *const pid_keys[] = { "kp", "ki", "kd", "rate_hz", "out_min", 
     "anti_windup", "d_filter_hz", NULL };
 static const char *const luactl_keys[] = { "rate_hz", "init", "update", NULL };
 
-/* An optional finite number field of table t (any sign). */
-static int opt_finite(lua_State *L, int t, const char *what, const char *key, double *out)
-{
-    int ty = lua_getfield(L, t, key);
-    double v;
-    if (ty == LUA_TNIL) { lua_pop(L, 1); return 0; }
-    if (ty != LUA_TNUMBER)
-        luaL_error(L, "%s: %s must be a number, got %s", what, key, luaL_typename(L, -1));
-    v = (double)lua_tonumber(L, -1);
-    lua_pop(L, 1);
-    if (!isfinite(v)) luaL_error(L, "%s: %s must be a finite number, got %f", what, key, (lua_Number)v);
-    *out = v;
-    return 1;
-}
 
 /* The hyd.PID userdata: a configuration with nothing to free; closing it only
  * makes later use raise, as for every hyd.* object. */
@@ -206,15 +192,15 @@ static int pid_new(lua_State *L)
     luaL_checktype(L, 1, LUA_TTABLE);
     opts_check_keys(L, 1, what, pid_keys);
     hyd_pid_defaults(&c);
-    if (!opt_finite(L, 1, what, "kp", &c.kp))
+    if (!opts_finite(L, 1, what, "kp", &c.kp))
         luaL_error(L, "%s: kp is required (proportional gain: valve opening per unit of "
                    "position error, 1/in or 1/m)", what);
-    opt_finite(L, 1, what, "ki", &c.ki);
-    opt_finite(L, 1, what, "kd", &c.kd);
-    opt_finite(L, 1, what, "rate_hz", &c.rate_hz);
-    opt_finite(L, 1, what, "out_min", &c.out_min);
-    opt_finite(L, 1, what, "out_max", &c.out_max);
-    if (opt_finite(L, 1, what, "d_filter_hz", &c.d_filter_hz) && !(c.d_filter_hz > 0))
+    opts_finite(L, 1, what, "ki", &c.ki);
+    opts_finite(L, 1, what, "kd", &c.kd);
+    opts_finite(L, 1, what, "rate_hz", &c.rate_hz);
+    opts_finite(L, 1, what, "out_min", &c.out_min);
+    opts_finite(L, 1, what, "out_max", &c.out_max);
+    if (opts_finite(L, 1, what, "d_filter_hz", &c.d_filter_hz) && !(c.d_filter_hz > 0))
         luaL_error(L, "%s: d_filter_hz must be > 0 (omit it for no filter), got %f", what,
                    (lua_Number)c.d_filter_hz);
     ty = lua_getfield(L, 1, "anti_windup");

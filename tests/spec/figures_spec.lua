@@ -13,13 +13,6 @@ local function png_size(p)
   return string.unpack(">I4I4", s, 17)
 end
 
-local function slurp(p)
-  local f = assert(io.open(p, "rb"))
-  local s = f:read("a")
-  f:close()
-  return s
-end
-
 -- gnuplot's SVG wraps each series in <g id="gnuplot_plot_N<panel>">.
 local function svg_groups(svg)
   local n = 0
@@ -50,7 +43,7 @@ describe("hyd.plot(path, layout, runs)", function()
     local path = helpers.tmpdir() .. "/compare.svg"
     local layout = { panels = { { left = { "x" }, right = { "xg" } } } }
     assert.are.equal(path, hyd.plot(path, layout, { a, b }, { labels = { "25 Hz", "50 Hz" } }))
-    assert.are.equal(4, svg_groups(slurp(path)))
+    assert.are.equal(4, svg_groups(helpers.read(path)))
   end)
 end)
 
@@ -59,7 +52,7 @@ describe("lin:plot_bode", function()
     local lin = sys:linearize{ x = 8.5, paper_assumptions = true }
     local path = helpers.tmpdir() .. "/bode.svg"
     assert.are.equal(path, lin:plot_bode(path, { outputs = { "x", "xdot", "pcap" } }))
-    local svg = slurp(path)
+    local svg = helpers.read(path)
     assert.are.equal(6, svg_groups(svg))
     assert.truthy(svg:find("f [Hz]", 1, true))
   end)

@@ -135,6 +135,9 @@ function helpers.run(argv, opts)
   return r
 end
 
+-- helpers.read(path): the whole file (binary-safe); raises when it cannot be read.
+helpers.read = slurp
+
 -- helpers.hydlua({ "-e", "print(1)" } [, opts]): helpers.run with this build's hydlua.
 function helpers.hydlua(args, opts)
   local argv = { helpers.HYDLUA }
