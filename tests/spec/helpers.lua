@@ -135,6 +135,16 @@ function helpers.run(argv, opts)
   return r
 end
 
+-- helpers.rng(seed): a small seeded generator (xorshift64) of numbers in [0, 1), the
+-- same on every run whatever math.random's state.
+function helpers.rng(seed)
+  local x = seed
+  return function()
+    x = x ~ (x << 13); x = x ~ (x >> 7); x = x ~ (x << 17)
+    return (x >> 11) * 2.0 ^ -53
+  end
+end
+
 -- helpers.read(path): the whole file (binary-safe); raises when it cannot be read.
 helpers.read = slurp
 

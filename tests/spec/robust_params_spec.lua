@@ -5,6 +5,7 @@
 -- field of hyd.params.schema (wrong type, NaN, +-inf, out of range, missing), then
 -- unknown keys, cross-field violations and seeded random combinations of several
 -- broken fields. The count is printed (issue 7 asks for >= 200).
+local helpers = require("helpers")
 local hyd = require "hyd"
 
 local schema = hyd.params.schema
@@ -12,13 +13,7 @@ local INF, NAN = math.huge, 0 / 0
 
 -- A small seeded generator (xorshift64), so the combinations are the same on every
 -- run and do not depend on math.random's state.
-local function rng(seed)
-  local x = seed
-  return function()
-    x = x ~ (x << 13); x = x ~ (x >> 7); x = x ~ (x << 17)
-    return (x >> 11) * 2.0 ^ -53
-  end
-end
+local rng = helpers.rng
 
 -- The preset that holds a field: tau only exists in the listing variant.
 local function base_for(section, key)

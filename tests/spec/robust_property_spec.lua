@@ -12,6 +12,7 @@
 -- still refuses is one whose supply cannot hold the load or whose static chamber
 -- pressures leave [p_min, p_max]: it is physically infeasible, is counted, and
 -- is replaced by the next draw. Seeds, counts and outcomes are printed.
+local helpers = require("helpers")
 local hyd = require "hyd"
 local S = hyd.signal
 
@@ -22,13 +23,7 @@ local case1 = 0.3 * (S.step(0.2) - S.step(0.7))
 -- documented failure ("failed"), not a test failure.
 local SOLVER = { max_steps = 20000, max_events = 2000 }
 
-local function rng(seed)
-  local x = seed
-  return function()
-    x = x ~ (x << 13); x = x ~ (x >> 7); x = x ~ (x << 17)
-    return (x >> 11) * 2.0 ^ -53
-  end
-end
+local rng = helpers.rng
 
 -- spread = 2: each factor log-uniform in [0.5, 2].
 local function draw(rand, spread)
