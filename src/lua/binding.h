@@ -15,6 +15,7 @@
 int signal_open(lua_State *L);   /* l_signal.c; may raise (memory) */
 int system_open(lua_State *L);   /* l_system.c; may raise (memory) */
 int run_open(lua_State *L);      /* l_run.c; may raise (memory) */
+int controller_open(lua_State *L);   /* l_controller.c; may raise (memory) */
 int fs_open(lua_State *L);       /* l_fs.c; may raise (memory) */
 int linear_open(lua_State *L);   /* l_linear.c; may raise (memory) */
 int sweep_open(lua_State *L);    /* l_sweep.c; may raise (memory) */

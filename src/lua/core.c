@@ -14,6 +14,7 @@ int luaopen_hyd_core(lua_State *L)
     lua_newtable(L);
     signal_open(L);
     system_open(L);
+    controller_open(L);
     run_open(L);
     fs_open(L);
     linear_open(L);

@@ -1,0 +1,28 @@
+/* l_controller.h: what sys:simulate needs of l_controller.c. */
+#ifndef HYD_L_CONTROLLER_H
+#define HYD_L_CONTROLLER_H
+
+#include <lua.h>
+#include "../sim/controller.h"
+
+/* The controller of one simulate call. Measurements come from the driver in the
+ * core's inch-lbf units and are handed on in the system's (scale). */
+typedef struct {
+    lua_State *L;
+    int is_pid;
+    hyd_pid_cfg pid;             /* the C PID (a copy of the hyd.PID) */
+    int init, update, state;     /* a Lua controller: registry refs */
+    double len, pres, force;     /* core -> the system's units */
+    char err[4096];
+} ctl_ctx;
+
+/* Checks the controller at idx (a hyd.PID or a Lua controller table) and fills ctl
+ * to run it through c. Raises on a bad controller, before anything is acquired. */
+void ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl);
+
+/* A Lua controller's functions and a fresh state table, referenced for one run;
+ * ctl_unref lets them go. Neither raises but for memory. */
+void ctl_ref(lua_State *L, int idx, ctl_ctx *c);
+void ctl_unref(lua_State *L, ctl_ctx *c);
+
+#endif
