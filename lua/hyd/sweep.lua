@@ -535,7 +535,7 @@ end
 
 -- --- running ------------------------------------------------------------------------------------------
 
-local COMMON_KEYS = { "params", "command", "t_end", "output_dt", "solver", "outputs", "workers",
+local COMMON_KEYS = { "params", "command", "reference", "controller", "t_end", "output_dt", "solver", "outputs", "workers",
   "shard", "progress", "chunk" }
 local SWEEP_KEYS = set_of(COMMON_KEYS); SWEEP_KEYS.vary = true; SWEEP_KEYS.zip = true
 local MC_KEYS = set_of(COMMON_KEYS); MC_KEYS.samples = true; MC_KEYS.seed = true; MC_KEYS.draw = true
@@ -563,7 +563,9 @@ local function run_design(o, what, design, meta)
   local base = o.params
   if base == nil then base = require("hyd.presets").tm101644() end
   if type(base) ~= "table" then bad("%s: params must be a parameter table, got %s", what, type(base)) end
-  if o.command == nil then bad("%s: command is required (a signal, number or function)", what) end
+  if o.command == nil and o.controller == nil then
+    bad("%s: command is required (a signal, number or function), or reference and controller", what)
+  end
   local workers = check_int(o.workers, what, "workers", 1) or core.cpu_count()
   local shard = check_shard(o.shard, what)
   local chunk = check_int(o.chunk, what, "chunk", 1) or math.max(256, 64 * workers)
@@ -598,7 +600,7 @@ local function run_design(o, what, design, meta)
   if shard then first, step = shard[1], shard[2] end
   for i = first, design.n, step do ids[#ids + 1] = i end
 
-  local copts = { command = o.command, t_end = o.t_end, output_dt = o.output_dt, solver = o.solver,
+  local copts = { command = o.command, reference = o.reference, controller = o.controller, t_end = o.t_end, output_dt = o.output_dt, solver = o.solver,
                   outputs = reductions, workers = workers }
   local rows, elapsed, used, note = {}, 0.0, 1, nil
   local start = 1

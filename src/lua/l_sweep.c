@@ -13,6 +13,7 @@
 #include <lua.h>
 
 #include "binding.h"
+#include "l_controller.h"
 #include "l_run.h"
 #include "../sim/sweep.h"
 
@@ -34,7 +35,8 @@ static int guard_gc(lua_State *L)
 
 /* --- options: what sys:simulate reads, read the same way (l_system.c) ------- */
 
-static const char *const sweep_keys[] = { "command", "t_end", "output_dt", "solver",
+static const char *const sweep_keys[] = { "command", "reference", "controller", "t_end",
+    "output_dt", "solver",
     "outputs", "workers", "progress", NULL };
 /* --- reductions --------------------------------------------------------------- */
 
@@ -195,7 +197,9 @@ static int sweep_run(lua_State *L)
     sweep_guard *g;
     progress_ctx pc;
     const char *note = NULL;
-    int workers = 1;
+    int workers = 1, ictl;
+    ctl_ctx *cc = NULL;
+    hyd_controller ctl;
 
     luaL_checktype(L, 1, LUA_TTABLE);
     luaL_checktype(L, 2, LUA_TTABLE);
@@ -222,14 +226,41 @@ static int sweep_run(lua_State *L)
     }
     lua_pop(L, 1);
 
+    /* Closed loop, as sys:simulate: reference and controller instead of command. A
+     * hyd.PID runs on the workers (its per-run state is the driver's); a Lua
+     * controller, like a Lua function, only on the calling thread. The sweep works
+     * in the core's inch-lbf units, so measurements are not rescaled. */
+    lua_getfield(L, 2, "controller");
+    ictl = lua_gettop(L);
+    if (!lua_isnil(L, ictl)) {
+        if (lua_getfield(L, 2, "command") != LUA_TNIL)
+            luaL_error(L, "hyd.sweep: give either command (open loop) or reference and "
+                       "controller (closed loop), not both");
+        lua_pop(L, 1);
+        cc = lua_newuserdatauv(L, sizeof *cc, 0);   /* freed by the GC whatever raises */
+        memset(cc, 0, sizeof *cc);
+        cc->L = L;
+        cc->len = cc->pres = cc->force = 1.0;
+        ctl_read(L, ictl, cc, &ctl);
+        o.ctl = &ctl;
+        if (!cc->is_pid) {
+            workers = 1;
+            note = "the controller is written in Lua, which only the calling thread may "
+                   "call: the runs went one by one on that thread";
+        }
+    } else if (lua_getfield(L, 2, "reference") != LUA_TNIL) {
+        luaL_error(L, "hyd.sweep: a reference needs a controller (or give a command)");
+    }
+    lua_pop(L, 1);
+
     g = lua_newuserdatauv(L, sizeof *g, 0);
     g->sig = NULL;
     luaL_setmetatable(L, SWEEP_GUARD_MT);
     memset(&c, 0, sizeof c);
-    c.what = "command";
+    c.what = cc ? "reference" : "command";
     c.L = L;
     c.fn = LUA_NOREF;
-    lua_getfield(L, 2, "command");
+    lua_getfield(L, 2, c.what);
     if (lua_isfunction(L, -1)) {
         in.eval = cmd_eval_function;
         workers = 1;
@@ -237,8 +268,8 @@ static int sweep_run(lua_State *L)
                "the runs went one by one on that thread";
     } else {
         if (lua_isnil(L, -1))
-            luaL_error(L, "hyd.sweep: command is required (a signal, number or function)");
-        g->sig = c.sig = signal_take(L, -1, "command");
+            luaL_error(L, "hyd.sweep: %s is required (a signal, number or function)", c.what);
+        g->sig = c.sig = signal_take(L, -1, c.what);
         in.eval = cmd_eval_signal;
     }
     lua_pop(L, 1);
@@ -288,25 +319,28 @@ static int sweep_run(lua_State *L)
     s.progress = pc.on ? print_progress : NULL;
     s.progress_ctx = &pc;
     s.interval = 0.5;
-    if (c.sig) {
+    if (c.sig && !(cc && !cc->is_pid)) {
         hyd_sweep_run(&s);
     } else {
         /* A Lua function: one run after another here, each error in its own row. */
         double t0 = hyd_sweep_clock(), last = t0;
         size_t done = 0, total = 0;
-        lua_pushvalue(L, 2);
-        lua_getfield(L, -1, "command");
-        c.fn = luaL_ref(L, LUA_REGISTRYINDEX);
-        lua_pop(L, 1);
+        if (!c.sig) {
+            lua_getfield(L, 2, c.what);
+            c.fn = luaL_ref(L, LUA_REGISTRYINDEX);
+        }
         for (k = 0; k < njobs; k++) total += !jobs[k].skip;
         for (k = 0; k < njobs; k++) {
             if (jobs[k].skip) continue;
             c.err[0] = '\0';
+            if (cc) { cc->err[0] = '\0'; ctl_ref(L, ictl, cc); }   /* a fresh state */
             hyd_sweep_job_run(&s, &jobs[k]);
-            if (c.err[0]) {
+            if (cc) ctl_unref(L, cc);
+            if (c.err[0] || (cc && cc->err[0])) {
                 jobs[k].status = -1;
                 jobs[k].skip = 1;             /* report the message as it stands */
-                snprintf(jobs[k].msg, sizeof jobs[k].msg, "simulate: %.480s", c.err);
+                snprintf(jobs[k].msg, sizeof jobs[k].msg, "simulate: %.480s",
+                         c.err[0] ? c.err : cc->err);
             }
             done++;
             if (s.progress && hyd_sweep_clock() - last >= s.interval) {
@@ -314,7 +348,7 @@ static int sweep_run(lua_State *L)
                 s.progress(&pc, done, total, last - t0);
             }
         }
-        luaL_unref(L, LUA_REGISTRYINDEX, c.fn);
+        if (c.fn != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, c.fn);
         s.workers_used = 1;
         s.elapsed = hyd_sweep_clock() - t0;
         if (s.progress) s.progress(&pc, total, total, s.elapsed);
