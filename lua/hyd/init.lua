@@ -45,6 +45,10 @@ require("hyd.run")   -- adds run:summary and run:slice to core.Run
 function core.System.linearize(sys, opts)
   return require("hyd.linear").linearize(sys, opts, hyd.system)
 end
+local c_trim = core.System.trim
+function core.System.trim(sys, opts)
+  return require("hyd.linear").trim(c_trim, sys, opts)
+end
 
 -- run:plot(path [, layout [, opts]]): the run drawn with hyd.plot; the paper's
 -- five-panel layout when none is given. Returns the path, or nil and a message.
