@@ -248,10 +248,12 @@ static int sweep_run(lua_State *L)
             note = "the controller is written in Lua, which only the calling thread may "
                    "call: the runs went one by one on that thread";
         }
-    } else if (lua_getfield(L, 2, "reference") != LUA_TNIL) {
-        luaL_error(L, "hyd.sweep: a reference needs a controller (or give a command)");
+    } else {
+        if (lua_getfield(L, 2, "reference") != LUA_TNIL)
+            luaL_error(L, "hyd.sweep: a reference needs a controller (or give a command)");
+        lua_pop(L, 1);
     }
-    lua_pop(L, 1);
+    /* the controller (ictl) and cc stay on the stack, anchored, until we return */
 
     g = lua_newuserdatauv(L, sizeof *g, 0);
     g->sig = NULL;
