@@ -563,6 +563,16 @@ local function run_design(o, what, design, meta)
   local base = o.params
   if base == nil then base = require("hyd.presets").tm101644() end
   if type(base) ~= "table" then bad("%s: params must be a parameter table, got %s", what, type(base)) end
+  -- Studies run and report in the core's inch-lbf units.
+  if base.units == "si" then
+    bad("%s: params in SI (units = \"si\") are not supported: studies work in inch-lbf; " ..
+      "convert with hyd.units.params_from_si(p) and give the varied values in inch-lbf", what)
+  elseif base.units ~= nil and base.units ~= "in-lbf" then
+    bad("%s: params.units = %s: expected \"in-lbf\" (or no units)", what, show(base.units))
+  elseif base.units == "in-lbf" then
+    base = params.copy(base)
+    base.units = nil
+  end
   if o.command == nil and o.controller == nil then
     bad("%s: command is required (a signal, number or function), or reference and controller", what)
   end

@@ -75,3 +75,12 @@ describe("hyd.sweep in closed loop", function()
     end)
   end)
 end)
+
+describe("hyd.sweep and units", function()
+  it("refuses an SI parameter set with a message that says what to do", function()
+    local ok, err = pcall(sweep, { params = hyd.presets.tm101644{ units = "si" },
+      vary = { ["valve.bandwidth_hz"] = { 25 } }, command = 0.1, outputs = outputs })
+    assert.is_false(ok)
+    assert.truthy(err:find("params_from_si", 1, true))
+  end)
+end)
