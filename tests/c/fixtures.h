@@ -35,4 +35,18 @@ static inline int eval_sig(void *ctx, double t, double ts, double *v)
     return 0;
 }
 
+/* The paper's case 1 command, 0.3*(step(.2) - step(.7)), built as the Lua sugar
+ * builds it; a new reference. */
+static inline hyd_signal *case1(void)
+{
+    hyd_signal *k = hyd_signal_const(0.3), *a = hyd_signal_step(0.2),
+               *b = hyd_signal_step(0.7), *d = hyd_signal_sub(a, b),
+               *r = hyd_signal_mul(k, d);
+    hyd_signal_release(k);
+    hyd_signal_release(a);
+    hyd_signal_release(b);
+    hyd_signal_release(d);
+    return r;
+}
+
 #endif

@@ -13,17 +13,6 @@
 
 
 
-static hyd_signal *case1(void)   /* 0.3*(step(.2) - step(.7)) */
-{
-    hyd_signal *k = hyd_signal_const(0.3), *a = hyd_signal_step(0.2),
-               *b = hyd_signal_step(0.7), *d = hyd_signal_sub(a, b),
-               *r = hyd_signal_mul(k, d);
-    hyd_signal_release(k);
-    hyd_signal_release(a);
-    hyd_signal_release(b);
-    hyd_signal_release(d);
-    return r;
-}
 
 int main(void)
 {

@@ -9,23 +9,14 @@
 
 #include "check.h"
 #include "sim/signal.h"
+#include "fixtures.h"
 
 #define TOL 1e-12
 #define PI 3.14159265358979323846
 
 /* The paper's commands (section 4), built as the Lua sugar builds them:
- * left-associative, numbers as constants. Each returns a new reference. */
-static hyd_signal *case1(void)   /* 0.3*(step(.2) - step(.7)) */
-{
-    hyd_signal *k = hyd_signal_const(0.3), *a = hyd_signal_step(0.2),
-               *b = hyd_signal_step(0.7), *d = hyd_signal_sub(a, b),
-               *r = hyd_signal_mul(k, d);
-    hyd_signal_release(k);
-    hyd_signal_release(a);
-    hyd_signal_release(b);
-    hyd_signal_release(d);
-    return r;
-}
+ * left-associative, numbers as constants. Each returns a new reference; case 1
+ * is fixtures.h's case1(). */
 
 /* k*(ramp(t1) - ramp(t2) - ramp(t3) + ramp(t4)) */
 static hyd_signal *trapezoid(double k, double t1, double t2, double t3, double t4)

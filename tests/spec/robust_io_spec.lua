@@ -14,12 +14,7 @@ local S = hyd.signal
 local run = hyd.system(hyd.presets.tm101644()):simulate {
   command = 0.3 * (S.step(0.2) - S.step(0.7)), t_end = 0.3, output_dt = 1e-2 }
 
-local function slurp(path)
-  local f = assert(io.open(path, "rb"))
-  local s = f:read("a")
-  f:close()
-  return s
-end
+local slurp = helpers.read
 
 local function spit(path, s)
   local f = assert(io.open(path, "wb"))
