@@ -41,7 +41,11 @@ list(FILTER HYD_LUA_SOURCES EXCLUDE REGEX "/hydlua\\.c$")
 
 add_library(hyd_objs OBJECT
   ${HYD_MODEL_SOURCES} ${HYD_SIM_SOURCES} ${HYD_LUA_SOURCES})
-set_target_properties(hyd_objs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Hidden by default: core.so exports luaopen_hyd_core alone (HYD_EXPORT in
+# src/lua/binding.h), so no core name can capture a same-named function of a C
+# module loaded later, and hydlua (-Wl,-E below) re-exports none of them.
+set_target_properties(hyd_objs PROPERTIES POSITION_INDEPENDENT_CODE ON
+  C_VISIBILITY_PRESET hidden)
 target_include_directories(hyd_objs PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Only the binding sees lua.h: a model or sim file including it fails to build.
 set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
@@ -82,7 +86,9 @@ target_compile_definitions(hydlua PRIVATE
   HYD_INSTALL_LUA_REL="${HYD_LUA_INSTALL_DIR}"
   HYD_INSTALL_BIN_REL="${CMAKE_INSTALL_BINDIR}")
 # Export the host's symbols (-Wl,-E) so C modules loaded by hydlua (lfs,
-# system.core used by busted) resolve the Lua API as they do under lua5.4.
+# system.core used by busted) resolve the Lua API as they do under lua5.4, also
+# when liblua is linked statically. The hyd objects are hidden (above), so what
+# is exported is the Lua API and luaopen_hyd_core (tests/symbols.cmake checks).
 set_target_properties(hydlua PROPERTIES
   ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

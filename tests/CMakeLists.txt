@@ -63,6 +63,13 @@ add_test(NAME spec.hydlua
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(spec.hydlua PROPERTIES ENVIRONMENT "${HYD_SPEC_ENV}")
 
+# --- exported symbols: core.so shows luaopen_hyd_core alone (nm; skipped without nm)
+add_test(NAME symbols
+  COMMAND ${CMAKE_COMMAND}
+    -DCORE=$<TARGET_FILE:hyd_core> -DHYDLUA=$<TARGET_FILE:hydlua> -DNM=${CMAKE_NM}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/symbols.cmake)
+set_tests_properties(symbols PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: nm not found")
+
 # --- scenario checks: hydlua scripts/caseN.lua must write out/caseN.csv ---------
 file(GLOB HYD_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/case*.lua)
 foreach(script ${HYD_CASES})

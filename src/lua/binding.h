@@ -31,8 +31,16 @@ hyd_signal *signal_take(lua_State *L, int idx, const char *what);
  * l_sweep.c, which reads every set of a sweep the same way hyd.system does. */
 void read_params(lua_State *L, int t, hyd_params *p);
 
+/* The one symbol core.so exports: everything else is built -fvisibility=hidden
+ * (CMakeLists.txt), as luasystem and LPeg do. */
+#if defined(__GNUC__)
+#define HYD_EXPORT __attribute__((visibility("default")))
+#else
+#define HYD_EXPORT
+#endif
+
 /* Opens the core module (hyd.core); the host preloads it, lua5.4 loads the .so. */
-int luaopen_hyd_core(lua_State *L);
+HYD_EXPORT int luaopen_hyd_core(lua_State *L);
 
 /* l_command.c: the command (or reference) of a run as a hyd_input's context. */
 typedef struct cmd_ctx {

@@ -9,7 +9,7 @@
 #define HYD_VERSION "0.1.0"
 #endif
 
-int luaopen_hyd_core(lua_State *L)
+HYD_EXPORT int luaopen_hyd_core(lua_State *L)
 {
     lua_newtable(L);
     signal_open(L);
