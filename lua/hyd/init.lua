@@ -10,7 +10,11 @@ local hyd = {
   signal = require("hyd.signal"),
   controller = require("hyd.controller"),
   params = params,
+  -- every column a run can have (src/model/columns.c): column_table says which
+  -- appear when ("always", "si", "closed_loop"), their units and meaning
   columns = core.columns,
+  column_table = core.column_table,
+  states = core.states,   -- the continuous states (src/model/states.c)
   units = require("hyd.units"),   -- conversions; hyd.units.<column> is still the column's unit
 }
 

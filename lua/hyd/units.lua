@@ -230,8 +230,24 @@ function M.si_message(msg, p)
   return "units = \"si\" (checked in the core's inch-lbf units" .. extra .. "): " .. msg
 end
 
--- Output columns' inch-lbf units, as hyd.units gave them before.
+-- Output columns' inch-lbf units, as hyd.units gave them before (every column of
+-- hyd.columns; the table of columns, src/model/columns.c, owns them).
 M.columns = core.units
 setmetatable(M, { __index = core.units })
+
+-- --- output columns --------------------------------------------------------------
+
+local COLUMN = {}
+for _, c in ipairs(core.column_table) do COLUMN[c.name] = c end
+
+-- A column's unit in either system ("in-lbf" by default, or "si") and the factor
+-- its stored value is shown with, from the C table.
+function M.column_unit(name, system)
+  local c = COLUMN[name]
+  if not c then error(string.format("hyd.units.column_unit: unknown column %s (see hyd.columns)", tostring(name)), 2) end
+  if system == nil or system == "in-lbf" then return c.unit, 1 end
+  if system ~= "si" then error("hyd.units.column_unit: system must be \"si\" or \"in-lbf\", got " .. tostring(system), 2) end
+  return c.si_unit, c.si_factor
+end
 
 return M

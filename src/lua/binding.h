@@ -19,6 +19,11 @@ int controller_open(lua_State *L);   /* l_controller.c; may raise (memory) */
 int fs_open(lua_State *L);       /* l_fs.c; may raise (memory) */
 int linear_open(lua_State *L);   /* l_linear.c; may raise (memory) */
 int sweep_open(lua_State *L);    /* l_sweep.c; may raise (memory) */
+int columns_open(lua_State *L);  /* l_columns.c; may raise (memory) */
+
+/* l_columns.c: the row of the column table named name that a run of that kind
+ * (si, closed) shows; raises naming what and the column otherwise. */
+int columns_find(lua_State *L, const char *name, int si, int closed, const char *what);
 
 /* A new reference to the signal at idx: a hyd.Signal userdata, or a number taken
  * as a constant signal. Raises "bad argument" naming `what` for any other value;
@@ -54,7 +59,6 @@ int cmd_eval_signal(void *ctx, double t, double ts, double *v);     /* never rai
 int cmd_eval_function(void *ctx, double t, double ts, double *v);   /* never raises */
 
 /* l_options.c: option tables (all may raise, naming `what` and the field). */
-extern const char *const opts_state_names[HYD_NSTATE + 1];   /* NULL-terminated */
 void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys);
 int opts_finite(lua_State *L, int t, const char *what, const char *key, double *out);
 int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok, double *out);

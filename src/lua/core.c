@@ -16,6 +16,7 @@ HYD_EXPORT int luaopen_hyd_core(lua_State *L)
     system_open(L);
     controller_open(L);
     run_open(L);
+    columns_open(L);
     fs_open(L);
     linear_open(L);
     sweep_open(L);

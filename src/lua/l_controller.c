@@ -130,12 +130,12 @@ static int pid_tostring(lua_State *L)
 static void scale_meas(const ctl_ctx *c, const hyd_meas *m, hyd_meas *s)
 {
     s->ref = m->ref;             /* the reference is already in the system's units */
-    s->x = m->x * c->len;
-    s->xdot = m->xdot * c->len;
-    s->pcap = m->pcap * c->pres;
-    s->prod = m->prod * c->pres;
-    s->pacc = m->pacc * c->pres;
-    s->ftotl = m->ftotl * c->force;
+    s->x = m->x * c->scale[HYD_COL_X];
+    s->xdot = m->xdot * c->scale[HYD_COL_XDOT];
+    s->pcap = m->pcap * c->scale[HYD_COL_PCAP];
+    s->prod = m->prod * c->scale[HYD_COL_PROD];
+    s->pacc = m->pacc * c->scale[HYD_COL_PACC];
+    s->ftotl = m->ftotl * c->scale[HYD_COL_FTOTL];
 }
 
 static int ctl_pid_update(const void *ctx, void *state, double t, const hyd_meas *m, double *u)

@@ -3,16 +3,18 @@
 #define HYD_L_CONTROLLER_H
 
 #include <lua.h>
+#include "../model/columns.h"
 #include "../sim/controller.h"
 
-/* The controller of one simulate call. Measurements come from the driver in the
- * core's inch-lbf units and are handed on in the system's (scale). */
+/* The controller of one simulate call or study. Measurements come from the driver
+ * in the core's inch-lbf units and are handed on in the system's: each times the
+ * factor of its column (scale, from hyd_columns_scale), as a run shows it. */
 typedef struct {
     lua_State *L;
     int is_pid;
     hyd_pid_cfg pid;             /* the C PID (a copy of the hyd.PID) */
     int init, update, state;     /* a Lua controller: registry refs */
-    double len, pres, force;     /* core -> the system's units */
+    double scale[HYD_NCOL];      /* core -> the system's units, per stored column */
     char err[4096];
 } ctl_ctx;
 

@@ -14,9 +14,16 @@ static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps"
     "max_events", "h0", "hmax", "max_order", "dt", NULL };
 /* CVODE's options, which the fixed-step RK4 has no use for. */
 static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
-/* NULL-terminated, as check_keys walks it. */
-const char *const opts_state_names[HYD_NSTATE + 1] = { "yv", "x", "xdot", "pcap", "prod",
-    "delvol", NULL };
+/* solver.atol's keys: the state names of the table of states (states.c),
+ * NULL-terminated as opts_check_keys walks them. */
+static const char *const *state_keys(void)
+{
+    static const char *keys[HYD_NSTATE + 1];
+    int i;
+    for (i = 0; i < HYD_NSTATE; i++) keys[i] = hyd_states[i].name;
+    keys[HYD_NSTATE] = NULL;
+    return keys;
+}
 
 /* Raises on a key of table t not in keys (LuaFileSystem's checkfieldnames). */
 void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys)
@@ -134,8 +141,8 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
         for (i = 0; i < HYD_NSTATE; i++) o->atol[i] = v;
     } else if (ty == LUA_TTABLE) {
         int i, at = lua_gettop(L);
-        opts_check_keys(L, at, atol_what, opts_state_names);
-        for (i = 0; i < HYD_NSTATE; i++) opts_num(L, at, atol_what, opts_state_names[i], 0, &o->atol[i]);
+        opts_check_keys(L, at, atol_what, state_keys());
+        for (i = 0; i < HYD_NSTATE; i++) opts_num(L, at, atol_what, hyd_states[i].name, 0, &o->atol[i]);
     } else if (ty != LUA_TNIL) {
         luaL_error(L, "%s: atol must be a number or a table of per-state values, got %s",
                    what, luaL_typename(L, -1));

@@ -44,49 +44,22 @@ static void setint(lua_State *L, const char *k, long v)
     lua_setfield(L, -2, k);
 }
 
-/* SI columns: each model column's unit and factor (core -> SI). The *g flows stay
- * in gal/min, with *_lpm beside them. */
-static const struct si_col { const char *unit; double scale; } si_cols[HYD_NCOL] = {
-    { "s", 1 }, { "-", 1 }, { "-", 1 }, { "-", 1 },
-    { "m", HYD_M_PER_IN }, { "m/s", HYD_M_PER_IN }, { "m/s^2", HYD_M_PER_IN }, { "g", 1 },
-    { "Pa", HYD_PA_PER_PSI }, { "Pa", HYD_PA_PER_PSI }, { "Pa", HYD_PA_PER_PSI },
-    { "m^3/s", HYD_M3_PER_IN3 }, { "m^3/s", HYD_M3_PER_IN3 }, { "m^3/s", HYD_M3_PER_IN3 },
-    { "m^3/s", HYD_M3_PER_IN3 },
-    { "gpm", 1 }, { "gpm", 1 }, { "gpm", 1 }, { "gpm", 1 },
-    { "m^3/s", HYD_M3_PER_IN3 }, { "-", 1 }, { "m^3", HYD_M3_PER_IN3 },
-    { "N", HYD_N_PER_LBF }, { "N", HYD_N_PER_LBF },
-};
-static const struct { const char *name; int src; } lpm_cols[4] = {
-    { "qcap_lpm", HYD_COL_QCAP }, { "qrod_lpm", HYD_COL_QROD },
-    { "qsup_lpm", HYD_COL_QSUP }, { "qret_lpm", HYD_COL_QRET },
-};
-
-static void add_col(run_box *run, const char *name, const char *unit, int src, double scale)
-{
-    run_col *c = &run->col[run->ncol++];
-    c->name = name;
-    c->unit = unit;
-    c->src = src;
-    c->scale = scale;
-}
-
-/* The columns the run shows: the model's (in SI with run->si), then a closed
- * loop's reference (in the units the script gave it) and controller output. */
+/* The columns the run shows: the rows of the column table (src/model/columns.c)
+ * that a run of its kind has, in SI with run->si. This is the one place a run's
+ * values are converted: cell() multiplies by the scale set here. */
 static void run_columns_init(run_box *run)
 {
-    int c, k;
+    int c;
     run->ncol = 0;
-    for (c = 0; c < HYD_NCOL; c++) {
-        if (run->si) add_col(run, hyd_col_names[c], si_cols[c].unit, c, si_cols[c].scale);
-        else add_col(run, hyd_col_names[c], hyd_col_units[c], c, 1.0);
-        if (run->si && c == HYD_COL_QRETG)
-            for (k = 0; k < 4; k++)
-                add_col(run, lpm_cols[k].name, "L/min", lpm_cols[k].src, HYD_M3_PER_IN3 * 1000.0 * 60.0);
-    }
-    if (run->r.closed) {
-        add_col(run, hyd_xcol_names[HYD_XCOL_REF], run->si ? "m" : hyd_xcol_units[HYD_XCOL_REF],
-                HYD_NCOL + HYD_XCOL_REF, 1.0);
-        add_col(run, hyd_xcol_names[HYD_XCOL_U], hyd_xcol_units[HYD_XCOL_U], HYD_NCOL + HYD_XCOL_U, 1.0);
+    for (c = 0; c < HYD_NCOLUMN; c++) {
+        const hyd_column *h = &hyd_columns[c];
+        run_col *rc;
+        if (!hyd_column_shown(h, run->si, run->r.closed)) continue;
+        rc = &run->col[run->ncol++];
+        rc->name = h->name;
+        rc->unit = run->si ? h->si_unit : h->unit;
+        rc->src = h->src;
+        rc->scale = run->si ? h->si_factor : 1.0;
     }
 }
 
@@ -358,7 +331,6 @@ static const luaL_Reg run_meta[] = {
 
 int run_open(lua_State *L)
 {
-    int c;
     luaL_newmetatable(L, HYD_RUN_MT);
     luaL_setfuncs(L, run_meta, 0);
     luaL_newlib(L, run_methods);
@@ -366,16 +338,5 @@ int run_open(lua_State *L)
     lua_pushcclosure(L, run_index, 1);
     lua_setfield(L, -2, "__index");
     lua_pop(L, 1);
-    /* core.columns = { names... }, core.units = { name = unit } */
-    lua_createtable(L, HYD_NCOL, 0);
-    lua_createtable(L, 0, HYD_NCOL);
-    for (c = 0; c < HYD_NCOL; c++) {
-        lua_pushstring(L, hyd_col_names[c]);
-        lua_rawseti(L, -3, c + 1);
-        lua_pushstring(L, hyd_col_units[c]);
-        lua_setfield(L, -2, hyd_col_names[c]);
-    }
-    lua_setfield(L, -3, "units");
-    lua_setfield(L, -2, "columns");
     return 0;
 }

@@ -13,8 +13,8 @@ typedef struct run_col {
     double scale;
 } run_col;
 
-/* Everything a run can show: the model's, the loop's, and an SI run's *_lpm. */
-#define RUN_MAXCOL (HYD_NCOL + HYD_NXCOL + 4)
+/* Everything a run can show: the rows of the column table (columns.h). */
+#define RUN_MAXCOL HYD_NCOLUMN
 
 typedef struct run_box {
     hyd_result r;
@@ -25,14 +25,6 @@ typedef struct run_box {
     int ncol;            /* the columns shown, set by run_finish */
     run_col col[RUN_MAXCOL];
 } run_box;
-
-/* Exact factors, SI per inch-pound unit: the international inch, and the pound-
- * force (0.45359237 kg x 9.80665 m/s^2). lua/hyd/units.lua uses the same values
- * with the same operations, so both sides convert bit for bit alike. */
-#define HYD_M_PER_IN 0.0254
-#define HYD_N_PER_LBF 4.4482216152605
-#define HYD_PA_PER_PSI (HYD_N_PER_LBF / (HYD_M_PER_IN * HYD_M_PER_IN))
-#define HYD_M3_PER_IN3 (HYD_M_PER_IN * HYD_M_PER_IN * HYD_M_PER_IN)
 
 /* Pushes a new, closed run that owns sig (may be NULL). May raise (memory). */
 run_box *run_push(lua_State *L, hyd_signal *sig);

@@ -37,7 +37,7 @@ static int guard_gc(lua_State *L)
 
 static const char *const sweep_keys[] = { "command", "reference", "controller", "t_end",
     "output_dt", "solver",
-    "outputs", "workers", "progress", NULL };
+    "outputs", "workers", "progress", "units", NULL };
 /* --- reductions --------------------------------------------------------------- */
 
 static const char *const op_names[] = { "max", "min", "absmax", "ptp", "mean", "rms",
@@ -52,8 +52,11 @@ static int find_name(const char *s, const char *const *names, int n)
 }
 
 /* outputs = { { op = "max", col = "xg" [, t0 =, t1 =] }, ... } as sweep.lua
- * parses them from "max:xg:t0:t1"; checked again here. */
-static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, size_t *n)
+ * parses them from "max:xg:t0:t1"; checked again here. A column is one the runs
+ * show (si: the sets' runs are SI; closed: a closed loop), reduced in the units
+ * the run shows it in (the column table's factor). */
+static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, int si,
+                                   int closed, size_t *n)
 {
     hyd_reduction *red;
     size_t k, nred;
@@ -80,11 +83,19 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, s
             luaL_error(L, "hyd.sweep: outputs[%d]: unknown reduction '%s'", (int)k + 1,
                        op ? op : "?");
         if (!col) luaL_error(L, "hyd.sweep: outputs[%d]: col must be a string", (int)k + 1);
-        d->col = d->op == HYD_RED_STAT ? find_name(col, hyd_stat_names, HYD_NSTAT)
-                                       : find_name(col, hyd_col_names, HYD_NCOL);
-        if (d->col < 0)
-            luaL_error(L, "hyd.sweep: outputs[%d]: unknown %s '%s'", (int)k + 1,
-                       d->op == HYD_RED_STAT ? "statistic" : "column", col);
+        d->scale = 1.0;
+        if (d->op == HYD_RED_STAT) {
+            d->col = find_name(col, hyd_stat_names, HYD_NSTAT);
+            if (d->col < 0)
+                luaL_error(L, "hyd.sweep: outputs[%d]: unknown statistic '%s'", (int)k + 1, col);
+        } else {
+            char what[48];
+            const hyd_column *h;
+            snprintf(what, sizeof what, "hyd.sweep: outputs[%d]", (int)k + 1);
+            h = &hyd_columns[columns_find(L, col, si, closed, what)];
+            d->col = h->src;
+            d->scale = si ? h->si_factor : 1.0;
+        }
         lua_pop(L, 2);
         has0 = lua_getfield(L, -1, "t0") == LUA_TNUMBER;
         d->t0 = has0 ? (double)lua_tonumber(L, -1) : 0;
@@ -197,7 +208,8 @@ static int sweep_run(lua_State *L)
     sweep_guard *g;
     progress_ctx pc;
     const char *note = NULL;
-    int workers = 1, ictl;
+    static const char *const unit_names[] = { "in-lbf", "si", NULL };
+    int workers = 1, ictl, si, closed;
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
 
@@ -206,7 +218,14 @@ static int sweep_run(lua_State *L)
     lua_settop(L, 2);
     opts_check_keys(L, 2, "hyd.sweep", sweep_keys);
     opts_read_run(L, 2, "hyd.sweep", &o);
-    red = read_outputs(L, 2, &o, &nred);
+    /* units = "si": the sets are in inch-lbf (sweep.lua converted them), their
+     * runs shown in SI, as a system built from an SI set shows them. */
+    lua_getfield(L, 2, "units");
+    si = luaL_checkoption(L, -1, "in-lbf", unit_names);
+    lua_pop(L, 1);
+    closed = lua_getfield(L, 2, "controller") != LUA_TNIL;
+    lua_pop(L, 1);
+    red = read_outputs(L, 2, &o, si, closed, &nred);
     if (opts_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
         if (w != floor(w) || w < 1 || w > 1024)
             luaL_error(L, "hyd.sweep: workers must be an integer in [1, 1024], got %f",
@@ -228,8 +247,8 @@ static int sweep_run(lua_State *L)
 
     /* Closed loop, as sys:simulate: reference and controller instead of command. A
      * hyd.PID runs on the workers (its per-run state is the driver's); a Lua
-     * controller, like a Lua function, only on the calling thread. The sweep works
-     * in the core's inch-lbf units, so measurements are not rescaled. */
+     * controller, like a Lua function, only on the calling thread. Measurements
+     * are handed on in the runs' units, as sys:simulate does. */
     lua_getfield(L, 2, "controller");
     ictl = lua_gettop(L);
     if (!lua_isnil(L, ictl)) {
@@ -240,7 +259,7 @@ static int sweep_run(lua_State *L)
         cc = lua_newuserdatauv(L, sizeof *cc, 0);   /* freed by the GC whatever raises */
         memset(cc, 0, sizeof *cc);
         cc->L = L;
-        cc->len = cc->pres = cc->force = 1.0;
+        hyd_columns_scale(si, cc->scale);
         ctl_read(L, ictl, cc, &ctl);
         o.ctl = &ctl;
         if (!cc->is_pid) {

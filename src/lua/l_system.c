@@ -196,9 +196,7 @@ static int system_simulate(lua_State *L)
         cc = lua_newuserdatauv(L, sizeof *cc, 0);
         memset(cc, 0, sizeof *cc);
         cc->L = L;
-        cc->len = b->si ? HYD_M_PER_IN : 1.0;
-        cc->pres = b->si ? HYD_PA_PER_PSI : 1.0;
-        cc->force = b->si ? HYD_N_PER_LBF : 1.0;
+        hyd_columns_scale(b->si, cc->scale);
         ctl_read(L, ictl, cc, &ctl);
         if (o.t_end * ctl.rate_hz > 1e7)
             luaL_error(L, "simulate: t_end * controller rate_hz = %f samples is more than 1e7",
@@ -319,7 +317,7 @@ static void push_state(lua_State *L, const double *s, double u)
     lua_createtable(L, 0, HYD_NSTATE + 1);
     for (i = 0; i < HYD_NSTATE; i++) {
         lua_pushnumber(L, s[i]);
-        lua_setfield(L, -2, opts_state_names[i]);
+        lua_setfield(L, -2, hyd_states[i].name);
     }
     lua_pushnumber(L, u);
     lua_setfield(L, -2, "ycmd");
@@ -367,7 +365,7 @@ static int system_jacobian(lua_State *L)
     lua_setfield(L, -2, "B");
     lua_createtable(L, HYD_NSTATE, 0);
     for (i = 0; i < HYD_NSTATE; i++) {
-        lua_pushstring(L, opts_state_names[i]);
+        lua_pushstring(L, hyd_states[i].name);
         lua_rawseti(L, -2, i + 1);
     }
     lua_setfield(L, -2, "states");

@@ -5,17 +5,6 @@
 
 #include <math.h>
 
-const char *const hyd_col_names[HYD_NCOL] = {
-    "t", "ycmd", "yv", "y", "x", "xdot", "xddot", "xg", "pcap", "prod", "pacc",
-    "qcap", "qrod", "qsup", "qret", "qcapg", "qrodg", "qsupg", "qretg", "ql",
-    "stuck", "delvol", "ftotl", "fcf"
-};
-const char *const hyd_col_units[HYD_NCOL] = {
-    "s", "-", "-", "-", "in", "in/s", "in/s^2", "g", "psi", "psi", "psi",
-    "in^3/s", "in^3/s", "in^3/s", "in^3/s", "gpm", "gpm", "gpm", "gpm", "in^3/s",
-    "-", "in^3", "lbf", "lbf"
-};
-
 int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
 {
     m->p = *p;

@@ -5,18 +5,9 @@
 #ifndef HYD_MODEL_H
 #define HYD_MODEL_H
 
+#include "columns.h"
 #include "params.h"
-
-/* Continuous states: the listing's INTEG/LIMINT outputs. */
-enum {
-    HYD_YV,      /* spool position, fraction of full opening */
-    HYD_X,       /* piston position, in */
-    HYD_XDOT,    /* piston velocity, in/s */
-    HYD_PCAP,    /* cap-side pressure, psig */
-    HYD_PROD,    /* rod-side pressure, psig */
-    HYD_DELVOL,  /* oil delivered by the accumulator, in^3 */
-    HYD_NSTATE
-};
+#include "states.h"   /* the continuous states HYD_YV ... HYD_NSTATE and their table */
 
 /* The limited integrators (LIMINT) in root order. */
 enum { HYD_LIM_YV, HYD_LIM_X, HYD_LIM_PCAP, HYD_LIM_PROD, HYD_NLIM };
@@ -92,19 +83,7 @@ int hyd_model_event(const hyd_model *m, hyd_mode *mode, double *y, double ycmd,
  * bound and pushed outward is held; one pushed inward is released). */
 int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *y, double ycmd);
 
-/* Output columns (DESIGN.md names, then hydlua's extras). */
-enum {
-    HYD_COL_T, HYD_COL_YCMD, HYD_COL_YV, HYD_COL_Y, HYD_COL_X, HYD_COL_XDOT,
-    HYD_COL_XDDOT, HYD_COL_XG, HYD_COL_PCAP, HYD_COL_PROD, HYD_COL_PACC,
-    HYD_COL_QCAP, HYD_COL_QROD, HYD_COL_QSUP, HYD_COL_QRET, HYD_COL_QCAPG,
-    HYD_COL_QRODG, HYD_COL_QSUPG, HYD_COL_QRETG, HYD_COL_QL, HYD_COL_STUCK,
-    HYD_COL_DELVOL, HYD_COL_FTOTL, HYD_COL_FCF,
-    HYD_NCOL
-};
-extern const char *const hyd_col_names[HYD_NCOL];
-extern const char *const hyd_col_units[HYD_NCOL];
-
-/* One output row at time t. */
+/* One output row at time t: the stored columns HYD_COL_* (columns.h). */
 void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
                        const double *y, double ycmd, double *row);
 

@@ -15,12 +15,12 @@ extern void zgesv_(const int *n, const int *nrhs, double *a, const int *lda, int
 void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, double u,
                   double *A, double *B)
 {
-    static const double scale[HYD_NSTATE] = { 1.0, 1.0, 10.0, 1000.0, 1000.0, 10.0 };
     double sp[HYD_NSTATE], fp[HYD_NSTATE], fm[HYD_NSTATE];
     int i, j;
     for (j = 0; j < HYD_NSTATE; j++) {
         /* Central differences: error O(h^2); h ~ eps^(1/3) of the state's size. */
-        double h = 6e-6 * (fabs(s[j]) > scale[j] ? fabs(s[j]) : scale[j]);
+        const double scale = hyd_states[j].scale;   /* src/model/states.c */
+        double h = 6e-6 * (fabs(s[j]) > scale ? fabs(s[j]) : scale);
         memcpy(sp, s, sizeof sp);
         sp[j] = s[j] + h;
         hyd_model_rhs(m, mode, sp, u, fp);

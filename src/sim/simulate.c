@@ -15,14 +15,11 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-const char *const hyd_xcol_names[HYD_NXCOL] = { "ref", "u" };
-const char *const hyd_xcol_units[HYD_NXCOL] = { "in", "-" };
 
 void hyd_sim_atol_for(double rtol, double *atol)
 {
-    static const double scale[HYD_NSTATE] = { 1.0, 1.0, 10.0, 1000.0, 1000.0, 10.0 };
     int i;
-    for (i = 0; i < HYD_NSTATE; i++) atol[i] = rtol * scale[i];
+    for (i = 0; i < HYD_NSTATE; i++) atol[i] = rtol * hyd_states[i].scale;  /* states.c */
 }
 
 void hyd_sim_defaults(hyd_sim_opts *o)

@@ -48,16 +48,10 @@ typedef struct hyd_stats {
     long samples;          /* controller updates (closed loop) */
 } hyd_stats;
 
-/* Columns a closed-loop run adds to the model's, kept beside them (xdata) so that
- * data keeps its HYD_NCOL layout whatever the loop. */
-enum { HYD_XCOL_REF, HYD_XCOL_U, HYD_NXCOL };
-extern const char *const hyd_xcol_names[HYD_NXCOL];   /* "ref", "u" */
-extern const char *const hyd_xcol_units[HYD_NXCOL];   /* core units: "in", "-" */
-
 typedef struct hyd_result {
     double *data;          /* nrows x HYD_NCOL, row-major */
     double *xdata;         /* closed loop: nrows x HYD_NXCOL (reference, controller
-                            * output); NULL in open loop */
+                            * output: HYD_XCOL_*, columns.h); NULL in open loop */
     int closed;            /* 1: a closed-loop run (xdata is kept) */
     size_t nrows, cap;
     hyd_stats stats;
@@ -71,7 +65,7 @@ typedef struct hyd_result {
 void hyd_sim_defaults(hyd_sim_opts *o);
 
 /* Per-state absolute tolerances for a relative tolerance: rtol times the scale of
- * each state (1 for the spool, 1 in, 10 in/s, 1000 psi, 10 in^3). */
+ * each state in the table of states (src/model/states.c). */
 void hyd_sim_atol_for(double rtol, double *atol);
 
 /* Runs the simulation into r (which it initialises). Returns r->status. */

@@ -23,9 +23,18 @@ double hyd_sweep_clock(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Stored column col of row: data, or (HYD_NCOL + HYD_XCOL_*) a closed loop's xdata. */
 static double cell(const hyd_result *r, size_t row, int col)
 {
+    if (col >= HYD_NCOL)
+        return r->xdata ? r->xdata[row * HYD_NXCOL + (col - HYD_NCOL)] : NAN;
     return r->data[row * HYD_NCOL + col];
+}
+
+/* Reduction d's sample at row: the value as the run shows it (l_run.c's cell). */
+static double sample(const hyd_result *r, size_t row, const hyd_reduction *d)
+{
+    return cell(r, row, d->col) * d->scale;
 }
 
 static double stat_value(const hyd_result *r, int which)
@@ -46,7 +55,7 @@ static double stat_value(const hyd_result *r, int which)
 }
 
 /* run:at's interpolation, step for step, so a sweep's value equals the run's. */
-static double value_at(const hyd_result *r, int c, double t)
+static double value_at(const hyd_result *r, const hyd_reduction *d, double t)
 {
     size_t lo = 0, hi;
     double t0, t1, w;
@@ -59,9 +68,9 @@ static double value_at(const hyd_result *r, int c, double t)
     }
     t0 = cell(r, lo, HYD_COL_T);
     t1 = cell(r, hi, HYD_COL_T);
-    if (t1 <= t0) return cell(r, lo, c);
+    if (t1 <= t0) return sample(r, lo, d);
     w = (t - t0) / (t1 - t0);
-    return (1 - w) * cell(r, lo, c) + w * cell(r, hi, c);
+    return (1 - w) * sample(r, lo, d) + w * sample(r, hi, d);
 }
 
 /* The extremes keep the first sample that is strictly best, as run:max does. */
@@ -70,18 +79,18 @@ static double reduce_one(const hyd_result *r, const hyd_reduction *d)
     size_t i, n = 0, imax = 0, imin = 0;
     double sum = 0, sumsq = 0, amax = 0;
     if (d->op == HYD_RED_STAT) return stat_value(r, d->col);
-    if (d->op == HYD_RED_AT) return value_at(r, d->col, d->t0);
-    if (d->op == HYD_RED_FINAL) return r->nrows ? cell(r, r->nrows - 1, d->col) : NAN;
+    if (d->op == HYD_RED_AT) return value_at(r, d, d->t0);
+    if (d->op == HYD_RED_FINAL) return r->nrows ? sample(r, r->nrows - 1, d) : NAN;
     for (i = 0; i < r->nrows; i++) {
         double v, t = cell(r, i, HYD_COL_T);
         if (d->window && !(t >= d->t0 && t <= d->t1)) continue;
-        v = cell(r, i, d->col);
+        v = sample(r, i, d);
         if (n == 0) {
             imax = imin = i;
             amax = fabs(v);
         } else {
-            if (v > cell(r, imax, d->col)) imax = i;
-            if (v < cell(r, imin, d->col)) imin = i;
+            if (v > sample(r, imax, d)) imax = i;
+            if (v < sample(r, imin, d)) imin = i;
             if (fabs(v) > amax) amax = fabs(v);
         }
         sum += v;
@@ -90,10 +99,10 @@ static double reduce_one(const hyd_result *r, const hyd_reduction *d)
     }
     if (n == 0) return NAN;
     switch (d->op) {
-    case HYD_RED_MAX: return cell(r, imax, d->col);
-    case HYD_RED_MIN: return cell(r, imin, d->col);
+    case HYD_RED_MAX: return sample(r, imax, d);
+    case HYD_RED_MIN: return sample(r, imin, d);
     case HYD_RED_ABSMAX: return amax;
-    case HYD_RED_PTP: return cell(r, imax, d->col) - cell(r, imin, d->col);
+    case HYD_RED_PTP: return sample(r, imax, d) - sample(r, imin, d);
     case HYD_RED_MEAN: return sum / (double)n;
     case HYD_RED_RMS: return sqrt(sumsq / (double)n);
     case HYD_RED_TMAX: return cell(r, imax, HYD_COL_T);

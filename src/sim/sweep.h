@@ -41,7 +41,10 @@ extern const char *const hyd_stat_names[HYD_NSTAT];
 
 typedef struct hyd_reduction {
     int op;           /* enum hyd_reduce_op */
-    int col;          /* HYD_COL_*, or enum hyd_stat for HYD_RED_STAT */
+    int col;          /* a stored column (HYD_COL_*, or HYD_NCOL + HYD_XCOL_* of a
+                       * closed loop: columns.h), or enum hyd_stat for HYD_RED_STAT */
+    double scale;     /* each sample counts as stored value x scale: the factor of
+                       * the column as the run shows it (1, or its SI factor) */
     int window;       /* 1: only samples with t0 <= t <= t1 count */
     double t0, t1;    /* the window, or (HYD_RED_AT) the time in t0 */
 } hyd_reduction;

@@ -647,8 +647,8 @@ static void test_outputs(void)
     hyd_model_eval(&m, &md, s, 0.3, &v);
     hyd_model_outputs(&m, &md, 0.25, s, 0.3, row);
     CHECK(row[HYD_COL_T] == 0.25);
-    CHECK_STR("qrodg", hyd_col_names[HYD_COL_QRODG]);
-    CHECK_STR("gpm", hyd_col_units[HYD_COL_QRODG]);
+    CHECK_STR("gpm", hyd_columns[hyd_column_find("qrodg")].unit);
+    CHECK(hyd_columns[hyd_column_find("qrodg")].src == HYD_COL_QRODG);
     CHECK_NEAR(ACAP * 10.0, row[HYD_COL_QCAP], 1e-12);
     CHECK_NEAR(-AROD * 10.0, row[HYD_COL_QROD], 1e-12);   /* listing QROD = +AROD XDOT */
     CHECK_NEAR(ACAP * 10.0 / 3.85, row[HYD_COL_QCAPG], 1e-12);

@@ -189,7 +189,9 @@ describe("the paper's preset in SI", function()
     assert.truthy(header:find("qcapg [gpm]", 1, true))
     assert.truthy(header:find("qcap_lpm [L/min]", 1, true))
     local ip = hyd.system(hyd.presets.tm101644()):simulate{ command = 0.3, t_end = 0.05 }
-    assert.are.equal(#hyd.columns, #ip:columns())   -- in-lbf runs are unchanged
+    local always = {}   -- in-lbf runs are unchanged: the columns every run has
+    for _, c in ipairs(hyd.column_table) do if c.when == "always" then always[#always + 1] = c.name end end
+    assert.are.same(always, ip:columns())
     assert.are.equal("in", ip:unit("x"))
   end)
 

@@ -1,0 +1,76 @@
+/* l_columns.c: the tables of output columns and states (src/model/columns.c,
+ * states.c) handed to Lua, and the look-up the bindings share:
+ *   core.columns        every column a run can have, in the order runs show them
+ *   core.units          column name -> unit in the core's inch-lbf units
+ *   core.column_table   { name, unit, si_unit, si_factor, when, meaning } per column
+ *                       (when: "always", "si" or "closed_loop")
+ *   core.states         { name, unit, si_unit, si_factor, scale, meaning } per state */
+#include <lauxlib.h>
+#include <lua.h>
+
+#include "binding.h"
+
+static const char *const when_names[] = { "always", "si", "closed_loop" };
+
+static void setstr(lua_State *L, const char *k, const char *v)
+{
+    lua_pushstring(L, v);
+    lua_setfield(L, -2, k);
+}
+
+static void setnum(lua_State *L, const char *k, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, k);
+}
+
+int columns_find(lua_State *L, const char *name, int si, int closed, const char *what)
+{
+    int c = hyd_column_find(name);
+    if (c < 0)
+        return luaL_error(L, "%s: unknown column '%s' (see hyd.columns)", what, name);
+    if (!hyd_column_shown(&hyd_columns[c], si, closed))
+        return luaL_error(L, "%s: column '%s' appears only in %s runs", what, name,
+                          hyd_columns[c].when == HYD_WHEN_SI ? "SI" : "closed-loop");
+    return c;
+}
+
+int columns_open(lua_State *L)
+{
+    int c;
+    lua_createtable(L, HYD_NCOLUMN, 0);     /* columns */
+    lua_createtable(L, 0, HYD_NCOLUMN);     /* units */
+    lua_createtable(L, HYD_NCOLUMN, 0);     /* column_table */
+    for (c = 0; c < HYD_NCOLUMN; c++) {
+        const hyd_column *h = &hyd_columns[c];
+        lua_pushstring(L, h->name);
+        lua_rawseti(L, -4, c + 1);
+        lua_pushstring(L, h->unit);
+        lua_setfield(L, -3, h->name);
+        lua_createtable(L, 0, 6);
+        setstr(L, "name", h->name);
+        setstr(L, "unit", h->unit);
+        setstr(L, "si_unit", h->si_unit);
+        setnum(L, "si_factor", h->si_factor);
+        setstr(L, "when", when_names[h->when]);
+        setstr(L, "meaning", h->meaning);
+        lua_rawseti(L, -2, c + 1);
+    }
+    lua_setfield(L, -4, "column_table");
+    lua_setfield(L, -3, "units");
+    lua_setfield(L, -2, "columns");
+    lua_createtable(L, HYD_NSTATE, 0);
+    for (c = 0; c < HYD_NSTATE; c++) {
+        const hyd_state_info *s = &hyd_states[c];
+        lua_createtable(L, 0, 6);
+        setstr(L, "name", s->name);
+        setstr(L, "unit", s->unit);
+        setstr(L, "si_unit", s->si_unit);
+        setnum(L, "si_factor", s->si_factor);
+        setnum(L, "scale", s->scale);
+        setstr(L, "meaning", s->meaning);
+        lua_rawseti(L, -2, c + 1);
+    }
+    lua_setfield(L, -2, "states");
+    return 0;
+}

@@ -1,0 +1,76 @@
+/* columns.c: the table of output columns (columns.h). Units follow section 4.1
+ * of TM-101644: the *g flows in gal/min, xg in g, the rest in the listing's
+ * inch-lbf-second units; cylinder flows positive into the chamber. */
+#include "columns.h"
+
+#include <string.h>
+
+#include "units.h"
+
+#define LEN HYD_M_PER_IN
+#define PRES HYD_PA_PER_PSI
+#define VOL HYD_M3_PER_IN3
+#define FORCE HYD_N_PER_LBF
+/* in^3/s -> L/min: the *_lpm columns of an SI run, beside the gpm ones */
+#define LPM (HYD_M3_PER_IN3 * 1000.0 * 60.0)
+
+#define A HYD_WHEN_ALWAYS
+const hyd_column hyd_columns[HYD_NCOLUMN] = {
+    { "t", HYD_COL_T, A, "s", "s", 1, "time" },
+    { "ycmd", HYD_COL_YCMD, A, "-", "-", 1, "valve command, fraction of full opening (YCMD)" },
+    { "yv", HYD_COL_YV, A, "-", "-", 1, "spool position, fraction of full opening (YV)" },
+    { "y", HYD_COL_Y, A, "-", "-", 1, "spool opening beyond the deadband (Y = DEAD(-DBAND, DBAND, YV))" },
+    { "x", HYD_COL_X, A, "in", "m", LEN, "piston position (X)" },
+    { "xdot", HYD_COL_XDOT, A, "in/s", "m/s", LEN, "piston velocity (XDOT)" },
+    { "xddot", HYD_COL_XDDOT, A, "in/s^2", "m/s^2", LEN, "piston acceleration (XDDOT)" },
+    { "xg", HYD_COL_XG, A, "g", "g", 1, "piston acceleration in g (XDDOT / ACCG)" },
+    { "pcap", HYD_COL_PCAP, A, "psi", "Pa", PRES, "cap-side pressure, gauge (PCAP)" },
+    { "prod", HYD_COL_PROD, A, "psi", "Pa", PRES, "rod-side pressure, gauge (PROD)" },
+    { "pacc", HYD_COL_PACC, A, "psi", "Pa", PRES, "accumulator pressure, gauge (PACC)" },
+    { "qcap", HYD_COL_QCAP, A, "in^3/s", "m^3/s", VOL, "cap-side flow, positive into the chamber (QCAP)" },
+    { "qrod", HYD_COL_QROD, A, "in^3/s", "m^3/s", VOL, "rod-side flow, positive into the chamber (-QROD of the listing)" },
+    { "qsup", HYD_COL_QSUP, A, "in^3/s", "m^3/s", VOL, "supply flow, positive out of the accumulator (QSUP)" },
+    { "qret", HYD_COL_QRET, A, "in^3/s", "m^3/s", VOL, "return flow, positive into the tank (QRET)" },
+    { "qcapg", HYD_COL_QCAPG, A, "gpm", "gpm", 1, "qcap in gal/min" },
+    { "qrodg", HYD_COL_QRODG, A, "gpm", "gpm", 1, "qrod in gal/min" },
+    { "qsupg", HYD_COL_QSUPG, A, "gpm", "gpm", 1, "qsup in gal/min" },
+    { "qretg", HYD_COL_QRETG, A, "gpm", "gpm", 1, "qret in gal/min" },
+    { "qcap_lpm", HYD_COL_QCAP, HYD_WHEN_SI, "L/min", "L/min", LPM, "qcap in L/min (SI runs)" },
+    { "qrod_lpm", HYD_COL_QROD, HYD_WHEN_SI, "L/min", "L/min", LPM, "qrod in L/min (SI runs)" },
+    { "qsup_lpm", HYD_COL_QSUP, HYD_WHEN_SI, "L/min", "L/min", LPM, "qsup in L/min (SI runs)" },
+    { "qret_lpm", HYD_COL_QRET, HYD_WHEN_SI, "L/min", "L/min", LPM, "qret in L/min (SI runs)" },
+    { "ql", HYD_COL_QL, A, "in^3/s", "m^3/s", VOL, "leakage flow across the piston, cap to rod (QL)" },
+    { "stuck", HYD_COL_STUCK, A, "-", "-", 1, "1 while the piston is stuck (STUCK)" },
+    { "delvol", HYD_COL_DELVOL, A, "in^3", "m^3", VOL, "oil delivered by the accumulator (DELVOL)" },
+    { "ftotl", HYD_COL_FTOTL, A, "lbf", "N", FORCE, "net force on the piston without Coulomb friction (FTOTL)" },
+    { "fcf", HYD_COL_FCF, A, "lbf", "N", FORCE, "friction force (FCF)" },
+    /* The reference is stored as the script gave it, in the system's units (m
+     * for an SI system), so its factor is 1 in both. */
+    { "ref", HYD_NCOL + HYD_XCOL_REF, HYD_WHEN_CLOSED, "in", "m", 1,
+      "closed loop: the position reference, as given" },
+    { "u", HYD_NCOL + HYD_XCOL_U, HYD_WHEN_CLOSED, "-", "-", 1,
+      "closed loop: the controller's output, the valve command it holds (equals ycmd)" },
+};
+#undef A
+
+int hyd_column_find(const char *name)
+{
+    int c;
+    for (c = 0; c < HYD_NCOLUMN; c++)
+        if (strcmp(name, hyd_columns[c].name) == 0) return c;
+    return -1;
+}
+
+int hyd_column_shown(const hyd_column *c, int si, int closed)
+{
+    return c->when == HYD_WHEN_ALWAYS || (c->when == HYD_WHEN_SI && si)
+        || (c->when == HYD_WHEN_CLOSED && closed);
+}
+
+void hyd_columns_scale(int si, double scale[HYD_NCOL])
+{
+    int c;
+    for (c = 0; c < HYD_NCOLUMN; c++)
+        if (hyd_columns[c].when == HYD_WHEN_ALWAYS)
+            scale[hyd_columns[c].src] = si ? hyd_columns[c].si_factor : 1.0;
+}

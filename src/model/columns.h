@@ -1,0 +1,59 @@
+/* columns.h: the output columns of a run, in one table: every column a run can
+ * show (the model's, an SI run's *_lpm, a closed loop's ref and u), with its unit
+ * in the core's inch-lbf units, its SI unit and factor, when it appears and what
+ * it means. The binding (src/lua/l_run.c, l_sweep.c), hyd.columns, the docs and
+ * the unit conversion all read this table; to add a column, add a row here (and,
+ * for a new stored quantity, an enum entry below and its value in
+ * hyd_model_outputs). Plain C99: no Lua, no SUNDIALS. */
+#ifndef HYD_COLUMNS_H
+#define HYD_COLUMNS_H
+
+/* The stored columns of a result row (hyd_result.data), in the order
+ * hyd_model_outputs fills them. */
+enum {
+    HYD_COL_T, HYD_COL_YCMD, HYD_COL_YV, HYD_COL_Y, HYD_COL_X, HYD_COL_XDOT,
+    HYD_COL_XDDOT, HYD_COL_XG, HYD_COL_PCAP, HYD_COL_PROD, HYD_COL_PACC,
+    HYD_COL_QCAP, HYD_COL_QROD, HYD_COL_QSUP, HYD_COL_QRET, HYD_COL_QCAPG,
+    HYD_COL_QRODG, HYD_COL_QSUPG, HYD_COL_QRETG, HYD_COL_QL, HYD_COL_STUCK,
+    HYD_COL_DELVOL, HYD_COL_FTOTL, HYD_COL_FCF,
+    HYD_NCOL
+};
+
+/* What a closed-loop run stores beside them (hyd_result.xdata), so that data
+ * keeps its HYD_NCOL layout whatever the loop. */
+enum { HYD_XCOL_REF, HYD_XCOL_U, HYD_NXCOL };
+
+/* When a column appears in a run. */
+enum hyd_col_when {
+    HYD_WHEN_ALWAYS,     /* every run */
+    HYD_WHEN_SI,         /* runs of a system built from an SI set */
+    HYD_WHEN_CLOSED      /* closed-loop runs (reference + controller) */
+};
+
+typedef struct hyd_column {
+    const char *name;
+    int src;             /* the stored value: HYD_COL_* (data) or HYD_NCOL + HYD_XCOL_* */
+    int when;            /* enum hyd_col_when */
+    const char *unit;    /* in the core's inch-lbf units */
+    const char *si_unit; /* in an SI run */
+    double si_factor;    /* an SI run shows the stored value times this */
+    const char *meaning;
+} hyd_column;
+
+/* All of them, in the order a run shows them. */
+#define HYD_NCOLUMN (HYD_NCOL + 4 + HYD_NXCOL)
+extern const hyd_column hyd_columns[HYD_NCOLUMN];
+
+/* The row of hyd_columns named name, or -1. */
+int hyd_column_find(const char *name);
+
+/* 1 when column c appears in a run of that kind (si: an SI system's run; closed:
+ * a closed loop). */
+int hyd_column_shown(const hyd_column *c, int si, int closed);
+
+/* The factor each stored column (HYD_COL_*) is shown with in a run of that kind:
+ * its SI factor when si, else 1. For the binding's conversions (runs, studies,
+ * controllers' measurements), so they all take the same factors from here. */
+void hyd_columns_scale(int si, double scale[HYD_NCOL]);
+
+#endif

@@ -1,0 +1,25 @@
+/* states.c: the table of continuous states (states.h), in the order of the
+ * state vector. The scales are the magnitudes the paper's cases reach: a full
+ * spool opening, an inch of stroke, 10 in/s, 1000 psi, 10 in^3 of oil. */
+#include "states.h"
+
+#include <string.h>
+
+#include "units.h"
+
+const hyd_state_info hyd_states[HYD_NSTATE] = {
+    { "yv", "-", "-", 1, 1.0, "spool position, fraction of full opening (YV)" },
+    { "x", "in", "m", HYD_M_PER_IN, 1.0, "piston position (X)" },
+    { "xdot", "in/s", "m/s", HYD_M_PER_IN, 10.0, "piston velocity (XDOT)" },
+    { "pcap", "psi", "Pa", HYD_PA_PER_PSI, 1000.0, "cap-side pressure, gauge (PCAP)" },
+    { "prod", "psi", "Pa", HYD_PA_PER_PSI, 1000.0, "rod-side pressure, gauge (PROD)" },
+    { "delvol", "in^3", "m^3", HYD_M3_PER_IN3, 10.0, "oil delivered by the accumulator (DELVOL)" },
+};
+
+int hyd_state_find(const char *name)
+{
+    int i;
+    for (i = 0; i < HYD_NSTATE; i++)
+        if (strcmp(name, hyd_states[i].name) == 0) return i;
+    return -1;
+}

@@ -1,0 +1,35 @@
+/* states.h: the continuous states of the model (the listing's INTEG/LIMINT
+ * outputs) and their table: name, unit in the core's inch-lbf units, SI unit and
+ * factor, and the physical scale that sets the default absolute tolerance
+ * (atol = rtol x scale, src/sim/simulate.c) and the finite-difference step of the
+ * Jacobian (src/sim/linear.c). solver.atol's keys, sys:trim's and
+ * sys:linearize's state names and their SI conversion all come from here; to add
+ * a state, add an enum entry and a row. Plain C99: no Lua, no SUNDIALS. */
+#ifndef HYD_STATES_H
+#define HYD_STATES_H
+
+enum {
+    HYD_YV,      /* spool position, fraction of full opening */
+    HYD_X,       /* piston position, in */
+    HYD_XDOT,    /* piston velocity, in/s */
+    HYD_PCAP,    /* cap-side pressure, psig */
+    HYD_PROD,    /* rod-side pressure, psig */
+    HYD_DELVOL,  /* oil delivered by the accumulator, in^3 */
+    HYD_NSTATE
+};
+
+typedef struct hyd_state_info {
+    const char *name;
+    const char *unit;     /* in the core's inch-lbf units */
+    const char *si_unit;
+    double si_factor;     /* SI value = core value x si_factor */
+    double scale;         /* a typical magnitude, in unit */
+    const char *meaning;
+} hyd_state_info;
+
+extern const hyd_state_info hyd_states[HYD_NSTATE];
+
+/* The state named name, or -1. */
+int hyd_state_find(const char *name);
+
+#endif

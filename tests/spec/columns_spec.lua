@@ -1,0 +1,122 @@
+-- columns_spec.lua: the one table of output columns and the one of states
+-- (src/model/columns.c, states.c) as Lua sees them: hyd.columns lists every column
+-- a run can have, run:columns() is exactly the table's rows for the run's kind (in
+-- order, with the table's units, in CSV headers too), an SI run shows each stored
+-- value times the table's factor, and solver.atol, trim and linearize use the
+-- state names of the table.
+local hyd = require "hyd"
+local S = hyd.signal
+
+local function rows_for(si, closed)
+  local names, units = {}, {}
+  for _, c in ipairs(hyd.column_table) do
+    if c.when == "always" or (c.when == "si" and si) or (c.when == "closed_loop" and closed) then
+      names[#names + 1] = c.name
+      units[#units + 1] = si and c.si_unit or c.unit
+    end
+  end
+  return names, units
+end
+
+local function run_of(si, closed)
+  local sys = hyd.system(hyd.presets.tm101644(si and { units = "si" } or nil))
+  local IN = si and 0.0254 or 1
+  if closed then
+    return sys:simulate{ reference = IN * (0.5 + 2 * S.step(0.01)), t_end = 0.05,
+      controller = hyd.controller.pid{ kp = 0.45 / IN } }
+  end
+  return sys:simulate{ command = 0.3 * S.step(0.01), t_end = 0.05 }
+end
+
+describe("the column table", function()
+  it("is hyd.columns, in the order runs show them, with units and meanings", function()
+    assert.are.equal(#hyd.column_table, #hyd.columns)
+    for k, c in ipairs(hyd.column_table) do
+      assert.are.equal(c.name, hyd.columns[k])
+      assert.are.equal(c.unit, hyd.units[c.name])           -- hyd.units.<column>, as before
+      assert.truthy(c.si_factor > 0 and #c.meaning > 0, c.name)
+      assert.truthy(c.when == "always" or c.when == "si" or c.when == "closed_loop")
+    end
+    assert.are.equal("in", hyd.units.column_unit("x"))
+    local u, f = hyd.units.column_unit("x", "si")
+    assert.are.equal("m", u)
+    assert.are.equal(0.0254, f)
+  end)
+
+  for _, kind in ipairs { { false, false }, { true, false }, { false, true }, { true, true } } do
+    local si, closed = kind[1], kind[2]
+    it(string.format("gives the columns of a run (%s, %s)", si and "SI" or "in-lbf",
+        closed and "closed loop" or "open loop"), function()
+      local r = run_of(si, closed)
+      local names, units = rows_for(si, closed)
+      assert.are.same(names, r:columns())
+      local head = {}
+      for k, n in ipairs(names) do
+        assert.are.equal(units[k], r:unit(n))
+        head[k] = string.format("%s [%s]", n, units[k])
+      end
+      local path = os.tmpname()
+      r:write_csv(path)
+      local f = assert(io.open(path))
+      local line = f:read("l")
+      f:close()
+      os.remove(path)
+      assert.are.equal(table.concat(head, ","), line)
+      -- how many: 24, 28 in SI, 26 closed loop, 30 both
+      assert.are.equal(24 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
+    end)
+  end
+
+  it("converts an SI run's columns with the table's factors, exactly", function()
+    local ip, si = run_of(false, false), run_of(true, false)
+    for _, c in ipairs(hyd.column_table) do
+      if c.when == "always" then
+        local a, b = ip:get(c.name), si:get(c.name)
+        for i = 1, #a, 7 do assert.are.equal(a[i] * c.si_factor, b[i]) end
+      end
+    end
+    local a, b = ip:get("qsup"), si:get("qsup_lpm")
+    assert.is.rel_near(a[30] * 0.016387064 * 60, b[30], 1e-15)
+  end)
+
+  it("refuses a column the run does not have, naming it", function()
+    local r = run_of(false, false)
+    local ok, err = pcall(r.get, r, "qcap_lpm")
+    assert.is_false(ok)
+    assert.truthy(tostring(err):find("unknown column 'qcap_lpm'", 1, true))
+  end)
+end)
+
+describe("the state table", function()
+  it("names solver.atol's keys, trim's and linearize's states", function()
+    local names = {}
+    for k, s in ipairs(hyd.states) do
+      names[k] = s.name
+      assert.truthy(s.scale > 0 and s.si_factor > 0 and #s.meaning > 0, s.name)
+    end
+    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol" }, names)
+    local sys = hyd.system(hyd.presets.tm101644())
+    local atol = {}
+    for _, s in ipairs(hyd.states) do atol[s.name] = 1e-6 * s.scale end
+    assert.are.equal("ok", sys:simulate{ command = 0.1, t_end = 0.01, solver = { atol = atol } }.status)
+    local ok, err = pcall(sys.simulate, sys, { command = 0.1, t_end = 0.01, solver = { atol = { ycmd = 1 } } })
+    assert.is_false(ok)
+    assert.truthy(tostring(err):find("yv, x, xdot, pcap, prod, delvol", 1, true), tostring(err))
+    local lin = sys:linearize{ x = 8.5 }
+    assert.are.same(names, lin.states)
+    local st = sys:trim{ x = 8.5 }
+    for _, n in ipairs(names) do assert.is_number(st[n], n) end
+  end)
+
+  it("gives the default absolute tolerance: rtol times the scale", function()
+    -- atol = rtol x scale is what an explicit per-state table of those values gives
+    local sys = hyd.system(hyd.presets.tm101644())
+    local cmd = 0.3 * (S.step(0.02) - S.step(0.05))
+    local a = sys:simulate{ command = cmd, t_end = 0.08, solver = { rtol = 1e-5 } }
+    local atol = {}
+    for _, s in ipairs(hyd.states) do atol[s.name] = 1e-5 * s.scale end
+    local b = sys:simulate{ command = cmd, t_end = 0.08, solver = { rtol = 1e-5, atol = atol } }
+    assert.are.same(a:get("x"), b:get("x"))
+    assert.are.equal(a.stats.steps, b.stats.steps)
+  end)
+end)
