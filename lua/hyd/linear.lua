@@ -63,29 +63,14 @@ local function modes_of(poles)
   return modes, real
 end
 
--- A system given in SI (units = "si") is linearised in the core's inch-lbf units:
--- x comes in in metres, and the operating point and matrices go back in SI through
--- the diagonal state scaling k (A_si = K A K^-1, B_si = K B; the poles do not move).
-local M_PER_IN = 0.0254
-local PA_PER_PSI = 4.4482216152605 / M_PER_IN ^ 2
-local SI_SCALE = { yv = 1, x = M_PER_IN, xdot = M_PER_IN, pcap = PA_PER_PSI, prod = PA_PER_PSI,
-  delvol = M_PER_IN ^ 3, ycmd = 1 }
-
+-- A system given in SI (units = "si") takes x in metres and answers in SI: the
+-- C binding converts (src/lua/l_system.c, with the state table's factors).
 local function is_si(sys) return sys:units() == "si" end
 
-local function state_to_si(st)
-  local out = {}
-  for k, v in pairs(st) do out[k] = v * (SI_SCALE[k] or 1) end
-  return out
-end
-
--- The core's x for an option table's x (metres for an SI system); other keys as given.
-local function core_opts(sys, opts)
-  local o = {}
-  for k, v in pairs(opts) do o[k] = v end
-  if is_si(sys) and type(o.x) == "number" then o.x = o.x / M_PER_IN end
-  return o
-end
+-- x as given to sys, in inches (the state table's factor for an SI system).
+local X_FACTOR
+for _, st in ipairs(core.states) do if st.name == "x" then X_FACTOR = st.si_factor end end
+local function X_IN(sys, x) return is_si(sys) and x / X_FACTOR or x end
 
 -- The core's messages speak inches: say what an SI system's caller gave.
 function M.si_note(sys, opts, msg)
@@ -95,12 +80,12 @@ function M.si_note(sys, opts, msg)
   return msg
 end
 
--- sys:trim{ x =, ycmd = 0, direction = 1 } for any system: the C trim works in inches.
+-- sys:trim{ x =, ycmd = 0, direction = 1 } for any system, with si_note's words.
 function M.trim(c_trim, sys, opts)
   if type(opts) ~= "table" then error("trim: options must be a table, got " .. type(opts), 2) end
-  local ok, st = pcall(c_trim, sys, core_opts(sys, opts))
+  local ok, st = pcall(c_trim, sys, opts)
   if not ok then error(M.si_note(sys, opts, (tostring(st):gsub("^[^:]*:%d+: ", ""))), 2) end
-  return is_si(sys) and state_to_si(st) or st
+  return st
 end
 
 -- sys:linearize{ x = 8.5, ycmd = 0, direction = 1, paper_assumptions = false }
@@ -115,18 +100,13 @@ function M.linearize(sys, opts, make_system)
     error("linearize: paper_assumptions must be a boolean, got " .. type(opts.paper_assumptions), 2)
   end
   local target = sys
-  if opts.paper_assumptions then target = make_system(paper_params(sys:params())) end
-  local co = core_opts(sys, opts)
-  local ok, j = pcall(target._jacobian, target, { x = co.x, ycmd = co.ycmd, direction = co.direction })
-  if not ok then error(M.si_note(sys, opts, (tostring(j):gsub("^[^:]*:%d+: ", ""))), 3) end
-  if is_si(sys) then
-    for i, si in ipairs(j.states) do
-      local ki = SI_SCALE[si]
-      for jj, sj in ipairs(j.states) do j.A[i][jj] = j.A[i][jj] * ki / SI_SCALE[sj] end
-      j.B[i] = j.B[i] * ki
-    end
-    j.op = state_to_si(j.op)
+  if opts.paper_assumptions then
+    -- the same parameters (sys:params() is the core's inch-lbf set), in sys's units
+    target = make_system(paper_params(sys:params()))
+    if is_si(sys) then target = core.system(target:params(), "si") end
   end
+  local ok, j = pcall(target._jacobian, target, { x = opts.x, ycmd = opts.ycmd, direction = opts.direction })
+  if not ok then error(M.si_note(sys, opts, (tostring(j):gsub("^[^:]*:%d+: ", ""))), 3) end
   -- Constant supply pressure (assumption 3) takes the accumulator out of the model.
   local n = opts.paper_assumptions and 5 or #j.states
   local lin = { states = {}, A = {}, B = {}, C = {}, D = {}, outputs = OUTPUTS, op = j.op,
@@ -148,7 +128,7 @@ function M.linearize(sys, opts, make_system)
   lin.velocity_gain = math.sqrt(g[1] ^ 2 + g[2] ^ 2)
   -- eqs. (23)-(26) in the paper's inch-lbf units whatever the system's (wn, zeta and
   -- tau have no length in them)
-  if opts.paper_assumptions then lin.paper = M.paper_figures(target:params(), co.x) end
+  if opts.paper_assumptions then lin.paper = M.paper_figures(target:params(), X_IN(sys, opts.x)) end
   lin.units = sys:units()
   return setmetatable(lin, Linear)
 end

@@ -281,7 +281,15 @@ static int system_derived(lua_State *L)
     return 1;
 }
 
-/* Reads { x =, ycmd = 0, direction = 1 } and trims; raises naming the problem. */
+/* The SI factor of state i for system b (1 for an inch-lbf system): trim and
+ * linearize convert at this edge, with the factors of the state table. */
+static double state_factor(const system_box *b, int i)
+{
+    return b->si ? hyd_states[i].si_factor : 1.0;
+}
+
+/* Reads { x =, ycmd = 0, direction = 1 } (x in the system's units) and trims in
+ * the core's; raises naming the problem. */
 static void trim_args(lua_State *L, int t, const char *what, system_box *b, double *s,
                       hyd_mode *mode, double *u)
 {
@@ -291,9 +299,11 @@ static void trim_args(lua_State *L, int t, const char *what, system_box *b, doub
     luaL_checktype(L, t, LUA_TTABLE);
     opts_check_keys(L, t, what, keys);
     if (lua_getfield(L, t, "x") != LUA_TNUMBER)
-        luaL_error(L, "%s: x (the operating position, in) must be a number, got %s", what,
+        luaL_error(L, "%s: x (the operating position, %s) must be a number, got %s", what,
+                   b->si ? hyd_states[HYD_X].si_unit : hyd_states[HYD_X].unit,
                    luaL_typename(L, -1));
     x = (double)lua_tonumber(L, -1);
+    if (b->si) x /= hyd_states[HYD_X].si_factor;
     lua_pop(L, 1);
     *u = 0.0;
     if (lua_getfield(L, t, "ycmd") == LUA_TNUMBER) *u = (double)lua_tonumber(L, -1);
@@ -311,12 +321,13 @@ static void trim_args(lua_State *L, int t, const char *what, system_box *b, doub
         luaL_error(L, "%s: %s", what, err);
 }
 
-static void push_state(lua_State *L, const double *s, double u)
+/* The state s (core units) as a table in the system's units, with ycmd. */
+static void push_state(lua_State *L, const system_box *b, const double *s, double u)
 {
     int i;
     lua_createtable(L, 0, HYD_NSTATE + 1);
     for (i = 0; i < HYD_NSTATE; i++) {
-        lua_pushnumber(L, s[i]);
+        lua_pushnumber(L, s[i] * state_factor(b, i));
         lua_setfield(L, -2, hyd_states[i].name);
     }
     lua_pushnumber(L, u);
@@ -330,12 +341,14 @@ static int system_trim(lua_State *L)
     double s[HYD_NSTATE], u;
     hyd_mode mode;
     trim_args(L, 2, "trim", b, s, &mode, &u);
-    push_state(L, s, u);
+    push_state(L, b, s, u);
     return 1;
 }
 
 /* sys:_jacobian{ x =, ycmd =, direction = }: operating point, A (rows), B and the
- * state names, for lua/hyd/linear.lua to assemble the linear model from. */
+ * state names, for lua/hyd/linear.lua to assemble the linear model from. For an
+ * SI system x is in metres and all of it in SI through the diagonal state
+ * scaling K (A_si = K A K^-1, B_si = K B: the poles do not move). */
 static int system_jacobian(lua_State *L)
 {
     system_box *b = system_check(L, 1);
@@ -344,8 +357,13 @@ static int system_jacobian(lua_State *L)
     int i, j;
     trim_args(L, 2, "linearize", b, s, &mode, &u);
     hyd_jacobian(&b->m, &mode, s, u, A, B);
+    for (i = 0; i < HYD_NSTATE; i++) {
+        for (j = 0; j < HYD_NSTATE; j++)
+            A[i * HYD_NSTATE + j] = A[i * HYD_NSTATE + j] * state_factor(b, i) / state_factor(b, j);
+        B[i] *= state_factor(b, i);
+    }
     lua_createtable(L, 0, 5);
-    push_state(L, s, u);
+    push_state(L, b, s, u);
     lua_setfield(L, -2, "op");
     lua_createtable(L, HYD_NSTATE, 0);
     for (i = 0; i < HYD_NSTATE; i++) {

@@ -108,6 +108,21 @@ describe("the state table", function()
     for _, n in ipairs(names) do assert.is_number(st[n], n) end
   end)
 
+  it("converts trim's and linearize's states to SI with the table's factors", function()
+    local ip = hyd.system(hyd.presets.tm101644())
+    local si = hyd.system(hyd.presets.tm101644{ units = "si" })
+    local a, b = ip:trim{ x = 8.5 }, si:trim{ x = 8.5 * 0.0254 }
+    local la, lb = ip:linearize{ x = 8.5 }, si:linearize{ x = 8.5 * 0.0254 }
+    for i, st in ipairs(hyd.states) do
+      assert.are.equal(a[st.name] * st.si_factor, b[st.name], st.name)
+      assert.are.equal(la.op[st.name] * st.si_factor, lb.op[st.name], st.name)
+      assert.are.equal(la.B[i] * st.si_factor, lb.B[i], st.name)
+      for j, sj in ipairs(hyd.states) do
+        assert.are.equal(la.A[i][j] * st.si_factor / sj.si_factor, lb.A[i][j])
+      end
+    end
+  end)
+
   it("gives the default absolute tolerance: rtol times the scale", function()
     -- atol = rtol x scale is what an explicit per-state table of those values gives
     local sys = hyd.system(hyd.presets.tm101644())
