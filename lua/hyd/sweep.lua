@@ -24,6 +24,10 @@
 -- "at:T:col" (as run:at); "stat:name" (run.stats: steps, rhs_evals, events, ...).
 -- Every value equals what the same run done with sys:simulate gives, exactly.
 --
+-- Units: on an SI set (params.units = "si") the varied and drawn values are SI,
+-- and the outputs are in the units of an SI run (the C column table's); each row's
+-- set is converted to inch-lbf once, as hyd.system converts it.
+--
 -- Runs: the command, t_end, output_dt and solver options are sys:simulate's and
 -- shared by every run. A signal command runs on `workers` threads (default: the
 -- CPUs online); a Lua function command runs one run after another on the calling
@@ -137,7 +141,10 @@ end
 
 -- --- outputs -----------------------------------------------------------------------------
 
-local COLUMN = set_of(core.columns)
+-- Every column a run can have, from the C table (src/model/columns.c): which runs
+-- have it (when) and its units.
+local COLUMN = {}
+for _, c in ipairs(core.column_table) do COLUMN[c.name] = c end
 local STAT = set_of(core.stat_names)
 local WINDOWED = set_of { "max", "min", "absmax", "ptp", "mean", "rms", "tmax", "tmin" }
 local RESERVED = set_of { "i", "status", "message" }
@@ -152,8 +159,9 @@ local OUTPUT_RULE = "\"op:column\" (op: max min absmax ptp mean rms tmax tmin fi
   .. "\"op:column:t0:t1\" (a time window), \"at:T:column\" or \"stat:name\""
 
 -- "max:xg", "ptp:x:0.8:1", "at:0.5:x", "final:x", "stat:steps" -> the reduction
--- core.sweep takes, and its unit.
-local function parse_output(name, spec, t_end, fn)
+-- core.sweep takes, and its unit in the study's runs (kind.si: SI runs;
+-- kind.closed: a closed loop).
+local function parse_output(name, spec, t_end, fn, kind)
   local what = fmt("%s: outputs.%s = %s", fn, name, show(spec))
   if type(spec) ~= "string" then bad("%s: expected %s", what, OUTPUT_RULE) end
   local p = split(spec)
@@ -169,9 +177,14 @@ local function parse_output(name, spec, t_end, fn)
     return v + 0.0
   end
   local function column(c)
-    if not COLUMN[c] then bad("%s: unknown column %s (see hyd.columns)", what, show(c)) end
+    local row = COLUMN[c]
+    if not row then bad("%s: unknown column %s (see hyd.columns)", what, show(c)) end
+    if (row.when == "si" and not kind.si) or (row.when == "closed_loop" and not kind.closed) then
+      bad("%s: column %s appears only in %s runs", what, show(c), row.when == "si" and "SI" or "closed-loop")
+    end
     return c
   end
+  local function unit(c) return kind.si and COLUMN[c].si_unit or COLUMN[c].unit end
   if op == "stat" then
     if #p ~= 2 or not STAT[p[2]] then
       bad("%s: expected stat:NAME with NAME one of %s", what, table.concat(core.stat_names, " "))
@@ -180,10 +193,10 @@ local function parse_output(name, spec, t_end, fn)
   elseif op == "at" then
     if #p ~= 3 then bad("%s: expected at:T:column", what) end
     local col = column(p[3])
-    return { op = "at", col = col, t0 = time(p[2], "T") }, core.units[col]
+    return { op = "at", col = col, t0 = time(p[2], "T") }, unit(col)
   elseif op == "final" then
     if #p ~= 2 then bad("%s: expected final:column", what) end
-    return { op = "final", col = column(p[2]) }, core.units[p[2]]
+    return { op = "final", col = column(p[2]) }, unit(p[2])
   elseif WINDOWED[op] then
     if #p ~= 2 and #p ~= 4 then bad("%s: expected %s:column or %s:column:t0:t1", what, op, op) end
     local col = column(p[2])
@@ -192,7 +205,7 @@ local function parse_output(name, spec, t_end, fn)
       r.t0, r.t1 = time(p[3], "t0"), time(p[4], "t1")
       if r.t0 > r.t1 then bad("%s: the window's t0 is after its t1", what) end
     end
-    return r, (op == "tmax" or op == "tmin") and "s" or core.units[col]
+    return r, (op == "tmax" or op == "tmin") and "s" or unit(col)
   end
   bad("%s: unknown reduction %s; expected %s", what, show(op), OUTPUT_RULE)
 end
@@ -557,18 +570,37 @@ local function check_int(v, what, name, lo)
   return iv
 end
 
+local function U() return require("hyd.units") end
+
+-- The set core.sweep runs for row set p: p itself, or an SI set converted to the
+-- core's inch-lbf units as hyd.system converts it; nil and the message of
+-- hyd.system when it is invalid.
+local function core_set(p, si)
+  local ip = p
+  if si then
+    ip = U().params_from_si(p)
+    ip.units = nil
+  end
+  local valid, msg = params.validate(ip)
+  if not valid then return nil, si and U().si_message(msg, p) or msg end
+  return ip
+end
+
 -- The part of hyd.sweep and hyd.montecarlo after the design: names (columns of the
 -- varied values), n (rows in all), value(i) (the values of row i).
 local function run_design(o, what, design, meta)
   local base = o.params
   if base == nil then base = require("hyd.presets").tm101644() end
   if type(base) ~= "table" then bad("%s: params must be a parameter table, got %s", what, type(base)) end
-  -- Studies run and report in the core's inch-lbf units.
-  if base.units == "si" then
-    bad("%s: params in SI (units = \"si\") are not supported: studies work in inch-lbf; " ..
-      "convert with hyd.units.params_from_si(p) and give the varied values in inch-lbf", what)
+  -- A study on an SI set (units = "si") takes its varied values in SI, and its
+  -- runs report in SI as those of hyd.system on the set would: each row's set is
+  -- converted once, as hyd.system converts it, and the C core shows the columns
+  -- with the column table's factors.
+  local si = base.units == "si"
+  if si then
+    base = params.copy(base)
   elseif base.units ~= nil and base.units ~= "in-lbf" then
-    bad("%s: params.units = %s: expected \"in-lbf\" (or no units)", what, show(base.units))
+    bad("%s: params.units = %s: expected \"si\" or \"in-lbf\" (or no units)", what, show(base.units))
   elseif base.units == "in-lbf" then
     base = params.copy(base)
     base.units = nil
@@ -590,13 +622,15 @@ local function run_design(o, what, design, meta)
   local taken = {}
   for _, name in ipairs(design.names) do
     columns[#columns + 1] = name
-    units[name] = UNIT[name]
+    local sec, key = name:match("^([^.]+)%.(.+)$")
+    units[name] = si and U().param_unit(sec, key, "si") or UNIT[name]
     taken[name] = true
   end
+  local kind = { si = si, closed = o.controller ~= nil }
   for k, name in ipairs(out_names) do
     if RESERVED[name] or taken[name] then bad("%s: outputs.%s: the name is taken by a column", what, name) end
     taken[name] = true
-    local r, unit = parse_output(name, out_specs[k], t_end, what)
+    local r, unit = parse_output(name, out_specs[k], t_end, what, kind)
     reductions[k] = r
     columns[#columns + 1] = name
     units[name] = unit
@@ -611,7 +645,7 @@ local function run_design(o, what, design, meta)
   for i = first, design.n, step do ids[#ids + 1] = i end
 
   local copts = { command = o.command, reference = o.reference, controller = o.controller, t_end = o.t_end, output_dt = o.output_dt, solver = o.solver,
-                  outputs = reductions, workers = workers }
+                  outputs = reductions, workers = workers, units = si and "si" or nil }
   local rows, elapsed, used, note = {}, 0.0, 1, nil
   local start = 1
   repeat
@@ -625,10 +659,10 @@ local function run_design(o, what, design, meta)
         row[name] = vals[j]
         set_path(p, name, vals[j])
       end
-      local ok, valid, msg = pcall(params.validate, p)
+      local ok, valid, msg = pcall(core_set, p, si)
       if not ok then valid, msg = nil, tostring(valid) end
       if valid then
-        sets[#sets + 1] = p
+        sets[#sets + 1] = valid
         map[#map + 1] = row
       else
         row.status, row.message = "failed", "hyd.system: " .. tostring(msg)

@@ -77,10 +77,15 @@ describe("hyd.sweep in closed loop", function()
 end)
 
 describe("hyd.sweep and units", function()
-  it("refuses an SI parameter set with a message that says what to do", function()
+  -- SI studies work (sweep_si_spec.lua); other unit systems are refused.
+  it("refuses a parameter set in units it does not know", function()
     local ok, err = pcall(sweep, { params = hyd.presets.tm101644{ units = "si" },
       vary = { ["valve.bandwidth_hz"] = { 25 } }, command = 0.1, outputs = outputs })
+    assert.is_true(ok, err)
+    local p = hyd.presets.tm101644()
+    p.units = "cgs"
+    ok, err = pcall(sweep, { params = p, command = 0.1, outputs = outputs })
     assert.is_false(ok)
-    assert.truthy(err:find("params_from_si", 1, true))
+    assert.truthy(err:find("expected \"si\" or \"in-lbf\"", 1, true), err)
   end)
 end)
