@@ -81,3 +81,7 @@ foreach(script ${HYD_CASES})
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
   set_tests_properties(case.${name} PROPERTIES ENVIRONMENT "HYD_ROOT=${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# --- layering: no object calls up a layer, none of a layer calls another in a
+# cycle (tests/layers.sh reads the symbols of the core's objects with nm) ---------
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh "$<TARGET_OBJECTS:hyd_objs>")

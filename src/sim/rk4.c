@@ -4,44 +4,31 @@
  * switching functions are checked at each step's end; a sign change is located on
  * the step's cubic Hermite interpolant (modified regula falsi, as CVODE's
  * rootfinder), the event is applied there and the integration restarts. Outputs
- * come from the same interpolant. Plain C: no SUNDIALS. */
-#include "simulate.h"
+ * come from the same interpolant. Plain C: no SUNDIALS. A sibling of cvode.c:
+ * both only call drive.c. */
+#include "drive.h"
 
 #include <float.h>
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <string.h>
 
 #define N HYD_NSTATE
 
 typedef struct rk {
-    hyd_drive d;           /* mode, command, breakpoints, controller (simulate.c) */
+    hyd_drive d;           /* mode, command, breakpoints, controller (drive.c) */
     hyd_result *r;
 } rk;
 
-static void setmsg(hyd_result *r, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(r->msg, sizeof r->msg, fmt, ap);
-    va_end(ap);
-}
-
 static int rhs(rk *k, double t, const double *y, double *f)
 {
-    double u;
-    if (hyd_drive_input(&k->d, t, &u)) return -1;
-    hyd_model_rhs(k->d.m, &k->d.mode, y, u, f);
+    if (hyd_drive_eval(&k->d, t, y, f, NULL)) return -1;
     k->r->stats.rhs_evals++;
     return 0;
 }
 
 static int roots(rk *k, double t, const double *y, double *g)
 {
-    double u;
-    if (hyd_drive_input(&k->d, t, &u)) return -1;
-    hyd_model_roots(k->d.m, &k->d.mode, y, u, g);
+    if (hyd_drive_eval(&k->d, t, y, NULL, g)) return -1;
     k->r->stats.root_evals++;
     return 0;
 }
@@ -49,9 +36,7 @@ static int roots(rk *k, double t, const double *y, double *g)
 /* Derivatives and switching functions from one evaluation of the model. */
 static int rhs_roots(rk *k, double t, const double *y, double *f, double *g)
 {
-    double u;
-    if (hyd_drive_input(&k->d, t, &u)) return -1;
-    hyd_model_rhs_roots(k->d.m, &k->d.mode, y, u, f, g);
+    if (hyd_drive_eval(&k->d, t, y, f, g)) return -1;
     k->r->stats.rhs_evals++;
     k->r->stats.root_evals++;
     return 0;
@@ -143,8 +128,8 @@ static int finite_state(const double *y)
     return 1;
 }
 
-int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
-                     hyd_result *r)
+int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
+                hyd_result *r)
 {
     rk k;
     double y[N], f0[N], y1[N], f1[N], ys[N], ka[N], kb[N], kc[N];
@@ -154,14 +139,10 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
     size_t nsamp = hyd_sim_sample_count(o), ks = 0;
     int dir[HYD_NROOT], restart = 1, i;
 
-    memset(r, 0, sizeof *r);
     memset(&k, 0, sizeof k);
     k.r = r;
     if (!(dt > 0) || !isfinite(dt)) {
-        setmsg(r, "rk4: dt must be a finite number > 0, got %g", dt);
-        r->status = -1;
-        r->flag = -1;
-        return -1;
+        return hyd_sim_fail(r, -1, 0.0, "rk4: dt must be a finite number > 0, got %g", dt);
     }
     /* the initial state, the controller's first sample and the row at t = 0 */
     if (hyd_drive_begin(&k.d, m, cmd, o, r, y)) goto fail;
@@ -194,7 +175,7 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
             y1[i] = y[i] + h / 6.0 * (f0[i] + 2.0 * (ka[i] + kb[i]) + kc[i]);
         r->stats.steps++;
         if (!finite_state(y1)) {
-            setmsg(r, "rk4: the state is not finite at t = %.9g s (dt = %g s is too "
+            hyd_sim_setmsg(r, "rk4: the state is not finite at t = %.9g s (dt = %g s is too "
                    "large for stability?)", t1, dt);
             r->t_fail = t1;
             goto fail;
@@ -248,11 +229,7 @@ int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opt
             }
             if (t < o->t_end - eps) r->stats.restarts++;
         }
-        if (r->stats.steps >= o->max_steps && t < o->t_end - eps) {
-            setmsg(r, "more than max_steps = %ld steps", o->max_steps);
-            r->t_fail = t;
-            goto fail;
-        }
+        if (hyd_drive_poll(&k.d, t, r->stats.steps)) goto fail;
     }
     hyd_drive_end(&k.d);
     return 0;
@@ -261,6 +238,6 @@ fail:
     hyd_drive_end(&k.d);
     r->status = -1;
     r->flag = -1;
-    if (!r->msg[0]) setmsg(r, "rk4 failed at t = %.9g s", t);
+    if (!r->msg[0]) hyd_sim_setmsg(r, "rk4 failed at t = %.9g s", t);
     return -1;
 }

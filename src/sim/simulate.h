@@ -1,8 +1,10 @@
-/* simulate.h: the solver driver. Integrates a hyd_model with CVODE (BDF/Adams)
- * or fixed-step RK4 between events, command breakpoints and (closed loop) the
- * controller's sample instants, samples the outputs at a fixed interval from the
- * method's interpolant, and reports statistics. Knows SUNDIALS, not Lua; never
- * prints: failures come back as a status and a message. */
+/* simulate.h: the solver driver's public interface. Integrates a hyd_model with
+ * CVODE (BDF/Adams) or fixed-step RK4 between events, command breakpoints and
+ * (closed loop) the controller's sample instants, samples the outputs at a fixed
+ * interval from the method's interpolant, and reports statistics. Knows
+ * SUNDIALS, not Lua; never prints: failures come back as a status and a message.
+ * Implemented by simulate.c (dispatch), cvode.c and rk4.c (the loops) and
+ * drive.c (what the loops share, drive.h: internal to src/sim). */
 #ifndef HYD_SIMULATE_H
 #define HYD_SIMULATE_H
 
@@ -73,59 +75,5 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
                  hyd_result *r);
 
 void hyd_result_free(hyd_result *r);
-
-/* Shared by the drivers (simulate.c, rk4.c). */
-
-/* Output samples: k * output_dt for k = 0, 1, ..., and t_end when it is off that grid. */
-size_t hyd_sim_sample_count(const hyd_sim_opts *o);
-double hyd_sim_sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp);
-
-/* Appends one output row (state y, command u, the current mode; with r->closed,
- * ref and u also go to xdata). -1 when out of memory. */
-int hyd_result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, double t,
-                    const double *y, double u, double ref);
-
-/* The discrete side of a run, which both drivers share: the mode, the command or
- * reference, the breakpoints and controller samples still ahead, the held
- * controller output. Each function returns 0, or -1 with r->msg and r->t_fail set. */
-typedef struct hyd_drive {
-    const hyd_model *m;
-    const hyd_input *cmd;
-    const hyd_sim_opts *o;
-    hyd_result *r;
-    hyd_mode mode;
-    double ts;             /* start of the current segment (signal left limits) */
-    double eps;            /* time tolerance: 1e-12 t_end */
-    size_t ib;             /* next breakpoint */
-    long kc;               /* next controller sample */
-    double u;              /* closed loop: the output held since the last sample */
-    void *cstate;          /* closed loop: the controller's per-run state */
-    int failed;            /* 1 the command/reference failed, 2 the controller */
-} hyd_drive;
-
-/* Sets up d, the initial state y and mode, runs the controller's first sample and
- * pushes the row at t = 0. hyd_drive_end must follow, whatever it returns. */
-int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
-                    const hyd_sim_opts *o, hyd_result *r, double *y);
-void hyd_drive_end(hyd_drive *d);
-
-/* Where the segment from the current restart must end: the next breakpoint or
- * sample instant before t_end, or t_end. */
-double hyd_drive_tstop(const hyd_drive *d);
-
-/* The valve command at t in the current segment. */
-int hyd_drive_input(hyd_drive *d, double t, double *u);
-
-/* A restart at t with state y: applies the event of the roots crossed in dir (or,
- * dir NULL, the refresh at a stop time), passes the breakpoints at t, and runs the
- * controller when a sample instant is due. */
-int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir);
-
-/* Appends the output row at t. */
-int hyd_drive_push(hyd_drive *d, double t, const double *y);
-
-/* The RK4 driver behind hyd_simulate for HYD_METHOD_RK4 (rk4.c). */
-int hyd_simulate_rk4(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
-                     hyd_result *r);
 
 #endif

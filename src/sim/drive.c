@@ -1,0 +1,231 @@
+/* drive.c: the discrete side of a run, shared by cvode.c and rk4.c (drive.h):
+ * the initial state, the command or reference, the controller's samples, the
+ * breakpoints still ahead, events and refreshes at restarts, output rows and
+ * the run's message. */
+#include "drive.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void vsetmsg(hyd_result *r, const char *fmt, va_list ap)
+{
+    vsnprintf(r->msg, sizeof r->msg, fmt, ap);
+}
+
+void hyd_sim_setmsg(hyd_result *r, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsetmsg(r, fmt, ap);
+    va_end(ap);
+}
+
+int hyd_sim_fail(hyd_result *r, int flag, double t, const char *fmt, ...)
+{
+    r->status = -1;
+    r->flag = flag;
+    r->t_fail = t;
+    if (fmt && !r->msg[0]) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsetmsg(r, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+/* --- rows and samples ------------------------------------------------------ */
+
+/* Appends one output row (state y, command u, the current mode; with r->closed,
+ * ref and u also go to xdata). -1 when out of memory. */
+static int result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, double t,
+                       const double *y, double u, double ref)
+{
+    if (r->nrows == r->cap) {
+        size_t cap = r->cap ? 2 * r->cap : 1024;
+        double *p = realloc(r->data, cap * HYD_NCOL * sizeof *p);
+        if (!p) return -1;
+        r->data = p;
+        if (r->closed) {
+            p = realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
+            if (!p) return -1;
+            r->xdata = p;
+        }
+        r->cap = cap;
+    }
+    hyd_model_outputs(m, mode, t, y, u, r->data + r->nrows * HYD_NCOL);
+    if (r->closed) {
+        r->xdata[r->nrows * HYD_NXCOL + HYD_XCOL_REF] = ref;
+        r->xdata[r->nrows * HYD_NXCOL + HYD_XCOL_U] = u;
+    }
+    r->nrows++;
+    return 0;
+}
+
+/* Samples are k * output_dt, and t_end itself when it is not on that grid. */
+size_t hyd_sim_sample_count(const hyd_sim_opts *o)
+{
+    double n = floor(o->t_end / o->output_dt + 1e-9);
+    return (size_t)n + (fabs(n * o->output_dt - o->t_end) <= 1e-9 * o->output_dt ? 1 : 2);
+}
+
+double hyd_sim_sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp)
+{
+    return k + 1 == nsamp ? o->t_end : (double)k * o->output_dt;
+}
+
+/* --- the command, the controller ------------------------------------------- */
+
+static int drive_fail(hyd_drive *d, int why, double t, const char *what)
+{
+    d->failed = why;
+    d->r->t_fail = t;
+    hyd_sim_setmsg(d->r, "the %s failed at t = %.9g s", what, t);
+    return -1;
+}
+
+/* The command (open loop) or the reference (closed loop) at t. */
+static int drive_signal(hyd_drive *d, double t, double *v)
+{
+    if (d->cmd->eval(d->cmd->ctx, t, d->ts, v) == 0) return 0;
+    return drive_fail(d, 1, t, d->o->ctl ? "reference" : "command");
+}
+
+/* The valve command at t in the current segment. */
+static int drive_input(hyd_drive *d, double t, double *u)
+{
+    if (d->o->ctl) { *u = d->u; return 0; }
+    return drive_signal(d, t, u);
+}
+
+static double next_sample(const hyd_drive *d)
+{
+    return d->o->ctl ? hyd_ctl_sample_time(d->o->ctl->rate_hz, d->kc) : HUGE_VAL;
+}
+
+/* The controller's sample at t (state y): a new held output, then the mode made
+ * consistent with it. */
+static int drive_sample(hyd_drive *d, double t, double *y)
+{
+    const hyd_controller *c = d->o->ctl;
+    hyd_vars v;
+    hyd_meas meas;
+    double ref;
+    if (drive_signal(d, t, &ref)) return -1;
+    hyd_model_eval(d->m, &d->mode, y, d->u, &v);
+    meas.ref = ref;
+    meas.x = y[HYD_X];
+    meas.xdot = y[HYD_XDOT];
+    meas.pcap = y[HYD_PCAP];
+    meas.prod = y[HYD_PROD];
+    meas.pacc = v.pacc;
+    meas.ftotl = v.ftotl;
+    if (c->update(c->ctx, d->cstate, t, &meas, &d->u) != 0)
+        return drive_fail(d, 2, t, "controller");
+    if (!isfinite(d->u)) {
+        drive_fail(d, 2, t, "controller");
+        hyd_sim_setmsg(d->r, "the controller returned %g at t = %.9g s", d->u, t);
+        return -1;
+    }
+    d->r->stats.samples++;
+    d->kc++;
+    hyd_model_refresh(d->m, &d->mode, y, d->u);
+    return 0;
+}
+
+/* --- the run ------------------------------------------------------------------ */
+
+int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
+                    const hyd_sim_opts *o, hyd_result *r, double *y)
+{
+    double u0 = 0.0;
+    memset(d, 0, sizeof *d);
+    d->m = m; d->cmd = cmd; d->o = o; d->r = r;
+    d->eps = 1e-12 * o->t_end;
+    r->closed = o->ctl != NULL;
+    if (o->ctl) {
+        if (o->ctl->state_size) {
+            d->cstate = calloc(1, o->ctl->state_size);
+            if (!d->cstate) { hyd_sim_setmsg(r, "controller: out of memory"); return -1; }
+        }
+        if (o->ctl->start && o->ctl->start(o->ctl->ctx, d->cstate) != 0)
+            return drive_fail(d, 2, 0.0, "controller");
+    } else if (drive_signal(d, 0.0, &u0)) {
+        return -1;
+    }
+    hyd_model_initial(m, u0, y, &d->mode);
+    if (o->ctl && drive_sample(d, 0.0, y)) return -1;
+    while (d->ib < o->nbreaks && o->breaks[d->ib] <= d->eps) d->ib++;
+    return hyd_drive_push(d, 0.0, y);
+}
+
+void hyd_drive_end(hyd_drive *d)
+{
+    free(d->cstate);
+    d->cstate = NULL;
+}
+
+double hyd_drive_tstop(const hyd_drive *d)
+{
+    const hyd_sim_opts *o = d->o;
+    double t = o->t_end, ts = next_sample(d);
+    if (d->ib < o->nbreaks && o->breaks[d->ib] < t - d->eps) t = o->breaks[d->ib];
+    if (ts < t - d->eps) t = ts;
+    return t;
+}
+
+int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g)
+{
+    double u;
+    if (drive_input(d, t, &u)) return -1;
+    if (f && g) hyd_model_rhs_roots(d->m, &d->mode, y, u, f, g);
+    else if (f) hyd_model_rhs(d->m, &d->mode, y, u, f);
+    else hyd_model_roots(d->m, &d->mode, y, u, g);
+    return 0;
+}
+
+int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
+{
+    const hyd_sim_opts *o = d->o;
+    double u;
+    d->ts = t;
+    if (drive_input(d, t, &u)) return -1;
+    if (dir) {
+        hyd_model_event(d->m, &d->mode, y, u, dir);
+        if (++d->r->stats.events > o->max_events) {
+            d->r->t_fail = t;
+            hyd_sim_setmsg(d->r, "more than max_events = %ld events (the mode chatters)",
+                           o->max_events);
+            return -1;
+        }
+    } else {
+        hyd_model_refresh(d->m, &d->mode, y, u);
+        /* only a stop passes a breakpoint: a segment restarted by an event just
+         * before one must still stop there, to switch the signal's branch */
+        while (d->ib < o->nbreaks && o->breaks[d->ib] <= t + d->eps) d->ib++;
+    }
+    if (o->ctl && next_sample(d) <= t + d->eps && drive_sample(d, t, y)) return -1;
+    return 0;
+}
+
+int hyd_drive_push(hyd_drive *d, double t, const double *y)
+{
+    double u, ref = 0.0;
+    if (drive_input(d, t, &u)) return -1;
+    if (d->o->ctl && drive_signal(d, t, &ref)) return -1;
+    if (result_push(d->r, d->m, &d->mode, t, y, u, ref) == 0) return 0;
+    d->r->t_fail = t;
+    hyd_sim_setmsg(d->r, "output: out of memory");
+    return -1;
+}
+
+int hyd_drive_poll(hyd_drive *d, double t, long steps)
+{
+    if (steps < d->o->max_steps || t >= d->o->t_end - d->eps) return 0;
+    d->r->t_fail = t;
+    hyd_sim_setmsg(d->r, "more than max_steps = %ld steps", d->o->max_steps);
+    return -1;
+}

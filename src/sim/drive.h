@@ -1,0 +1,73 @@
+/* drive.h: the discrete side of a run, which the CVODE loop (cvode.c) and the
+ * RK4 loop (rk4.c) share: the mode, the command or reference, the breakpoints
+ * and controller samples still ahead (stop times), the output samples and
+ * rows, and the run's message. Internal to src/sim: simulate.c (the public
+ * dispatcher), cvode.c and rk4.c include it; it includes only the public
+ * simulate.h, and the two loops never call each other. */
+#ifndef HYD_DRIVE_H
+#define HYD_DRIVE_H
+
+#include <stddef.h>
+#include "simulate.h"
+
+typedef struct hyd_drive {
+    const hyd_model *m;
+    const hyd_input *cmd;
+    const hyd_sim_opts *o;
+    hyd_result *r;
+    hyd_mode mode;
+    double ts;             /* start of the current segment (signal left limits) */
+    double eps;            /* time tolerance: 1e-12 t_end */
+    size_t ib;             /* next breakpoint */
+    long kc;               /* next controller sample */
+    double u;              /* closed loop: the output held since the last sample */
+    void *cstate;          /* closed loop: the controller's per-run state */
+    int failed;            /* 1 the command/reference failed, 2 the controller */
+} hyd_drive;
+
+/* The run's message, printf-style (the one place that writes r->msg). */
+void hyd_sim_setmsg(hyd_result *r, const char *fmt, ...);
+
+/* Fails the run at t: status -1, the flag, t_fail and (when fmt is not NULL
+ * and no message is there yet) the message. Returns -1. */
+int hyd_sim_fail(hyd_result *r, int flag, double t, const char *fmt, ...);
+
+/* Output samples: k * output_dt for k = 0, 1, ..., and t_end when it is off that grid. */
+size_t hyd_sim_sample_count(const hyd_sim_opts *o);
+double hyd_sim_sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp);
+
+/* Sets up d, the initial state y and mode, runs the controller's first sample and
+ * pushes the row at t = 0. hyd_drive_end must follow, whatever it returns. Each
+ * hyd_drive_* returning int gives 0, or -1 with r->msg and r->t_fail set. */
+int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
+                    const hyd_sim_opts *o, hyd_result *r, double *y);
+void hyd_drive_end(hyd_drive *d);
+
+/* Where the segment from the current restart must end: the next breakpoint or
+ * sample instant before t_end, or t_end. */
+double hyd_drive_tstop(const hyd_drive *d);
+
+/* The model's derivatives f and/or switching functions g at (t, y) with the
+ * valve command of the current segment (either pointer may be NULL). */
+int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g);
+
+/* A restart at t with state y: applies the event of the roots crossed in dir (or,
+ * dir NULL, the refresh at a stop time), passes the breakpoints at t, and runs the
+ * controller when a sample instant is due. */
+int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir);
+
+/* Appends the output row at t. */
+int hyd_drive_push(hyd_drive *d, double t, const double *y);
+
+/* Called once per accepted step of either loop, at time t after `steps` steps
+ * in all: the one place a loop learns it must stop (the step budget). */
+int hyd_drive_poll(hyd_drive *d, double t, long steps);
+
+/* The two loops behind hyd_simulate: they fill r (initialised by the caller)
+ * and return r->status. */
+int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
+                  hyd_result *r);
+int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
+                hyd_result *r);
+
+#endif
