@@ -30,12 +30,13 @@ local core = require("hyd.core")
 
 local M = {}
 
--- Exact definitions (src/lua/l_run.h uses the same values and operations).
-local IN = 0.0254
-local LBF = 4.4482216152605
+-- Exact definitions: the core's (src/model/units.h, as core.si_factors), and the
+-- pound-mass, which only Lua converts.
+local IN = core.si_factors.m_per_in
+local LBF = core.si_factors.n_per_lbf
 local LBM = 0.45359237
-local PSI = LBF / (IN * IN)
-local IN3 = IN * IN * IN
+local PSI = core.si_factors.pa_per_psi
+local IN3 = core.si_factors.m3_per_in3
 local GAL = 231 * IN3
 
 M.constants = { m_per_in = IN, n_per_lbf = LBF, kg_per_lbm = LBM, pa_per_psi = PSI,

@@ -4,11 +4,14 @@
  *   core.units          column name -> unit in the core's inch-lbf units
  *   core.column_table   { name, unit, si_unit, si_factor, when, meaning } per column
  *                       (when: "always", "si" or "closed_loop")
- *   core.states         { name, unit, si_unit, si_factor, scale, meaning } per state */
+ *   core.states         { name, unit, si_unit, si_factor, scale, meaning } per state
+ *   core.si_factors     the exact factors of src/model/units.h (m_per_in, n_per_lbf,
+ *                       pa_per_psi, m3_per_in3), which lua/hyd/units.lua builds on */
 #include <lauxlib.h>
 #include <lua.h>
 
 #include "binding.h"
+#include "../model/units.h"
 
 static const char *const when_names[] = { "always", "si", "closed_loop" };
 
@@ -72,5 +75,11 @@ int columns_open(lua_State *L)
         lua_rawseti(L, -2, c + 1);
     }
     lua_setfield(L, -2, "states");
+    lua_createtable(L, 0, 4);
+    setnum(L, "m_per_in", HYD_M_PER_IN);
+    setnum(L, "n_per_lbf", HYD_N_PER_LBF);
+    setnum(L, "pa_per_psi", HYD_PA_PER_PSI);
+    setnum(L, "m3_per_in3", HYD_M3_PER_IN3);
+    lua_setfield(L, -2, "si_factors");
     return 0;
 }

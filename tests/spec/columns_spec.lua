@@ -6,6 +6,7 @@
 -- state names of the table.
 local hyd = require "hyd"
 local S = hyd.signal
+local helpers = require "helpers"
 
 local function rows_for(si, closed)
   local names, units = {}, {}
@@ -37,6 +38,8 @@ describe("the column table", function()
       assert.truthy(c.si_factor > 0 and #c.meaning > 0, c.name)
       assert.truthy(c.when == "always" or c.when == "si" or c.when == "closed_loop")
     end
+    assert.are.same(hyd.core.si_factors.m_per_in, hyd.units.constants.m_per_in)
+    assert.are.same(hyd.core.si_factors.pa_per_psi, hyd.units.constants.pa_per_psi)
     assert.are.equal("in", hyd.units.column_unit("x"))
     local u, f = hyd.units.column_unit("x", "si")
     assert.are.equal("m", u)
@@ -133,5 +136,46 @@ describe("the state table", function()
     local b = sys:simulate{ command = cmd, t_end = 0.08, solver = { rtol = 1e-5, atol = atol } }
     assert.are.same(a:get("x"), b:get("x"))
     assert.are.equal(a.stats.steps, b.stats.steps)
+  end)
+end)
+
+describe("docs/MODEL.md", function()
+  -- section 8's tables: one row per C row, with its units (so a column or a state
+  -- cannot be documented with a wrong unit, nor left out)
+  local text = helpers.read(os.getenv("HYD_ROOT") and os.getenv("HYD_ROOT") .. "/docs/MODEL.md" or "docs/MODEL.md")
+  local sec8 = text:match("\n## 8%. Output columns.-\n(.-)\n## ") or text:match("\n## 8%. Output columns.-\n(.*)$")
+  local col_part, state_part = sec8:match("^(.-)\nThe continuous states(.*)$")
+  local function rows(part)
+    local out = {}
+    for line in part:gmatch("[^\n]+") do
+      local cells = {}
+      for cell in line:gmatch("|%s*([^|]-)%s*%f[|]") do cells[#cells + 1] = cell end
+      local name = cells[1] and cells[1]:match("^`([%w_]+)`$")
+      if name and #cells >= 4 then out[#out + 1] = { name = name, cells = cells } end
+    end
+    return out
+  end
+
+  it("documents every column of the C table, in order, with its units and when", function()
+    local cols = rows(col_part)
+    assert.are.equal(#hyd.column_table, #cols)
+    for k, c in ipairs(hyd.column_table) do
+      local cells = cols[k].cells
+      assert.are.equal(c.name, cols[k].name)
+      assert.are.equal("`" .. c.unit .. "`", cells[2], c.name)
+      assert.are.equal("`" .. c.si_unit .. "`", cells[3], c.name)
+      assert.are.equal(c.when, cells[4], c.name)
+    end
+  end)
+
+  it("documents every state with its units and scale", function()
+    local doc = rows(state_part)
+    assert.are.equal(#hyd.states, #doc)
+    for k, st in ipairs(hyd.states) do
+      assert.are.equal(st.name, doc[k].name)
+      assert.are.equal("`" .. st.unit .. "`", doc[k].cells[2])
+      assert.are.equal("`" .. st.si_unit .. "`", doc[k].cells[3])
+      assert.are.equal(st.scale, tonumber(doc[k].cells[4]))
+    end
   end)
 end)
