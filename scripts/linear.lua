@@ -48,7 +48,7 @@ local lin = sys:linearize{ x = 8.5, paper_assumptions = true }
 local bode = lin:bode(hyd.linear.logspace(0.1, 100, 20))
 require("hyd.core").mkdir_p(opts.out)
 local path = opts.out .. "/bode.csv"
-hyd.linear.write_bode_csv(bode, path)
+assert(hyd.linear.write_bode_csv(bode, path))
 print("\nwrote " .. path .. " (X/Ycmd, xdot, pcap, prod per unit ycmd at x = 8.5 in, 0.1-100 Hz)")
 local png, err = lin:plot_bode(opts.out .. "/bode.png")
 if not png then error(err, 0) end

@@ -42,7 +42,7 @@ for _, v in ipairs(variants) do
     results[v][i] = measure(run, c)
     stats[#stats + 1] = string.format("%s/%s %d steps", c.name, v, run.stats.steps)
     local name = c.name .. (v == "listing" and "_listing" or "")
-    run:write_csv(dir .. "/" .. name .. ".csv")
+    assert(run:write_csv(dir .. "/" .. name .. ".csv"))
     if opts.plot then
       local layout = hyd.figures.tm101644(i)
       if v == "listing" then layout.title = layout.title .. " (listing's constants)" end
@@ -134,8 +134,5 @@ if opts.plot then
 end
 
 local path = dir .. "/README.md"
-local f = assert(io.open(path .. ".tmp", "w"))
-f:write(table.concat(out, "\n"), "\n")
-assert(f:close())
-assert(os.rename(path .. ".tmp", path))
+assert(hyd.core.write_file(path, table.concat(out, "\n") .. "\n"))
 print("wrote " .. path)

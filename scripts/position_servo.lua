@@ -42,7 +42,7 @@ local run = sys:simulate{ reference = reference, controller = pid,
 
 hyd.core.mkdir_p(opts.out)
 local csv = opts.out .. "/position_servo.csv"
-run:write_csv(csv)
+assert(run:write_csv(csv))
 
 local info = hyd.controller.step_info(run, { from = x0, to = x1, t0 = t_step, band = 0.01 })
 local d = sys:derived()

@@ -41,7 +41,7 @@ else
   }
   hyd.core.mkdir_p(opts.out)
   csv = sweep.shard_path(csv, opts.shard)
-  st:write_csv(csv)
+  assert(st:write_csv(csv))
 end
 
 if opts.shard then

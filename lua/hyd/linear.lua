@@ -173,31 +173,25 @@ function M.logspace(f0, f1, per_decade)
   return f
 end
 
--- Writes a Bode table as CSV (temporary file, then rename).
+-- Writes a Bode table as CSV through the one writer: true, or nil, "path: reason".
 function M.write_bode_csv(bode, path, outputs)
   outputs = outputs or OUTPUTS
-  local tmp = path .. ".tmp"
-  local f, err = io.open(tmp, "w")
-  if not f then error("write_bode_csv: cannot write '" .. path .. "': " .. err, 2) end
   local head = { "f [Hz]" }
   for _, o in ipairs(outputs) do
     head[#head + 1] = o .. "_mag [dB]"
     head[#head + 1] = o .. "_phase [deg]"
   end
-  f:write(table.concat(head, ","), "\n")
+  local lines = { table.concat(head, ",") }
   for i, fr in ipairs(bode.f_hz) do
     local row = { string.format("%.17g", fr) }
     for _, o in ipairs(outputs) do
       row[#row + 1] = string.format("%.17g", bode[o].mag_db[i])
       row[#row + 1] = string.format("%.17g", bode[o].phase_deg[i])
     end
-    f:write(table.concat(row, ","), "\n")
+    lines[#lines + 1] = table.concat(row, ",")
   end
-  local ok, werr = f:close()
-  if not ok then os.remove(tmp); error("write_bode_csv: cannot write '" .. path .. "': " .. tostring(werr), 2) end
-  local rok, rerr = os.rename(tmp, path)
-  if not rok then os.remove(tmp); error("write_bode_csv: cannot write '" .. path .. "': " .. tostring(rerr), 2) end
-  return true
+  lines[#lines + 1] = ""
+  return core.write_file(path, table.concat(lines, "\n"), "write_bode_csv")
 end
 
 -- A Bode table seen as a run (columns, get, unit), so hyd.plot can draw it.

@@ -23,8 +23,9 @@
 --     found: install it with ..."), gnuplot failing (the command and gnuplot's own
 --     messages), the target directory missing or not writable.
 -- On success the path is returned. NaN and infinities are plotted as gaps.
--- The output is atomic: gnuplot writes path .. ".tmp-XXXXXX" in the same directory,
--- renamed over path only on success; on failure an existing file at path is untouched.
+-- The output goes through the one writer (core.write_file): gnuplot draws into a
+-- temporary file, which is then written to path atomically (a temporary file
+-- beside a regular path, renamed over it); on failure an existing file is untouched.
 -- Directories are not created: that is the caller's job.
 
 local M = {}
@@ -442,16 +443,10 @@ local function draw(path, layout, runs, opts)
   local scriptfile = os.tmpname(); tmp[#tmp + 1] = scriptfile
   local logfile = os.tmpname(); tmp[#tmp + 1] = logfile
 
-  -- Reserve the output's temporary name beside path (rename is atomic only within one
-  -- file system); the tmpname's random tail makes it unique.
-  local dir = dirname(path)
-  local out = path .. ".tmp-" .. scriptfile:match("([^/_.]+)$")
+  -- gnuplot draws into a temporary file; the one writer (core.write_file) then puts
+  -- it at path, atomically for a regular file, so a failure leaves path untouched.
+  local out = os.tmpname(); tmp[#tmp + 1] = out
   local err
-  ok, err = write_file(out, "")
-  if not ok then
-    return nil, fmt("hyd.plot: cannot write in directory '%s' (%s); create it first", dir, err)
-  end
-  tmp[#tmp + 1] = out
 
   ok, err = write_file(datafile, data)
   if not ok then return nil, "hyd.plot: cannot write data file: " .. tostring(err) end
@@ -470,11 +465,14 @@ local function draw(path, layout, runs, opts)
     return nil, fmt("hyd.plot: `%s` produced no output%s", cmd,
       log ~= "" and (": " .. log) or "")
   end
-  local rok, rerr = os.rename(out, path)
-  if not rok then
-    return nil, fmt("hyd.plot: cannot rename '%s' to '%s': %s", out, path, tostring(rerr))
+  local wok, werr, code = require("hyd.core").write_file(path, read_all(out), "hyd.plot")
+  if not wok then
+    if code == 2 or code == 20 then   -- ENOENT, ENOTDIR: the directory is missing
+      return nil, fmt("hyd.plot: cannot write in directory '%s' (%s); create it first",
+        dirname(path), werr)
+    end
+    return nil, "hyd.plot: " .. werr
   end
-  tmp[#tmp] = nil  -- renamed: nothing left to remove
   return path
 end
 

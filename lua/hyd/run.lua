@@ -155,7 +155,8 @@ function Slice:slice(t0, t1)
   return new_slice(self._names, self._units, self._cols, i0, i1, t0, t1, self.status, self.message)
 end
 
--- Same format as run:write_csv: `name [unit]` header, %.17g, temp file + rename.
+-- Same format as run:write_csv (`name [unit]` header, %.17g), through the same
+-- writer: true, or nil, "path: reason" (core.write_file).
 function Slice:write_csv(path, names)
   if type(path) ~= "string" or path == "" then
     error("slice:write_csv: path must be a non-empty string", 2)
@@ -163,25 +164,15 @@ function Slice:write_csv(path, names)
   names = names or self._names
   local cols = {}
   for i, name in ipairs(names) do cols[i] = column(self, name, "write_csv") end
-  local tmp = string.format("%s.tmp-%d%04d", path, os.time(), math.random(0, 9999))
-  local f, err = io.open(tmp, "w")
-  if not f then error("slice:write_csv: cannot write '" .. path .. "': " .. err, 2) end
-  local head = {}
+  local head, lines, row = {}, {}, {}
   for i, name in ipairs(names) do head[i] = string.format("%s [%s]", name, self._units[name]) end
-  local ok, werr = f:write(table.concat(head, ","), "\n")
-  local row = {}
+  lines[1] = table.concat(head, ",")
   for r = 1, self._n do
-    if not ok then break end
     for i = 1, #cols do row[i] = string.format("%.17g", cols[i][r]) end
-    ok, werr = f:write(table.concat(row, ",", 1, #cols), "\n")
+    lines[r + 1] = table.concat(row, ",", 1, #cols)
   end
-  local closed, cerr = f:close()
-  if ok and closed then ok, werr = os.rename(tmp, path) else werr = werr or cerr; ok = false end
-  if not ok then
-    os.remove(tmp)
-    error("slice:write_csv: cannot write '" .. path .. "': " .. tostring(werr), 2)
-  end
-  return true
+  lines[#lines + 1] = ""
+  return core.write_file(path, table.concat(lines, "\n"), "slice:write_csv")
 end
 
 function Slice:__tostring()

@@ -52,7 +52,8 @@ end
 function M.report(run, name, opts, figure)
   core.mkdir_p(opts.out)
   local csv = opts.out .. "/" .. name .. ".csv"
-  run:write_csv(csv)
+  local ok, err = run:write_csv(csv)
+  if not ok then error(err, 0) end
   local s = M.summary(run)
   local st = run.stats
   local lines = {

@@ -401,32 +401,11 @@ local function csv_text(st)
   return table.concat(lines, "\n") .. "\n"
 end
 
--- Writes s to path through a temporary file beside it and a rename: a reader never
--- sees half a file, and a failure leaves an existing file untouched.
-local function write_atomic(path, s, what)
-  if type(path) ~= "string" or path == "" then error(what .. ": path must be a non-empty string", 3) end
-  local name = os.tmpname()              -- its random tail makes the name unique
-  os.remove(name)
-  local tmp = path .. ".tmp-" .. name:match("([^/_.]+)$")
-  local f, err = io.open(tmp, "wb")
-  if not f then error(fmt("%s: cannot write '%s': %s", what, path, err), 3) end
-  local ok, werr = f:write(s)
-  local cok, cerr = f:close()
-  if not ok or not cok then
-    os.remove(tmp)
-    error(fmt("%s: cannot write '%s': %s", what, path, tostring(werr or cerr)), 3)
-  end
-  local rok, rerr = os.rename(tmp, path)
-  if not rok then
-    os.remove(tmp)
-    error(fmt("%s: cannot write '%s': %s", what, path, tostring(rerr)), 3)
-  end
-  return true
-end
-
---- Writes the study: a header of `name [unit]` fields, one line per row. Atomic.
+--- Writes the study: a header of `name [unit]` fields, one line per row, through
+--- the one writer (atomic for a regular file): true, or nil, "path: reason".
 function Study:write_csv(path)
-  return write_atomic(path, csv_text(self), "study:write_csv")
+  if type(path) ~= "string" then error("study:write_csv: path must be a non-empty string", 2) end
+  return core.write_file(path, csv_text(self), "study:write_csv")
 end
 
 -- RFC 4180 records: quoted fields may hold commas, quotes and newlines.
@@ -542,7 +521,10 @@ function M.merge(paths, out)
     if r.i ~= k then error(fmt("hyd.sweep.merge: row i = %d is missing (is a shard left out?)", k), 2) end
   end
   local st = new_study(columns, units, all)
-  if out then write_atomic(out, csv_text(st), "hyd.sweep.merge") end
+  if out then
+    local ok, err = core.write_file(out, csv_text(st), "hyd.sweep.merge")
+    if not ok then error("hyd.sweep.merge: " .. err, 2) end
+  end
   return st
 end
 

@@ -36,6 +36,12 @@ hyd_signal *signal_take(lua_State *L, int idx, const char *what);
  * l_sweep.c, which reads every set of a sweep the same way hyd.system does. */
 void read_params(lua_State *L, int t, hyd_params *p);
 
+/* l_fs.c: the path argument at idx of a writer; raises "<what>: path must be ..."
+ * when it is empty or holds a NUL byte. */
+const char *fs_check_path(lua_State *L, int idx, const char *what);
+/* The results of a write: true, or nil, msg, err (err an errno value). */
+int fs_push_written(lua_State *L, int err, const char *msg);
+
 /* The one symbol core.so exports: everything else is built -fvisibility=hidden
  * (CMakeLists.txt), as luasystem and LPeg do. */
 #if defined(__GNUC__)

@@ -1,4 +1,5 @@
-/* l_fs.c: the little file-system help scenario scripts need (Lua has no mkdir). */
+/* l_fs.c: the little file-system help scenario scripts need (Lua has no mkdir),
+ * and core.write_file, the Lua side of the one file writer (atomic_write.c). */
 #include <errno.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -7,7 +8,43 @@
 #include <lauxlib.h>
 #include <lua.h>
 
+#include "atomic_write.h"
 #include "binding.h"
+
+const char *fs_check_path(lua_State *L, int idx, const char *what)
+{
+    size_t n;
+    const char *path = luaL_checklstring(L, idx, &n);
+    if (n == 0 || strlen(path) != n)
+        luaL_error(L, "%s: path must be a non-empty string without NUL bytes", what);
+    return path;
+}
+
+int fs_push_written(lua_State *L, int err, const char *msg)
+{
+    if (!err) {
+        lua_pushboolean(L, 1);
+        return 1;
+    }
+    luaL_pushfail(L);
+    lua_pushstring(L, msg);
+    lua_pushinteger(L, err);
+    return 3;
+}
+
+/* core.write_file(path, data [, what]): data written to path by the one writer
+ * (atomic for regular files, see atomic_write.h). true, or nil, "path: reason",
+ * errno; raises on a bad path (empty, NUL bytes) naming `what` (the Lua caller,
+ * default "write_file"), or on non-string data. */
+static int fs_write_file(lua_State *L)
+{
+    const char *path = fs_check_path(L, 1, luaL_optstring(L, 3, "write_file"));
+    size_t n;
+    const char *data = luaL_checklstring(L, 2, &n);
+    char msg[512];
+    int err = hyd_write_file(path, data, n, msg, sizeof msg);
+    return fs_push_written(L, err, msg);
+}
 
 /* core.mkdir_p(path): creates path and its missing parents; true, or raises
  * naming the directory that could not be made. */
@@ -37,5 +74,7 @@ int fs_open(lua_State *L)
 {
     lua_pushcfunction(L, fs_mkdir_p);
     lua_setfield(L, -2, "mkdir_p");
+    lua_pushcfunction(L, fs_write_file);
+    lua_setfield(L, -2, "write_file");
     return 0;
 }

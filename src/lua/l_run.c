@@ -12,6 +12,7 @@
 #include <lauxlib.h>
 #include <lua.h>
 
+#include "atomic_write.h"
 #include "binding.h"
 #include "l_run.h"
 
@@ -210,21 +211,17 @@ static int run_len(lua_State *L)
 }
 
 /* run:write_csv(path [, names]): a header of `name [unit]` fields, then one row
- * per sample with 17 significant digits. Written to a temporary file beside path
- * and renamed, so a failure never leaves a half-written file; raises naming the
- * path on any I/O error. */
+ * per sample with 17 significant digits, through the one writer (atomic for a
+ * regular file: a failure never leaves a half-written file). true, or nil,
+ * "path: reason", errno on an I/O failure; raises on a bad path or column. */
 static int run_write_csv(lua_State *L)
 {
     run_box *run = run_check(L, 1);
-    size_t plen;
-    const char *path = luaL_checklstring(L, 2, &plen);
-    int cols[RUN_MAXCOL * 4], ncols = 0, fd, err = 0;
+    const char *path = fs_check_path(L, 2, "run:write_csv");
+    int cols[RUN_MAXCOL * 4], ncols = 0, err;
     size_t i;
-    char *tmp;
-    FILE *f;
-    mode_t mask;
-    if (plen == 0 || strlen(path) != plen)
-        return luaL_error(L, "run:write_csv: path must be a non-empty string without NUL bytes");
+    hyd_wfile w;
+    char msg[512];
     if (lua_isnoneornil(L, 3)) {
         for (ncols = 0; ncols < run->ncol; ncols++) cols[ncols] = ncols;
     } else {
@@ -239,40 +236,20 @@ static int run_write_csv(lua_State *L)
             lua_pop(L, 1);
         }
     }
-    tmp = lua_newuserdatauv(L, plen + 16, 0);   /* freed by the GC */
-    snprintf(tmp, plen + 16, "%s.tmp-XXXXXX", path);
-    fd = mkstemp(tmp);
-    if (fd < 0)
-        return luaL_error(L, "run:write_csv: cannot write '%s': %s", path, strerror(errno));
-    /* mkstemp makes the file 0600; the CSV gets what fopen would give it. */
-    mask = umask(0);
-    umask(mask);
-    (void)fchmod(fd, 0666 & ~mask);
-    f = fdopen(fd, "w");
-    if (!f) {
-        err = errno;
-        close(fd);
-        unlink(tmp);
-        return luaL_error(L, "run:write_csv: cannot write '%s': %s", path, strerror(err));
-    }
+    /* Nothing below raises: w is committed or aborted on every path. */
+    err = hyd_wfile_open(&w, path, msg, sizeof msg);
+    if (err) return fs_push_written(L, err, msg);
     for (i = 0; i < (size_t)ncols; i++)
-        fprintf(f, "%s%s [%s]", i ? "," : "", run->col[cols[i]].name, run->col[cols[i]].unit);
-    fputc('\n', f);
+        fprintf(w.f, "%s%s [%s]", i ? "," : "", run->col[cols[i]].name, run->col[cols[i]].unit);
+    fputc('\n', w.f);
     for (i = 0; i < run->r.nrows; i++) {
         int k;
         for (k = 0; k < ncols; k++)
-            fprintf(f, "%s%.17g", k ? "," : "", cell(run, i, cols[k]));
-        fputc('\n', f);
+            fprintf(w.f, "%s%.17g", k ? "," : "", cell(run, i, cols[k]));
+        fputc('\n', w.f);
     }
-    if (ferror(f)) err = errno ? errno : EIO;
-    if (fclose(f) != 0 && !err) err = errno;
-    if (!err && rename(tmp, path) != 0) err = errno;
-    if (err) {
-        unlink(tmp);
-        return luaL_error(L, "run:write_csv: cannot write '%s': %s", path, strerror(err));
-    }
-    lua_pushboolean(L, 1);
-    return 1;
+    err = hyd_wfile_commit(&w, path, msg, sizeof msg);
+    return fs_push_written(L, err, msg);
 }
 
 /* One idempotent close for close, __gc and __close. */

@@ -1,6 +1,7 @@
 -- robust_io_spec.lua: files are written atomically (a temporary file beside the
--- target, renamed over it), an unwritable path is an error naming the path, a
--- failure leaves no temporary file and an existing file untouched.
+-- target, renamed over it), an unwritable path gives nil and a message naming the
+-- path, a failure leaves no temporary file and an existing file untouched; links
+-- stay links, devices and FIFOs are written directly (src/lua/atomic_write.c).
 --
 -- CI runs as root, where permission bits do not stop a write: the unwritable
 -- paths here are ones no user can write (a missing directory, a path below a
@@ -30,23 +31,24 @@ local function listing(dir)
   return t
 end
 
+-- An I/O failure is nil, "path: reason", errno (the nil-plus-message convention).
 local function refuses_path(path, ...)
-  local ok, err = pcall(run.write_csv, run, path, ...)
-  assert.is_false(ok)
-  assert.matches("run:write_csv", err)
-  assert.is_truthy(err:find("'" .. path .. "'", 1, true), "message does not name the path: " .. err)
+  local ok, err, code = run:write_csv(path, ...)
+  assert.is_nil(ok)
+  assert.is_truthy(err:find(path .. ": ", 1, true), "message does not name the path: " .. err)
+  assert.is_true(math.type(code) == "integer" and code > 0)
   return err
 end
 
 describe("run:write_csv", function()
-  it("is an error naming the path when the directory is missing", function()
+  it("returns nil and a message naming the path when the directory is missing", function()
     local dir = helpers.tmpdir()
     local err = refuses_path(dir .. "/no/such/dir/out.csv")
     assert.matches("No such file or directory", err)
     assert.are.same({}, listing(dir))
   end)
 
-  it("is an error naming the path below a regular file", function()
+  it("returns nil and a message naming the path below a regular file", function()
     local dir = helpers.tmpdir()
     spit(dir .. "/file", "x")
     refuses_path(dir .. "/file/out.csv")
@@ -124,6 +126,79 @@ describe("run:write_csv", function()
   end)
 end)
 
+describe("what is at the path", function()
+  local csv = (function()
+    local dir = helpers.tmpdir()
+    assert(run:write_csv(dir .. "/ref.csv"))
+    return slurp(dir .. "/ref.csv")
+  end)()
+
+  it("a symlink stays a symlink and its target is replaced", function()
+    local dir = helpers.tmpdir()
+    assert(lfs.mkdir(dir .. "/data"))
+    spit(dir .. "/data/out.csv", "old\n")
+    assert(lfs.link("data/out.csv", dir .. "/out.csv", true))
+    assert.is_true(run:write_csv(dir .. "/out.csv"))
+    assert.are.equal("link", lfs.symlinkattributes(dir .. "/out.csv", "mode"))
+    assert.are.equal(csv, slurp(dir .. "/data/out.csv"))
+    assert.are.same({ "data", "out.csv" }, listing(dir))
+    assert.are.same({ "out.csv" }, listing(dir .. "/data"))
+  end)
+
+  it("/dev/null stays a character device, directly or through a link", function()
+    assert.is_true(run:write_csv("/dev/null"))
+    assert.are.equal("char device", lfs.attributes("/dev/null", "mode"))
+    local dir = helpers.tmpdir()
+    assert(lfs.link("/dev/null", dir .. "/null.csv", true))
+    assert.is_true(run:write_csv(dir .. "/null.csv"))
+    assert.are.equal("link", lfs.symlinkattributes(dir .. "/null.csv", "mode"))
+    assert.are.equal("char device", lfs.attributes("/dev/null", "mode"))
+    assert.is_true(hyd.core.write_file("/dev/null", "x"))
+  end)
+
+  it("a FIFO is written directly and stays a FIFO", function()
+    local dir = helpers.tmpdir()
+    local fifo = dir .. "/pipe.csv"
+    assert(os.execute("mkfifo " .. helpers.quote(fifo)))
+    local reader = io.popen("cat " .. helpers.quote(fifo))   -- opens it for reading
+    assert.is_true(run:write_csv(fifo))
+    assert.are.equal(csv, reader:read("a"))
+    reader:close()
+    assert.are.equal("named pipe", lfs.attributes(fifo, "mode"))
+    assert.are.same({ "pipe.csv" }, listing(dir))
+  end)
+
+  it("cleans a stale temporary file of the same path on the next write", function()
+    local dir = helpers.tmpdir()
+    spit(dir .. "/out.csv.hydlua-tmp-Stale1", "left by a kill -9")
+    spit(dir .. "/other.csv.hydlua-tmp-Stale1", "another path's")
+    assert.is_true(run:write_csv(dir .. "/out.csv"))
+    assert.are.same({ "other.csv.hydlua-tmp-Stale1", "out.csv" }, listing(dir))
+  end)
+
+  it("refuses a path with a NUL byte in every writer, writing nothing", function()
+    local dir = helpers.tmpdir()
+    local bad = dir .. "/x\0y"
+    local st = hyd.sweep { params = hyd.presets.tm101644(), vary = { ["actuator.rod"] = { 1.375 } },
+      command = S.step(0.1) * 0.3, t_end = 0.2, output_dt = 1e-2, outputs = { xmax = "max:x" },
+      progress = false }
+    local lin = hyd.system(hyd.presets.tm101644()):linearize { x = 8.5 }
+    local writers = {
+      ["run:write_csv"] = function() return run:write_csv(bad) end,
+      ["study:write_csv"] = function() return st:write_csv(bad) end,
+      ["slice:write_csv"] = function() return run:slice(0, 0.1):write_csv(bad) end,
+      ["write_bode_csv"] = function() return hyd.linear.write_bode_csv(lin:bode { 1 }, bad) end,
+      ["write_file"] = function() return hyd.core.write_file(bad, "data") end,
+    }
+    for name, w in pairs(writers) do
+      local ok, err = pcall(w)
+      assert.is_false(ok, name)
+      assert.matches("NUL", err, 1, true)
+    end
+    assert.are.same({}, listing(dir))
+  end)
+end)
+
 describe("other writers", function()
   it("core.mkdir_p names the directory it cannot make", function()
     local dir = helpers.tmpdir()
@@ -134,14 +209,14 @@ describe("other writers", function()
     assert.has_error(function() hyd.core.mkdir_p("") end)
   end)
 
-  it("write_bode_csv names an unwritable path and leaves no temp file", function()
+  it("write_bode_csv returns nil and a message naming an unwritable path, no temp file", function()
     local lin = hyd.system(hyd.presets.tm101644()):linearize { x = 8.5 }
     local bode = lin:bode { 1, 10 }
     local dir = helpers.tmpdir()
     local path = dir .. "/missing/bode.csv"
-    local ok, err = pcall(hyd.linear.write_bode_csv, bode, path)
-    assert.is_false(ok)
-    assert.is_truthy(err:find(path, 1, true))
+    local ok, err = hyd.linear.write_bode_csv(bode, path)
+    assert.is_nil(ok)
+    assert.is_truthy(err:find(path .. ": ", 1, true))
     assert.are.same({}, listing(dir))
   end)
 
