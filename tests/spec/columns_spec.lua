@@ -58,13 +58,9 @@ describe("the column table", function()
         assert.are.equal(units[k], r:unit(n))
         head[k] = string.format("%s [%s]", n, units[k])
       end
-      local path = os.tmpname()
+      local path = helpers.tmpdir() .. "/run.csv"
       r:write_csv(path)
-      local f = assert(io.open(path))
-      local line = f:read("l")
-      f:close()
-      os.remove(path)
-      assert.are.equal(table.concat(head, ","), line)
+      assert.are.equal(table.concat(head, ","), helpers.read(path):match("^[^\n]*"))
       -- how many: 24, 28 in SI, 26 closed loop, 30 both
       assert.are.equal(24 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
     end)
