@@ -21,19 +21,17 @@ local function paper_params(p)
   return p
 end
 
--- Eqs. (23)-(26) evaluated for parameter set p at position x.
-function M.paper_figures(p, x)
-  local a = p.actuator
-  local acap = math.pi / 4 * a.bore ^ 2
-  local arod = acap - math.pi / 4 * a.rod ^ 2
-  local vc, vr = acap * x, arod * (a.length - x)
-  local m = (a.weight_piston + a.weight_load) / p.constants.g
-  local b, c = p.fluid.bulk_modulus, a.viscous
-  local kv = p.constants.in3s_per_gpm * p.valve.rated_flow / math.sqrt(p.valve.rated_dp)  -- eq. (13)
+-- Eqs. (23)-(26) evaluated for system sys at position x (inch-lbf). Areas, mass,
+-- Kv and tau are the core's INITIAL values (sys:derived()), never recomputed here.
+function M.paper_figures(sys, x)
+  local p, d = sys:params(), sys:derived()
+  local acap, arod, m, kv = d.acap, d.arod, d.mtotl, d.kqser                  -- kv: eq. (13)
+  local vc, vr = acap * x, arod * (p.actuator.length - x)
+  local b, c = p.fluid.bulk_modulus, p.actuator.viscous
   local psp = p.supply.pressure
   local wn = math.sqrt(b / m * (arod ^ 2 / vr + acap ^ 2 / vc))               -- eq. (25)
   local flow_gain = kv * math.sqrt(psp / 2)
-  local tau = p.valve.tau or 1 / (2 * math.pi * p.valve.bandwidth_hz)
+  local tau = d.tau
   return {
     wn = wn, hz = wn / (2 * math.pi),
     zeta = c / (2 * wn * m),                                                  -- eq. (26)
@@ -128,7 +126,7 @@ function M.linearize(sys, opts, make_system)
   lin.velocity_gain = math.sqrt(g[1] ^ 2 + g[2] ^ 2)
   -- eqs. (23)-(26) in the paper's inch-lbf units whatever the system's (wn, zeta and
   -- tau have no length in them)
-  if opts.paper_assumptions then lin.paper = M.paper_figures(target:params(), X_IN(sys, opts.x)) end
+  if opts.paper_assumptions then lin.paper = M.paper_figures(target, X_IN(sys, opts.x)) end
   lin.units = sys:units()
   return setmetatable(lin, Linear)
 end

@@ -107,8 +107,8 @@ local function set_path(p, path, v)
   local s, k = path:match("^([^.]+)%.(.+)$")
   if type(p[s]) ~= "table" then p[s] = {} end
   p[s][k] = v
-  if path == "valve.tau" then p.valve.bandwidth_hz = nil
-  elseif path == "valve.bandwidth_hz" then p.valve.tau = nil end
+  local row = params.field(s, k)
+  if row and row.alt then p[s][row.alt] = nil end
 end
 
 -- { key = value } (sorted by key) or { { key, value }, ... } (in that order) as

@@ -35,7 +35,6 @@ end
 local SECTIONS = {}
 for _, s in ipairs(params.sections) do SECTIONS[s] = true end
 
-local ALTERNATIVES = { tau = "bandwidth_hz", bandwidth_hz = "tau" }
 
 -- Applies one override (section, key, value) to the copy c.
 local function put(c, section, key, value)
@@ -45,9 +44,9 @@ local function put(c, section, key, value)
     sec = {}
     c[section] = sec
   end
-  if section == "valve" and ALTERNATIVES[key] and value ~= nil then
-    sec[ALTERNATIVES[key]] = nil
-  end
+  -- alternatives (valve.tau, valve.bandwidth_hz): giving one drops the other
+  local row = params.field(section, key)
+  if row and row.alt and value ~= nil then sec[row.alt] = nil end
   sec[key] = params.copy(value)
 end
 
@@ -96,9 +95,9 @@ function M.describe(p, file)
   end
   local rows, w = {}, { #"parameter", #"value", #"unit", #"listing" }
   for _, row in ipairs(params.schema) do
-    local sec = p[row[1]]
-    local v = type(sec) == "table" and sec[row[2]] or nil
-    local cells = { row[1] .. "." .. row[2], v == nil and "(unset)" or show(v), row[3], row[4], row[5] }
+    local sec = p[row.section]
+    local v = type(sec) == "table" and sec[row.key] or nil
+    local cells = { row.path, v == nil and "(unset)" or show(v), row.unit, row.listing, row.meaning }
     for i = 1, 4 do w[i] = math.max(w[i], #cells[i]) end
     rows[#rows + 1] = cells
   end

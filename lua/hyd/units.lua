@@ -98,53 +98,41 @@ function M.from_si(v, u) return v / lookup(u, "from_si")[2] end
 
 -- --- parameter sets ----------------------------------------------------------------
 
--- The schema's units (hyd.params.schema, third column) -> SI unit and factor (SI
--- per schema unit); "gal" and "gpm" take the set's own gallon constants.
-local PARAM = {
-  ["-"] = { "-", 1 }, Hz = { "Hz", 1 }, s = { "s", 1 },
-  ["in"] = { "m", IN }, lbf = { "N", LBF }, ["in/s^2"] = { "m/s^2", IN },
-  psi = { "Pa", PSI }, psig = { "Pa (gauge)", PSI }, psia = { "Pa (abs)", PSI },
-  psid = { "Pa (diff)", PSI },
-  ["lbf s/in"] = { "N s/m", LBF / IN },
-  ["lbf s^2/in^8"] = { "Pa s^2/m^6", PSI / (IN3 * IN3) },
-  ["in^5/(lbf s)"] = { "m^5/(N s)", IN3 / PSI },
-  gal = { "m^3", "gal" }, gpm = { "m^3/s", "gpm" },
-  ["in^3/gal"] = { "in^3/gal", 1 }, ["(in^3/s)/gpm"] = { "(in^3/s)/gpm", 1 },
-}
-M.param_units = PARAM
-
+-- Each field's SI unit and factor (SI per unit of the field) come from the C
+-- schema (row.si_unit, row.si_factor); the gal and gpm fields' factor is scaled by
+-- the set's own gallon (row.si_per names the constant: in3_per_gal, in3s_per_gpm).
 local function schema()
   return require("hyd.params").schema
 end
 
+-- unit -> { SI unit, SI factor [, field that scales the factor] }, from the schema.
+local PARAM = {}
+for _, row in ipairs(schema()) do
+  PARAM[row.unit] = PARAM[row.unit] or { row.si_unit, row.si_factor, row.si_per }
+end
+M.param_units = PARAM
+
 local function row_of(section, key)
-  for _, row in ipairs(schema()) do
-    if row[1] == section and row[2] == key then return row end
-  end
+  return require("hyd.params").field(section, key)
 end
 
 function M.param_unit(section, key, system)
   local row = row_of(section, key)
   if not row then error(string.format("hyd.units.param_unit: unknown parameter %s.%s", tostring(section), tostring(key)), 2) end
-  if system == nil or system == "in-lbf" then return row[3] end
+  if system == nil or system == "in-lbf" then return row.unit end
   if system ~= "si" then error("hyd.units.param_unit: system must be \"si\" or \"in-lbf\", got " .. tostring(system), 2) end
-  local m = PARAM[row[3]]
-  if not m then error("hyd.units: no SI equivalent for unit " .. row[3] .. " of " .. section .. "." .. key, 2) end
-  return m[1]
+  return row.si_unit
 end
 
--- SI per unit of field row in set p.
+-- SI per unit of field row in set p, or nil when the set's gallon constant that
+-- scales it is no number (hyd.params.validate then names that constant).
 local function factor_of(row, p)
-  local m = PARAM[row[3]]
-  if not m then
-    error(string.format("hyd.units: no SI equivalent for unit %q of %s.%s", row[3], row[1], row[2]), 3)
-  end
-  local f = m[2]
-  if f == "gal" or f == "gpm" then
-    local c = type(p.constants) == "table" and p.constants or {}
-    local k = f == "gal" and c.in3_per_gal or c.in3s_per_gpm
-    if type(k) ~= "number" then k = f == "gal" and 231 or 3.85 end
-    f = k * IN3
+  local f = row.si_factor
+  if row.si_per then
+    local s, k = row.si_per:match("^([^.]+)%.(.+)$")
+    local k_of_set = type(p[s]) == "table" and p[s][k]
+    if type(k_of_set) ~= "number" then return nil end
+    f = k_of_set * f
   end
   return f
 end
@@ -191,10 +179,8 @@ local function convert_set(p, dir)
   for _, row in ipairs(schema()) do
     local sec = out[row[1]]
     local v = type(sec) == "table" and sec[row[2]]
-    if type(v) == "number" then
-      local f = factor_of(row, p)
-      if f ~= 1 then sec[row[2]] = dir > 0 and v * f or inverse(v, f) end
-    end
+    local f = type(v) == "number" and factor_of(row, p)
+    if f and f ~= 1 then sec[row[2]] = dir > 0 and v * f or inverse(v, f) end
   end
   return out
 end
@@ -225,8 +211,8 @@ function M.si_message(msg, p)
   local v = s and type(p[s]) == "table" and p[s][k]
   local row = s and row_of(s, k)
   local extra = ""
-  if type(v) == "number" and row and PARAM[row[3]] then
-    extra = string.format("; in SI: %s.%s = %.15g %s", s, k, v, PARAM[row[3]][1])
+  if type(v) == "number" and row then
+    extra = string.format("; in SI: %s.%s = %.15g %s", s, k, v, row.si_unit)
   end
   return "units = \"si\" (checked in the core's inch-lbf units" .. extra .. "): " .. msg
 end

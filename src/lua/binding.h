@@ -30,11 +30,20 @@ int columns_find(lua_State *L, const char *name, int si, int closed, const char 
  * raises before the caller owns anything new. The caller releases the result. */
 hyd_signal *signal_take(lua_State *L, int idx, const char *what);
 
-/* l_system.c: reads the parameter table at index t (validated by lua/hyd/params.lua)
- * into p, deriving tau from valve.bandwidth_hz when valve.tau is absent. Raises
- * "hyd.system: parameter ..." naming a missing or non-finite field. Shared with
- * l_sweep.c, which reads every set of a sweep the same way hyd.system does. */
+/* l_schema.c: parameter tables read through the schema (src/model/schema.h).
+ * read_params reads the table at index t into p (tau from valve.bandwidth_hz when
+ * that is given) and raises "hyd.system: <message>" naming the first missing,
+ * mistyped or out-of-range field (not the cross-field rules: hyd_model_init checks
+ * those). Shared with l_sweep.c, which reads every set of a sweep the same way.
+ * params_check reads and checks everything (fields, cross-field rules, INITIAL):
+ * returns 0, or -1 with the message pushed (values as Lua shows them). */
+int schema_open(lua_State *L);   /* may raise (memory) */
 void read_params(lua_State *L, int t, hyd_params *p);
+int params_check(lua_State *L, int t, hyd_params *p);   /* may raise (memory) */
+/* Push p as a parameter table (inch-lbf; tau and bandwidth_hz both), and d as a
+ * table of the derived quantities by name. May raise (memory). */
+void params_push(lua_State *L, const hyd_params *p);
+void derived_push(lua_State *L, const hyd_derived *d);
 
 /* l_fs.c: the path argument at idx of a writer; raises "<what>: path must be ..."
  * when it is empty or holds a NUL byte. */

@@ -1,7 +1,7 @@
 /* l_system.c: the hyd.System userdata: a validated parameter set turned into a
  * hyd_model, and sys:simulate{...}, which runs the solver driver into a hyd.Run.
- * The parameter table was validated field by field in lua/hyd/params.lua; the
- * reads here are the last guard and name the field when something is missing. */
+ * The parameter table is read and checked through the schema (l_schema.c), the
+ * same check hyd.params.validate makes, so the core is its own last guard. */
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -22,94 +22,6 @@ typedef struct {
     int open;
     int si;          /* the parameter set was given in SI: runs come back in SI */
 } system_box;
-
-/* Where each field of the Lua parameter table lands in hyd_params. */
-static const struct pfield {
-    const char *section, *key;
-    size_t off;
-} pfields[] = {
-    { "valve", "rated_flow", offsetof(hyd_params, servfl) },
-    { "valve", "rated_dp", offsetof(hyd_params, servpr) },
-    { "valve", "deadband", offsetof(hyd_params, dband) },
-    { "valve", "laminar_dp", offsetof(hyd_params, laminar_dp) },
-    { "accumulator", "volume", offsetof(hyd_params, volacc) },
-    { "accumulator", "precharge", offsetof(hyd_params, pn2chg) },
-    { "accumulator", "gamma", offsetof(hyd_params, gamm) },
-    { "piping", "k_supply", offsetof(hyd_params, kqsup) },
-    { "piping", "k_return", offsetof(hyd_params, kqret) },
-    { "piping", "k_cap", offsetof(hyd_params, kqcap) },
-    { "piping", "k_rod", offsetof(hyd_params, kqrod) },
-    { "supply", "pressure", offsetof(hyd_params, poilcg) },
-    { "supply", "return_pressure", offsetof(hyd_params, pret) },
-    { "fluid", "bulk_modulus", offsetof(hyd_params, bulk) },
-    { "actuator", "length", offsetof(hyd_params, cystk) },
-    { "actuator", "bore", offsetof(hyd_params, cydia) },
-    { "actuator", "rod", offsetof(hyd_params, roddia) },
-    { "actuator", "weight_piston", offsetof(hyd_params, wactr) },
-    { "actuator", "weight_load", offsetof(hyd_params, wload) },
-    { "actuator", "viscous", offsetof(hyd_params, kfv) },
-    { "actuator", "stick_force", offsetof(hyd_params, fstk) },
-    { "actuator", "coulomb", offsetof(hyd_params, fcol) },
-    { "actuator", "leakage", offsetof(hyd_params, kqact) },
-    { "actuator", "stroke_min", offsetof(hyd_params, all) },
-    { "actuator", "stroke_max", offsetof(hyd_params, aul) },
-    { "actuator", "x0", offsetof(hyd_params, ix) },
-    { "limits", "p_min", offsetof(hyd_params, ll) },
-    { "limits", "p_max", offsetof(hyd_params, ul) },
-    { "constants", "atm", offsetof(hyd_params, atm) },
-    { "constants", "g", offsetof(hyd_params, accg) },
-    { "constants", "in3_per_gal", offsetof(hyd_params, inpgal) },
-    { "constants", "in3s_per_gpm", offsetof(hyd_params, cnvrt) },
-};
-
-/* Pushes params[section][key] (nil when absent); raises if section is no table. */
-static int pushfield(lua_State *L, int t, const char *section, const char *key)
-{
-    if (lua_getfield(L, t, section) != LUA_TTABLE)
-        luaL_error(L, "hyd.system: parameter %s must be a table, got %s", section,
-                   luaL_typename(L, -1));
-    lua_getfield(L, -1, key);
-    lua_remove(L, -2);
-    return lua_type(L, -1);
-}
-
-static double getnum(lua_State *L, int t, const char *section, const char *key)
-{
-    double v;
-    if (pushfield(L, t, section, key) != LUA_TNUMBER)
-        luaL_error(L, "hyd.system: parameter %s.%s must be a number, got %s", section,
-                   key, luaL_typename(L, -1));
-    v = (double)lua_tonumber(L, -1);
-    lua_pop(L, 1);
-    if (!isfinite(v))
-        luaL_error(L, "hyd.system: parameter %s.%s must be finite, got %f", section,
-                   key, (lua_Number)v);
-    return v;
-}
-
-void read_params(lua_State *L, int t, hyd_params *p)
-{
-    size_t i;
-    const char *stop;
-    memset(p, 0, sizeof *p);
-    for (i = 0; i < sizeof pfields / sizeof pfields[0]; i++)
-        *(double *)((char *)p + pfields[i].off) = getnum(L, t, pfields[i].section, pfields[i].key);
-    /* The listing gives TAU; Table I gives the bandwidth: tau = 1/(2 pi f). */
-    if (pushfield(L, t, "valve", "tau") == LUA_TNUMBER) {
-        p->tau = (double)lua_tonumber(L, -1);
-        lua_pop(L, 1);
-    } else {
-        lua_pop(L, 1);
-        p->tau = 1.0 / (2.0 * 3.14159265358979323846 * getnum(L, t, "valve", "bandwidth_hz"));
-    }
-    pushfield(L, t, "actuator", "end_stop");
-    stop = lua_tostring(L, -1);
-    if (!stop || strcmp(stop, "listing") == 0) p->end_stop = HYD_STOP_LISTING;
-    else if (strcmp(stop, "inelastic") == 0) p->end_stop = HYD_STOP_INELASTIC;
-    else luaL_error(L, "hyd.system: parameter actuator.end_stop must be \"listing\" or "
-                    "\"inelastic\", got %s", stop);
-    lua_pop(L, 1);
-}
 
 static system_box *system_check(lua_State *L, int idx)
 {
@@ -132,12 +44,8 @@ static int system_new(lua_State *L)
     /* core.system(params [, units]): params in inch-lbf; "si" makes its runs SI */
     si = luaL_checkoption(L, 2, "in-lbf", unit_names);
     lua_settop(L, 1);
-    /* read_params reads end_stop with lua_tostring: refuse what is no string here */
-    if (pushfield(L, 1, "actuator", "end_stop") != LUA_TNIL && lua_type(L, -1) != LUA_TSTRING)
-        return luaL_error(L, "hyd.system: parameter actuator.end_stop must be \"listing\" or "
-                          "\"inelastic\", got %s", luaL_typename(L, -1));
-    lua_pop(L, 1);
-    read_params(L, 1, &p);
+    if (params_check(L, 1, &p) != 0)
+        return luaL_error(L, "hyd.system: %s", lua_tostring(L, -1));
     b = lua_newuserdatauv(L, sizeof *b, 1);
     memset(b, 0, sizeof *b);
     b->si = si;
@@ -267,17 +175,23 @@ static int system_params(lua_State *L)
     return 1;
 }
 
-/* Derived quantities of the INITIAL section, for scripts and specs. */
+/* sys:derived(): what the INITIAL section derives (the schema's table of derived
+ * quantities, src/model/schema.c), and the time constant tau, in inch-lbf. */
 static int system_derived(lua_State *L)
 {
     system_box *b = system_check(L, 1);
-    const hyd_derived *d = &b->m.d;
-    lua_createtable(L, 0, 10);
-#define F(name, v) (lua_pushnumber(L, (v)), lua_setfield(L, -2, name))
-    F("acap", d->acap); F("arod", d->arod); F("fstat", d->fstat); F("mtotl", d->mtotl);
-    F("kqser", d->kqser); F("vln20", d->vln20); F("kaccm", d->kaccm);
-    F("iprod", d->iprod); F("ipcap", d->ipcap); F("x0", d->x0); F("tau", b->m.p.tau);
-#undef F
+    derived_push(L, &b->m.d);
+    lua_pushnumber(L, b->m.p.tau);
+    lua_setfield(L, -2, "tau");
+    return 1;
+}
+
+/* sys:core_params(): the parameters as the core holds them (inch-lbf), read back
+ * through the schema's offsets: both valve.tau and valve.bandwidth_hz. */
+static int system_core_params(lua_State *L)
+{
+    system_box *b = system_check(L, 1);
+    params_push(L, &b->m.p);
     return 1;
 }
 
@@ -412,6 +326,7 @@ static const luaL_Reg system_methods[] = {
     { "params", system_params },
     { "units", system_units },
     { "derived", system_derived },
+    { "core_params", system_core_params },
     { "trim", system_trim },
     { "_jacobian", system_jacobian },
     { "close", system_close },

@@ -1,7 +1,8 @@
 /* params.h: the physical parameters of the servovalve/actuator/accumulator system
  * (TM-101644 section 2, listing CONSTANT lines) and the quantities the listing's
  * INITIAL section derives from them. Units: inch, lbf, second, psi, in^3, as the
- * listing uses them; conversions happen at the Lua edge. Plain C99. */
+ * listing uses them; conversions happen at the Lua edge. The fields' names, units
+ * and rules are in the schema (schema.h), the one table of them. Plain C99. */
 #ifndef HYD_PARAMS_H
 #define HYD_PARAMS_H
 
@@ -62,8 +63,12 @@ typedef struct hyd_derived {
     double x0;          /* initial position after the X integrator's limits */
 } hyd_derived;
 
-/* Fills d from p. Returns 0, or -1 with a message in err (size n) when p cannot
- * describe a system (the Lua layer validates first; this is the last guard). */
+/* Fills d from p: the INITIAL section's arithmetic, nothing checked. */
+void hyd_params_initial(const hyd_params *p, hyd_derived *d);
+
+/* Checks p with the schema's rules (hyd_params_check, schema.h), then fills d.
+ * Returns 0, or -1 with a message in err (size n) naming the field, its value and
+ * the rule. */
 int hyd_params_derive(const hyd_params *p, hyd_derived *d, char *err, int n);
 
 #endif

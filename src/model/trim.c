@@ -39,8 +39,8 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
         pcap = prod = d->fstat / (d->acap - d->arod);
     } else {
         /* Any split with PCAP*ACAP - PROD*AROD = FSTAT is at rest; take INITIAL's. */
-        prod = (p->poilcg * d->acap - d->fstat) / (d->arod + d->acap);
-        pcap = p->poilcg - prod;
+        prod = d->iprod;
+        pcap = d->ipcap;
     }
     if (pcap < p->ll || pcap > p->ul || prod < p->ll || prod > p->ul) {
         snprintf(buf, sizeof buf, "the static chamber pressures (cap %.6g, rod %.6g psig) lie "

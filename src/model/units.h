@@ -1,9 +1,9 @@
 /* units.h: the exact factors between the core's inch-pound-second units and SI,
  * SI per inch-pound unit: the international inch, and the pound-force
- * (0.45359237 kg x 9.80665 m/s^2). Every SI factor of the column and state tables
- * (columns.c, states.c) is one of these or a product of them; lua/hyd/units.lua
- * uses the same values with the same operations, so both sides convert bit for
- * bit alike. */
+ * (0.45359237 kg x 9.80665 m/s^2). Every SI factor of the column, state and
+ * parameter tables (columns.c, states.c, schema.c) is one of these or a product
+ * of them; lua/hyd/units.lua uses the same values with the same operations, so
+ * both sides convert bit for bit alike. */
 #ifndef HYD_UNITS_H
 #define HYD_UNITS_H
 

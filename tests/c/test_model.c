@@ -70,7 +70,7 @@ static void test_derived(void)
     CHECK_REL(3014.7 * pow(vln20, 1.4), m.d.kaccm, 1e-14); /* KACCM = P V^GAMM */
     /* IX = 0 is below ALL = 0.5: the X integrator starts at its bound. */
     CHECK_NEAR(0.5, m.d.x0, 0.0);
-    p.ix = 20.0; m = model_of(&p);
+    p.ix = 16.8; m = model_of(&p);          /* in the cylinder, above AUL */
     CHECK_NEAR(16.5, m.d.x0, 0.0);
     p.ix = 3.0; m = model_of(&p);
     CHECK_NEAR(3.0, m.d.x0, 0.0);

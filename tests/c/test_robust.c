@@ -10,62 +10,32 @@
 
 #include "check.h"
 #include "model/model.h"
+#include "model/schema.h"
 #include "sim/signal.h"
 #include "sim/simulate.h"
 #include "fixtures.h"
 
 
-/* Every double of hyd_params and the name its error message must carry. */
-static const struct { size_t off; const char *name; } fields[] = {
-    { offsetof(hyd_params, servfl), "valve.rated_flow" },
-    { offsetof(hyd_params, servpr), "valve.rated_dp" },
-    { offsetof(hyd_params, dband), "valve.deadband" },
-    { offsetof(hyd_params, tau), "valve.tau" },
-    { offsetof(hyd_params, laminar_dp), "valve.laminar_dp" },
-    { offsetof(hyd_params, pn2chg), "accumulator.precharge" },
-    { offsetof(hyd_params, volacc), "accumulator.volume" },
-    { offsetof(hyd_params, gamm), "accumulator.gamma" },
-    { offsetof(hyd_params, kqsup), "piping.k_supply" },
-    { offsetof(hyd_params, kqret), "piping.k_return" },
-    { offsetof(hyd_params, kqcap), "piping.k_cap" },
-    { offsetof(hyd_params, kqrod), "piping.k_rod" },
-    { offsetof(hyd_params, poilcg), "supply.pressure" },
-    { offsetof(hyd_params, pret), "supply.return_pressure" },
-    { offsetof(hyd_params, bulk), "fluid.bulk_modulus" },
-    { offsetof(hyd_params, cystk), "actuator.length" },
-    { offsetof(hyd_params, cydia), "actuator.bore" },
-    { offsetof(hyd_params, roddia), "actuator.rod" },
-    { offsetof(hyd_params, wactr), "actuator.weight_piston" },
-    { offsetof(hyd_params, wload), "actuator.weight_load" },
-    { offsetof(hyd_params, kfv), "actuator.viscous" },
-    { offsetof(hyd_params, fstk), "actuator.stick_force" },
-    { offsetof(hyd_params, fcol), "actuator.coulomb" },
-    { offsetof(hyd_params, kqact), "actuator.leakage" },
-    { offsetof(hyd_params, all), "actuator.stroke_min" },
-    { offsetof(hyd_params, aul), "actuator.stroke_max" },
-    { offsetof(hyd_params, ix), "actuator.x0" },
-    { offsetof(hyd_params, ll), "limits.p_min" },
-    { offsetof(hyd_params, ul), "limits.p_max" },
-    { offsetof(hyd_params, atm), "constants.atm" },
-    { offsetof(hyd_params, accg), "constants.g" },
-    { offsetof(hyd_params, inpgal), "constants.in3_per_gal" },
-    { offsetof(hyd_params, cnvrt), "constants.in3s_per_gpm" },
-};
-
+/* Every double of hyd_params the schema stores as is; the message must carry the
+ * field's name (section.key). */
 static void test_nonfinite_fields(void)
 {
     const double bad[] = { NAN, INFINITY, -INFINITY };
     size_t i, k;
-    for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+    char name[64];
+    for (i = 0; i < hyd_param_nfields; i++) {
+        const hyd_param_field *f = &hyd_param_fields[i];
+        if (f->store != HYD_STORE_DOUBLE) continue;
+        snprintf(name, sizeof name, "%s.%s", f->section, f->key);
         for (k = 0; k < 3; k++) {
             hyd_params p = table1();
             hyd_model m;
             char err[256] = "";
-            *(double *)((char *)&p + fields[i].off) = bad[k];
+            *(double *)((char *)&p + f->off) = bad[k];
             if (!CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1))
-                fprintf(stderr, "  %s = %g accepted\n", fields[i].name, bad[k]);
-            else if (!CHECK(strstr(err, fields[i].name) != NULL))
-                fprintf(stderr, "  %s: message \"%s\"\n", fields[i].name, err);
+                fprintf(stderr, "  %s = %g accepted\n", name, bad[k]);
+            else if (!CHECK(strstr(err, name) != NULL))
+                fprintf(stderr, "  %s: message \"%s\"\n", name, err);
         }
     }
 }
@@ -153,11 +123,14 @@ static void test_failures(int method)
     o.breaks = breaks;
     o.nbreaks = 2;
 
-    /* Coulomb friction far above the breakaway force (hyd.params refuses it;
-     * hyd.core.system does not): the piston is flung back, oil returns to the
-     * accumulator until no gas is left. It fails there, without a NaN row. */
+    /* Coulomb friction far above the breakaway force: the schema's cross-field
+     * rule refuses it, so the model is built here from INITIAL alone, as a C
+     * caller could. The piston is flung back, oil returns to the accumulator
+     * until no gas is left. It fails there, without a NaN row. */
     p.fcol = 1e6;
-    CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "actuator.coulomb"));
+    m.p = p;
+    hyd_params_initial(&m.p, &m.d);
     o.max_steps = 20000;          /* Adams creeps towards the end of the gas */
     hyd_simulate(&m, &in, &o, &r);
     CHECK(all_finite(&r));

@@ -66,7 +66,7 @@ for _, row in ipairs(schema) do
     p[s][k] = v
     return p
   end
-  if rule == "stop" then
+  if rule == "enum" then
     for _, v in ipairs { "elastic", "", "LISTING", 1, true, {} } do
       add(path .. " = " .. shown(v), with(v), { path }, shown(v))
     end
@@ -138,7 +138,7 @@ end
 -- Random combinations: 2 to 4 fields broken at once, from the single-field breaks.
 local singles = {}
 for _, row in ipairs(schema) do
-  if row[6] ~= "stop" and not row.optional then singles[#singles + 1] = row end
+  if row[6] ~= "enum" and not row.optional then singles[#singles + 1] = row end
 end
 local BAD = { "x", NAN, INF, -INF, -1, {}, false }
 local rand = rng(0x5eed2024)
@@ -225,7 +225,7 @@ describe("hyd.core.system (the last guard in C)", function()
     local tried, problems = 0, {}
     for _, row in ipairs(schema) do
       local s, k, rule = row[1], row[2], row[6]
-      if rule ~= "stop" then
+      if rule ~= "enum" then
         local path = s .. "." .. k
         local bads = { NAN, INF, -INF, "1" }
         for _, v in ipairs(OUT_OF_RANGE[rule] or {}) do bads[#bads + 1] = v end

@@ -1,0 +1,289 @@
+/* l_schema.c: the parameter schema (src/model/schema.h) at the Lua edge: reading
+ * a parameter table into hyd_params through it, the messages of the validator
+ * with the values as Lua shows them, and hyd.core.schema(), the table that
+ * lua/hyd/params.lua, units.lua and tools.lua build on. */
+#include <math.h>
+#include <string.h>
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include "binding.h"
+#include "../model/schema.h"
+
+/* Pushes t[section][key], or nil; never raises (a section that is no table has no
+ * fields). Returns the value's type. */
+static int push_field(lua_State *L, int t, const char *section, const char *key)
+{
+    if (lua_getfield(L, t, section) != LUA_TTABLE) {
+        lua_pop(L, 1);
+        lua_pushnil(L);
+        return LUA_TNIL;
+    }
+    lua_getfield(L, -1, key);
+    lua_remove(L, -2);
+    return lua_type(L, -1);
+}
+
+/* Pushes the value at idx as hyd.params shows values: strings quoted, NaN as
+ * "nan" whatever its sign bit, everything else as tostring. Returns it. */
+static const char *show_value(lua_State *L, int idx)
+{
+    idx = lua_absindex(L, idx);
+    if (lua_type(L, idx) == LUA_TSTRING) return lua_pushfstring(L, "\"%s\"", lua_tostring(L, idx));
+    if (lua_type(L, idx) == LUA_TNUMBER && isnan(lua_tonumber(L, idx))) {
+        lua_pushliteral(L, "nan");
+        return lua_tostring(L, -1);
+    }
+    return luaL_tolstring(L, idx, NULL);
+}
+
+/* Pushes how the message shows `what` of table t: a field path or a section
+ * shows the table's own value (2, not 2.0, for an integer); an expression of
+ * fields shows v as a Lua float. Returns it. */
+static const char *show_path(lua_State *L, int t, const char *what, double v)
+{
+    const hyd_param_field *f = what ? hyd_param_find_path(what) : NULL;
+    const char *s;
+    if (f) {
+        push_field(L, t, f->section, f->key);
+    } else if (what && !strchr(what, '.') && !strchr(what, ' ') && what[0]) {
+        lua_getfield(L, t, what);
+    } else {
+        lua_pushnumber(L, v);
+    }
+    s = show_value(L, -1);
+    lua_remove(L, -2);
+    return s;
+}
+
+/* Pushes the message for pb about table t. */
+static const char *push_problem(lua_State *L, int t, const hyd_param_problem *pb)
+{
+    char buf[1024];
+    const char *lhs = pb->lhs;
+    char path[128];
+    if (!lhs && pb->field) {
+        snprintf(path, sizeof path, "%s.%s", pb->field->section, pb->field->key);
+        lhs = path;
+    }
+    show_path(L, t, lhs, pb->lhs_value);
+    show_path(L, t, pb->rhs, pb->rhs_value);
+    hyd_param_problem_format(pb, lua_tostring(L, -2), lua_tostring(L, -1), buf, sizeof buf);
+    lua_pop(L, 2);
+    return lua_pushstring(L, buf);
+}
+
+/* Reads table t into p through the schema, in the schema's order: each field given
+ * (or its alternative), of the right type, within its own rule. Returns 0, or -1
+ * with the first problem in *pb (a missing alternative after every field's own
+ * problem). Raises only for memory. */
+static int params_read(lua_State *L, int t, hyd_params *p, hyd_param_problem *pb)
+{
+    size_t i;
+    int alt_bad = 0;
+    hyd_param_problem alt;
+    t = lua_absindex(L, t);
+    memset(p, 0, sizeof *p);
+    memset(pb, 0, sizeof *pb);
+    memset(&alt, 0, sizeof alt);
+    for (i = 0; i < hyd_param_nfields; i++) {
+        const hyd_param_field *f = &hyd_param_fields[i];
+        int ty = push_field(L, t, f->section, f->key);
+        double v = 0;
+        if (f->alt) {
+            const hyd_param_field *g = hyd_param_find(f->section, f->alt);
+            int other = push_field(L, t, f->section, f->alt) != LUA_TNIL;
+            lua_pop(L, 1);
+            /* one problem for the pair, named from its second member */
+            if ((ty == LUA_TNIL) == !other && g < f && !alt_bad) {
+                alt_bad = 1;
+                alt.kind = HYD_PROBLEM_ALT;
+                alt.field = f;
+                alt.lhs = NULL;
+                snprintf(alt.text, sizeof alt.text, "%s.%s", g->section, g->key);
+                alt.rhs = alt.text;
+            }
+            if (ty == LUA_TNIL) { lua_pop(L, 1); continue; }
+        }
+        if (f->rule == HYD_RULE_ENUM) {
+            int k = ty == LUA_TNIL ? 0 : ty == LUA_TSTRING ? hyd_param_choice(f, lua_tostring(L, -1)) : -1;
+            lua_pop(L, 1);
+            if (k < 0) {
+                pb->kind = HYD_PROBLEM_VALUE;
+                pb->field = f;
+                pb->expect = hyd_param_rule_text(f, pb->text, sizeof pb->text);
+                return -1;
+            }
+            hyd_param_store(p, f, k);
+            continue;
+        }
+        if (ty == LUA_TNIL) {
+            lua_pop(L, 1);
+            pb->kind = HYD_PROBLEM_MISSING;
+            pb->field = f;
+            pb->unit = f->unit;
+            return -1;
+        }
+        if (ty == LUA_TNUMBER) v = (double)lua_tonumber(L, -1);
+        lua_pop(L, 1);
+        if (ty != LUA_TNUMBER || !hyd_rule_ok(f->rule, v)) {
+            pb->kind = HYD_PROBLEM_VALUE;
+            pb->field = f;
+            pb->lhs_value = v;
+            pb->expect = hyd_param_rule_text(f, pb->text, sizeof pb->text);
+            pb->unit = f->unit;
+            return -1;
+        }
+        hyd_param_store(p, f, v);
+    }
+    if (alt_bad) {
+        *pb = alt;
+        pb->rhs = pb->text;   /* the copy's own storage */
+        return -1;
+    }
+    return 0;
+}
+
+void read_params(lua_State *L, int t, hyd_params *p)
+{
+    hyd_param_problem pb;
+    t = lua_absindex(L, t);
+    if (params_read(L, t, p, &pb) != 0)
+        luaL_error(L, "hyd.system: %s", push_problem(L, t, &pb));
+}
+
+int params_check(lua_State *L, int t, hyd_params *p)
+{
+    hyd_param_problem pb;
+    t = lua_absindex(L, t);
+    if (params_read(L, t, p, &pb) == 0 && hyd_params_check(p, &pb) == 0) return 0;
+    push_problem(L, t, &pb);
+    return -1;
+}
+
+/* core.check_params(t) -> nil, or the message naming the first bad field. */
+static int schema_check(lua_State *L)
+{
+    hyd_params p;
+    luaL_checktype(L, 1, LUA_TTABLE);
+    if (params_check(L, 1, &p) == 0) lua_pushnil(L);
+    return 1;
+}
+
+static void setstr(lua_State *L, const char *k, const char *v)
+{
+    if (!v) return;
+    lua_pushstring(L, v);
+    lua_setfield(L, -2, k);
+}
+
+/* core.schema() -> { params = { {section, key, ...}, ... }, sections = {...},
+ * cross_rules = {...}, derived = { {name, unit, listing, meaning}, ... } }, a
+ * fresh table each call. */
+static int schema_table(lua_State *L)
+{
+    size_t i, ns = 0;
+    int k;
+    char buf[96];
+    lua_createtable(L, 0, 4);
+    lua_createtable(L, (int)hyd_param_nfields, 0);
+    lua_createtable(L, 8, 0);                        /* sections, in order */
+    for (i = 0; i < hyd_param_nfields; i++) {
+        const hyd_param_field *f = &hyd_param_fields[i];
+        lua_createtable(L, 0, 16);
+        setstr(L, "section", f->section);
+        setstr(L, "key", f->key);
+        lua_pushfstring(L, "%s.%s", f->section, f->key);
+        lua_setfield(L, -2, "path");
+        setstr(L, "cfield", f->cfield);
+        lua_pushinteger(L, (lua_Integer)f->off);
+        lua_setfield(L, -2, "offset");
+        setstr(L, "unit", f->unit);
+        setstr(L, "si_unit", f->si_unit);
+        lua_pushnumber(L, f->si_factor);
+        lua_setfield(L, -2, "si_factor");
+        setstr(L, "si_per", f->si_per);
+        setstr(L, "listing", f->listing);
+        setstr(L, "meaning", f->meaning);
+        setstr(L, "rule", hyd_rule_name(f->rule));
+        setstr(L, "rule_text", hyd_param_rule_text(f, buf, sizeof buf));
+        setstr(L, "alt", f->alt);
+        lua_pushboolean(L, f->alt != NULL || f->choices != NULL);
+        lua_setfield(L, -2, "optional");
+        if (f->choices) {
+            lua_newtable(L);
+            for (k = 0; f->choices[k]; k++) {
+                lua_pushstring(L, f->choices[k]);
+                lua_rawseti(L, -2, k + 1);
+            }
+            lua_setfield(L, -2, "choices");
+            setstr(L, "default", f->choices[0]);
+        }
+        lua_rawseti(L, -3, (lua_Integer)i + 1);
+        if (i == 0 || strcmp(f->section, hyd_param_fields[i - 1].section) != 0) {
+            lua_pushstring(L, f->section);
+            lua_rawseti(L, -2, (lua_Integer)++ns);
+        }
+    }
+    lua_setfield(L, -3, "sections");
+    lua_setfield(L, -2, "params");
+    lua_newtable(L);
+    for (k = 0; hyd_param_cross_rules[k]; k++) {
+        lua_pushstring(L, hyd_param_cross_rules[k]);
+        lua_rawseti(L, -2, k + 1);
+    }
+    lua_setfield(L, -2, "cross_rules");
+    lua_createtable(L, (int)hyd_derived_nfields, 0);
+    for (i = 0; i < hyd_derived_nfields; i++) {
+        const hyd_derived_field *d = &hyd_derived_fields[i];
+        lua_createtable(L, 0, 4);
+        setstr(L, "name", d->name);
+        setstr(L, "unit", d->unit);
+        setstr(L, "listing", d->listing);
+        setstr(L, "meaning", d->meaning);
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    lua_setfield(L, -2, "derived");
+    return 1;
+}
+
+void params_push(lua_State *L, const hyd_params *p)
+{
+    size_t i;
+    lua_newtable(L);
+    for (i = 0; i < hyd_param_nfields; i++) {
+        const hyd_param_field *f = &hyd_param_fields[i];
+        if (lua_getfield(L, -1, f->section) != LUA_TTABLE) {
+            lua_pop(L, 1);
+            lua_newtable(L);
+            lua_pushvalue(L, -1);
+            lua_setfield(L, -3, f->section);
+        }
+        if (f->rule == HYD_RULE_ENUM)
+            lua_pushstring(L, f->choices[(int)hyd_param_load(p, f)]);
+        else
+            lua_pushnumber(L, hyd_param_load(p, f));
+        lua_setfield(L, -2, f->key);
+        lua_pop(L, 1);
+    }
+}
+
+void derived_push(lua_State *L, const hyd_derived *d)
+{
+    size_t i;
+    lua_createtable(L, 0, (int)hyd_derived_nfields + 1);
+    for (i = 0; i < hyd_derived_nfields; i++) {
+        lua_pushnumber(L, *(const double *)((const char *)d + hyd_derived_fields[i].off));
+        lua_setfield(L, -2, hyd_derived_fields[i].name);
+    }
+}
+
+int schema_open(lua_State *L)
+{
+    lua_pushcfunction(L, schema_table);
+    lua_setfield(L, -2, "schema");
+    lua_pushcfunction(L, schema_check);
+    lua_setfield(L, -2, "check_params");
+    return 0;
+}

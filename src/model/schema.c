@@ -1,0 +1,379 @@
+/* schema.c: the parameter table, its rules and the cross-field rules (see
+ * schema.h). To add a parameter: a member in hyd_params (params.h), one row
+ * here, a row in docs/MODEL.md's parameter table; see docs/EXTENDING.md. */
+#include "schema.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "units.h"
+
+static const double PI = 3.14159265358979323846;
+
+#define IN HYD_M_PER_IN
+#define LBF HYD_N_PER_LBF
+#define PSI HYD_PA_PER_PSI
+#define IN3 HYD_M3_PER_IN3
+
+/* Where a member lands: its name and offset, written once. */
+#define AT(member) #member, offsetof(hyd_params, member)
+#define D HYD_STORE_DOUBLE
+
+static const char *const end_stops[] = { "listing", "inelastic", NULL };
+
+/* Gauge, absolute and differential pressures convert alike (a scale, no offset).
+ * The gal and gpm fields convert with the set's own gallon (si_per). */
+const hyd_param_field hyd_param_fields[] = {
+    { "valve", "rated_flow", AT(servfl), D, "gpm", "m^3/s", IN3, "constants.in3s_per_gpm",
+      "SERVFL", "servovalve flow at rated pressure drop", HYD_RULE_POS, NULL, NULL },
+    { "valve", "rated_dp", AT(servpr), D, "psid", "Pa (diff)", PSI, NULL,
+      "SERVPR", "servovalve pressure drop at rated flow", HYD_RULE_POS, NULL, NULL },
+    { "valve", "deadband", AT(dband), D, "-", "-", 1, NULL,
+      "DBAND", "spool overlap, fraction of full opening", HYD_RULE_FRAC, NULL, NULL },
+    /* Table I gives the bandwidth, the listing TAU: tau = 1/(2 pi f). */
+    { "valve", "bandwidth_hz", AT(tau), HYD_STORE_INV_2PI, "Hz", "Hz", 1, NULL,
+      "-", "servovalve bandwidth f; tau = 1/(2 pi f) (give this or tau)", HYD_RULE_POS, "tau", NULL },
+    { "valve", "tau", AT(tau), D, "s", "s", 1, NULL,
+      "TAU", "servovalve time constant (give this or bandwidth_hz)", HYD_RULE_POS, "bandwidth_hz", NULL },
+    { "valve", "laminar_dp", AT(laminar_dp), D, "psid", "Pa (diff)", PSI, NULL,
+      "-", "laminar transition of the orifice law; 0 = pure square root", HYD_RULE_NONNEG, NULL, NULL },
+    { "accumulator", "volume", AT(volacc), D, "gal", "m^3", IN3, "constants.in3_per_gal",
+      "VOLACC", "accumulator volume", HYD_RULE_POS, NULL, NULL },
+    { "accumulator", "precharge", AT(pn2chg), D, "psia", "Pa (abs)", PSI, NULL,
+      "PN2CHG", "initial nitrogen charge", HYD_RULE_POS, NULL, NULL },
+    { "accumulator", "gamma", AT(gamm), D, "-", "-", 1, NULL,
+      "GAMM", "ratio of specific heats of the gas", HYD_RULE_GAMMA, NULL, NULL },
+    { "piping", "k_supply", AT(kqsup), D, "lbf s^2/in^8", "Pa s^2/m^6", PSI / (IN3 * IN3), NULL,
+      "KQSUP", "supply line loss, DP = K Q|Q|", HYD_RULE_NONNEG, NULL, NULL },
+    { "piping", "k_return", AT(kqret), D, "lbf s^2/in^8", "Pa s^2/m^6", PSI / (IN3 * IN3), NULL,
+      "KQRET", "return line loss", HYD_RULE_NONNEG, NULL, NULL },
+    { "piping", "k_cap", AT(kqcap), D, "lbf s^2/in^8", "Pa s^2/m^6", PSI / (IN3 * IN3), NULL,
+      "KQCAP", "cap line loss", HYD_RULE_NONNEG, NULL, NULL },
+    { "piping", "k_rod", AT(kqrod), D, "lbf s^2/in^8", "Pa s^2/m^6", PSI / (IN3 * IN3), NULL,
+      "KQROD", "rod line loss", HYD_RULE_NONNEG, NULL, NULL },
+    { "supply", "pressure", AT(poilcg), D, "psig", "Pa (gauge)", PSI, NULL,
+      "POILCG", "initial system (supply) pressure", HYD_RULE_POS, NULL, NULL },
+    { "supply", "return_pressure", AT(pret), D, "psig", "Pa (gauge)", PSI, NULL,
+      "PRET", "return pressure", HYD_RULE_NONNEG, NULL, NULL },
+    { "fluid", "bulk_modulus", AT(bulk), D, "psi", "Pa", PSI, NULL,
+      "B", "fluid bulk modulus", HYD_RULE_POS, NULL, NULL },
+    { "actuator", "length", AT(cystk), D, "in", "m", IN, NULL,
+      "CYSTK", "cylinder length", HYD_RULE_POS, NULL, NULL },
+    { "actuator", "bore", AT(cydia), D, "in", "m", IN, NULL,
+      "CYDIA", "piston diameter", HYD_RULE_POS, NULL, NULL },
+    { "actuator", "rod", AT(roddia), D, "in", "m", IN, NULL,
+      "RODDIA", "rod diameter", HYD_RULE_NONNEG, NULL, NULL },
+    { "actuator", "weight_piston", AT(wactr), D, "lbf", "N", LBF, NULL,
+      "WACTR", "piston and rod weight", HYD_RULE_NONNEG, NULL, NULL },
+    { "actuator", "weight_load", AT(wload), D, "lbf", "N", LBF, NULL,
+      "WLOAD", "load weight", HYD_RULE_NONNEG, NULL, NULL },
+    { "actuator", "viscous", AT(kfv), D, "lbf s/in", "N s/m", LBF / IN, NULL,
+      "KFV", "viscous damping", HYD_RULE_NONNEG, NULL, NULL },
+    { "actuator", "stick_force", AT(fstk), D, "lbf", "N", LBF, NULL,
+      "FSTK", "sticking (breakaway) force", HYD_RULE_NONNEG, NULL, NULL },
+    { "actuator", "coulomb", AT(fcol), D, "lbf", "N", LBF, NULL,
+      "FCOL", "Coulomb friction force", HYD_RULE_NONNEG, NULL, NULL },
+    { "actuator", "leakage", AT(kqact), D, "in^5/(lbf s)", "m^5/(N s)", IN3 / PSI, NULL,
+      "KQACT", "piston seal leakage, QL = K (PCAP - PROD)", HYD_RULE_NONNEG, NULL, NULL },
+    { "actuator", "stroke_min", AT(all), D, "in", "m", IN, NULL,
+      "ALL", "lower limit of the X integrator", HYD_RULE_POS, NULL, NULL },
+    { "actuator", "stroke_max", AT(aul), D, "in", "m", IN, NULL,
+      "AUL", "upper limit of the X integrator", HYD_RULE_POS, NULL, NULL },
+    { "actuator", "x0", AT(ix), D, "in", "m", IN, NULL,
+      "IX", "initial position (clamped to the stroke limits)", HYD_RULE_ANY, NULL, NULL },
+    { "actuator", "end_stop", AT(end_stop), HYD_STORE_INT, "-", "-", 1, NULL,
+      "-", "\"listing\" (x held, XDOT integrates) or \"inelastic\" (velocity zeroed)",
+      HYD_RULE_ENUM, NULL, end_stops },
+    { "limits", "p_min", AT(ll), D, "psig", "Pa (gauge)", PSI, NULL,
+      "LL", "lower limit of the pressure integrators", HYD_RULE_ANY, NULL, NULL },
+    { "limits", "p_max", AT(ul), D, "psig", "Pa (gauge)", PSI, NULL,
+      "UL", "upper limit of the pressure integrators", HYD_RULE_POS, NULL, NULL },
+    { "constants", "atm", AT(atm), D, "psia", "Pa (abs)", PSI, NULL,
+      "ATM", "local atmospheric pressure", HYD_RULE_POS, NULL, NULL },
+    { "constants", "g", AT(accg), D, "in/s^2", "m/s^2", IN, NULL,
+      "ACCG", "gravitational acceleration", HYD_RULE_POS, NULL, NULL },
+    { "constants", "in3_per_gal", AT(inpgal), D, "in^3/gal", "in^3/gal", 1, NULL,
+      "INPGAL", "cubic inches per gallon", HYD_RULE_POS, NULL, NULL },
+    { "constants", "in3s_per_gpm", AT(cnvrt), D, "(in^3/s)/gpm", "(in^3/s)/gpm", 1, NULL,
+      "CNVRT", "in^3/s per gal/min", HYD_RULE_POS, NULL, NULL },
+};
+const size_t hyd_param_nfields = sizeof hyd_param_fields / sizeof hyd_param_fields[0];
+
+#undef D
+#undef AT
+
+const hyd_param_field *hyd_param_find(const char *section, const char *key)
+{
+    size_t i;
+    for (i = 0; i < hyd_param_nfields; i++)
+        if (strcmp(hyd_param_fields[i].section, section) == 0
+            && strcmp(hyd_param_fields[i].key, key) == 0)
+            return &hyd_param_fields[i];
+    return NULL;
+}
+
+const hyd_param_field *hyd_param_find_path(const char *path)
+{
+    size_t i, n;
+    for (i = 0; i < hyd_param_nfields; i++) {
+        const hyd_param_field *f = &hyd_param_fields[i];
+        n = strlen(f->section);
+        if (strncmp(path, f->section, n) == 0 && path[n] == '.' && strcmp(path + n + 1, f->key) == 0)
+            return f;
+    }
+    return NULL;
+}
+
+static const char *const rule_names[] = { "any", "pos", "nonneg", "frac", "gamma", "enum" };
+/* 1.4 for nitrogen; 5/3 (monatomic ideal gas) is the physical ceiling, 2 leaves
+ * room for real-gas fits while keeping VLN20^GAMM (eq. 14) far from overflow. */
+static const char *const rule_texts[] = { "a finite number", "a finite number > 0",
+    "a finite number >= 0", "a number in [0, 1)", "a number in (1, 2]" };
+
+const char *hyd_rule_name(int rule)
+{
+    return rule >= 0 && rule <= HYD_RULE_ENUM ? rule_names[rule] : "?";
+}
+
+const char *hyd_param_rule_text(const hyd_param_field *f, char *buf, size_t n)
+{
+    size_t i, len = 0;
+    if (n == 0) return buf;
+    buf[0] = 0;
+    if (f->rule != HYD_RULE_ENUM) {
+        snprintf(buf, n, "%s", rule_texts[f->rule]);
+        return buf;
+    }
+    for (i = 0; f->choices[i]; i++) {   /* "a", "a" or "b", "a", "b" or "c" */
+        const char *sep = i == 0 ? "" : f->choices[i + 1] ? ", " : " or ";
+        int w = snprintf(buf + len, n - len, "%s\"%s\"", sep, f->choices[i]);
+        if (w < 0 || (size_t)w >= n - len) break;
+        len += (size_t)w;
+    }
+    return buf;
+}
+
+int hyd_rule_ok(int rule, double v)
+{
+    if (!isfinite(v)) return 0;
+    switch (rule) {
+    case HYD_RULE_ANY: return 1;
+    case HYD_RULE_POS: return v > 0;
+    case HYD_RULE_NONNEG: return v >= 0;
+    case HYD_RULE_FRAC: return v >= 0 && v < 1;
+    case HYD_RULE_GAMMA: return v > 1 && v <= 2;
+    default: return 0;
+    }
+}
+
+void hyd_param_store(hyd_params *p, const hyd_param_field *f, double v)
+{
+    char *at = (char *)p + f->off;
+    switch (f->store) {
+    case HYD_STORE_INV_2PI: *(double *)at = 1.0 / (2.0 * PI * v); break;
+    case HYD_STORE_INT: *(int *)at = (int)v; break;
+    default: *(double *)at = v; break;
+    }
+}
+
+double hyd_param_load(const hyd_params *p, const hyd_param_field *f)
+{
+    const char *at = (const char *)p + f->off;
+    switch (f->store) {
+    case HYD_STORE_INV_2PI: return 1.0 / (2.0 * PI * *(const double *)at);
+    case HYD_STORE_INT: return *(const int *)at;
+    default: return *(const double *)at;
+    }
+}
+
+int hyd_param_choice(const hyd_param_field *f, const char *name)
+{
+    int i;
+    for (i = 0; f->choices && f->choices[i]; i++)
+        if (strcmp(f->choices[i], name) == 0) return i;
+    return -1;
+}
+
+void hyd_param_problem_format(const hyd_param_problem *pb, const char *lv, const char *rv,
+                              char *buf, size_t n)
+{
+    char l[32], r[32], path[64];
+    const char *lhs = pb->lhs;
+    if (n == 0) return;
+    if (!lhs) {
+        snprintf(path, sizeof path, "%s.%s", pb->field ? pb->field->section : "?",
+                 pb->field ? pb->field->key : "?");
+        lhs = path;
+    }
+    if (!lv) { snprintf(l, sizeof l, "%.17g", pb->lhs_value); lv = l; }
+    if (!rv) { snprintf(r, sizeof r, "%.17g", pb->rhs_value); rv = r; }
+    if (pb->kind == HYD_PROBLEM_MISSING) {
+        snprintf(buf, n, "missing parameter %s (%s, %s)", lhs,
+                 pb->field ? pb->field->meaning : "?", pb->unit ? pb->unit : "-");
+    } else if (pb->kind == HYD_PROBLEM_ALT) {
+        snprintf(buf, n, "%s = %s, %s = %s: expected exactly one of them", lhs, lv,
+                 pb->rhs, rv);
+    } else {
+        snprintf(buf, n, "%s = %s: expected%s%s%s%s%s%s%s%s%s", lhs, lv,
+                 pb->expect[0] ? " " : "", pb->expect,
+                 pb->rhs ? " " : "", pb->rhs ? pb->rhs : "", pb->rhs ? " = " : "",
+                 pb->rhs ? rv : "", pb->note ? pb->note : "",
+                 pb->unit ? " (" : "", pb->unit ? pb->unit : "");
+        if (pb->unit && strlen(buf) + 1 < n) strcat(buf, ")");
+    }
+}
+
+/* --- the rules ---------------------------------------------------------------- */
+
+/* Fills pb for "<lhs> = lv: expected <expect> [<rhs> = rv]<note>"; returns -1. */
+static int bad(hyd_param_problem *pb, const char *lhs, double lv, const char *expect,
+               const char *rhs, double rv, const char *note)
+{
+    memset(pb, 0, sizeof *pb);
+    pb->kind = HYD_PROBLEM_VALUE;
+    pb->field = lhs ? hyd_param_find_path(lhs) : NULL;
+    pb->lhs = lhs;
+    pb->lhs_value = lv;
+    pb->expect = expect;
+    pb->rhs = rhs;
+    pb->rhs_value = rv;
+    pb->note = note;
+    return -1;
+}
+
+const char *const hyd_param_cross_rules[] = {
+    "exactly one of valve.tau and valve.bandwidth_hz",
+    "actuator.rod < actuator.bore",
+    "actuator.stroke_min < actuator.stroke_max < actuator.length",
+    "0 <= actuator.x0 <= actuator.length",
+    "actuator.weight_piston + actuator.weight_load > 0",
+    "actuator.coulomb <= actuator.stick_force",
+    "supply.return_pressure < supply.pressure",
+    "accumulator.precharge < supply.pressure + constants.atm (absolute)",
+    "limits.p_min >= -constants.atm (no pressure below vacuum)",
+    "limits.p_min < limits.p_max",
+    "constants.in3s_per_gpm = constants.in3_per_gal / 60 (within 1 %)",
+    "the derived areas, mass, valve coefficient, gas volume and P V^gamma finite and > 0",
+    "the initial chamber pressures (INITIAL's IPROD, IPCAP) within [limits.p_min, limits.p_max]",
+    NULL
+};
+
+/* The rules above in code, in that order (the first, about which fields are
+ * given, belongs to whoever reads a table: see l_system.c). */
+static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_problem *pb)
+{
+    static const char *const lt = "less than";
+    const double pabs = p->poilcg + p->atm;
+    static const struct { const char *name; size_t off; } derived[] = {
+        { "derived piston area (actuator.bore)", offsetof(hyd_derived, acap) },
+        { "derived rod-side area (actuator.bore, actuator.rod)", offsetof(hyd_derived, arod) },
+        { "derived moving mass (actuator.weight_piston + actuator.weight_load) / constants.g",
+          offsetof(hyd_derived, mtotl) },
+        { "derived valve coefficient KQSER (valve.rated_flow, valve.rated_dp, eq. 13)",
+          offsetof(hyd_derived, kqser) },
+        { "derived initial gas volume VLN20 (accumulator.volume, accumulator.precharge, eq. 14)",
+          offsetof(hyd_derived, vln20) },
+        { "derived accumulator constant KACCM = P V^gamma (accumulator.*, eq. 14)",
+          offsetof(hyd_derived, kaccm) },
+    };
+    size_t i;
+
+    if (!(p->roddia < p->cydia))
+        return bad(pb, "actuator.rod", p->roddia, lt, "actuator.bore", p->cydia, NULL);
+    if (!(p->all < p->aul))
+        return bad(pb, "actuator.stroke_min", p->all, lt, "actuator.stroke_max", p->aul, NULL);
+    /* Strictly: at x = length the rod chamber has no volume, eq. (8) divides by it. */
+    if (!(p->aul < p->cystk))
+        return bad(pb, "actuator.stroke_max", p->aul, lt, "actuator.length", p->cystk, NULL);
+    if (!(p->ix >= 0 && p->ix <= p->cystk))
+        return bad(pb, "actuator.x0", p->ix, "a position in the cylinder, [0,", "actuator.length",
+                   p->cystk, "]");
+    if (!(p->wactr + p->wload > 0))
+        return bad(pb, "actuator.weight_piston + actuator.weight_load", p->wactr + p->wload,
+                   "> 0", NULL, 0, NULL);
+    /* Kinetic friction above the breakaway force would push the piston against the
+     * net force that freed it (and chatter at every velocity reversal). */
+    if (!(p->fcol <= p->fstk))
+        return bad(pb, "actuator.coulomb", p->fcol, "at most", "actuator.stick_force", p->fstk, NULL);
+    if (!(p->pret < p->poilcg))
+        return bad(pb, "supply.return_pressure", p->pret, lt, "supply.pressure", p->poilcg, NULL);
+    if (!(p->pn2chg < pabs))
+        return bad(pb, "accumulator.precharge", p->pn2chg, lt, "supply.pressure + constants.atm",
+                   pabs, " (the absolute system pressure, psia)");
+    if (!(p->ll >= -p->atm))
+        return bad(pb, "limits.p_min", p->ll, "at least", "-constants.atm", -p->atm,
+                   " (absolute vacuum)");
+    if (!(p->ll < p->ul))
+        return bad(pb, "limits.p_min", p->ll, lt, "limits.p_max", p->ul, NULL);
+    /* CNVRT converts gal/min to in^3/s: it is INPGAL / 60 (3.85 = 231 / 60). */
+    if (!(fabs(p->cnvrt - p->inpgal / 60) <= 1e-2 * (p->inpgal / 60)))
+        return bad(pb, "constants.in3s_per_gpm", p->cnvrt, "", "constants.in3_per_gal / 60",
+                   p->inpgal / 60, " (within 1 %)");
+    /* What INITIAL derives must be finite: fields far beyond physics overflow. */
+    for (i = 0; i < sizeof derived / sizeof derived[0]; i++) {
+        const double v = *(const double *)((const char *)d + derived[i].off);
+        if (!(isfinite(v) && v > 0))
+            return bad(pb, derived[i].name, v, "a finite number > 0", NULL, 0, NULL);
+    }
+    /* INITIAL's chamber pressures must lie inside the pressure integrators' limits. */
+    if (!(d->iprod >= p->ll))
+        return bad(pb, "initial rod pressure IPROD (from supply.pressure and the weights)",
+                   d->iprod, "at least", "limits.p_min", p->ll, NULL);
+    if (!(d->iprod <= p->ul))
+        return bad(pb, "initial rod pressure IPROD (from supply.pressure and the weights)",
+                   d->iprod, "at most", "limits.p_max", p->ul, NULL);
+    if (!(d->ipcap >= p->ll))
+        return bad(pb, "initial cap pressure IPCAP (from supply.pressure and the weights)",
+                   d->ipcap, "at least", "limits.p_min", p->ll, NULL);
+    if (!(d->ipcap <= p->ul))
+        return bad(pb, "initial cap pressure IPCAP (from supply.pressure and the weights)",
+                   d->ipcap, "at most", "limits.p_max", p->ul, NULL);
+    return 0;
+}
+
+int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
+{
+    hyd_derived d;
+    size_t i;
+    for (i = 0; i < hyd_param_nfields; i++) {
+        const hyd_param_field *f = &hyd_param_fields[i];
+        double v;
+        /* the stored value: a bandwidth is checked as the tau it became */
+        if (f->store != HYD_STORE_DOUBLE) continue;
+        v = *(const double *)((const char *)p + f->off);
+        if (!hyd_rule_ok(f->rule, v)) {
+            bad(pb, NULL, v, rule_texts[f->rule], NULL, 0, NULL);
+            pb->field = f;
+            pb->unit = f->unit;
+            return -1;
+        }
+    }
+    if (p->end_stop != HYD_STOP_LISTING && p->end_stop != HYD_STOP_INELASTIC)
+        return bad(pb, "actuator.end_stop", p->end_stop, "0 (listing) or 1 (inelastic)", NULL, 0, NULL);
+    hyd_params_initial(p, &d);
+    return cross_check(p, &d, pb);
+}
+
+/* --- derived quantities ------------------------------------------------------- */
+
+#define AT(member) offsetof(hyd_derived, member)
+const hyd_derived_field hyd_derived_fields[] = {
+    { "acap", AT(acap), "in^2", "ACAP = (PI/4) CYDIA^2", "cap-side piston area" },
+    { "arod", AT(arod), "in^2", "AROD = ACAP - (PI/4) RODDIA^2", "rod-side piston area" },
+    { "fstat", AT(fstat), "lbf", "FSTAT = WACTR + WLOAD", "static (gravity) force" },
+    { "mtotl", AT(mtotl), "lbf s^2/in", "MTOTL = FSTAT/ACCG", "moving mass" },
+    { "kqser", AT(kqser), "in^4/(s lbf^0.5)", "KQSER = CNVRT SERVFL / SQRT(SERVPR)",
+      "valve flow coefficient Kv, eq. (13)" },
+    { "vln20", AT(vln20), "in^3", "VLN20 = VOLACC INPGAL PN2CHG / (POILCG + ATM)",
+      "initial gas volume" },
+    { "kaccm", AT(kaccm), "psia in^(3 gamma)", "KACCM = (POILCG + ATM) VLN20^GAMM",
+      "isentropic constant P V^gamma, eq. (14)" },
+    { "iprod", AT(iprod), "psig", "IPROD = (POILCG ACAP - FSTAT)/(AROD + ACAP)",
+      "initial rod-side pressure" },
+    { "ipcap", AT(ipcap), "psig", "IPCAP = POILCG - IPROD", "initial cap-side pressure" },
+    { "x0", AT(x0), "in", "X = LIMINT(XDOT, IX, ALL, AUL)",
+      "initial position: IX clamped to [ALL, AUL]" },
+};
+#undef AT
+const size_t hyd_derived_nfields = sizeof hyd_derived_fields / sizeof hyd_derived_fields[0];
