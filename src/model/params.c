@@ -4,8 +4,6 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "schema.h"
-
 static const double PI = 3.14159265358979323846;
 
 void hyd_params_initial(const hyd_params *p, hyd_derived *d)
@@ -22,17 +20,4 @@ void hyd_params_initial(const hyd_params *p, hyd_derived *d)
     d->ipcap = p->poilcg - d->iprod;
     /* X = LIMINT(XDOT, IX, ALL, AUL): an IC outside the limits starts at the bound. */
     d->x0 = p->ix < p->all ? p->all : (p->ix > p->aul ? p->aul : p->ix);
-}
-
-/* The validator is the schema's (every field's rule, then the cross-field rules):
- * this is the last guard for tables that reach the core without hyd.params. */
-int hyd_params_derive(const hyd_params *p, hyd_derived *d, char *err, int n)
-{
-    hyd_param_problem pb;
-    if (hyd_params_check(p, &pb) != 0) {
-        if (err && n > 0) hyd_param_problem_format(&pb, NULL, NULL, err, (size_t)n);
-        return -1;
-    }
-    hyd_params_initial(p, d);
-    return 0;
 }

@@ -1,7 +1,7 @@
 /* schema.h: the one table of the parameters (section, key, where the value lands
  * in hyd_params, unit, SI unit and factor, listing name, meaning, rule), the
  * cross-field rules, and the table of the quantities INITIAL derives. The C
- * reader (src/lua/l_system.c), the validator (hyd_params_check), hyd.params,
+ * reader (src/lua/l_schema.c), the validator (hyd_params_check, validate.c), hyd.params,
  * hyd.describe, the SI conversion (lua/hyd/units.lua) and the test of
  * docs/MODEL.md all read these tables; nothing else lists the fields. Plain C99. */
 #ifndef HYD_SCHEMA_H
@@ -95,8 +95,9 @@ void hyd_param_problem_format(const hyd_param_problem *pb, const char *lv, const
  * (for docs, hyd.params.cross_rules and messages). */
 extern const char *const hyd_param_cross_rules[];
 
-/* Checks every numeric field's rule, then the cross-field rules, then that what
- * INITIAL derives is usable. Returns 0, or -1 with the first problem in *pb. */
+/* validate.c: checks every numeric field's rule, then the cross-field rules,
+ * then that what INITIAL derives is usable. Returns 0, or -1 with the first
+ * problem in *pb. */
 int hyd_params_check(const hyd_params *p, hyd_param_problem *pb);
 
 /* The quantities INITIAL derives (hyd_derived), for sys:derived() and the docs. */

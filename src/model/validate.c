@@ -1,0 +1,153 @@
+/* validate.c: the validator of parameter sets: every field's own rule (from the
+ * schema's table, schema.c), the cross-field rules, and that what the INITIAL
+ * section derives (params.c) is usable. One definition for the C core and for
+ * hyd.params (through hyd.core.check_params). */
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#include "params.h"
+#include "schema.h"
+
+/* Fills pb for "<lhs> = lv: expected <expect> [<rhs> = rv]<note>"; returns -1. */
+static int bad(hyd_param_problem *pb, const char *lhs, double lv, const char *expect,
+               const char *rhs, double rv, const char *note)
+{
+    memset(pb, 0, sizeof *pb);
+    pb->kind = HYD_PROBLEM_VALUE;
+    pb->field = lhs ? hyd_param_find_path(lhs) : NULL;
+    pb->lhs = lhs;
+    pb->lhs_value = lv;
+    pb->expect = expect;
+    pb->rhs = rhs;
+    pb->rhs_value = rv;
+    pb->note = note;
+    return -1;
+}
+
+const char *const hyd_param_cross_rules[] = {
+    "exactly one of valve.tau and valve.bandwidth_hz",
+    "actuator.rod < actuator.bore",
+    "actuator.stroke_min < actuator.stroke_max < actuator.length",
+    "0 <= actuator.x0 <= actuator.length",
+    "actuator.weight_piston + actuator.weight_load > 0",
+    "actuator.coulomb <= actuator.stick_force",
+    "supply.return_pressure < supply.pressure",
+    "accumulator.precharge < supply.pressure + constants.atm (absolute)",
+    "limits.p_min >= -constants.atm (no pressure below vacuum)",
+    "limits.p_min < limits.p_max",
+    "constants.in3s_per_gpm = constants.in3_per_gal / 60 (within 1 %)",
+    "the derived areas, mass, valve coefficient, gas volume and P V^gamma finite and > 0",
+    "the initial chamber pressures (INITIAL's IPROD, IPCAP) within [limits.p_min, limits.p_max]",
+    NULL
+};
+
+/* The rules above in code, in that order (the first, about which fields are
+ * given, belongs to whoever reads a table: see l_system.c). */
+static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_problem *pb)
+{
+    static const char *const lt = "less than";
+    const double pabs = p->poilcg + p->atm;
+    static const struct { const char *name; size_t off; } derived[] = {
+        { "derived piston area (actuator.bore)", offsetof(hyd_derived, acap) },
+        { "derived rod-side area (actuator.bore, actuator.rod)", offsetof(hyd_derived, arod) },
+        { "derived moving mass (actuator.weight_piston + actuator.weight_load) / constants.g",
+          offsetof(hyd_derived, mtotl) },
+        { "derived valve coefficient KQSER (valve.rated_flow, valve.rated_dp, eq. 13)",
+          offsetof(hyd_derived, kqser) },
+        { "derived initial gas volume VLN20 (accumulator.volume, accumulator.precharge, eq. 14)",
+          offsetof(hyd_derived, vln20) },
+        { "derived accumulator constant KACCM = P V^gamma (accumulator.*, eq. 14)",
+          offsetof(hyd_derived, kaccm) },
+    };
+    size_t i;
+
+    if (!(p->roddia < p->cydia))
+        return bad(pb, "actuator.rod", p->roddia, lt, "actuator.bore", p->cydia, NULL);
+    if (!(p->all < p->aul))
+        return bad(pb, "actuator.stroke_min", p->all, lt, "actuator.stroke_max", p->aul, NULL);
+    /* Strictly: at x = length the rod chamber has no volume, eq. (8) divides by it. */
+    if (!(p->aul < p->cystk))
+        return bad(pb, "actuator.stroke_max", p->aul, lt, "actuator.length", p->cystk, NULL);
+    if (!(p->ix >= 0 && p->ix <= p->cystk))
+        return bad(pb, "actuator.x0", p->ix, "a position in the cylinder, [0,", "actuator.length",
+                   p->cystk, "]");
+    if (!(p->wactr + p->wload > 0))
+        return bad(pb, "actuator.weight_piston + actuator.weight_load", p->wactr + p->wload,
+                   "> 0", NULL, 0, NULL);
+    /* Kinetic friction above the breakaway force would push the piston against the
+     * net force that freed it (and chatter at every velocity reversal). */
+    if (!(p->fcol <= p->fstk))
+        return bad(pb, "actuator.coulomb", p->fcol, "at most", "actuator.stick_force", p->fstk, NULL);
+    if (!(p->pret < p->poilcg))
+        return bad(pb, "supply.return_pressure", p->pret, lt, "supply.pressure", p->poilcg, NULL);
+    if (!(p->pn2chg < pabs))
+        return bad(pb, "accumulator.precharge", p->pn2chg, lt, "supply.pressure + constants.atm",
+                   pabs, " (the absolute system pressure, psia)");
+    if (!(p->ll >= -p->atm))
+        return bad(pb, "limits.p_min", p->ll, "at least", "-constants.atm", -p->atm,
+                   " (absolute vacuum)");
+    if (!(p->ll < p->ul))
+        return bad(pb, "limits.p_min", p->ll, lt, "limits.p_max", p->ul, NULL);
+    /* CNVRT converts gal/min to in^3/s: it is INPGAL / 60 (3.85 = 231 / 60). */
+    if (!(fabs(p->cnvrt - p->inpgal / 60) <= 1e-2 * (p->inpgal / 60)))
+        return bad(pb, "constants.in3s_per_gpm", p->cnvrt, "", "constants.in3_per_gal / 60",
+                   p->inpgal / 60, " (within 1 %)");
+    /* What INITIAL derives must be finite: fields far beyond physics overflow. */
+    for (i = 0; i < sizeof derived / sizeof derived[0]; i++) {
+        const double v = *(const double *)((const char *)d + derived[i].off);
+        if (!(isfinite(v) && v > 0))
+            return bad(pb, derived[i].name, v, "a finite number > 0", NULL, 0, NULL);
+    }
+    /* INITIAL's chamber pressures must lie inside the pressure integrators' limits. */
+    if (!(d->iprod >= p->ll))
+        return bad(pb, "initial rod pressure IPROD (from supply.pressure and the weights)",
+                   d->iprod, "at least", "limits.p_min", p->ll, NULL);
+    if (!(d->iprod <= p->ul))
+        return bad(pb, "initial rod pressure IPROD (from supply.pressure and the weights)",
+                   d->iprod, "at most", "limits.p_max", p->ul, NULL);
+    if (!(d->ipcap >= p->ll))
+        return bad(pb, "initial cap pressure IPCAP (from supply.pressure and the weights)",
+                   d->ipcap, "at least", "limits.p_min", p->ll, NULL);
+    if (!(d->ipcap <= p->ul))
+        return bad(pb, "initial cap pressure IPCAP (from supply.pressure and the weights)",
+                   d->ipcap, "at most", "limits.p_max", p->ul, NULL);
+    return 0;
+}
+
+int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
+{
+    hyd_derived d;
+    size_t i;
+    for (i = 0; i < hyd_param_nfields; i++) {
+        const hyd_param_field *f = &hyd_param_fields[i];
+        double v;
+        /* the stored value: a bandwidth is checked as the tau it became */
+        if (f->store != HYD_STORE_DOUBLE) continue;
+        v = *(const double *)((const char *)p + f->off);
+        if (!hyd_rule_ok(f->rule, v)) {
+            bad(pb, NULL, v, "", NULL, 0, NULL);
+            pb->field = f;
+            pb->expect = hyd_param_rule_text(f, pb->text, sizeof pb->text);
+            pb->unit = f->unit;
+            return -1;
+        }
+    }
+    if (p->end_stop != HYD_STOP_LISTING && p->end_stop != HYD_STOP_INELASTIC)
+        return bad(pb, "actuator.end_stop", p->end_stop, "0 (listing) or 1 (inelastic)", NULL, 0, NULL);
+    hyd_params_initial(p, &d);
+    return cross_check(p, &d, pb);
+}
+
+/* The validator is the schema's (every field's rule, then the cross-field rules):
+ * this is the last guard for tables that reach the core without hyd.params. */
+int hyd_params_derive(const hyd_params *p, hyd_derived *d, char *err, int n)
+{
+    hyd_param_problem pb;
+    if (hyd_params_check(p, &pb) != 0) {
+        if (err && n > 0) hyd_param_problem_format(&pb, NULL, NULL, err, (size_t)n);
+        return -1;
+    }
+    hyd_params_initial(p, d);
+    return 0;
+}
