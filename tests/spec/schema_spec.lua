@@ -1,0 +1,178 @@
+-- schema_spec.lua: the parameter schema is one C table (src/model/schema.c). Every
+-- key of it round-trips: set in Lua, built into a system, read back from the C
+-- struct through the schema's offsets (sys:core_params()), and likewise through an
+-- SI set; hyd.params, hyd.units and hyd.describe show that table and no other; and
+-- docs/MODEL.md's parameter table agrees with it row by row.
+local helpers = require("helpers")
+local hyd = require "hyd"
+
+local S = hyd.core.schema()
+
+-- The preset that holds a field: tau only exists in the listing variant.
+local function base_for(row)
+  if row.key == "tau" then return hyd.presets.tm101644 { variant = "listing" } end
+  return hyd.presets.tm101644()
+end
+
+-- A valid value of row other than the preset's: 0.1 % more, or a small positive
+-- number for a zero (x0, leakage, laminar_dp); every cross-field rule still holds.
+local function other_value(v)
+  if v == 0 then return 1e-3 end
+  return v * 1.001
+end
+
+-- Two readbacks agree except at path.
+local function same_except(a, b, path)
+  for _, row in ipairs(S.params) do
+    if row.path ~= path and not (row.alt and path == row.section .. "." .. row.alt) then
+      local x, y = a[row.section][row.key], b[row.section][row.key]
+      if x ~= y then return row.path .. ": " .. tostring(x) .. " became " .. tostring(y) end
+    end
+  end
+end
+
+describe("hyd.core.schema()", function()
+  it("is the table hyd.params, hyd.units and hyd.describe use", function()
+    assert.are.equal(#S.params, #hyd.params.schema)
+    local text = hyd.describe(hyd.presets.tm101644(), false)
+    for i, row in ipairs(S.params) do
+      local lua_row = hyd.params.schema[i]
+      for _, k in ipairs { "section", "key", "unit", "si_unit", "listing", "meaning", "rule", "cfield" } do
+        assert.are.equal(row[k], lua_row[k], row.path .. "." .. k)
+      end
+      assert.are.equal(row.unit, hyd.units.param_unit(row.section, row.key))
+      assert.are.equal(row.si_unit, hyd.units.param_unit(row.section, row.key, "si"))
+      assert.truthy(text:find(row.path, 1, true), row.path .. " not described")
+    end
+    assert.are.same(S.cross_rules, hyd.params.cross_rules)
+  end)
+
+  it("gives each field its own place in the C struct, alternatives sharing one", function()
+    local at = {}
+    for _, row in ipairs(S.params) do
+      local other = at[row.offset]
+      assert.is_true(other == nil or (row.alt ~= nil and other.key == row.alt),
+        row.path .. " and " .. (other and other.path or "?") .. " share offset " .. row.offset)
+      at[row.offset] = row
+    end
+  end)
+
+  it("is a fresh table each call", function()
+    local a = hyd.core.schema()
+    a.params[1].unit = "furlong"
+    assert.are_not.equal("furlong", hyd.core.schema().params[1].unit)
+  end)
+end)
+
+describe("every schema key round-trips through Lua and C", function()
+  it("reads back, from the C struct, each field set in Lua, and only that field", function()
+    local n = 0
+    for _, row in ipairs(S.params) do
+      local p = base_for(row)
+      local before = hyd.system(p):core_params()
+      if row.choices then
+        for _, name in ipairs(row.choices) do
+          p[row.section][row.key] = name
+          local got = hyd.system(p):core_params()
+          assert.are.equal(name, got[row.section][row.key], row.path)
+          assert.is_nil(same_except(before, got, row.path))
+          n = n + 1
+        end
+      else
+        local v = other_value(p[row.section][row.key])
+        p[row.section][row.key] = v
+        local got = hyd.system(p):core_params()
+        if row.key == "bandwidth_hz" then   -- stored as tau = 1/(2 pi f) and back
+          assert.is.rel_near(v, got.valve.bandwidth_hz, 1e-15)
+        else
+          assert.are.equal(v, got[row.section][row.key], row.path)
+        end
+        assert.is_nil(same_except(before, got, row.path))
+        n = n + 1
+      end
+    end
+    assert.is_true(n >= #S.params)
+  end)
+
+  it("builds the same C struct from an SI set as from its inch-lbf original", function()
+    for _, variant in ipairs { "table1", "listing" } do
+      local p = hyd.presets.tm101644 { variant = variant }
+      local a = hyd.system(p):core_params()
+      local b = hyd.system(hyd.units.params_to_si(p)):core_params()
+      assert.are.same(a, b)
+    end
+  end)
+
+  it("converts each field to SI with its schema factor", function()
+    local p = hyd.presets.tm101644()
+    local si = hyd.units.params_to_si(p)
+    for _, row in ipairs(S.params) do
+      local v = p[row.section][row.key]
+      if type(v) == "number" then
+        local f = row.si_factor
+        if row.si_per then
+          local s, k = row.si_per:match("^(.-)%.(.*)$")
+          f = p[s][k] * f
+        end
+        assert.are.equal(v * f, si[row.section][row.key], row.path)
+      end
+    end
+  end)
+
+  it("names every field in the C validator's messages as the schema does", function()
+    for _, row in ipairs(S.params) do
+      if not row.choices then
+        local p = base_for(row)
+        p[row.section][row.key] = 0 / 0
+        local ok, msg = hyd.params.validate(p)
+        assert.is_nil(ok)
+        assert.truthy(msg:find(row.path .. " = nan: expected " .. row.rule_text, 1, true), msg)
+      end
+    end
+  end)
+end)
+
+describe("sys:derived()", function()
+  it("gives every quantity of the schema's derived table, and tau", function()
+    local d = hyd.system(hyd.presets.tm101644()):derived()
+    for _, q in ipairs(S.derived) do
+      assert.is_number(d[q.name], q.name)
+    end
+    assert.is.rel_near(1 / (2 * math.pi * 25), d.tau, 1e-15)
+    -- INITIAL's static balance, eq. (9) at rest: PCAP ACAP - PROD AROD = FSTAT
+    assert.is.rel_near(d.fstat, d.ipcap * d.acap - d.iprod * d.arod, 1e-12)
+  end)
+end)
+
+describe("docs/MODEL.md's parameter table", function()
+  local text = helpers.read(helpers.path("docs/MODEL.md"))
+  local sec = text:match("\n## 2%. Parameters\n(.-)\n## ")
+  local rows = {}
+  for line in sec:gmatch("[^\n]+") do
+    local cells = {}
+    for cell in line:gsub("\\|", "\1"):gmatch("|%s*([^|]-)%s*%f[|]") do cells[#cells + 1] = cell end
+    local path = cells[1] and cells[1]:match("^`([%w_]+%.[%w_]+)`$")
+    if path then rows[#rows + 1] = { path = path, cells = cells } end
+  end
+
+  it("has one row per schema field, in the schema's order, with its C field, listing name and units", function()
+    assert.are.equal(#S.params, #rows)
+    for i, row in ipairs(S.params) do
+      local doc = rows[i].cells
+      assert.are.equal(row.path, rows[i].path)
+      assert.are.equal(row.cfield, doc[2]:match("`([%w_]+)`"), row.path)
+      assert.are.equal(row.listing == "-" and "–" or row.listing, doc[3], row.path)
+      assert.are.equal("`" .. row.unit .. "`", doc[4], row.path)
+      assert.are.equal("`" .. row.si_unit .. "`", doc[5], row.path)
+    end
+  end)
+
+  it("lists the derived quantities of section 3 by the schema's names", function()
+    local s3 = text:match("\n## 3%. INITIAL.-\n(.-)\n## ")
+    local names = {}
+    for name in s3:gmatch("\n| `([%w_]+)` |") do names[#names + 1] = name end
+    local want = {}
+    for i, q in ipairs(S.derived) do want[i] = q.name end
+    assert.are.same(want, names)
+  end)
+end)
