@@ -77,9 +77,7 @@ local INFO_KEYS = { from = true, to = true, t0 = true, band = true, column = tru
 
 function M.step_info(run, o)
   if type(o) ~= "table" then error("controller.step_info: expected an options table", 2) end
-  for k in pairs(o) do
-    if not INFO_KEYS[k] then error("controller.step_info: unknown option " .. tostring(k), 2) end
-  end
+  require("hyd.options").check(o, INFO_KEYS, "controller.step_info")
   for _, k in ipairs { "from", "to", "t0" } do
     if type(o[k]) ~= "number" then error("controller.step_info: " .. k .. " must be a number", 2) end
   end

@@ -4,6 +4,7 @@
 -- paper_assumptions the transfer-function figures of section 2.5 (eqs. 23-29).
 local core = require("hyd.core")
 local params = require("hyd.params")
+local options = require("hyd.options")
 
 local M = {}
 local Linear = {}
@@ -89,11 +90,7 @@ end
 -- sys:linearize{ x = 8.5, ycmd = 0, direction = 1, paper_assumptions = false }
 function M.linearize(sys, opts, make_system)
   if type(opts) ~= "table" then error("linearize: options must be a table, got " .. type(opts), 2) end
-  for k in pairs(opts) do
-    if not OPTS[k] then
-      error("linearize: unknown option '" .. tostring(k) .. "' (expected x, ycmd, direction, paper_assumptions)", 2)
-    end
-  end
+  options.check(opts, OPTS, "linearize")
   if opts.paper_assumptions ~= nil and type(opts.paper_assumptions) ~= "boolean" then
     error("linearize: paper_assumptions must be a boolean, got " .. type(opts.paper_assumptions), 2)
   end
@@ -212,11 +209,7 @@ end
 -- returns the path, or nil and a message as hyd.plot does).
 function Linear:plot_bode(path, opts)
   opts = opts or {}
-  for k in pairs(opts) do
-    if k ~= "freqs" and k ~= "outputs" and k ~= "title" then
-      error("plot_bode: unknown option '" .. tostring(k) .. "' (expected freqs, outputs, title)", 2)
-    end
-  end
+  options.check(opts, { "freqs", "outputs", "title" }, "plot_bode")
   local outputs = opts.outputs or { "x", "xdot" }
   local freqs = opts.freqs or M.logspace(0.1, 100, 50)
   local panels = {}

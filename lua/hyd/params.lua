@@ -38,31 +38,9 @@ local function show(v)
   return tostring(v)
 end
 
--- Levenshtein distance, for "did you mean" on a misspelt key.
-local function distance(a, b)
-  local prev, cur = {}, {}
-  for j = 0, #b do prev[j] = j end
-  for i = 1, #a do
-    cur[0] = i
-    for j = 1, #b do
-      local cost = a:byte(i) == b:byte(j) and 0 or 1
-      cur[j] = math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
-    end
-    prev, cur = cur, prev
-  end
-  return prev[#b]
-end
-
--- "; did you mean X?" for the candidate nearest to name, or "" when none is near.
-local function suggest(name, candidates)
-  local best, bd = nil, math.huge
-  for _, c in ipairs(candidates) do
-    local d = distance(name, c)
-    if d < bd then best, bd = c, d end
-  end
-  if best and bd <= math.max(2, #name // 3) then return "; did you mean " .. best .. "?" end
-  return ""
-end
+-- "; did you mean X?" for the candidate nearest to name, or "" when none is near
+-- (hyd.options: the one edit distance, in C, that option keys use too).
+local suggest = require("hyd.options").suggest
 
 M.suggest = suggest
 

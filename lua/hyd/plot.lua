@@ -54,20 +54,10 @@ local function misuse(msg, ...)
   error(setmetatable({ msg = "hyd.plot: " .. fmt(msg, ...) }, MISUSE), 0)
 end
 
-local function sorted_keys(t)
-  local ks = {}
-  for k in pairs(t) do ks[#ks + 1] = tostring(k) end
-  table.sort(ks)
-  return ks
-end
-
-local function check_keys(t, allowed, where)
-  for k in pairs(t) do
-    if not allowed[k] then
-      misuse("%s: unknown key '%s' (expected one of: %s)", where, tostring(k),
-        table.concat(sorted_keys(allowed), ", "))
-    end
-  end
+-- noun: "option" for opts, "key" for a layout's and a panel's fields.
+local function check_keys(t, allowed, where, noun)
+  local msg = require("hyd.options").message(t, allowed, where, noun)
+  if msg then misuse("%s", msg) end
 end
 
 local function check_string(v, where, optional)
@@ -100,7 +90,7 @@ local function check_layout(layout)
   if type(layout) ~= "table" then
     misuse("layout: expected a table, got %s", type(layout))
   end
-  check_keys(layout, LAYOUT_KEYS, "layout")
+  check_keys(layout, LAYOUT_KEYS, "layout", "key")
   check_string(layout.title, "layout.title", true)
   check_string(layout.x, "layout.x", true)
   check_string(layout.x_label, "layout.x_label", true)
@@ -115,7 +105,7 @@ local function check_layout(layout)
   for i, p in ipairs(panels) do
     local where = fmt("layout.panels[%d]", i)
     if type(p) ~= "table" then misuse("%s: expected a table, got %s", where, type(p)) end
-    check_keys(p, PANEL_KEYS, where)
+    check_keys(p, PANEL_KEYS, where, "key")
     check_string(p.title, where .. ".title", true)
     check_string(p.left_label, where .. ".left_label", true)
     check_string(p.right_label, where .. ".right_label", true)

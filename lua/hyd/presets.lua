@@ -11,11 +11,7 @@ function M.tm101644(opts)
   if type(opts) ~= "table" then
     error("hyd.presets.tm101644: options must be a table, got " .. type(opts), 2)
   end
-  for k in pairs(opts) do
-    if k ~= "variant" and k ~= "units" then
-      error("hyd.presets.tm101644: unknown option '" .. tostring(k) .. "' (expected variant, units)", 2)
-    end
-  end
+  require("hyd.options").check(opts, { "variant", "units" }, "hyd.presets.tm101644")
   -- units = "si": the same set in SI (hyd.units.params_to_si)
   if opts.units ~= nil and opts.units ~= "si" and opts.units ~= "in-lbf" then
     error(string.format("hyd.presets.tm101644: units = %s: expected \"si\" or \"in-lbf\"",

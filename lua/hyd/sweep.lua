@@ -43,6 +43,7 @@
 -- spec) raises before any run.
 local core = require("hyd.core")
 local params = require("hyd.params")
+local options = require("hyd.options")
 
 local M = {}
 local fmt = string.format
@@ -69,14 +70,8 @@ local function show(v)
 end
 
 local function check_keys(t, allowed, what)
-  for k in pairs(t) do
-    if not allowed[k] then
-      local list = {}
-      for a in pairs(allowed) do list[#list + 1] = a end
-      table.sort(list)
-      bad("%s: unknown option %s (expected one of %s)", what, show(k), table.concat(list, ", "))
-    end
-  end
+  local msg = options.message(t, allowed, what)
+  if msg then bad("%s", msg) end
 end
 
 local function set_of(list)

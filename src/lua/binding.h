@@ -19,6 +19,7 @@ int controller_open(lua_State *L);   /* l_controller.c; may raise (memory) */
 int fs_open(lua_State *L);       /* l_fs.c; may raise (memory) */
 int linear_open(lua_State *L);   /* l_linear.c; may raise (memory) */
 int sweep_open(lua_State *L);    /* l_sweep.c; may raise (memory) */
+int options_open(lua_State *L);  /* l_options.c; may raise (memory) */
 int columns_open(lua_State *L);  /* l_columns.c; may raise (memory) */
 
 /* l_columns.c: the row of the column table named name that a run of that kind
@@ -75,6 +76,11 @@ int cmd_eval_function(void *ctx, double t, double ts, double *v);   /* never rai
 
 /* l_options.c: option tables (all may raise, naming `what` and the field). */
 void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys);
+/* Pushes the one message for the unknown key at index key of an option table:
+ * "<what>: unknown <noun> '<key>'; did you mean <name>?" when a name of keys[0..n)
+ * is near (suggest.h), else "... (expected one of <keys>)". Raises only for memory. */
+const char *opts_push_unknown(lua_State *L, int key, const char *what, const char *noun,
+                              const char *const *keys, size_t n);
 int opts_finite(lua_State *L, int t, const char *what, const char *key, double *out);
 int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok, double *out);
 int opts_count(lua_State *L, int t, const char *what, const char *key, double *out);

@@ -1,14 +1,18 @@
 /* l_options.c: the run options that sys:simulate and hyd.sweep share (t_end,
  * output_dt, the solver table), read and checked in one place, and the checks
- * every option table uses (unknown keys, positive numbers, counts). */
+ * every option table uses (unknown keys, positive numbers, counts). The one
+ * checker of option keys: C tables here, Lua's through core.option_error
+ * (lua/hyd/options.lua), both with "did you mean" (suggest.c). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <lauxlib.h>
 #include <lua.h>
 
 #include "binding.h"
+#include "suggest.h"
 
 static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
     "max_events", "h0", "hmax", "max_order", "dt", NULL };
@@ -25,28 +29,139 @@ static const char *const *state_keys(void)
     return keys;
 }
 
+const char *opts_push_unknown(lua_State *L, int key, const char *what, const char *noun,
+                              const char *const *keys, size_t n)
+{
+    int top = lua_gettop(L);
+    const char *near = NULL, *k;
+    key = lua_absindex(L, key);
+    if (lua_type(L, key) == LUA_TSTRING) near = hyd_suggest(lua_tostring(L, key), keys, n);
+    k = luaL_tolstring(L, key, NULL);
+    if (near) {
+        lua_pushfstring(L, "%s: unknown %s '%s'; did you mean %s?", what, noun, k, near);
+    } else {
+        luaL_Buffer b;
+        size_t i;
+        luaL_buffinit(L, &b);
+        for (i = 0; i < n; i++) {
+            if (i) luaL_addstring(&b, ", ");
+            luaL_addstring(&b, keys[i]);
+        }
+        luaL_pushresult(&b);
+        lua_pushfstring(L, "%s: unknown %s '%s' (expected one of %s)", what, noun, k,
+                        lua_tostring(L, -1));
+    }
+    lua_replace(L, top + 1);
+    lua_settop(L, top + 1);
+    return lua_tostring(L, -1);
+}
+
+/* The first key of table t that is not a string in keys[0..n), pushed; 0 (and
+ * nothing pushed) when every key is known. */
+static int opts_find_unknown(lua_State *L, int t, const char *const *keys, size_t n)
+{
+    t = lua_absindex(L, t);
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        size_t i;
+        int known = 0;
+        lua_pop(L, 1);
+        if (lua_type(L, -1) == LUA_TSTRING)
+            for (i = 0; i < n && !known; i++) known = strcmp(lua_tostring(L, -1), keys[i]) == 0;
+        if (!known) return 1;
+    }
+    return 0;
+}
+
 /* Raises on a key of table t not in keys (LuaFileSystem's checkfieldnames). */
 void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys)
 {
-    lua_pushnil(L);
-    while (lua_next(L, t)) {
-        int i, known = 0;
-        lua_pop(L, 1);
-        if (lua_type(L, -1) == LUA_TSTRING)
-            for (i = 0; keys[i]; i++)
-                if (strcmp(lua_tostring(L, -1), keys[i]) == 0) known = 1;
-        if (!known) {
-            luaL_Buffer b;
-            luaL_buffinit(L, &b);
-            for (i = 0; keys[i]; i++) {
-                if (i) luaL_addstring(&b, ", ");
-                luaL_addstring(&b, keys[i]);
-            }
-            luaL_pushresult(&b);
-            luaL_error(L, "%s: unknown option '%s' (expected one of %s)", what,
-                       luaL_tolstring(L, -2, NULL), lua_tostring(L, -1));
-        }
+    size_t n = 0;
+    while (keys[n]) n++;
+    if (opts_find_unknown(L, t, keys, n)) {
+        opts_push_unknown(L, -1, what, "option", keys, n);
+        lua_error(L);
     }
+}
+
+/* The names a Lua caller allows, from the table at idx: a list of strings (in its
+ * order), or a set { name = true, ... } (sorted). A NULL-terminated array in a new
+ * userdata on the stack; the strings are the table's. */
+static int name_cmp(const void *a, const void *b)
+{
+    return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+static const char **opts_names(lua_State *L, int idx, size_t *n)
+{
+    size_t len = lua_rawlen(L, idx), cap = len, i;
+    const char **names;
+    idx = lua_absindex(L, idx);
+    if (len == 0) {
+        lua_pushnil(L);
+        while (lua_next(L, idx)) { cap++; lua_pop(L, 1); }
+    }
+    names = lua_newuserdatauv(L, (cap + 1) * sizeof *names, 0);
+    *n = 0;
+    if (len > 0) {
+        for (i = 1; i <= len; i++) {
+            if (lua_rawgeti(L, idx, (lua_Integer)i) == LUA_TSTRING) names[(*n)++] = lua_tostring(L, -1);
+            lua_pop(L, 1);   /* the table keeps the string alive */
+        }
+    } else {
+        lua_pushnil(L);
+        while (lua_next(L, idx)) {
+            if (lua_type(L, -2) == LUA_TSTRING && lua_toboolean(L, -1) && *n < cap)
+                names[(*n)++] = lua_tostring(L, -2);
+            lua_pop(L, 1);
+        }
+        qsort(names, *n, sizeof *names, name_cmp);
+    }
+    names[*n] = NULL;
+    return names;
+}
+
+/* core.option_error(t, allowed, what [, noun]): the message for the first key of
+ * t not allowed (a list or a set of names), as the C checker words it, or nil.
+ * lua/hyd/options.lua raises it. */
+static int options_error(lua_State *L)
+{
+    const char *what = luaL_checkstring(L, 3), *noun = luaL_optstring(L, 4, "option");
+    const char **names;
+    size_t n;
+    luaL_checktype(L, 1, LUA_TTABLE);
+    luaL_checktype(L, 2, LUA_TTABLE);
+    names = opts_names(L, 2, &n);
+    if (!opts_find_unknown(L, 1, names, n)) {
+        lua_pushnil(L);
+        return 1;
+    }
+    opts_push_unknown(L, -1, what, noun, names, n);
+    return 1;
+}
+
+/* core.suggest(name, candidates): the candidate nearest to name (a list or a set
+ * of names) if near enough for "did you mean" (suggest.h), else nil. */
+static int options_suggest(lua_State *L)
+{
+    const char *name = luaL_checkstring(L, 1), *near;
+    const char **names;
+    size_t n;
+    luaL_checktype(L, 2, LUA_TTABLE);
+    names = opts_names(L, 2, &n);
+    near = hyd_suggest(name, names, n);
+    if (near) lua_pushstring(L, near);
+    else lua_pushnil(L);
+    return 1;
+}
+
+int options_open(lua_State *L)
+{
+    lua_pushcfunction(L, options_error);
+    lua_setfield(L, -2, "option_error");
+    lua_pushcfunction(L, options_suggest);
+    lua_setfield(L, -2, "suggest");
+    return 0;
 }
 
 /* An optional finite number field of table t (any sign): 1 and *out, or 0 when

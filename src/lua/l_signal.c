@@ -235,9 +235,10 @@ static void signal_opts(lua_State *L, const char *fn, const sig_opt *o, int n, d
                            (int)len, n, signal_pushnames(L, o, n));
         }
         if (!known) {
-            int key = lua_gettop(L);
-            const char *names = signal_pushnames(L, o, n), *got = signal_pushshow(L, key);
-            luaL_error(L, "%s: unknown option %s (expected %s)", fn, got, names);
+            const char *names[16];
+            for (i = 0; i < n && i < 16; i++) names[i] = o[i].name;
+            opts_push_unknown(L, -1, fn, "option", names, (size_t)i);
+            lua_error(L);
         }
     }
     for (i = 0; i < n; i++) {

@@ -268,6 +268,7 @@ describe("hyd.plot", function()
         local ok, msg = plot.run(run, %q, { panels = { { left = { "a" } } } })
         io.write(tostring(ok), "|", msg)]]):format(path)
       local h = io.popen("HYD_GNUPLOT=/nonexistent LUA_PATH=" .. sh_quote(package.path)
+        .. " LUA_CPATH=" .. sh_quote(package.cpath)
         .. " " .. lua .. " -e " .. sh_quote(code) .. " 2>&1")
       local out = h:read("a")
       h:close()
@@ -333,7 +334,7 @@ describe("hyd.plot", function()
 
     it("on unknown option keys and bad option values", function()
       assert.error_matches(function() plot.run(run, path, LAYOUT2, { widht = 10 }) end,
-        "opts: unknown key 'widht'")
+        "opts: unknown option 'widht'; did you mean width?")
       assert.error_matches(function() plot.run(run, path, LAYOUT2, { width = 10.5 }) end,
         "opts.width: expected an integer")
       assert.error_matches(function() plot.run(run, path, LAYOUT2, { title = 3 }) end,

@@ -179,3 +179,54 @@ describe("signal constructors and operators", function()
     refuses({ "hyd.Signal expected" }, s.breakpoints, {})
   end)
 end)
+
+-- One spelling for every option table, C's and Lua's (src/lua/l_options.c,
+-- lua/hyd/options.lua): "did you mean" when a known name is a small edit away
+-- (Damerau-Levenshtein <= max(2, len / 3)), else the list of known names.
+describe("unknown option keys, everywhere", function()
+  local function exactly(msg, f, ...)
+    local ok, err = pcall(f, ...)
+    assert.is_false(ok)
+    assert.is_truthy(err:find(msg, 1, true), ("message %q is not %q"):format(err, msg))
+    return err
+  end
+  local lin = hyd.system(hyd.presets.tm101644()):linearize { x = 8.5 }
+
+  it("suggest the option a small edit away, in C and in Lua", function()
+    exactly("simulate: unknown option 'outputdt'; did you mean output_dt?", simulate, opts { outputdt = 1e-3 })
+    exactly("simulate: unknown option 'comand'; did you mean command?", simulate, { comand = case1, t_end = 1 })
+    exactly("solver: unknown option 'rtlo'; did you mean rtol?", simulate, opts { solver = { rtlo = 1e-6 } })
+    exactly("hyd.signal.sine: unknown option 'freqhz'; did you mean freq_hz?", S.sine, { freqhz = 1 })
+    exactly("hyd.controller.pid: unknown option 'kpp'; did you mean kp?", hyd.controller.pid, { kp = 1, kpp = 2 })
+    exactly("linearize: unknown option 'dirction'; did you mean direction?", sys.linearize, sys, { x = 8.5, dirction = 1 })
+    exactly("plot_bode: unknown option 'titel'; did you mean title?", lin.plot_bode, lin, "/dev/null", { titel = "" })
+    exactly("hyd.presets.tm101644: unknown option 'varient'; did you mean variant?", hyd.presets.tm101644, { varient = "listing" })
+    exactly("hyd.sweep: unknown option 'outptus'; did you mean outputs?", hyd.sweep,
+      { params = hyd.presets.tm101644(), vary = {}, command = case1, t_end = 0.1, outptus = {} })
+    exactly("controller.step_info: unknown option 'bnad'; did you mean band?", hyd.controller.step_info,
+      sys:simulate(opts {}), { from = 0, to = 1, t0 = 0, bnad = 0.1 })
+    exactly("hyd.plot: layout: unknown key 'panel'; did you mean panels?", hyd.plot.run, sys:simulate(opts {}),
+      "/dev/null.png", { panel = {} })
+  end)
+
+  it("list the known options instead of guessing when none is near", function()
+    local err = exactly("simulate: unknown option 'zzz' (expected one of ", simulate, opts { zzz = 1 })
+    assert.is_nil(err:find("did you mean", 1, true))
+    assert.is_truthy(err:find("output_dt", 1, true))
+    err = exactly("linearize: unknown option 'qq' (expected one of direction, paper_assumptions, x, ycmd)",
+      sys.linearize, sys, { x = 8.5, qq = 1 })
+    -- two letters two edits from "dt": not a guess worth making
+    err = exactly("solver: unknown option 'zq' (expected one of ", simulate, opts { solver = { zq = 1 } })
+  end)
+
+  it("core.suggest: one edit distance for options and parameters", function()
+    local core = hyd.core
+    assert.are.equal("output_dt", core.suggest("outptu_dt", { "t_end", "output_dt" }))   -- a transposition
+    assert.are.equal("output_dt", core.suggest("outputdt", { output_dt = true, t_end = true }))
+    assert.is_nil(core.suggest("xyz", { "t_end", "output_dt" }))
+    assert.is_nil(core.suggest("x", { "y" }))
+    assert.is_nil(core.suggest(string.rep("a", 100), { string.rep("a", 99) }))
+    assert.are.equal("; did you mean valve.bandwidth_hz?",
+      hyd.params.suggest("valve.bandwith_hz", { "valve.tau", "valve.bandwidth_hz" }))
+  end)
+end)

@@ -469,7 +469,7 @@ describe("hyd.signal", function()
         { function() S.pulse{ t0 = 0 } end, "hyd.signal.pulse: width is required (a finite number > 0)" },
         { function() S.pulse{ t0 = "0", width = 1 } end, 'hyd.signal.pulse: t0 must be a finite number, got "0"' },
         { function() S.sine{ amp = 0 / 0, freq_hz = 1 } end, "hyd.signal.sine: amp must be a finite number, got nan" },
-        { function() S.sine{ frq = 1 } end, 'hyd.signal.sine: unknown option "frq" (expected amp, freq_hz, phase, t0)' },
+        { function() S.sine{ frq = 1 } end, 'hyd.signal.sine: unknown option \'frq\' (expected one of amp, freq_hz, phase, t0)' },
         { function() S.pulse{ 0, 1, 2, 3 } end, "hyd.signal.pulse: 4 positional values, expected at most 3 (t0, width, amp)" },
         { function() S.pulse{ 0, 1, t0 = 2 } end, "hyd.signal.pulse: t0 given both by name and as positional value 1" },
         { function() S.sine(1) end, "hyd.signal.sine: expected a table of options {amp, freq_hz, phase, t0}, got number" },
