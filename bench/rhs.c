@@ -23,13 +23,6 @@ static double now(void)
 
 
 
-static int eval_const(void *ctx, double t, double ts, double *v)
-{
-    (void)t; (void)ts;
-    *v = *(const double *)ctx;
-    return 0;
-}
-
 static int cmp(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -60,8 +53,6 @@ int main(int argc, char **argv)
     double s[HYD_NSTATE], f[HYD_NSTATE], g[HYD_NROOT], row[HYD_NCOL];
     double t_rhs, t_roots, t_out, t_sig, u = 0.3;
     hyd_signal *c03, *s1, *s2, *d, *cmd;
-    double breaks[8];
-    size_t nb;
     static const struct { const char *name; int method; double rtol, dt, out; } runs[] = {
         { "bdf 1e-6", HYD_METHOD_BDF, 1e-6, 0, 1e-3 },
         { "bdf 1e-6", HYD_METHOD_BDF, 1e-6, 0, 1.0 },
@@ -83,7 +74,6 @@ int main(int argc, char **argv)
 
     c03 = hyd_signal_const(0.3); s1 = hyd_signal_step(0.2); s2 = hyd_signal_step(0.7);
     d = hyd_signal_sub(s1, s2); cmd = hyd_signal_mul(c03, d);
-    nb = hyd_signal_breakpoints(cmd, breaks, 8);
 
     TIME_NS(t_rhs, 1000000, (s[HYD_DELVOL] += 1e-12, hyd_model_rhs(&m, &mode, s, u, f), sink = f[2]));
     TIME_NS(t_roots, 1000000, (s[HYD_DELVOL] += 1e-12, hyd_model_roots(&m, &mode, s, u, g), sink = g[0]));
@@ -99,7 +89,7 @@ int main(int argc, char **argv)
            "min", "max", "steps", "rhs", "roots", "jac", "factor");
     for (r = 0; r < sizeof runs / sizeof runs[0]; r++) {
         hyd_sim_opts o;
-        hyd_input in = { eval_sig, cmd };
+        hyd_input in = sig_input(cmd);
         hyd_result res;
         double *tt = malloc(reps * sizeof *tt), med;
         int i;
@@ -108,7 +98,6 @@ int main(int argc, char **argv)
         if (runs[r].rtol > 0) { o.rtol = runs[r].rtol; hyd_sim_atol_for(o.rtol, o.atol); }
         o.dt = runs[r].dt;
         o.output_dt = runs[r].out;
-        o.breaks = breaks; o.nbreaks = nb;
         for (i = 0; i < reps; i++) {
             double t0 = now();
             hyd_simulate(&m, &in, &o, &res);
@@ -126,7 +115,6 @@ int main(int argc, char **argv)
         hyd_result_free(&res);
         free(tt);
     }
-    (void)eval_const;
     hyd_signal_release(cmd); hyd_signal_release(d); hyd_signal_release(s2);
     hyd_signal_release(s1); hyd_signal_release(c03);
     return 0;

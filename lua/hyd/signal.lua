@@ -1,8 +1,8 @@
 -- hyd.signal: command signals. The signals themselves live in C (hyd.core,
 -- src/lua/l_signal.c, src/sim/signal.c): immutable expression trees evaluated
 -- without calling back into Lua, that tell the solver where their breakpoints
--- are. This file adds the parts that are naturally Lua: reading a table from
--- a CSV file, and the escape hatch `fn`.
+-- are. This file adds the part that is naturally Lua: reading a table from
+-- a CSV file.
 --
 -- Leaves (each 0 before it starts unless noted; times in s, frequencies in Hz):
 --   S.const(v)           v at all times
@@ -45,12 +45,18 @@
 --                        trajectory is computed once, when the signal is built
 --                        (for a square wave: its first 100000 edges, ~25 ms and a
 --                        few MB; past them it is walked on at each evaluation).
---   S.fn(function(t) return v end)
---                        the escape hatch: returns the function itself, which
---                        sys:simulate{ command = f } calls through a protected call
---                        at every right-hand-side evaluation (see bench/). It has no
---                        breakpoints and does not combine with + - *; call C signals
---                        inside it instead: S.fn(function(t) return base(t)^2 end).
+--   S.fn(function(t) return v end [, { breakpoints = { t1, ... }, max_step = h }])
+--                        the escape hatch (src/lua/l_command.c): sys:simulate{
+--                        command = f } calls the function through a protected call
+--                        at every right-hand-side evaluation (see bench/). The solver
+--                        cannot see its corners, so in open loop its steps are capped
+--                        at max_step (default: the run's output_dt), and it stops at
+--                        each declared breakpoint, seeing the left limit there as at
+--                        a signal's: declare the times where f jumps. Without options
+--                        S.fn returns f itself; with them a hyd.Fn, callable as f,
+--                        with fn:breakpoints() and fn:max_step(). It does not combine
+--                        with + - *; call C signals inside it instead:
+--                        S.fn(function(t) return base(t)^2 end).
 --
 -- A signal is called for its value, sig(t), prints as its expression
 -- (tostring; it reads back as Lua), sig:breakpoints([t_end]) returns its sorted
@@ -147,14 +153,5 @@ end
 M.table = setmetatable({ from_csv = from_csv }, {
   __call = function(_, knots) return core.table(knots) end,
 })
-
--- --- fn: the escape hatch ----------------------------------------------------
-
-function M.fn(f)
-  if type(f) ~= "function" then
-    error("hyd.signal.fn: expected a function(t) returning a number, got " .. type(f), 2)
-  end
-  return f
-end
 
 return M

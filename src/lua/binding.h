@@ -63,16 +63,24 @@ int fs_push_written(lua_State *L, int err, const char *msg);
 /* Opens the core module (hyd.core); the host preloads it, lua5.4 loads the .so. */
 HYD_EXPORT int luaopen_hyd_core(lua_State *L);
 
-/* l_command.c: the command (or reference) of a run as a hyd_input's context. */
+/* l_command.c: the command (or reference) of a run as the solver's input. */
 typedef struct cmd_ctx {
     lua_State *L;
-    hyd_signal *sig;       /* the command, when it is a signal */
+    hyd_signal *sig;       /* the command, when it is a signal (the caller's reference) */
+    int idx;               /* its stack index (a function or a hyd.Fn stays there) */
     int fn;                /* registry ref of a Lua function command, or LUA_NOREF */
     const char *what;      /* "command" or "reference", for messages */
     char err[1024];
 } cmd_ctx;
-int cmd_eval_signal(void *ctx, double t, double ts, double *v);     /* never raises */
-int cmd_eval_function(void *ctx, double t, double ts, double *v);   /* never raises */
+/* Reads the value at idx: a signal or a number (a new reference in c->sig and
+ * in->sig, which the caller releases), a Lua function or a hyd.Fn (in->fn, with
+ * the declared breakpoints and max_step). Raises, naming `what`, for any other. */
+void cmd_read(lua_State *L, int idx, const char *what, cmd_ctx *c, hyd_input *in);
+/* Anchors the function in the registry for the run (no-op for a signal); may
+ * raise (memory); cmd_unref drops it (never raises). */
+void cmd_ref(lua_State *L, cmd_ctx *c);
+void cmd_unref(lua_State *L, cmd_ctx *c);
+int fn_open(lua_State *L);       /* l_command.c: hyd.signal.fn and hyd.Fn, after signal_open */
 
 /* l_options.c: option tables (all may raise, naming `what` and the field). */
 void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys);

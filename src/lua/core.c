@@ -13,6 +13,7 @@ HYD_EXPORT int luaopen_hyd_core(lua_State *L)
 {
     lua_newtable(L);
     signal_open(L);
+    fn_open(L);
     schema_open(L);
     system_open(L);
     controller_open(L);

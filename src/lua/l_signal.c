@@ -494,24 +494,39 @@ static int signal_tostring(lua_State *L)
     return 1;
 }
 
-/* sig:breakpoints([t_end]) -> sorted array of the times where the signal may
- * jump or change slope (those <= t_end when given). A periodic signal has
- * infinitely many: it needs t_end. */
+/* sig:breakpoints([t_end [, limit]]) -> sorted array of the times where the
+ * signal may jump or change slope (those <= t_end when given). A periodic
+ * signal has infinitely many: it needs t_end. More than limit (default
+ * HYD_SIGNAL_BP_LIMIT) is an error, raised after counting at most limit + 1 of
+ * them and before building anything: a square wave at 1e300 Hz has 2e300. */
 static int signal_breakpoints(lua_State *L)
 {
     hyd_signal *s = signal_check(L, 1);
-    double t = -HUGE_VAL, bp, t_end = HUGE_VAL;
-    lua_Integer i = 0;
+    double t = -HUGE_VAL, bp, t_end = HUGE_VAL, limit = HYD_SIGNAL_BP_LIMIT;
+    lua_Integer i = 0, n = 0;
     if (!lua_isnoneornil(L, 2))
         t_end = signal_checkfinite(L, 2, "hyd.Signal:breakpoints", "t_end");
     else if (hyd_signal_periodic(s))
         return luaL_error(L, "hyd.Signal:breakpoints: the signal is periodic (infinitely many "
                           "breakpoints); pass t_end");
-    lua_newtable(L);
+    if (!lua_isnoneornil(L, 3)) {
+        limit = signal_checkfinite(L, 3, "hyd.Signal:breakpoints", "limit");
+        if (limit < 1 || limit != floor(limit) || limit > 1e9)
+            return luaL_error(L, "hyd.Signal:breakpoints: limit must be an integer in [1, 1e9], "
+                              "got %s", signal_pushnum(L, limit));
+    }
     while (hyd_signal_next_breakpoint(s, t, &bp) && bp <= t_end) {
+        if (++n > (lua_Integer)limit)
+            return luaL_error(L, "hyd.Signal:breakpoints: more than %d breakpoints up to "
+                              "t_end = %s; pass a larger limit (sig:breakpoints(t_end, "
+                              "limit)) or a smaller t_end", (int)limit,
+                              signal_pushnum(L, t_end));
+        t = bp;
+    }
+    lua_createtable(L, (int)n, 0);
+    for (t = -HUGE_VAL; i < n && hyd_signal_next_breakpoint(s, t, &bp); t = bp) {
         lua_pushnumber(L, (lua_Number)bp);
         lua_rawseti(L, -2, ++i);
-        t = bp;
     }
     return 1;
 }

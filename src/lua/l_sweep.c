@@ -201,8 +201,8 @@ static int sweep_run(lua_State *L)
     hyd_sweep s;
     hyd_sweep_job *jobs;
     hyd_reduction *red;
-    double *values, *breaks = NULL, w = 0;
-    size_t njobs, nred, k, nb = 0;
+    double *values, w = 0;
+    size_t njobs, nred, k;
     cmd_ctx c;
     hyd_input in;
     sweep_guard *g;
@@ -277,32 +277,19 @@ static int sweep_run(lua_State *L)
     g = lua_newuserdatauv(L, sizeof *g, 0);
     g->sig = NULL;
     luaL_setmetatable(L, SWEEP_GUARD_MT);
-    memset(&c, 0, sizeof c);
-    c.what = cc ? "reference" : "command";
-    c.L = L;
-    c.fn = LUA_NOREF;
-    lua_getfield(L, 2, c.what);
-    if (lua_isfunction(L, -1)) {
-        in.eval = cmd_eval_function;
+    {
+        const char *what = cc ? "reference" : "command";
+        /* the value stays on the stack, anchored (a hyd.Fn's breakpoints are in it) */
+        if (lua_getfield(L, 2, what) == LUA_TNIL)
+            luaL_error(L, "hyd.sweep: %s is required (a signal, number or function)", what);
+        cmd_read(L, -1, what, &c, &in);
+    }
+    g->sig = c.sig;
+    if (!c.sig) {
         workers = 1;
         note = "the command is a Lua function, which only the calling thread may call: "
                "the runs went one by one on that thread";
-    } else {
-        if (lua_isnil(L, -1))
-            luaL_error(L, "hyd.sweep: %s is required (a signal, number or function)", c.what);
-        g->sig = c.sig = signal_take(L, -1, c.what);
-        in.eval = cmd_eval_signal;
     }
-    lua_pop(L, 1);
-    in.ctx = &c;
-    if (c.sig) {
-        /* as sys:simulate takes them: the corners up to t_end */
-        size_t n = hyd_signal_breakpoints_until(c.sig, o.t_end, NULL, 0);
-        breaks = lua_newuserdatauv(L, (n ? n : 1) * sizeof *breaks, 0);
-        nb = hyd_signal_breakpoints_until(c.sig, o.t_end, breaks, n);
-    }
-    o.breaks = breaks;
-    o.nbreaks = nb;
 
     /* Every set is read here, on the calling thread, before any worker starts. */
     njobs = (size_t)luaL_len(L, 1);
@@ -346,10 +333,7 @@ static int sweep_run(lua_State *L)
         /* A Lua function: one run after another here, each error in its own row. */
         double t0 = hyd_sweep_clock(), last = t0;
         size_t done = 0, total = 0;
-        if (!c.sig) {
-            lua_getfield(L, 2, c.what);
-            c.fn = luaL_ref(L, LUA_REGISTRYINDEX);
-        }
+        cmd_ref(L, &c);
         for (k = 0; k < njobs; k++) total += !jobs[k].skip;
         for (k = 0; k < njobs; k++) {
             if (jobs[k].skip) continue;
@@ -369,7 +353,7 @@ static int sweep_run(lua_State *L)
                 s.progress(&pc, done, total, last - t0);
             }
         }
-        if (c.fn != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, c.fn);
+        cmd_unref(L, &c);
         s.workers_used = 1;
         s.elapsed = hyd_sweep_clock() - t0;
         if (s.progress) s.progress(&pc, total, total, s.elapsed);

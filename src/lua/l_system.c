@@ -62,7 +62,7 @@ static int system_new(lua_State *L)
 
 static const char *const sim_keys[] = { "command", "reference", "controller", "t_end",
     "output_dt", "solver", NULL };
-/* sys:simulate{ command = sig|number|function, t_end = 1, output_dt = 1e-3,
+/* sys:simulate{ command = sig|number|function|hyd.Fn, t_end = 1, output_dt = 1e-3,
  * solver = { method = "bdf"|"adams", rtol, atol, max_steps, max_events, h0, hmax,
  * max_order } or { method = "rk4", dt = 1e-4, max_steps, max_events } }
  * Closed loop: reference = sig|number|function and controller = hyd.PID or
@@ -78,8 +78,6 @@ static int system_simulate(lua_State *L)
     hyd_controller ctl;
     hyd_input in;
     run_box *run;
-    double *breaks = NULL;
-    size_t nb = 0;
     int ok, closed, src, ictl;
 
     luaL_checktype(L, 2, LUA_TTABLE);
@@ -119,37 +117,16 @@ static int system_simulate(lua_State *L)
             luaL_error(L, "simulate: command is required (a signal, number or function)");
     }
 
-    memset(&c, 0, sizeof c);
-    c.L = L;
-    c.fn = LUA_NOREF;
-    c.what = closed ? "reference" : "command";
-    if (lua_isfunction(L, src)) {
-        in.eval = cmd_eval_function;
-    } else {
-        c.sig = signal_take(L, src, c.what);
-        in.eval = cmd_eval_signal;
-    }
-    in.ctx = &c;
+    cmd_read(L, src, closed ? "reference" : "command", &c, &in);
 
     /* The run exists (closed) before anything is allocated: an error from here on
      * is collected by its __gc. The signal is parked in its user value. */
     run = run_push(L, c.sig);
     run->si = b->si;
-    if (c.sig) {
-        size_t n = hyd_signal_breakpoints_until(c.sig, o.t_end, NULL, 0);
-        breaks = n ? malloc(n * sizeof *breaks) : NULL;
-        if (n && !breaks) return luaL_error(L, "simulate: not enough memory");
-        nb = hyd_signal_breakpoints_until(c.sig, o.t_end, breaks, n);
-    } else {
-        lua_pushvalue(L, src);                      /* the function */
-        c.fn = luaL_ref(L, LUA_REGISTRYINDEX);
-    }
+    cmd_ref(L, &c);
     if (cc) ctl_ref(L, ictl, cc);
-    o.breaks = breaks;
-    o.nbreaks = nb;
     hyd_simulate(&b->m, &in, &o, &run->r);
-    free(breaks);
-    if (c.fn != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, c.fn);
+    cmd_unref(L, &c);
     if (cc) ctl_unref(L, cc);
     ok = c.err[0] == 0 && !(cc && cc->err[0]);
     if (!ok) {

@@ -93,7 +93,8 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     CHECK(CVodeRootInit(mem, HYD_NROOT, f_roots) == 0, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
     CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
-    if (o->hmax > 0) CHECK(CVodeSetMaxStep(mem, o->hmax) == 0, "CVodeSetMaxStep");
+    if (hyd_drive_hmax(&d) > 0)
+        CHECK(CVodeSetMaxStep(mem, hyd_drive_hmax(&d)) == 0, "CVodeSetMaxStep");
     if (o->max_order > 0) CHECK(CVodeSetMaxOrd(mem, o->max_order) == 0, "CVodeSetMaxOrd");
     k = 1;
 

@@ -87,11 +87,71 @@ static int drive_fail(hyd_drive *d, int why, double t, const char *what)
     return -1;
 }
 
-/* The command (open loop) or the reference (closed loop) at t. */
+static const char *input_name(const hyd_drive *d)
+{
+    return d->o->ctl ? "reference" : "command";
+}
+
+/* The command (open loop) or the reference (closed loop) at t. A segment ends
+ * at the next breakpoint at the latest and sees the left limit there: a signal
+ * by its segment start (hyd_signal_eval_seg), a callback by being asked just
+ * before it, so the right-hand side stays smooth up to the stop time. */
 static int drive_signal(hyd_drive *d, double t, double *v)
 {
-    if (d->cmd->eval(d->cmd->ctx, t, d->ts, v) == 0) return 0;
-    return drive_fail(d, 1, t, d->o->ctl ? "reference" : "command");
+    const hyd_input *in = d->cmd;
+    if (in->sig) {
+        *v = hyd_signal_eval_seg(in->sig, t, d->ts);
+        return 0;
+    }
+    if (t >= d->bnext) t = nextafter(d->bnext, -HUGE_VAL);
+    if (in->fn(in->ctx, t, v) == 0) return 0;
+    return drive_fail(d, 1, t, input_name(d));
+}
+
+/* The input's first breakpoint after `after` (HUGE_VAL: none): the signal's,
+ * or the first declared one. */
+static double next_break(const hyd_drive *d, double after)
+{
+    const hyd_input *in = d->cmd;
+    double b = HUGE_VAL;
+    size_t lo = 0, hi = in->nbreaks;
+    if (in->sig) {
+        if (!hyd_signal_next_breakpoint(in->sig, after, &b)) b = HUGE_VAL;
+        return b;
+    }
+    while (lo < hi) {           /* the first declared breakpoint > after */
+        size_t mid = lo + (hi - lo) / 2;
+        if (in->breaks[mid] > after) hi = mid; else lo = mid + 1;
+    }
+    return lo < in->nbreaks ? in->breaks[lo] : HUGE_VAL;
+}
+
+/* Before the run: every breakpoint is a stop time, which costs a step at
+ * least, and two closer than the time tolerance merge into one. A signal with
+ * more than max_steps of them before t_end, or with edges below that
+ * tolerance, fails here, from its tree alone, instead of after max_steps
+ * restarts (or never: issue 12, a square wave at 1e300 Hz). */
+static int check_signal(hyd_drive *d)
+{
+    const hyd_signal *s = d->cmd->sig;
+    char expr[120];
+    double gap, n;
+    if (!s) return 0;
+    n = hyd_signal_breakpoint_bound(s, 0.0, d->o->t_end, &gap);
+    if (gap >= d->eps && n <= (double)d->o->max_steps) return 0;
+    if (hyd_signal_format(s, expr, sizeof expr) >= sizeof expr)
+        memcpy(expr + sizeof expr - 4, "...", 4);
+    d->r->t_fail = 0.0;
+    if (gap < d->eps)
+        hyd_sim_setmsg(d->r, "the %s %s has edges %.3g s apart, below the solver's time "
+                       "resolution (1e-12 t_end = %.3g s): lower its frequency",
+                       input_name(d), expr, gap, d->eps);
+    else
+        hyd_sim_setmsg(d->r, "the %s %s has up to %.3g breakpoints before t_end = %g s, "
+                       "more than max_steps = %ld (the solver stops at each): lower its "
+                       "frequency or raise solver.max_steps", input_name(d), expr, n,
+                       d->o->t_end, d->o->max_steps);
+    return -1;
 }
 
 /* The valve command at t in the current segment. */
@@ -146,6 +206,8 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     d->m = m; d->cmd = cmd; d->o = o; d->r = r;
     d->eps = 1e-12 * o->t_end;
     r->closed = o->ctl != NULL;
+    d->bnext = next_break(d, d->eps);
+    if (check_signal(d)) return -1;
     if (o->ctl) {
         if (o->ctl->state_size) {
             d->cstate = calloc(1, o->ctl->state_size);
@@ -158,7 +220,6 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     }
     hyd_model_initial(m, u0, y, &d->mode);
     if (o->ctl && drive_sample(d, 0.0, y)) return -1;
-    while (d->ib < o->nbreaks && o->breaks[d->ib] <= d->eps) d->ib++;
     return hyd_drive_push(d, 0.0, y);
 }
 
@@ -172,9 +233,19 @@ double hyd_drive_tstop(const hyd_drive *d)
 {
     const hyd_sim_opts *o = d->o;
     double t = o->t_end, ts = next_sample(d);
-    if (d->ib < o->nbreaks && o->breaks[d->ib] < t - d->eps) t = o->breaks[d->ib];
+    if (d->bnext < t - d->eps) t = d->bnext;
     if (ts < t - d->eps) t = ts;
     return t;
+}
+
+double hyd_drive_hmax(const hyd_drive *d)
+{
+    double h = d->o->hmax;
+    if (!d->cmd->sig && !d->o->ctl) {   /* a reference only counts at the samples */
+        double cap = d->cmd->max_step > 0 ? d->cmd->max_step : d->o->output_dt;
+        if (!(h > 0) || cap < h) h = cap;
+    }
+    return h;
 }
 
 int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g)
@@ -205,7 +276,7 @@ int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
         hyd_model_refresh(d->m, &d->mode, y, u);
         /* only a stop passes a breakpoint: a segment restarted by an event just
          * before one must still stop there, to switch the signal's branch */
-        while (d->ib < o->nbreaks && o->breaks[d->ib] <= t + d->eps) d->ib++;
+        while (d->bnext <= t + d->eps) d->bnext = next_break(d, d->bnext);
     }
     if (o->ctl && next_sample(d) <= t + d->eps && drive_sample(d, t, y)) return -1;
     return 0;

@@ -18,7 +18,8 @@ typedef struct hyd_drive {
     hyd_mode mode;
     double ts;             /* start of the current segment (signal left limits) */
     double eps;            /* time tolerance: 1e-12 t_end */
-    size_t ib;             /* next breakpoint */
+    double bnext;          /* the next breakpoint after the segment's start, or
+                            * HUGE_VAL: found one at a time (hyd_signal_next_breakpoint) */
     long kc;               /* next controller sample */
     double u;              /* closed loop: the output held since the last sample */
     void *cstate;          /* closed loop: the controller's per-run state */
@@ -46,6 +47,10 @@ void hyd_drive_end(hyd_drive *d);
 /* Where the segment from the current restart must end: the next breakpoint or
  * sample instant before t_end, or t_end. */
 double hyd_drive_tstop(const hyd_drive *d);
+
+/* The largest step the loops may take, s (0: no limit): solver.hmax, and for a
+ * callback command (open loop) its max_step, by default the output interval. */
+double hyd_drive_hmax(const hyd_drive *d);
 
 /* The model's derivatives f and/or switching functions g at (t, y) with the
  * valve command of the current segment (either pointer may be NULL). */

@@ -135,7 +135,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     double y[N], f0[N], y1[N], f1[N], ys[N], ka[N], kb[N], kc[N];
     double g0[HYD_NROOT], g1[HYD_NROOT], gs[HYD_NROOT];
     const double dt = o->dt, eps = 1e-12 * o->t_end;
-    double t = 0.0;
+    double t = 0.0, hmax;
     size_t nsamp = hyd_sim_sample_count(o), ks = 0;
     int dir[HYD_NROOT], restart = 1, i;
 
@@ -146,6 +146,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     }
     /* the initial state, the controller's first sample and the row at t = 0 */
     if (hyd_drive_begin(&k.d, m, cmd, o, r, y)) goto fail;
+    hmax = hyd_drive_hmax(&k.d);
     ks = 1;
 
     while (t < o->t_end - eps) {
@@ -160,6 +161,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         }
         /* The next grid point, skipping one within 1e-6 dt of t. */
         t1 = (floor(t / dt + 1e-6) + 1.0) * dt;
+        if (hmax > 0 && t1 - t > hmax) t1 = t + hmax;
         if (t1 > tstop - eps) t1 = tstop;
         h = t1 - t;
         at_stop = t1 == tstop;

@@ -634,8 +634,20 @@ static void next_bp(const hyd_signal *s, double after, double *best, double off)
         double j = sq_index(p, after, off) + 1;
         if (!isfinite(p[3]))
             return;
-        while (!(sq_edge(p, j, off) > after) && j < 8e15)
-            j++;   /* equal edges after rounding: skip */
+        if (!(sq_edge(p, j, off) > after)) {
+            /* Edges equal to `after` after rounding (a period below its ulp):
+             * the first one past it by doubling, then bisection (sq_edge is
+             * monotone in j), not one by one, which never ends at 1e300 Hz. */
+            double lo = j, d = 1, hi;
+            while (!(sq_edge(p, lo + d, off) > after) && d < 8e15)
+                d *= 2;
+            hi = lo + d;
+            while (hi - lo > 1) {
+                double mid = floor(lo + (hi - lo) / 2);
+                if (sq_edge(p, mid, off) > after) hi = mid; else lo = mid;
+            }
+            j = hi;
+        }
         lower(best, sq_edge(p, j, off), after);
         return;
     }
@@ -680,6 +692,46 @@ int hyd_signal_next_breakpoint(const hyd_signal *s, double t, double *bp)
         return 0;
     *bp = best;
     return 1;
+}
+
+/* See signal.h. [t0, t1] is the window in the node's own time (a delay shifts it). */
+static double bp_bound(const hyd_signal *s, double t0, double t1, double *spacing)
+{
+    const double *p = s->p;
+    double n = 0;
+    int i;
+    switch (s->kind) {
+    case K_CONST: return 0;
+    case K_STEP: case K_RAMP: case K_SINE: return 1;
+    case K_PULSE: case K_CHIRP: return 2;
+    case K_TABLE: return (double)(s->np / 2);
+    case K_SQUARE: {
+        double from = p[3] > t0 ? p[3] : t0, gap;
+        if (!(isfinite(p[3]) && p[3] <= t1))
+            return 0;
+        gap = (p[2] < 0.5 ? p[2] : 1 - p[2]) * p[4];
+        if (gap < *spacing)
+            *spacing = gap;
+        return 2 * p[1] * (t1 - from) + 2;
+    }
+    case K_DELAY:
+        return bp_bound(s->arg[0], t0 - p[0], t1 - p[0], spacing);
+    case K_CLAMP:   /* a crossing of each bound per piece of the input at most */
+    case K_RATE:    /* the start and the end of slewing per piece at most */
+        n = bp_bound(s->arg[0], t0, t1, spacing);
+        return 3 * n + 2;
+    case K_ADD: case K_SUB: case K_MUL: case K_NEG:
+        break;
+    }
+    for (i = 0; i < kinds[s->kind].nargs; i++)
+        n += bp_bound(s->arg[i], t0, t1, spacing);
+    return n;
+}
+
+double hyd_signal_breakpoint_bound(const hyd_signal *s, double t0, double t1, double *spacing)
+{
+    *spacing = HUGE_VAL;
+    return bp_bound(s, t0, t1, spacing);
 }
 
 size_t hyd_signal_breakpoints_until(const hyd_signal *s, double t_end, double *out,

@@ -99,9 +99,17 @@ int hyd_signal_periodic(const hyd_signal *s);
  * exact at every breakpoint, listed or not. */
 #define HYD_SIGNAL_BP_LIMIT 100000
 
-/* As hyd_signal_breakpoints, for the breakpoints b <= t_end only: what a
- * solver run to t_end needs, finite for every signal. */
+/* As hyd_signal_breakpoints, for the breakpoints b <= t_end only: finite for
+ * every signal, but as many as a square wave has edges (the solver does not
+ * list them: it asks hyd_signal_next_breakpoint as it goes). */
 size_t hyd_signal_breakpoints_until(const hyd_signal *s, double t_end, double *out,
                                     size_t cap);
+
+/* Before a run: an upper bound on the number of breakpoints in [t0, t1] (a
+ * double: 1e300 Hz gives 2e300), from the tree alone, without walking them; and
+ * in *spacing the shortest gap between two edges of a square wave with edges in
+ * [t0, t1] (HUGE_VAL when there is none). What a solver checks against its step
+ * budget and its time resolution before it stops at each breakpoint. */
+double hyd_signal_breakpoint_bound(const hyd_signal *s, double t0, double t1, double *spacing);
 
 #endif

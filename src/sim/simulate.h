@@ -11,13 +11,22 @@
 #include <stddef.h>
 #include "../model/model.h"
 #include "controller.h"
+#include "signal.h"
 
-/* The servovalve command (open loop) or the position reference (closed loop).
- * eval returns 0 and the value at t for a segment that started at ts, or nonzero
- * when it failed (its message is the caller's). */
+/* The servovalve command (open loop) or the position reference (closed loop):
+ * either a C signal, which the driver evaluates per segment and asks for its
+ * breakpoints one at a time (the next one after t), or a callback (a Lua
+ * function: the binding's), which has no breakpoints but those its owner
+ * declares, and whose steps are capped (a pulse between two steps would go
+ * unseen). fn returns 0 and the value at t, or nonzero when it failed (its
+ * message is the caller's). Shared read-only by the runs of a sweep. */
 typedef struct hyd_input {
-    int (*eval)(void *ctx, double t, double ts, double *value);
+    const hyd_signal *sig;     /* a C signal; NULL for the callback */
+    int (*fn)(void *ctx, double t, double *value);
     void *ctx;
+    const double *breaks;      /* fn: declared breakpoints, sorted (NULL: none) */
+    size_t nbreaks;
+    double max_step;           /* fn: largest step, s; 0 = the output interval */
 } hyd_input;
 
 enum hyd_method { HYD_METHOD_BDF = 0, HYD_METHOD_ADAMS = 1, HYD_METHOD_RK4 = 2 };
@@ -34,8 +43,6 @@ typedef struct hyd_sim_opts {
     double hmax;           /* 0 = unlimited */
     int max_order;         /* 0 = the method's maximum */
     double dt;             /* RK4's step, s, in (0, t_end]; unused by CVODE */
-    const double *breaks;  /* sorted times where the command has corners */
-    size_t nbreaks;
     /* Closed loop: NULL for open loop. The input is then the reference; the valve
      * command is the controller's output, held between its sample instants, which
      * are stop times like the breakpoints. Read-only: the per-run state of the

@@ -9,6 +9,7 @@
 
 #include "model/params.h"
 #include "sim/signal.h"
+#include "sim/simulate.h"
 
 static inline hyd_params table1(void)
 {
@@ -28,11 +29,13 @@ static inline hyd_params table1(void)
     return p;
 }
 
-/* hyd_input.eval for a hyd_signal passed as the context. */
-static inline int eval_sig(void *ctx, double t, double ts, double *v)
+/* A signal as the solver's input (the driver finds its breakpoints itself). */
+static inline hyd_input sig_input(const hyd_signal *s)
 {
-    *v = hyd_signal_eval_seg(ctx, t, ts);
-    return 0;
+    hyd_input in;
+    memset(&in, 0, sizeof in);
+    in.sig = s;
+    return in;
 }
 
 /* The paper's case 1 command, 0.3*(step(.2) - step(.7)), built as the Lua sugar

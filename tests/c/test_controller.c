@@ -113,17 +113,15 @@ static double xcol(const hyd_result *r, size_t i, int c) { return r->xdata[i * H
 static void test_closed_loop(const hyd_model *m)
 {
     hyd_signal *ref = lift();
-    hyd_input in = { eval_sig, NULL };
+    hyd_input in = sig_input(ref);
     hyd_pid_cfg c;
     hyd_controller ctl, bad;
     hyd_sim_opts o;
     hyd_result r, rk;
-    double breaks[4], last_u = 0.0, dx = 0.0;
-    size_t i, nb;
+    double last_u = 0.0, dx = 0.0;
+    size_t i;
     int held = 1, mirrored = 1;
 
-    in.ctx = ref;
-    nb = hyd_signal_breakpoints(ref, breaks, 4);
     hyd_pid_defaults(&c);
     c.kp = 0.45; c.ki = 0.6; c.kd = 0.001;
     hyd_pid_controller(&c, &ctl);
@@ -131,8 +129,6 @@ static void test_closed_loop(const hyd_model *m)
     hyd_sim_defaults(&o);
     o.t_end = 5.0;
     o.output_dt = 2e-4;                 /* five rows per sample period */
-    o.breaks = breaks;
-    o.nbreaks = nb;
     o.ctl = &ctl;
     CHECK(hyd_simulate(m, &in, &o, &r) == 0);
     CHECK(r.closed == 1 && r.xdata != NULL);

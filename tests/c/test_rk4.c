@@ -20,21 +20,18 @@ int main(void)
     hyd_model m;
     char err[128];
     hyd_signal *cmd = case1();
-    hyd_input in = { eval_sig, NULL };
+    hyd_input in = sig_input(cmd);
     double breaks[4];
     hyd_sim_opts o;
     hyd_result ref, r;
     size_t i, nb;
     double dx = 0.0;
 
-    in.ctx = cmd;
     CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
     nb = hyd_signal_breakpoints(cmd, breaks, 4);
     CHECK(nb == 2);
 
     hyd_sim_defaults(&o);
-    o.breaks = breaks;
-    o.nbreaks = nb;
     o.rtol = 1e-9;
     hyd_sim_atol_for(o.rtol, o.atol);
     CHECK(hyd_simulate(&m, &in, &o, &ref) == 0);

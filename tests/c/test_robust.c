@@ -88,11 +88,10 @@ static void test_exhausted_accumulator(void)
 
 /* A command that fails after t_bad: the driver stops and says so. */
 static double t_bad;
-static int eval_failing(void *ctx, double t, double ts, double *v)
+static int eval_failing(void *ctx, double t, double *v)
 {
-    (void)ts;
     if (t > t_bad) return -1;
-    *v = hyd_signal_eval_seg(ctx, t, ts);
+    *v = hyd_signal_eval(ctx, t);
     return 0;
 }
 
@@ -112,16 +111,13 @@ static void test_failures(int method)
     hyd_signal *k = hyd_signal_const(0.3), *a = hyd_signal_step(0.2),
                *b = hyd_signal_step(0.7), *d = hyd_signal_sub(a, b),
                *cmd = hyd_signal_mul(k, d);
-    hyd_input in = { eval_sig, NULL };
-    double breaks[2] = { 0.2, 0.7 };
+    hyd_input in;
     hyd_sim_opts o;
     hyd_result r;
-    in.ctx = cmd;
+    in = sig_input(cmd);
     hyd_sim_defaults(&o);
     o.method = method;
     o.dt = 1e-4;
-    o.breaks = breaks;
-    o.nbreaks = 2;
 
     /* Coulomb friction far above the breakaway force: the schema's cross-field
      * rule refuses it, so the model is built here from INITIAL alone, as a C
@@ -153,7 +149,9 @@ static void test_failures(int method)
     /* the command fails mid-run: failed at that time, everything freed */
     o.max_steps = 1000000;
     t_bad = 0.3;
-    in.eval = eval_failing;
+    in.sig = NULL;              /* a callback, as a Lua function command is */
+    in.fn = eval_failing;
+    in.ctx = cmd;
     CHECK(hyd_simulate(&m, &in, &o, &r) == -1);
     /* t_fail is the solver's time when it gave up: the step that tried t > 0.3 */
     if (!CHECK(r.t_fail > 0.25 && r.t_fail <= 0.31))

@@ -666,6 +666,36 @@ static void test_depth(void)
     hyd_signal_release(one);
 }
 
+/* Bounds before a run (issue 12 item 1): from the tree alone, whatever the
+ * frequency; and next_breakpoint ends even where edges round to one double. */
+static void test_bound(void)
+{
+    hyd_signal *q = hyd_signal_square(0.01, 1e8, 0.5, 0.0);
+    hyd_signal *h = hyd_signal_square(0.01, 1e300, 0.25, 0.5);
+    hyd_signal *st = hyd_signal_step(0.2), *sum = hyd_signal_add(q, st);
+    hyd_signal *late = hyd_signal_delay(q, 5.0);
+    double gap, n, b;
+    n = hyd_signal_breakpoint_bound(q, 0.0, 1.0, &gap);
+    CHECK(n >= 2e8 && n <= 2e8 + 2);
+    CHECK_NEAR(5e-9, gap, 1e-20);
+    n = hyd_signal_breakpoint_bound(sum, 0.0, 1.0, &gap);
+    CHECK(n >= 2e8 + 1 && n <= 2e8 + 3);
+    CHECK(hyd_signal_breakpoint_bound(st, 0.0, 1.0, &gap) == 1 && gap == HUGE_VAL);
+    /* delayed past the window: none of its edges count */
+    CHECK(hyd_signal_breakpoint_bound(late, 0.0, 1.0, &gap) == 0 && gap == HUGE_VAL);
+    n = hyd_signal_breakpoint_bound(h, 0.0, 1.0, &gap);
+    CHECK(n > 1e299 && gap < 1e-300);
+    /* 1e300 Hz from 0.5: the edges after the first all round to 0.5 (this
+     * walked them one by one, ~8e15 times, before) */
+    CHECK(hyd_signal_next_breakpoint(h, 0.0, &b) == 1 && b == 0.5);
+    CHECK(hyd_signal_next_breakpoint(h, 0.5, &b) == 0 || b > 0.5);
+    hyd_signal_release(q);
+    hyd_signal_release(h);
+    hyd_signal_release(st);
+    hyd_signal_release(sum);
+    hyd_signal_release(late);
+}
+
 int main(void)
 {
     test_leaves();
@@ -685,5 +715,6 @@ int main(void)
     test_rate_limit();
     test_format_library();
     test_depth();
+    test_bound();
     return check_summary();
 }
