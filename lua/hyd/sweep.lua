@@ -200,7 +200,7 @@ local function parse_output(name, spec, t_end, fn, kind)
       r.t0, r.t1 = time(p[3], "t0"), time(p[4], "t1")
       if r.t0 > r.t1 then bad("%s: the window's t0 is after its t1", what) end
     end
-    return r, (op == "tmax" or op == "tmin") and "s" or unit(col)
+    return r, unit((op == "tmax" or op == "tmin") and "t" or col)
   end
   bad("%s: unknown reduction %s; expected %s", what, show(op), OUTPUT_RULE)
 end

@@ -20,13 +20,11 @@ static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps"
 static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
 /* solver.atol's keys: the state names of the table of states (states.c),
  * NULL-terminated as opts_check_keys walks them. */
-static const char *const *state_keys(void)
+static void state_keys(const char *keys[HYD_NSTATE + 1])
 {
-    static const char *keys[HYD_NSTATE + 1];
     int i;
     for (i = 0; i < HYD_NSTATE; i++) keys[i] = hyd_states[i].name;
     keys[HYD_NSTATE] = NULL;
-    return keys;
 }
 
 const char *opts_push_unknown(lua_State *L, int key, const char *what, const char *noun,
@@ -256,7 +254,9 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
         for (i = 0; i < HYD_NSTATE; i++) o->atol[i] = v;
     } else if (ty == LUA_TTABLE) {
         int i, at = lua_gettop(L);
-        opts_check_keys(L, at, atol_what, state_keys());
+        const char *keys[HYD_NSTATE + 1];
+        state_keys(keys);
+        opts_check_keys(L, at, atol_what, keys);
         for (i = 0; i < HYD_NSTATE; i++) opts_num(L, at, atol_what, hyd_states[i].name, 0, &o->atol[i]);
     } else if (ty != LUA_TNIL) {
         luaL_error(L, "%s: atol must be a number or a table of per-state values, got %s",
