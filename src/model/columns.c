@@ -57,7 +57,7 @@ int hyd_column_find(const char *name)
 {
     int c;
     for (c = 0; c < HYD_NCOLUMN; c++)
-        if (strcmp(name, hyd_columns[c].name) == 0) return c;
+        if (hyd_columns[c].name && strcmp(name, hyd_columns[c].name) == 0) return c;
     return -1;
 }
 

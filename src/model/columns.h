@@ -40,8 +40,11 @@ typedef struct hyd_column {
     const char *meaning;
 } hyd_column;
 
-/* All of them, in the order a run shows them. */
-#define HYD_NCOLUMN (HYD_NCOL + 4 + HYD_NXCOL)
+/* All of them, in the order a run shows them: each stored value once, the loop's
+ * two, and HYD_NALTCOL more that show a stored value in another unit (an SI run's
+ * *_lpm). columns.c fails to compile with more rows; test_columns with fewer. */
+#define HYD_NALTCOL 4
+#define HYD_NCOLUMN (HYD_NCOL + HYD_NXCOL + HYD_NALTCOL)
 extern const hyd_column hyd_columns[HYD_NCOLUMN];
 
 /* The row of hyd_columns named name, or -1. */

@@ -14,6 +14,7 @@ static void test_stored_columns_once(void)
     int c, k;
     for (c = 0; c < HYD_NCOLUMN; c++) {
         const hyd_column *h = &hyd_columns[c];
+        if (!CHECK(h->name != NULL)) continue;        /* a row short of HYD_NCOLUMN */
         CHECK(h->src >= 0 && h->src < HYD_NCOL + HYD_NXCOL);
         CHECK(h->unit && h->si_unit && h->meaning && h->meaning[0]);
         CHECK(h->si_factor > 0);
