@@ -109,9 +109,19 @@ static int inelastic_x(const hyd_model *m, int k)
     return k == HYD_LIM_X && m->p.end_stop == HYD_STOP_INELASTIC;
 }
 
-/* dy/dt from an evaluated DERIVATIVE section, with held states frozen. */
-static void rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
-                   const hyd_vars *v, double *dydt)
+/* Eq. (18) needs gas left. QSUP comes from the piston's motion, so oil driven
+ * back (motion against the valve) can exceed the gas volume, where PACC is NaN.
+ * No physical state is there: the status says so (a solver retries a shorter
+ * step, and fails the run when none stays in the gas). */
+static int gas_status(const hyd_model *m, const double *s)
+{
+    return m->d.vln20 + s[HYD_DELVOL] > 0 ? HYD_RHS_OK : HYD_RHS_NO_GAS;
+}
+
+/* dy/dt from an evaluated DERIVATIVE section, with held states frozen; its
+ * status (HYD_RHS_*). */
+static int rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
+                  const hyd_vars *v, double *dydt)
 {
     dydt[HYD_YV] = mode->hold[HYD_LIM_YV] ? 0.0 : v->ydot;
     dydt[HYD_X] = (mode->hold[HYD_LIM_X] || mode->stop) ? 0.0 : s[HYD_XDOT];
@@ -119,11 +129,12 @@ static void rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     dydt[HYD_PCAP] = mode->hold[HYD_LIM_PCAP] ? 0.0 : v->pdcap;
     dydt[HYD_PROD] = mode->hold[HYD_LIM_PROD] ? 0.0 : v->pdrod;
     dydt[HYD_DELVOL] = v->qsup;          /* eq. (16) */
-    /* Eq. (18) needs gas left. QSUP comes from the piston's motion, so oil driven
-     * back (motion against the valve) can exceed the gas volume, where PACC would
-     * be NaN. No physical state is there: a NaN derivative makes the solver refuse
-     * the step, so the run fails at that time instead of sampling NaN. */
-    if (!(m->d.vln20 + s[HYD_DELVOL] > 0)) dydt[HYD_DELVOL] = NAN;
+    /* no gas: the NaN stays for callers that only read dydt */
+    if (gas_status(m, s) != HYD_RHS_OK) {
+        dydt[HYD_DELVOL] = NAN;
+        return HYD_RHS_NO_GAS;
+    }
+    return HYD_RHS_OK;
 }
 
 /* The switching functions from an evaluated DERIVATIVE section. */
@@ -167,29 +178,30 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     }
 }
 
-void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
-                   double ycmd, double *dydt)
+int hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
+                  double ycmd, double *dydt)
 {
     hyd_vars v;
     hyd_model_eval(m, mode, s, ycmd, &v);
-    rhs_of(m, mode, s, &v, dydt);
+    return rhs_of(m, mode, s, &v, dydt);
 }
 
-void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
-                     double ycmd, double *g)
+int hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
+                    double ycmd, double *g)
 {
     hyd_vars v;
     hyd_model_eval(m, mode, s, ycmd, &v);
     roots_of(m, mode, s, &v, g);
+    return gas_status(m, s);
 }
 
-void hyd_model_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
-                         double ycmd, double *dydt, double *g)
+int hyd_model_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
+                        double ycmd, double *dydt, double *g)
 {
     hyd_vars v;
     hyd_model_eval(m, mode, s, ycmd, &v);
-    rhs_of(m, mode, s, &v, dydt);
     roots_of(m, mode, s, &v, g);
+    return rhs_of(m, mode, s, &v, dydt);
 }
 
 static int classify_region(double yv, double ydot, double dband)

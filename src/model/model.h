@@ -59,18 +59,25 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *y, hyd_mode *mod
 void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
                     double ycmd, hyd_vars *v);
 
-/* dy/dt for CVODE: the evaluated derivatives with held states frozen. */
-void hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
-                   double ycmd, double *dydt);
+/* Status of a right-hand side, in SUNDIALS' convention (0 fine, > 0 the solver
+ * may retry a shorter step): HYD_RHS_NO_GAS, the state has no accumulator gas
+ * left (eq. 18 undefined; dydt then holds NaN). */
+enum { HYD_RHS_OK = 0, HYD_RHS_NO_GAS = 1 };
 
-/* The HYD_NROOT switching functions. Inactive ones return 1. */
-void hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
-                     double ycmd, double *g);
+/* dy/dt for CVODE: the evaluated derivatives with held states frozen. Returns
+ * HYD_RHS_OK or HYD_RHS_NO_GAS. */
+int hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
+                  double ycmd, double *dydt);
+
+/* The HYD_NROOT switching functions. Inactive ones return 1. Returns the
+ * state's status as hyd_model_rhs does. */
+int hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
+                    double ycmd, double *g);
 
 /* Both of the above from one evaluation (a fixed-step method needs both at
- * every step's end). */
-void hyd_model_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
-                         double ycmd, double *dydt, double *g);
+ * every step's end), with their status. */
+int hyd_model_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *s,
+                        double ycmd, double *dydt, double *g);
 
 /* Updates the discrete state (and resets states such as XDOT, or a limited state
  * to its bound) for the roots found: dir[i] is +1/-1 where root i was crossed

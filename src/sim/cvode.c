@@ -112,6 +112,7 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
                 /* CVODE's message (f_err) said the RHS failed; ours says why */
                 if (d.failed) hyd_sim_setmsg(r, "the %s failed at t = %.9g s",
                                              o->ctl ? "reference" : "command", tret);
+                hyd_drive_failure(&d, tret);
                 goto fail;
             }
             at_root = flag == CV_ROOT_RETURN;

@@ -251,11 +251,21 @@ double hyd_drive_hmax(const hyd_drive *d)
 int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g)
 {
     double u;
+    int status;
     if (drive_input(d, t, &u)) return -1;
-    if (f && g) hyd_model_rhs_roots(d->m, &d->mode, y, u, f, g);
-    else if (f) hyd_model_rhs(d->m, &d->mode, y, u, f);
-    else hyd_model_roots(d->m, &d->mode, y, u, g);
-    return 0;
+    if (f && g) status = hyd_model_rhs_roots(d->m, &d->mode, y, u, f, g);
+    else if (f) status = hyd_model_rhs(d->m, &d->mode, y, u, f);
+    else status = hyd_model_roots(d->m, &d->mode, y, u, g);
+    if (status == HYD_RHS_NO_GAS) d->no_gas = 1;
+    return status;
+}
+
+void hyd_drive_failure(hyd_drive *d, double t)
+{
+    if (!d->no_gas) return;
+    d->r->t_fail = t;
+    hyd_sim_setmsg(d->r, "accumulator gas exhausted at t = %.9g s: the oil driven back "
+                   "into it filled its gas volume (eq. 18 has no state there)", t);
 }
 
 int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
@@ -295,6 +305,21 @@ int hyd_drive_push(hyd_drive *d, double t, const double *y)
 
 int hyd_drive_poll(hyd_drive *d, double t, long steps)
 {
+    /* A step that met the end of the gas was retried shorter and succeeded.
+     * Many of them without the run moving on by more than its time tolerance
+     * is a trajectory stuck at a state it can never pass (Adams took all of
+     * max_steps there, at one t): the gas is exhausted. */
+    if (d->no_gas) {
+        if (d->gas_hits == 0 || t > d->gas_t + d->eps) {
+            d->gas_t = t;
+            d->gas_hits = 0;
+        }
+        if (++d->gas_hits >= HYD_GAS_HITS) {
+            hyd_drive_failure(d, t);
+            return -1;
+        }
+    }
+    d->no_gas = 0;
     if (steps < d->o->max_steps || t >= d->o->t_end - d->eps) return 0;
     d->r->t_fail = t;
     hyd_sim_setmsg(d->r, "more than max_steps = %ld steps", d->o->max_steps);

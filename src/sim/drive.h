@@ -24,6 +24,9 @@ typedef struct hyd_drive {
     double u;              /* closed loop: the output held since the last sample */
     void *cstate;          /* closed loop: the controller's per-run state */
     int failed;            /* 1 the command/reference failed, 2 the controller */
+    int no_gas;            /* a model evaluation since the last step found no gas */
+    int gas_hits;          /* steps that met the end of the gas since gas_t */
+    double gas_t;
 } hyd_drive;
 
 /* The run's message, printf-style (the one place that writes r->msg). */
@@ -53,8 +56,14 @@ double hyd_drive_tstop(const hyd_drive *d);
 double hyd_drive_hmax(const hyd_drive *d);
 
 /* The model's derivatives f and/or switching functions g at (t, y) with the
- * valve command of the current segment (either pointer may be NULL). */
+ * valve command of the current segment (either pointer may be NULL), in
+ * SUNDIALS' convention: 0; > 0 (HYD_RHS_NO_GAS) the state has no accumulator
+ * gas left, a shorter step may not; -1 the command failed (fatal). */
 int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g);
+
+/* A loop failed at t (its last accepted time): where the cause is the model's
+ * (no gas left), the run's message says so, the same words for every method. */
+void hyd_drive_failure(hyd_drive *d, double t);
 
 /* A restart at t with state y: applies the event of the roots crossed in dir (or,
  * dir NULL, the refresh at a stop time), passes the breakpoints at t, and runs the
@@ -65,7 +74,9 @@ int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir);
 int hyd_drive_push(hyd_drive *d, double t, const double *y);
 
 /* Called once per accepted step of either loop, at time t after `steps` steps
- * in all: the one place a loop learns it must stop (the step budget). */
+ * in all: the one place a loop learns it must stop (the step budget; the end
+ * of the gas met on HYD_GAS_HITS steps within the time tolerance). */
+#define HYD_GAS_HITS 50
 int hyd_drive_poll(hyd_drive *d, double t, long steps);
 
 /* The two loops behind hyd_simulate: they fill r (initialised by the caller)

@@ -237,6 +237,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     return 0;
 
 fail:
+    hyd_drive_failure(&k.d, t);
     hyd_drive_end(&k.d);
     r->status = -1;
     r->flag = -1;

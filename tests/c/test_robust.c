@@ -69,7 +69,7 @@ static void test_out_of_range(void)
     CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
 }
 
-/* Eq. (18) with no gas left: the derivative is NaN (the solver refuses the step). */
+/* Eq. (18) with no gas left: the status says so (and the derivative is NaN). */
 static void test_exhausted_accumulator(void)
 {
     hyd_params p = table1();
@@ -79,10 +79,10 @@ static void test_exhausted_accumulator(void)
     char err[128];
     CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
     hyd_model_initial(&m, 0.0, s, &mode);
-    hyd_model_rhs(&m, &mode, s, 0.0, dydt);
+    CHECK_INT(HYD_RHS_OK, hyd_model_rhs(&m, &mode, s, 0.0, dydt));
     CHECK(isfinite(dydt[HYD_DELVOL]));
     s[HYD_DELVOL] = -m.d.vln20 - 1.0;
-    hyd_model_rhs(&m, &mode, s, 0.0, dydt);
+    CHECK_INT(HYD_RHS_NO_GAS, hyd_model_rhs(&m, &mode, s, 0.0, dydt));
     CHECK(isnan(dydt[HYD_DELVOL]));
 }
 
@@ -122,13 +122,20 @@ static void test_failures(int method)
     /* Coulomb friction far above the breakaway force: the schema's cross-field
      * rule refuses it, so the model is built here from INITIAL alone, as a C
      * caller could. The piston is flung back, oil returns to the accumulator
-     * until no gas is left. It fails there, without a NaN row. */
+     * until no gas is left at t = 0.2533 s. Every method fails there with the
+     * same words (it said "corrector convergence test failed", "more than
+     * max_steps" or "dt too large for stability?"), without a NaN row. */
     p.fcol = 1e6;
     CHECK(hyd_model_init(&m, &p, err, sizeof err) == -1 && strstr(err, "actuator.coulomb"));
     m.p = p;
     hyd_params_initial(&m.p, &m.d);
-    o.max_steps = 20000;          /* Adams creeps towards the end of the gas */
-    hyd_simulate(&m, &in, &o, &r);
+    o.max_steps = 20000;          /* Adams crept up to the end of the gas for all of it */
+    CHECK(hyd_simulate(&m, &in, &o, &r) == -1);
+    CHECK(r.status == -1 && r.flag < 0);
+    if (!CHECK(strncmp(r.msg, "accumulator gas exhausted at t = 0.2533", 39) == 0))
+        fprintf(stderr, "  method %d: %s\n", method, r.msg);
+    CHECK_NEAR(0.2533, r.t_fail, 1e-4);
+    CHECK(r.stats.steps < 5000);  /* at once, not after the step budget */
     CHECK(all_finite(&r));
     CHECK(r.nrows >= 1);
     hyd_result_free(&r);
