@@ -178,10 +178,10 @@ function M.write_bode_csv(bode, path, outputs)
   end
   local lines = { table.concat(head, ",") }
   for i, fr in ipairs(bode.f_hz) do
-    local row = { string.format("%.17g", fr) }
+    local row = { core.fmt(fr) }
     for _, o in ipairs(outputs) do
-      row[#row + 1] = string.format("%.17g", bode[o].mag_db[i])
-      row[#row + 1] = string.format("%.17g", bode[o].phase_deg[i])
+      row[#row + 1] = core.fmt(bode[o].mag_db[i])
+      row[#row + 1] = core.fmt(bode[o].phase_deg[i])
     end
     lines[#lines + 1] = table.concat(row, ",")
   end

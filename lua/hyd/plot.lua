@@ -218,14 +218,17 @@ local function label_of(run, names)
   return table.concat(parts, ", ")
 end
 
--- A number as gnuplot reads it back exactly; non-finite values become NaN, which
--- gnuplot treats as a missing point (a gap in the line) instead of wrecking autoscale.
+-- A number as gnuplot reads it back exactly (core.fmt, the one formatter, loaded on
+-- first use); non-finite values become NaN, which gnuplot treats as a missing point
+-- (a gap in the line) instead of wrecking autoscale.
+local core_fmt
 local function num(v, where, name, row)
   if type(v) ~= "number" then
     misuse("%s: column '%s' row %d: expected a number, got %s", where, name, row, type(v))
   end
   if v ~= v or v == math.huge or v == -math.huge then return "NaN" end
-  return fmt("%.17g", v)
+  core_fmt = core_fmt or require("hyd.core").fmt
+  return core_fmt(v)
 end
 
 -- Strings: gnuplot single quotes (only '' is special) and POSIX shell single quotes.

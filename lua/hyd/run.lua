@@ -155,7 +155,7 @@ function Slice:slice(t0, t1)
   return new_slice(self._names, self._units, self._cols, i0, i1, t0, t1, self.status, self.message)
 end
 
--- Same format as run:write_csv (`name [unit]` header, %.17g), through the same
+-- Same format as run:write_csv (`name [unit]` header, core.fmt), through the same
 -- writer: true, or nil, "path: reason" (core.write_file).
 function Slice:write_csv(path, names)
   if type(path) ~= "string" or path == "" then
@@ -168,7 +168,7 @@ function Slice:write_csv(path, names)
   for i, name in ipairs(names) do head[i] = string.format("%s [%s]", name, self._units[name]) end
   lines[1] = table.concat(head, ",")
   for r = 1, self._n do
-    for i = 1, #cols do row[i] = string.format("%.17g", cols[i][r]) end
+    for i = 1, #cols do row[i] = core.fmt(cols[i][r]) end
     lines[r + 1] = table.concat(row, ",", 1, #cols)
   end
   lines[#lines + 1] = ""

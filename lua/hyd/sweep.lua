@@ -360,19 +360,10 @@ end
 
 -- --- CSV ------------------------------------------------------------------------------------------
 
--- Shortest decimal that reads back as v; integers as integers. Written, read and
--- written again, a study's CSV is the same bytes (merge relies on it).
-local function number_text(v)
-  if math.type(v) == "integer" then return tostring(v) end
-  if v ~= v then return "nan" end
-  if v == math.huge then return "inf" end
-  if v == -math.huge then return "-inf" end
-  for prec = 15, 16 do
-    local s = fmt("%." .. prec .. "g", v)
-    if tonumber(s) == v then return s end
-  end
-  return fmt("%.17g", v)
-end
+-- Shortest decimal that reads back as v; integers as integers (core.fmt, the one
+-- formatter). Written, read and written again, a study's CSV is the same bytes
+-- (merge relies on it).
+local number_text = core.fmt
 
 local function field_text(v)
   if v == nil then return "" end

@@ -20,6 +20,7 @@ int fs_open(lua_State *L);       /* l_fs.c; may raise (memory) */
 int linear_open(lua_State *L);   /* l_linear.c; may raise (memory) */
 int sweep_open(lua_State *L);    /* l_sweep.c; may raise (memory) */
 int options_open(lua_State *L);  /* l_options.c; may raise (memory) */
+int numtext_open(lua_State *L);  /* l_numtext.c; may raise (memory) */
 int columns_open(lua_State *L);  /* l_columns.c; may raise (memory) */
 
 /* l_columns.c: the row of the column table named name that a run of that kind

@@ -23,6 +23,7 @@ HYD_EXPORT int luaopen_hyd_core(lua_State *L)
     linear_open(L);
     sweep_open(L);
     options_open(L);
+    numtext_open(L);
     lua_pushstring(L, HYD_VERSION);
     lua_setfield(L, -2, "version");
     return 1;

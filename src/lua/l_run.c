@@ -12,6 +12,7 @@
 #include <lauxlib.h>
 #include <lua.h>
 
+#include "../model/numtext.h"
 #include "atomic_write.h"
 #include "binding.h"
 #include "l_run.h"
@@ -211,7 +212,8 @@ static int run_len(lua_State *L)
 }
 
 /* run:write_csv(path [, names]): a header of `name [unit]` fields, then one row
- * per sample with 17 significant digits, through the one writer (atomic for a
+ * per sample, each number the shortest that reads back (numtext.h), through the
+ * one writer (atomic for a
  * regular file: a failure never leaves a half-written file). true, or nil,
  * "path: reason", errno on an I/O failure; raises on a bad path or column. */
 static int run_write_csv(lua_State *L)
@@ -244,8 +246,12 @@ static int run_write_csv(lua_State *L)
     fputc('\n', w.f);
     for (i = 0; i < run->r.nrows; i++) {
         int k;
-        for (k = 0; k < ncols; k++)
-            fprintf(w.f, "%s%.17g", k ? "," : "", cell(run, i, cols[k]));
+        for (k = 0; k < ncols; k++) {
+            char num[HYD_NUMTEXT_SIZE];
+            hyd_numtext(num, cell(run, i, cols[k]));
+            if (k) fputc(',', w.f);
+            fputs(num, w.f);
+        }
         fputc('\n', w.f);
     }
     err = hyd_wfile_commit(&w, path, msg, sizeof msg);

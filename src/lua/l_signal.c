@@ -12,6 +12,7 @@
 #include <lua.h>
 
 #include "binding.h"
+#include "../model/numtext.h"
 
 typedef struct {
     hyd_signal *s;   /* NULL once closed */
@@ -166,19 +167,12 @@ typedef struct {
     double def;
 } sig_opt;
 
-/* A double for messages: the shortest of %.15g..%.17g that reads back (0.5, 2,
- * 0.30000000000000004), or nan/inf/-inf. */
+/* A double for messages: the shortest decimal that reads back (0.5, 2,
+ * 0.30000000000000004), or nan/inf/-inf (numtext.h). */
 static const char *signal_pushreal(lua_State *L, double v)
 {
-    char tmp[32];
-    int prec;
-    if (!isfinite(v))
-        return signal_pushnum(L, v);
-    for (prec = 15; prec <= 17; prec++) {
-        snprintf(tmp, sizeof tmp, "%.*g", prec, v);
-        if (strtod(tmp, NULL) == v)
-            break;
-    }
+    char tmp[HYD_NUMTEXT_SIZE];
+    hyd_numtext(tmp, v);
     return lua_pushstring(L, tmp);
 }
 

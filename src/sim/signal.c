@@ -13,6 +13,7 @@
  * trajectory up front), so one tree may be evaluated by several threads.
  * Plain C99 + libm. Evaluation never allocates. */
 #include "signal.h"
+#include "../model/numtext.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -779,26 +780,11 @@ static void put(writer *w, const char *str)
     w->len += n;
 }
 
-/* Shortest of %.15g..%.17g that reads back as v: 0.3 prints as 0.3. */
+/* The shortest decimal that reads back as v (numtext.h): 0.3 prints as 0.3. */
 static void put_num(writer *w, double v)
 {
-    char tmp[32];
-    int prec;
-    if (isnan(v)) {
-        put(w, "nan");
-        return;
-    }
-    if (isinf(v)) {
-        put(w, v > 0 ? "inf" : "-inf");
-        return;
-    }
-    for (prec = 15; prec < 17; prec++) {
-        snprintf(tmp, sizeof tmp, "%.*g", prec, v);
-        if (strtod(tmp, NULL) == v)
-            break;
-    }
-    if (prec == 17)
-        snprintf(tmp, sizeof tmp, "%.17g", v);
+    char tmp[HYD_NUMTEXT_SIZE];
+    hyd_numtext(tmp, v);
     put(w, tmp);
 }
 

@@ -118,6 +118,33 @@ describe("run:write_csv", function()
     assert.are.equal(want, lfs.attributes(path, "permissions"))
   end)
 
+  it("writes each number as the shortest decimal that reads back exactly", function()
+    local dir = helpers.tmpdir()
+    local path = dir .. "/out.csv"
+    assert.is_true(run:write_csv(path, { "t", "ycmd", "x", "pcap" }))
+    local lines, cols = {}, { run:get("t"), run:get("ycmd"), run:get("x"), run:get("pcap") }
+    for l in slurp(path):gmatch("[^\n]+") do lines[#lines + 1] = l end
+    assert.are.equal(#run + 1, #lines)
+    for r = 2, #lines do
+      local k = 0
+      for field in lines[r]:gmatch("[^,]+") do
+        k = k + 1
+        local v = cols[k][r - 1]
+        assert.are.equal(v, tonumber(field))                    -- reads back exactly
+        assert.are.equal(hyd.core.fmt(v), field)                -- the one formatter's text
+        local sig = field:gsub("e.*$", ""):gsub("[^%d]", ""):gsub("^0+", "")
+        if #sig > 15 then                                       -- and no digit too many
+          assert.are_not.equal(v, tonumber(string.format("%.15g", v)))
+        end
+      end
+    end
+    assert.are.equal("0.3", lines[#lines]:match("^[^,]*,([^,]*)"))   -- ycmd, not 0.29999999999999999
+    assert.are.equal("0.1", hyd.core.fmt(0.1))
+    assert.are.equal("0.30000000000000004", hyd.core.fmt(0.1 + 0.2))
+    assert.are.equal("3", hyd.core.fmt(3))
+    assert.are.equal("nan", hyd.core.fmt(0 / 0))
+  end)
+
   it("refuses an empty path or one with a NUL byte", function()
     assert.has_error(function() run:write_csv("") end)
     local dir = helpers.tmpdir()

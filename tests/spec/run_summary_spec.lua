@@ -75,7 +75,8 @@ describe("run:summary and run:slice", function()
     assert.equal("t [s],x [in]", f:read("l"))
     local first = f:read("l")
     f:close()
-    assert.equal(string.format("%.17g,%.17g", sl:get("t")[1], sl:get("x")[1]), first)
+    assert.equal(hyd.core.fmt(sl:get("t")[1]) .. "," .. hyd.core.fmt(sl:get("x")[1]), first)
+    assert.equal("0.05", first:match("^[^,]*"))   -- the shortest that reads back, as the run's
   end)
 
   it("rejects bad windows and names", function()

@@ -1,0 +1,76 @@
+/* test_numtext.c: the one number formatter (src/model/numtext.c): shortest of
+ * %.15g..%.17g that reads back exactly, for known values and for random doubles
+ * of every magnitude (each reads back, and one digit fewer would not). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "model/numtext.h"
+
+/* Significant digits of a %g string. */
+static int digits(const char *s)
+{
+  int n = 0, lead = 1;
+  for (; *s && *s != 'e'; s++) {
+    if (*s < '0' || *s > '9') continue;
+    if (lead && *s == '0') continue;
+    lead = 0;
+    n++;
+  }
+  return n;
+}
+
+int main(void)
+{
+  char buf[HYD_NUMTEXT_SIZE];
+  int i, bad_trip = 0, not_shortest = 0;
+  unsigned long long x = 0x9e3779b97f4a7c15ULL;
+
+  CHECK_INT(3, hyd_numtext(buf, 0.3));
+  CHECK_STR("0.3", buf);
+  hyd_numtext(buf, 0.1 + 0.2);
+  CHECK_STR("0.30000000000000004", buf);
+  hyd_numtext(buf, 2.0);
+  CHECK_STR("2", buf);
+  hyd_numtext(buf, -0.0);
+  CHECK_STR("-0", buf);
+  hyd_numtext(buf, 1.0 / 3.0);
+  CHECK_STR("0.3333333333333333", buf);   /* 16 digits suffice */
+  hyd_numtext(buf, 1e300);
+  CHECK_STR("1e+300", buf);
+  hyd_numtext(buf, NAN);
+  CHECK_STR("nan", buf);
+  hyd_numtext(buf, -NAN);
+  CHECK_STR("nan", buf);                  /* glibc's %g would say -nan */
+  hyd_numtext(buf, INFINITY);
+  CHECK_STR("inf", buf);
+  hyd_numtext(buf, -INFINITY);
+  CHECK_STR("-inf", buf);
+  hyd_numtext(buf, 5e-324);
+  CHECK(strtod(buf, NULL) == 5e-324);
+  hyd_numtext(buf, -1.7976931348623157e308);
+  CHECK_STR("-1.7976931348623157e+308", buf);
+
+  /* Random bit patterns (finite ones): every text reads back; when it has more
+   * than 15 digits, the %g one digit shorter does not. */
+  for (i = 0; i < 200000; i++) {
+    double v;
+    char shorter[400];   /* what gcc assumes %.*g may take */
+    int d;
+    x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+    memcpy(&v, &x, sizeof v);
+    if (!isfinite(v)) continue;
+    hyd_numtext(buf, v);
+    if (strtod(buf, NULL) != v) bad_trip++;
+    d = digits(buf);
+    if (d > 15) {
+      snprintf(shorter, sizeof shorter, "%.*g", d - 1, v);
+      if (strtod(shorter, NULL) == v) not_shortest++;
+    }
+  }
+  CHECK_INT(0, bad_trip);
+  CHECK_INT(0, not_shortest);
+  return check_summary();
+}
