@@ -77,9 +77,14 @@ static void test_states(void)
         CHECK(hyd_states[i].scale > 0 && hyd_states[i].si_factor > 0);
     }
     CHECK_INT(-1, hyd_state_find("ycmd"));
-    /* a state and the column showing it agree on units */
-    CHECK_STR(hyd_columns[hyd_column_find("xdot")].unit, hyd_states[HYD_XDOT].unit);
-    CHECK(hyd_columns[hyd_column_find("pcap")].si_factor == hyd_states[HYD_PCAP].si_factor);
+    /* a state and the column showing it agree on units and factors */
+    for (i = 0; i < HYD_NSTATE; i++) {
+        int c = hyd_column_find(hyd_states[i].name);
+        if (!CHECK(c >= 0)) continue;
+        CHECK_STR(hyd_columns[c].unit, hyd_states[i].unit);
+        CHECK_STR(hyd_columns[c].si_unit, hyd_states[i].si_unit);
+        CHECK(hyd_columns[c].si_factor == hyd_states[i].si_factor);
+    }
     CHECK(hyd_states[HYD_DELVOL].si_factor == HYD_M3_PER_IN3);
     CHECK(hyd_states[HYD_PROD].scale == 1000.0);
 }
