@@ -9,6 +9,8 @@
 --   options.check(t, allowed, what [, level [, noun]]) raises that message at level
 --       (default 1: the caller of the function that calls check)
 --   options.suggest(name, candidates) -> "; did you mean X?" or ""
+--   options.flag_error(arg, flags, usage) raises, for a script's command line:
+--       unknown option '--varient'; did you mean --variant? (options: --variant ...)
 local core = require("hyd.core")
 
 local M = {}
@@ -25,6 +27,10 @@ end
 function M.suggest(name, candidates)
   local near = core.suggest(tostring(name), candidates)
   return near and ("; did you mean " .. near .. "?") or ""
+end
+
+function M.flag_error(a, flags, usage)
+  error(string.format("unknown option '%s'%s (%s)", a, M.suggest(a, flags), usage), 0)
 end
 
 return M

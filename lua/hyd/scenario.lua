@@ -25,7 +25,7 @@ function M.args(argv)
     elseif a == "--out" then o.out = value()
     elseif a == "--no-plot" then o.plot = false
     elseif a == "--help" or a == "-h" then io.write(USAGE, "\n"); os.exit(0)
-    else error("unknown option " .. a .. "; " .. USAGE, 0) end
+    else require("hyd.options").flag_error(a, { "--variant", "--t-end", "--out", "--no-plot", "--help" }, USAGE) end
     i = i + 1
   end
   return o

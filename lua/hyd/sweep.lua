@@ -790,7 +790,7 @@ function M.args(argv, usage)
       if #o.merge == 0 then error("--merge needs the shard files; " .. usage, 0) end
       break
     elseif a == "--help" or a == "-h" then io.write(usage, "\n"); os.exit(0)
-    else error("unknown option " .. a .. "; " .. usage, 0) end
+    else options.flag_error(a, { "--shard", "--workers", "--out", "--no-plot", "--merge", "--help" }, usage) end
     i = i + 1
   end
   return o

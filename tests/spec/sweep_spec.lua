@@ -335,6 +335,8 @@ describe("hyd.sweep.args", function()
     assert.are.same({ "a.csv", "b.csv" }, sweep.args({ "--merge", "a.csv", "b.csv" }).merge)
     assert.has_error(function() sweep.args { "--shard", "5/4" } end, "--shard: expected K/N with 1 <= K <= N, got 5/4")
     assert.has_error(function() sweep.args { "--bogus" } end)
+    assert.has_error(function() sweep.args { "--workrs", "2" } end,
+      "unknown option '--workrs'; did you mean --workers? (" .. sweep.USAGE .. ")")
     assert.are.equal("out/s.shard-2-of-4.csv", sweep.shard_path("out/s.csv", { 2, 4 }))
   end)
 end)
