@@ -13,8 +13,8 @@
 --
 --   tools.describe(params [, file]) -> text
 --     Every parameter of the schema, one line each in schema order: its path,
---     value ("(unset)" if absent), unit, listing name and meaning, like the
---     comment block of the paper's listing.
+--     value ("(unset)" if absent), unit (the SI unit for a set with units = "si"),
+--     listing name and meaning, like the comment block of the paper's listing.
 --     Written to file (default io.stdout; false writes nothing); returned too.
 local params = require("hyd.params")
 
@@ -97,7 +97,8 @@ function M.describe(p, file)
   for _, row in ipairs(params.schema) do
     local sec = p[row.section]
     local v = type(sec) == "table" and sec[row.key] or nil
-    local cells = { row.path, v == nil and "(unset)" or show(v), row.unit, row.listing, row.meaning }
+    local unit = p.units == "si" and row.si_unit or row.unit
+    local cells = { row.path, v == nil and "(unset)" or show(v), unit, row.listing, row.meaning }
     for i = 1, 4 do w[i] = math.max(w[i], #cells[i]) end
     rows[#rows + 1] = cells
   end

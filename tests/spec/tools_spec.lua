@@ -83,6 +83,13 @@ describe("hyd.tools", function()
       end
     end)
 
+    it("gives an SI set's values with their SI units", function()
+      local text = tools.describe(presets.tm101644 { units = "si" }, false)
+      assert.matches("actuator%.bore%s+0%.0508%s+m%s+CYDIA", text)
+      assert.matches("supply%.pressure%s+[%d.e+]+%s+Pa %(gauge%)%s+POILCG", text)
+      assert.matches("valve%.rated_flow%s+[%d.e+-]+%s+m%^3/s%s+SERVFL", text)
+    end)
+
     it("writes to a file, stdout by default", function()
       local path = os.tmpname()
       local f = assert(io.open(path, "w"))
