@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "numtext.h"
 #include "units.h"
 
 static const double PI = 3.14159265358979323846;
@@ -198,7 +199,7 @@ int hyd_param_choice(const hyd_param_field *f, const char *name)
 void hyd_param_problem_format(const hyd_param_problem *pb, const char *lv, const char *rv,
                               char *buf, size_t n)
 {
-    char l[32], r[32], path[64];
+    char l[HYD_NUMTEXT_SIZE], r[HYD_NUMTEXT_SIZE], path[64];
     const char *lhs = pb->lhs;
     if (n == 0) return;
     if (!lhs) {
@@ -206,8 +207,8 @@ void hyd_param_problem_format(const hyd_param_problem *pb, const char *lv, const
                  pb->field ? pb->field->key : "?");
         lhs = path;
     }
-    if (!lv) { snprintf(l, sizeof l, "%.17g", pb->lhs_value); lv = l; }
-    if (!rv) { snprintf(r, sizeof r, "%.17g", pb->rhs_value); rv = r; }
+    if (!lv) { hyd_numtext(l, pb->lhs_value); lv = l; }
+    if (!rv) { hyd_numtext(r, pb->rhs_value); rv = r; }
     if (pb->kind == HYD_PROBLEM_MISSING) {
         snprintf(buf, n, "missing parameter %s (%s, %s)", lhs,
                  pb->field ? pb->field->meaning : "?", pb->unit ? pb->unit : "-");

@@ -87,7 +87,8 @@ typedef struct hyd_param_problem {
 } hyd_param_problem;
 
 /* The message for pb into buf (size n). lv and rv show lhs_value and rhs_value
- * (the binding passes the values as Lua shows them); NULL formats the double. */
+ * (the binding passes the values as Lua shows them); NULL formats the double
+ * as the shortest decimal that reads back (hyd_numtext). */
 void hyd_param_problem_format(const hyd_param_problem *pb, const char *lv, const char *rv,
                               char *buf, size_t n);
 

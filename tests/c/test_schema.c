@@ -79,7 +79,7 @@ static void test_cross_rules(void)
     REFUSED(p.fcol = 76.0, "actuator.coulomb = 76: expected at most actuator.stick_force = 75");
     REFUSED(p.pret = 3000.0, "supply.return_pressure");
     REFUSED(p.pn2chg = 3014.7, "accumulator.precharge");
-    REFUSED(p.ll = -20.0, "limits.p_min = -20: expected at least -constants.atm");
+    REFUSED(p.ll = -20.0, "limits.p_min = -20: expected at least -constants.atm = -14.7");
     REFUSED(p.ul = 4.0, "limits.p_min");
     REFUSED(p.cnvrt = 4.0, "constants.in3s_per_gpm");
     REFUSED(p.volacc = 1e300, "KACCM");
