@@ -7,6 +7,7 @@
 #include "../sim/signal.h"
 #include "../model/params.h"
 #include "../sim/simulate.h"
+#include "../sim/interrupt.h"
 
 #define HYD_SIGNAL_MT "hyd.Signal"
 #define HYD_SYSTEM_MT "hyd.System"
@@ -52,6 +53,17 @@ void derived_push(lua_State *L, const hyd_derived *d);
 const char *fs_check_path(lua_State *L, int idx, const char *what);
 /* The results of a write: true, or nil, msg, err (err an errno value). */
 int fs_push_written(lua_State *L, int err, const char *msg);
+
+/* l_interrupt.c: SIGINT/SIGTERM during long C calls (never raise). interrupt_begin
+ * before the call and interrupt_end after it, always paired; interrupt_end
+ * returns the signal that stopped the call (the flag is consumed then), or 0.
+ * interrupt_hosted marks a state whose host (hydlua) handles the signals itself;
+ * interrupt_busy says whether a long call is under way (the host keeps the flag
+ * for it then). */
+void interrupt_begin(lua_State *L);
+int interrupt_end(lua_State *L);
+void interrupt_hosted(lua_State *L);
+int interrupt_busy(void);
 
 /* The one symbol core.so exports: everything else is built -fvisibility=hidden
  * (CMakeLists.txt), as luasystem and LPeg do. */

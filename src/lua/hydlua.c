@@ -16,6 +16,7 @@
 #include <lualib.h>
 
 #include "lua/binding.h"
+#include "sim/interrupt.h"
 
 #ifndef HYD_VERSION
 #define HYD_VERSION "0.0.0"
@@ -30,6 +31,8 @@
 
 static lua_State *globalL = NULL;
 static const char *progname = PROGNAME;
+/* The signal that interrupted the script, for the exit status 128 + signal. */
+static volatile sig_atomic_t got_signal = 0;
 
 /* --- where the pure-Lua half lives ------------------------------------------
  * Candidates are tried in order; the first holding hyd/init.lua is prepended to
@@ -108,18 +111,36 @@ static void open_hyd(lua_State *L, const char *argv0)
 
 /* --- lua.c, trimmed ------------------------------------------------------- */
 
-/* Hook set by the SIGINT handler: stops the running chunk with an error. */
+/* Hook set by the signal handler: stops the running chunk with an error. The C
+ * core's flag is left set while a long C call is under way (it stops that call
+ * and, in a sweep of Lua functions, the sweep); otherwise the hook has reported
+ * the signal and the flag is spent, as lua.c's hook fires once. */
 static void lstop(lua_State *L, lua_Debug *ar)
 {
   (void)ar;
   lua_sethook(L, NULL, 0, 0);
+  if (!interrupt_busy()) hyd_interrupt_take();
   luaL_error(L, "interrupted!");
 }
 
+/* lua.c's setsignal: sigaction with an empty mask. */
+static void setsignal(int sig, void (*handler)(int))
+{
+  struct sigaction sa;
+  sa.sa_handler = handler;
+  sa.sa_flags = 0;
+  sigemptyset(&sa.sa_mask);
+  sigaction(sig, &sa, NULL);
+}
+
+/* SIGINT and SIGTERM: the C core's flag (the solver loops and sweep workers
+ * poll it) and lua.c's hook (Lua code stops at its next instruction). */
 static void laction(int i)
 {
   int flag = LUA_MASKCALL | LUA_MASKRET | LUA_MASKLINE | LUA_MASKCOUNT;
-  signal(i, SIG_DFL); /* a second ^C kills the process */
+  setsignal(i, SIG_DFL); /* a second ^C kills the process */
+  got_signal = i;
+  hyd_interrupt_raise(i);
   lua_sethook(globalL, lstop, flag, 1);
 }
 
@@ -196,9 +217,11 @@ static int docall(lua_State *L, int narg, int nres)
   lua_pushcfunction(L, msghandler);
   lua_insert(L, base);
   globalL = L;
-  signal(SIGINT, laction);
+  setsignal(SIGINT, laction);
+  setsignal(SIGTERM, laction);
   status = lua_pcall(L, narg, nres, base);
-  signal(SIGINT, SIG_DFL);
+  setsignal(SIGINT, SIG_DFL);
+  setsignal(SIGTERM, SIG_DFL);
   lua_remove(L, base);
   return status;
 }
@@ -505,6 +528,7 @@ static int pmain(lua_State *L)
     lua_setfield(L, LUA_REGISTRYINDEX, "LUA_NOENV");
   }
   luaL_openlibs(L);
+  interrupt_hosted(L); /* laction sets the C core's flag: no handler of hyd.core's */
   open_hyd(L, argv[0]);
   createargtable(L, argv, argc, script);
   lua_gc(L, LUA_GCRESTART);
@@ -542,5 +566,8 @@ int main(int argc, char **argv)
   result = lua_toboolean(L, -1);
   report(L, status);
   lua_close(L);
-  return (result && status == LUA_OK) ? EXIT_SUCCESS : EXIT_FAILURE;
+  if (result && status == LUA_OK) return EXIT_SUCCESS;
+  /* stopped by a signal: 128 + its number (130 for ^C), as a shell reports lua
+   * killed by its second ^C */
+  return got_signal ? 128 + got_signal : EXIT_FAILURE;
 }

@@ -31,6 +31,7 @@ static int cmd_eval_function(void *ctx, double t, double *v)
     cmd_ctx *c = ctx;
     lua_State *L = c->L;
     int ok;
+    if (hyd_interrupted()) return -1;   /* stopping: the binding reports it */
     lua_pushcfunction(L, run_traceback);
     lua_rawgeti(L, LUA_REGISTRYINDEX, c->fn);
     lua_pushnumber(L, t);

@@ -85,13 +85,20 @@ void run_finish(lua_State *L, run_box *run, double t_end)
     setint(L, "samples", s->samples);
     setint(L, "rows", (long)run->r.nrows);
     lua_setfield(L, -2, "stats");
-    lua_pushstring(L, run->r.status == 0 ? "ok" : "failed");
+    lua_pushstring(L, run->r.status == 0 ? "ok"
+                      : run->r.status == HYD_STATUS_INTERRUPTED ? "interrupted" : "failed");
     lua_setfield(L, -2, "status");
     lua_pushstring(L, run->si ? "si" : "in-lbf");
     lua_setfield(L, -2, "units");
     lua_pushboolean(L, run->r.closed);
     lua_setfield(L, -2, "closed_loop");
-    if (run->r.status != 0) {
+    if (run->r.status == HYD_STATUS_INTERRUPTED) {
+        size_t n = run->r.nrows;
+        lua_pushfstring(L, "interrupted at t = %f s (%d rows kept)",
+                        (lua_Number)(n ? run->r.data[(n - 1) * HYD_NCOL + HYD_COL_T] : 0.0),
+                        (int)n);
+        lua_setfield(L, -2, "message");
+    } else if (run->r.status != 0) {
         lua_pushfstring(L, "solver failed at t = %f s (CVODE flag %d): %s",
                         (lua_Number)run->r.t_fail, run->r.flag, run->r.msg);
         lua_setfield(L, -2, "message");
@@ -300,7 +307,8 @@ static int run_tostring(lua_State *L)
     run_box *run = luaL_checkudata(L, 1, HYD_RUN_MT);
     if (!run->open) lua_pushstring(L, "hyd.Run (closed)");
     else lua_pushfstring(L, "hyd.Run (%d rows to t = %f s, %s)", (int)run->r.nrows,
-                         (lua_Number)run->t_end, run->r.status == 0 ? "ok" : "failed");
+                         (lua_Number)run->t_end, run->r.status == 0 ? "ok"
+                         : run->r.status == HYD_STATUS_INTERRUPTED ? "interrupted" : "failed");
     return 1;
 }
 

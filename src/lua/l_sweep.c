@@ -327,6 +327,7 @@ static int sweep_run(lua_State *L)
     s.progress = pc.on ? print_progress : NULL;
     s.progress_ctx = &pc;
     s.interval = 0.5;
+    interrupt_begin(L);
     if (c.sig && !(cc && !cc->is_pid)) {
         hyd_sweep_run(&s);
     } else {
@@ -335,7 +336,7 @@ static int sweep_run(lua_State *L)
         size_t done = 0, total = 0;
         cmd_ref(L, &c);
         for (k = 0; k < njobs; k++) total += !jobs[k].skip;
-        for (k = 0; k < njobs; k++) {
+        for (k = 0; k < njobs && !hyd_interrupted(); k++) {
             if (jobs[k].skip) continue;
             c.err[0] = '\0';
             if (cc) { cc->err[0] = '\0'; ctl_ref(L, ictl, cc); }   /* a fresh state */
@@ -360,6 +361,11 @@ static int sweep_run(lua_State *L)
     }
     hyd_signal_release(g->sig);
     g->sig = c.sig = NULL;
+    /* A signal stopped the workers (or the calling thread's loop, whose Lua
+     * function may have caught it as an error in one row): the study is not
+     * whole, so the script gets an error, not rows. */
+    if (interrupt_end(L))
+        return luaL_error(L, "hyd.sweep: interrupted");
 
     lua_createtable(L, (int)njobs, 0);
     for (k = 0; k < njobs; k++) {

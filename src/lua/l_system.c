@@ -125,9 +125,17 @@ static int system_simulate(lua_State *L)
     run->si = b->si;
     cmd_ref(L, &c);
     if (cc) ctl_ref(L, ictl, cc);
+    interrupt_begin(L);
     hyd_simulate(&b->m, &in, &o, &run->r);
     cmd_unref(L, &c);
     if (cc) ctl_unref(L, cc);
+    /* Interrupted: the rows so far, status "interrupted", even when the signal
+     * reached a Lua command as an error ("interrupted!" from the host's hook). */
+    if (interrupt_end(L)) {
+        run->r.status = HYD_STATUS_INTERRUPTED;
+        c.err[0] = '\0';
+        if (cc) cc->err[0] = '\0';
+    }
     ok = c.err[0] == 0 && !(cc && cc->err[0]);
     if (!ok) {
         hyd_result_free(&run->r);

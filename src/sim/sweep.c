@@ -4,9 +4,12 @@
  * into the job's values and free it. The calling thread only waits, waking
  * about every interval seconds to report progress. */
 #include "sweep.h"
+#include "interrupt.h"
 
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -117,9 +120,17 @@ void hyd_reduce(const hyd_result *r, const hyd_reduction *red, size_t nred, doub
     for (k = 0; k < nred; k++) out[k] = reduce_one(r, &red[k]);
 }
 
+/* A job the interruption kept from running. */
+static void job_interrupted(hyd_sweep_job *j)
+{
+    j->status = HYD_STATUS_INTERRUPTED;
+    snprintf(j->msg, sizeof j->msg, "interrupted before it ran");
+}
+
 void hyd_sweep_job_run(const hyd_sweep *s, hyd_sweep_job *j)
 {
     hyd_result r;
+    if (hyd_interrupted()) { job_interrupted(j); return; }
     hyd_simulate(&j->m, s->cmd, s->opts, &r);
     j->status = r.status;
     j->flag = r.flag;
@@ -149,7 +160,7 @@ static void *worker(void *arg)
     for (;;) {
         size_t i;
         while (p->next < s->njobs && s->jobs[p->next].skip) p->next++;
-        if (p->next >= s->njobs) break;
+        if (p->next >= s->njobs || hyd_interrupted()) break;   /* the rest: see finish */
         i = p->next++;
         pthread_mutex_unlock(&p->mu);
         hyd_sweep_job_run(s, &s->jobs[i]);
@@ -173,7 +184,7 @@ static void run_here(hyd_sweep *s, size_t total, double t0)
 {
     size_t i, done = 0;
     double last = t0;
-    for (i = 0; i < s->njobs; i++) {
+    for (i = 0; i < s->njobs && !hyd_interrupted(); i++) {
         if (s->jobs[i].skip) continue;
         hyd_sweep_job_run(s, &s->jobs[i]);
         done++;
@@ -199,6 +210,8 @@ void hyd_sweep_run(hyd_sweep *s)
     int want = s->workers < 1 ? 1 : s->workers, started = 0, i;
     pthread_t *tid = NULL;
     pthread_condattr_t ca;
+    sigset_t block, old;
+    size_t j;
     pool p;
 
     if ((size_t)want > total) want = total > 0 ? (int)total : 1;
@@ -216,6 +229,13 @@ void hyd_sweep_run(hyd_sweep *s)
     pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
     pthread_cond_init(&p.cv, &ca);
     pthread_condattr_destroy(&ca);
+    /* Workers start with SIGINT and SIGTERM blocked, so the calling thread takes
+     * them: the handler (which may touch the Lua state) runs there, and workers
+     * only see the flag. */
+    sigemptyset(&block);
+    sigaddset(&block, SIGINT);
+    sigaddset(&block, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &block, &old);
     pthread_mutex_lock(&p.mu);
     for (i = 0; i < want; i++) {
         if (pthread_create(&tid[started], NULL, worker, &p) != 0) break;
@@ -223,6 +243,7 @@ void hyd_sweep_run(hyd_sweep *s)
         p.active++;
     }
     pthread_mutex_unlock(&p.mu);
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
     if (started == 0) {
         run_here(s, total, t0);
     } else {
@@ -251,6 +272,12 @@ void hyd_sweep_run(hyd_sweep *s)
     pthread_mutex_destroy(&p.mu);
     free(tid);
 finish:
+    /* Interrupted: the jobs no worker took (still status 0, no rows) say so. */
+    for (j = 0; j < s->njobs; j++)
+        if (!s->jobs[j].skip && s->jobs[j].status == 0 && s->jobs[j].nrows == 0
+            && hyd_interrupted())
+            job_interrupted(&s->jobs[j]);
+    s->interrupted = hyd_interrupted() != 0;
     s->elapsed = hyd_sweep_clock() - t0;
     if (s->progress) s->progress(s->progress_ctx, total, total, s->elapsed);
 }

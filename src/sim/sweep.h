@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 #include "simulate.h"
+#include "interrupt.h"
 
 /* What one output column of a sweep reduces a run to. */
 enum hyd_reduce_op {
@@ -53,7 +54,7 @@ typedef struct hyd_reduction {
 typedef struct hyd_sweep_job {
     hyd_model m;
     int skip;         /* 1: not run (the caller already failed it) */
-    int status;       /* 0 finished, -1 failed */
+    int status;       /* 0 finished, -1 failed, HYD_STATUS_INTERRUPTED */
     int flag;         /* as hyd_result */
     double t_fail;
     hyd_stats stats;
@@ -77,6 +78,8 @@ typedef struct hyd_sweep {
     double interval;
     /* out */
     int workers_used;             /* threads that actually ran jobs */
+    int interrupted;              /* 1: the interrupt flag (interrupt.h) stopped it:
+                                   * jobs not run have HYD_STATUS_INTERRUPTED */
     double elapsed;               /* wall-clock seconds of hyd_sweep_run */
 } hyd_sweep;
 
