@@ -305,6 +305,14 @@ int hyd_drive_push(hyd_drive *d, double t, const double *y)
 
 int hyd_drive_poll(hyd_drive *d, double t, long steps)
 {
+    /* SIGINT/SIGTERM (interrupt.h): one load per step; hyd_simulate turns the
+     * failure into HYD_STATUS_INTERRUPTED, rows kept */
+    if (hyd_interrupted() && t < d->o->t_end - d->eps) {
+        d->r->interrupted = 1;
+        d->r->t_fail = t;
+        hyd_sim_setmsg(d->r, "interrupted at t = %.9g s", t);
+        return -1;
+    }
     /* A step that met the end of the gas was retried shorter and succeeded.
      * Many of them without the run moving on by more than its time tolerance
      * is a trajectory stuck at a state it can never pass (Adams took all of

@@ -29,8 +29,13 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
                  hyd_result *r)
 {
     memset(r, 0, sizeof *r);
-    if (o->method == HYD_METHOD_RK4) return hyd_rk4_run(m, cmd, o, r);
-    return hyd_cvode_run(m, cmd, o, r);
+    if (o->method == HYD_METHOD_RK4) hyd_rk4_run(m, cmd, o, r);
+    else hyd_cvode_run(m, cmd, o, r);
+    if (r->interrupted) {   /* the loop's poll (drive.c) stopped it: not a failure */
+        r->status = HYD_STATUS_INTERRUPTED;
+        r->flag = 0;
+    }
+    return r->status;
 }
 
 void hyd_result_free(hyd_result *r)

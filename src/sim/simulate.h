@@ -11,6 +11,7 @@
 #include <stddef.h>
 #include "../model/model.h"
 #include "controller.h"
+#include "interrupt.h"
 #include "signal.h"
 
 /* The servovalve command (open loop) or the position reference (closed loop):
@@ -64,9 +65,12 @@ typedef struct hyd_result {
     int closed;            /* 1: a closed-loop run (xdata is kept) */
     size_t nrows, cap;
     hyd_stats stats;
-    int status;            /* 0 finished; -1 failed (rows up to t_fail are kept) */
+    int status;            /* 0 finished; -1 failed (rows up to t_fail are kept);
+                            * HYD_STATUS_INTERRUPTED (interrupt.h): stopped by
+                            * the interrupt flag at t_fail, rows kept */
     int flag;              /* CVODE's return code when it failed, else 0 */
     double t_fail;
+    int interrupted;       /* set by the loops' poll when the flag stopped them */
     char msg[512];
 } hyd_result;
 
