@@ -342,7 +342,10 @@ function Study:where(f)
   for _, r in ipairs(self.rows) do if test(r) then rows[#rows + 1] = r end end
   local meta = {}
   for k, v in pairs(self) do
-    if k ~= "rows" and k ~= "_columns" and k ~= "_units" and k ~= "n" and k ~= "failed" then meta[k] = v end
+    -- a selection of a shard's rows is no longer the shard: no digest, no shard record
+    if k ~= "rows" and k ~= "_columns" and k ~= "_units" and k ~= "n" and k ~= "failed" and k ~= "digest" then
+      meta[k] = v
+    end
   end
   return new_study(self._columns, self._units, rows, meta)
 end
@@ -375,9 +378,62 @@ local function field_text(v)
   return s
 end
 
+-- --- shards: what each one records, so merge can count ------------------------------------------
+
+-- A 64-bit FNV-1a digest of s, as 16 hex digits (Lua integers wrap like uint64).
+local function fnv1a(s)
+  local h = -3750763034362895579   -- 0xcbf29ce484222325
+  for k = 1, #s do h = (h ~ s:byte(k)) * 1099511628211 end
+  return fmt("%016x", h)
+end
+
+-- A canonical text of a study's definition: tables with sorted keys, numbers that
+-- round-trip, signals as their expression (tostring); a Lua function has no text
+-- but its kind, so two studies differing only in a function command digest alike.
+local function canon(v, out)
+  local t = type(v)
+  if t == "table" and getmetatable(v) == nil then
+    local keys = {}
+    for k in pairs(v) do keys[#keys + 1] = k end
+    table.sort(keys, function(a, b)
+      local ta, tb = type(a), type(b)
+      if ta ~= tb then return ta < tb end
+      return a < b
+    end)
+    out[#out + 1] = "{"
+    for _, k in ipairs(keys) do canon(k, out); out[#out + 1] = "="; canon(v[k], out); out[#out + 1] = ";" end
+    out[#out + 1] = "}"
+  elseif t == "number" then out[#out + 1] = number_text(v)
+  elseif t == "string" then out[#out + 1] = fmt("%q", v)
+  elseif t == "function" then out[#out + 1] = "function"
+  else out[#out + 1] = t .. ":" .. tostring(v) end
+  return out
+end
+
+local function digest_of(definition)
+  return fnv1a(table.concat(canon(definition, {})))
+end
+
+-- A shard's CSV carries its record in the unit of the i column (the header is all
+-- a cut file is sure to keep): "i [shard 2/8; 1000 rows; study 5f1c0e9ab2d34c77]".
+-- The unsharded study and the merged one have "i [-]".
+local function shard_record(st)
+  return fmt("shard %d/%d; %d rows; study %s", st.shard[1], st.shard[2], st.total, st.digest)
+end
+
+local function parse_record(unit)
+  local k, n, total, digest = tostring(unit):match("^shard (%d+)/(%d+); (%d+) rows; study (%x+)$")
+  if not k then return nil end
+  return { k = math.tointeger(k), n = math.tointeger(n), total = math.tointeger(total), digest = digest }
+end
+
 local function csv_text(st)
   local lines, head = {}, {}
-  for k, c in ipairs(st._columns) do head[k] = fmt("%s [%s]", c, st._units[c] or "-") end
+  for k, c in ipairs(st._columns) do
+    local unit = st._units[c] or "-"
+    if c == "i" and st.shard and st.digest then unit = shard_record(st) end
+    head[k] = fmt("%s [%s]", c, unit)
+  end
   lines[1] = table.concat(head, ",")
   for _, r in ipairs(st.rows) do
     local f = {}
@@ -481,31 +537,88 @@ function M.read_csv(path)
   return new_study(columns, units, rows, { header = recs[1] })
 end
 
---- Joins shard files (any order) into the unsharded study: same header in every
---- file, every row index once, none missing. Writes out when given; returns the study.
+-- Row indices as a short list: "i = 3, 11, 19 and 122 more".
+local function list_rows(ids)
+  local shown = {}
+  for k = 1, math.min(#ids, 8) do shown[k] = tostring(ids[k]) end
+  local more = #ids > 8 and fmt(" and %d more", #ids - 8) or ""
+  return fmt("i = %s%s", table.concat(shown, ", "), more)
+end
+
+--- Joins shard files (any order) into the unsharded study. Each shard records
+--- (shard_record) which slice K/N it is of how many rows of which study (the
+--- digest of its definition); merge refuses files of different studies, a shard
+--- given twice or left out, a shard missing rows or holding rows not its own,
+--- naming the rows. Writes out when given; returns the study.
 function M.merge(paths, out)
   if type(paths) ~= "table" or #paths == 0 then error("hyd.sweep.merge: expected a non-empty array of CSV paths", 2) end
-  local all, from, columns, units, head = {}, {}, nil, nil, nil
+  local all, from, columns, head, first = {}, {}, nil, nil, nil
+  local units
+  local given = {}
   for _, path in ipairs(paths) do
     local st = M.read_csv(path)
-    local h = table.concat(st:columns(), ",")
-    for _, c in ipairs(st._columns) do h = h .. "|" .. tostring(st._units[c]) end
-    if not head then head, columns, units = h, st._columns, st._units
-    elseif h ~= head then
-      error(fmt("hyd.sweep.merge: '%s' has other columns than '%s'", path, paths[1]), 2)
+    local rec = parse_record(st._units.i)
+    if not rec then
+      error(fmt("hyd.sweep.merge: '%s' is not a shard: its i column has no shard record " ..
+        "(\"i [shard K/N; T rows; study D]\"), found \"i [%s]\"", path, tostring(st._units.i)), 2)
     end
+    local h = table.concat(st:columns(), ",")
+    for _, c in ipairs(st._columns) do
+      if c ~= "i" then h = h .. "|" .. tostring(st._units[c]) end
+    end
+    if not head then
+      head, columns, first = h, st._columns, { path = path, rec = rec }
+      units = {}
+      for c, u in pairs(st._units) do units[c] = u end
+      units.i = "-"
+    elseif rec.digest ~= first.rec.digest or rec.n ~= first.rec.n or rec.total ~= first.rec.total then
+      error(fmt("hyd.sweep.merge: '%s' (shard %d/%d of %d rows, study %s) and '%s' (shard %d/%d of " ..
+        "%d rows, study %s) are not shards of one study", first.path, first.rec.k, first.rec.n,
+        first.rec.total, first.rec.digest, path, rec.k, rec.n, rec.total, rec.digest), 2)
+    elseif h ~= head then
+      error(fmt("hyd.sweep.merge: '%s' has other columns than '%s'", path, first.path), 2)
+    end
+    if rec.k < 1 or rec.k > rec.n then
+      error(fmt("hyd.sweep.merge: '%s': shard %d/%d is not a shard", path, rec.k, rec.n), 2)
+    end
+    if given[rec.k] then
+      error(fmt("hyd.sweep.merge: shard %d/%d is given twice: '%s' and '%s'", rec.k, rec.n, given[rec.k], path), 2)
+    end
+    given[rec.k] = path
+    local mine = {}
     for _, r in ipairs(st.rows) do
-      if from[r.i] then
-        error(fmt("hyd.sweep.merge: row i = %d is in both '%s' and '%s'", r.i, from[r.i], path), 2)
+      if r.i < 1 or r.i > rec.total or (r.i - rec.k) % rec.n ~= 0 then
+        error(fmt("hyd.sweep.merge: '%s' (shard %d/%d of %d rows) holds row i = %d, which is not its own",
+          path, rec.k, rec.n, rec.total, r.i), 2)
       end
-      from[r.i] = path
+      if from[r.i] then
+        error(fmt("hyd.sweep.merge: row i = %d is twice in '%s'", r.i, path), 2)
+      end
+      from[r.i], mine[r.i] = path, true
       all[#all + 1] = r
     end
+    local missing = {}
+    for i = rec.k, rec.total, rec.n do if not mine[i] then missing[#missing + 1] = i end end
+    if #missing > 0 then
+      error(fmt("hyd.sweep.merge: '%s' (shard %d/%d) lacks %d of its %d rows: %s (a cut or unfinished file?)",
+        path, rec.k, rec.n, #missing, #missing + #st.rows, list_rows(missing)), 2)
+    end
+  end
+  local rec = first.rec
+  local absent, lost = {}, {}
+  for k = 1, rec.n do
+    if not given[k] then
+      absent[#absent + 1] = fmt("%d/%d", k, rec.n)
+      for i = k, rec.total, rec.n do lost[#lost + 1] = i end
+    end
+  end
+  if #lost > 0 then
+    table.sort(lost)
+    error(fmt("hyd.sweep.merge: shard%s %s of study %s %s missing: %d of %d rows absent, %s",
+      #absent > 1 and "s" or "", table.concat(absent, ", "), rec.digest, #absent > 1 and "are" or "is",
+      #lost, rec.total, list_rows(lost)), 2)
   end
   table.sort(all, function(a, b) return a.i < b.i end)
-  for k, r in ipairs(all) do
-    if r.i ~= k then error(fmt("hyd.sweep.merge: row i = %d is missing (is a shard left out?)", k), 2) end
-  end
   local st = new_study(columns, units, all)
   if out then
     local ok, err = core.write_file(out, csv_text(st), "hyd.sweep.merge")
@@ -659,6 +772,9 @@ local function run_design(o, what, design, meta)
   until start > #ids
 
   meta.workers, meta.elapsed, meta.note, meta.shard, meta.total = used, elapsed, note, shard, design.n
+  -- what makes two runs of the script the same study: every shard records it
+  meta.digest = digest_of({ what, design.names, design.n, design.definition, base, o.command, o.reference,
+    o.controller, o.t_end, o.output_dt, o.solver, o.outputs })
   meta.outputs, meta.varied = out_names, design.names
   return new_study(columns, units, rows, meta)
 end
@@ -685,7 +801,7 @@ local function sweep(o)
     n = 1
     for _, l in ipairs(lists) do n = n * #l end
   end
-  local design = { names = names, n = n }
+  local design = { names = names, n = n, definition = { lists = lists, zip = o.zip and true or false } }
   if o.zip then
     function design.value(i)
       local v = {}
@@ -724,7 +840,7 @@ local function montecarlo(o)
         what, show(name), type(dists[k]))
     end
   end
-  local design = { names = names, n = samples }
+  local design = { names = names, n = samples, definition = { seed = seed, draw = dists } }
   function design.value(i)
     local v = {}
     for j, d in ipairs(dists) do
