@@ -16,15 +16,16 @@
 
 #define T_SIGNAL 0.5
 
-/* The case 1 command, raising the flag from T_SIGNAL on. */
-static int eval_raise(void *ctx, double t, double ts, double *v)
+/* The case 1 command as a callback, raising the flag from T_SIGNAL on. */
+static int eval_raise(void *ctx, double t, double *v)
 {
+    (void)ctx;
     if (t > T_SIGNAL) hyd_interrupt_raise(2);
-    return eval_sig(ctx, t, ts, v);
+    *v = t >= 0.2 && t < 0.7 ? 0.3 : 0.0;
+    return 0;
 }
 
-static void check_method(const hyd_model *m, const hyd_input *in, int method, size_t nb,
-                         const double *breaks)
+static void check_method(const hyd_model *m, const hyd_input *in, int method)
 {
     hyd_sim_opts o;
     hyd_result r;
@@ -32,8 +33,6 @@ static void check_method(const hyd_model *m, const hyd_input *in, int method, si
     hyd_sim_defaults(&o);
     o.method = method;
     o.dt = 1e-4;
-    o.breaks = breaks;
-    o.nbreaks = nb;
     o.t_end = 100.0;        /* the flag must stop it long before */
     o.output_dt = 1e-3;
     CHECK_INT(HYD_STATUS_INTERRUPTED, hyd_simulate(m, in, &o, &r));
@@ -54,9 +53,10 @@ int main(void)
     hyd_model m;
     char err[128];
     hyd_signal *cmd = case1();
-    hyd_input in = { eval_raise, NULL }, plain = { eval_sig, NULL };
-    double breaks[4], values[8];
-    size_t nb, k;
+    hyd_input in, plain = sig_input(cmd);
+    static const double breaks[2] = { 0.2, 0.7 };
+    double values[8];
+    size_t k;
     hyd_sim_opts o;
     hyd_sweep s;
     hyd_sweep_job jobs[8];
@@ -66,9 +66,11 @@ int main(void)
     red.op = HYD_RED_MAX;
     red.col = HYD_COL_X;
     red.scale = 1.0;
-    in.ctx = plain.ctx = cmd;
+    memset(&in, 0, sizeof in);
+    in.fn = eval_raise;
+    in.breaks = breaks;
+    in.nbreaks = 2;
     CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
-    nb = hyd_signal_breakpoints(cmd, breaks, 4);
 
     CHECK_INT(0, hyd_interrupted());
     hyd_interrupt_raise(15);
@@ -76,15 +78,13 @@ int main(void)
     CHECK_INT(15, hyd_interrupt_take());
     CHECK_INT(0, hyd_interrupted());
 
-    check_method(&m, &in, HYD_METHOD_BDF, nb, breaks);
-    check_method(&m, &in, HYD_METHOD_ADAMS, nb, breaks);
-    check_method(&m, &in, HYD_METHOD_RK4, nb, breaks);
+    check_method(&m, &in, HYD_METHOD_BDF);
+    check_method(&m, &in, HYD_METHOD_ADAMS);
+    check_method(&m, &in, HYD_METHOD_RK4);
 
     /* A sweep on 2 workers whose runs all raise the flag: the two running stop
      * interrupted, the other six never start. */
     hyd_sim_defaults(&o);
-    o.breaks = breaks;
-    o.nbreaks = nb;
     o.t_end = 100.0;
     memset(jobs, 0, sizeof jobs);
     for (k = 0; k < 8; k++) { jobs[k].m = m; jobs[k].values = &values[k]; }
