@@ -101,6 +101,9 @@ local function from_csv(path, tcol, vcol)
   if type(path) ~= "string" then
     error("hyd.signal.table.from_csv: path must be a string, got " .. type(path), 2)
   end
+  if path:find("\0", 1, true) then   -- io.open would read the file named by its first part
+    error("hyd.signal.table.from_csv: path must be a string without NUL bytes", 2)
+  end
   tcol = tcol == nil and 1 or tcol
   vcol = vcol == nil and 2 or vcol
   for name, c in pairs { tcol = tcol, vcol = vcol } do

@@ -507,6 +507,9 @@ end
 
 --- Reads a study's CSV back (rows with numbers and strings; units from the header).
 function M.read_csv(path)
+  if type(path) == "string" and path:find("\0", 1, true) then   -- io.open would read its first part
+    error("hyd.sweep.read_csv: path must be a string without NUL bytes", 2)
+  end
   local f, err = io.open(path, "rb")
   if not f then error(fmt("hyd.sweep.read_csv: cannot read '%s': %s", tostring(path), err), 2) end
   local s = f:read("a")

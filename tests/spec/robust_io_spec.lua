@@ -216,13 +216,18 @@ describe("what is at the path", function()
       ["slice:write_csv"] = function() return run:slice(0, 0.1):write_csv(bad) end,
       ["write_bode_csv"] = function() return hyd.linear.write_bode_csv(lin:bode { 1 }, bad) end,
       ["write_file"] = function() return hyd.core.write_file(bad, "data") end,
+      ["mkdir_p"] = function() return hyd.core.mkdir_p(bad) end,
+      -- and the readers: io.open would read the file named by the part before the NUL
+      ["from_csv"] = function() return S.table.from_csv(bad) end,
+      ["read_csv"] = function() return hyd.sweep.read_csv(bad) end,
     }
+    spit(dir .. "/x", "t,v\n0,1\n")
     for name, w in pairs(writers) do
       local ok, err = pcall(w)
       assert.is_false(ok, name)
       assert.matches("NUL", err, 1, true)
     end
-    assert.are.same({}, listing(dir))
+    assert.are.same({ "x" }, listing(dir))
   end)
 end)
 
