@@ -4,9 +4,12 @@
  * function (an event), or at t_end. Outputs come from CVODE's interpolant. */
 #include "drive.h"
 
+#include <pthread.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -29,8 +32,170 @@ static void f_err(int code, const char *module, const char *function, char *msg,
     if (code < 0) hyd_sim_setmsg(ud, "%s: %s", function, msg);
 }
 
-/* Counters restart at each CVodeReInit; fold them into the run's totals. */
-static void add_stats(void *mem, hyd_stats *s)
+/* --- the vectors CVODE makes ------------------------------------------------
+ * SUNDIALS 6.4's N_VClone and N_VCloneEmpty use the new vector unchecked: out
+ * of memory in CVodeInit (N_VClone), CVodeSetLinearSolver or, at every step, the
+ * difference-quotient Jacobian (N_VCloneEmpty), the process crashed (issue 12
+ * item 5: a 32-worker sweep under ulimit -v); SUNMatClone (the saved Jacobian,
+ * at the first step) the same. So the vectors a run's CVODE clones from y and
+ * atol, and the matrix it clones from A, come from a pool made beforehand,
+ * checked, here: the clone operations of y, atol and A (copied into every
+ * clone) take from this thread's pool, and destroy gives back. Past the pool,
+ * SUNDIALS' own. */
+#define CTX_RESERVE 16384   /* bytes: SUNContext_Create takes about 1 KB */
+#define POOL_FULL 32      /* Adams (order 12) clones 24, the most: see test_oom.c */
+
+typedef struct vpool {
+    N_Vector full[POOL_FULL], empty;
+    unsigned char busy[POOL_FULL], empty_busy, mat_busy;
+    SUNMatrix mat;
+} vpool;
+
+long hyd_cvode_pool_peak, hyd_cvode_pool_misses;   /* drive.h (tests) */
+
+/* A clone past the pool: counted while testing (else nothing is written that
+ * concurrent runs could share). */
+static void pool_miss(void)
+{
+    if (hyd_sim_fault_at > 0) hyd_cvode_pool_misses++;
+}
+
+static pthread_key_t pool_key;
+static int pool_key_ok;
+static pthread_once_t pool_once = PTHREAD_ONCE_INIT;
+
+static void pool_key_make(void)
+{
+    pool_key_ok = pthread_key_create(&pool_key, NULL) == 0;
+}
+
+static vpool *pool_here(void)
+{
+    return pool_key_ok ? pthread_getspecific(pool_key) : NULL;
+}
+
+static N_Vector pool_clone(N_Vector w)
+{
+    vpool *p = pool_here();
+    int i;
+    for (i = 0; p && i < POOL_FULL; i++)
+        if (!p->busy[i]) {
+            p->busy[i] = 1;
+            /* tests only (else nothing is written that runs could share) */
+            if (hyd_sim_fault_at > 0 && i + 1 > hyd_cvode_pool_peak) hyd_cvode_pool_peak = i + 1;
+            return p->full[i];
+        }
+    pool_miss();
+    return N_VClone_Serial(w);
+}
+
+static N_Vector pool_clone_empty(N_Vector w)
+{
+    vpool *p = pool_here();
+    if (!p || p->empty_busy) {
+        pool_miss();
+        return N_VCloneEmpty_Serial(w);
+    }
+    p->empty_busy = 1;
+    return p->empty;
+}
+
+static void pool_give_back(N_Vector v)
+{
+    vpool *p = pool_here();
+    int i;
+    if (p && v == p->empty) {
+        N_VSetArrayPointer(NULL, v);
+        p->empty_busy = 0;
+        return;
+    }
+    for (i = 0; p && i < POOL_FULL; i++)
+        if (v == p->full[i]) { p->busy[i] = 0; return; }
+    N_VDestroy_Serial(v);
+}
+
+static void pool_ops(N_Vector v)
+{
+    v->ops->nvclone = pool_clone;
+    v->ops->nvcloneempty = pool_clone_empty;
+    v->ops->nvdestroy = pool_give_back;
+}
+
+static SUNMatrix pool_mat_clone(SUNMatrix A)
+{
+    vpool *p = pool_here();
+    if (!p || !p->mat || p->mat_busy) {
+        pool_miss();
+        return SUNMatClone_Dense(A);
+    }
+    p->mat_busy = 1;
+    return p->mat;
+}
+
+static void pool_mat_give_back(SUNMatrix A)
+{
+    vpool *p = pool_here();
+    if (p && A == p->mat) p->mat_busy = 0;
+    else SUNMatDestroy_Dense(A);
+}
+
+/* The matrix CVODE will clone from A: -1 when out of memory. */
+static int pool_matrix(vpool *p, SUNMatrix A)
+{
+    if (pool_here() != p) return 0;              /* no pool on this thread */
+    p->mat = hyd_sim_fault() ? NULL : SUNMatClone_Dense(A);
+    if (!p->mat) return -1;
+    p->mat->ops->clone = A->ops->clone = pool_mat_clone;
+    p->mat->ops->destroy = A->ops->destroy = pool_mat_give_back;
+    return 0;
+}
+
+/* Fills p from y (whose ops, and atol's, then take from it) and installs it on
+ * this thread (*prev: what was there, restored by pool_end). 0, or -1 when out
+ * of memory. Without a thread key the run goes on without a pool. */
+static int pool_begin(vpool *p, N_Vector y, N_Vector atol, void **prev)
+{
+    int i;
+    pthread_once(&pool_once, pool_key_make);
+    *prev = pool_here();
+    if (!pool_key_ok) return 0;
+    for (i = 0; i < POOL_FULL; i++) {
+        p->full[i] = hyd_sim_fault() ? NULL : N_VClone_Serial(y);
+        if (!p->full[i]) return -1;
+        pool_ops(p->full[i]);
+    }
+    p->empty = hyd_sim_fault() ? NULL : N_VCloneEmpty_Serial(y);
+    if (!p->empty) return -1;
+    pool_ops(p->empty);
+    if (pthread_setspecific(pool_key, p) != 0) return -1;
+    pool_ops(y);
+    pool_ops(atol);
+    return 0;
+}
+
+static void pool_end(vpool *p, void *prev)
+{
+    int i;
+    if (pool_key_ok && pool_here() == p) pthread_setspecific(pool_key, prev);
+    for (i = 0; i < POOL_FULL; i++)
+        if (p->full[i]) {
+            p->full[i]->ops->nvdestroy = N_VDestroy_Serial;
+            N_VDestroy(p->full[i]);
+        }
+    if (p->empty) {
+        p->empty->ops->nvdestroy = N_VDestroy_Serial;
+        N_VDestroy(p->empty);
+    }
+    if (p->mat) {
+        p->mat->ops->destroy = SUNMatDestroy_Dense;
+        SUNMatDestroy(p->mat);
+    }
+}
+
+/* Counters restart at each CVodeReInit; fold them into the run's totals. The
+ * linear solver's only once it is attached (else CVODE's handler would replace
+ * the run's message with "Linear solver memory is NULL"). */
+static void add_stats(void *mem, int with_ls, hyd_stats *s)
 {
     long v;
     if (CVodeGetNumSteps(mem, &v) == 0) s->steps += v;
@@ -38,8 +203,8 @@ static void add_stats(void *mem, hyd_stats *s)
     if (CVodeGetNumGEvals(mem, &v) == 0) s->root_evals += v;
     if (CVodeGetNumErrTestFails(mem, &v) == 0) s->err_test_fails += v;
     if (CVodeGetNumNonlinSolvConvFails(mem, &v) == 0) s->conv_fails += v;
-    if (CVodeGetNumJacEvals(mem, &v) == 0) s->jac_evals += v;
-    if (CVodeGetNumLinRhsEvals(mem, &v) == 0) s->lin_rhs_evals += v;
+    if (with_ls && CVodeGetNumJacEvals(mem, &v) == 0) s->jac_evals += v;
+    if (with_ls && CVodeGetNumLinRhsEvals(mem, &v) == 0) s->lin_rhs_evals += v;
 }
 
 int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
@@ -57,8 +222,13 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     size_t k = 0;
     int rootdir[HYD_NROOT];
     int flag, i;
+    const char *oom_what = "";
+    vpool pool;
+    void *pool_prev = NULL, *reserve;
+    int with_ls = 0;
 
     memset(&d, 0, sizeof d);
+    memset(&pool, 0, sizeof pool);
 
 #define CHECK(cond, what) do {                                   \
         if (!(cond)) {                                           \
@@ -68,29 +238,54 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
         }                                                        \
     } while (0)
 #define DRIVE(call) do { if ((call) != 0) { flag = -1; goto fail; } } while (0)
+/* Every constructor is checked: NULL is out of memory, and the run says so
+ * whatever CVODE's handler wrote (issue 12 item 5: N_VClone in CVodeInit). */
+#define NEW(var, call, what) do {                                \
+        oom_what = what;                                         \
+        var = hyd_sim_fault() ? NULL : (call);                   \
+        if (!var) { flag = CV_MEM_FAIL; goto oom; }              \
+    } while (0)
+/* ... and so are the calls that allocate, whose memfail return says the same */
+#define ALLOC(call, memfail, what) do {                          \
+        oom_what = what;                                         \
+        flag = hyd_sim_fault() ? (memfail) : (call);             \
+        if (flag == (memfail)) goto oom;                         \
+        if (flag != 0) {                                         \
+            if (!r->msg[0]) hyd_sim_setmsg(r, "%s failed", what); \
+            goto fail;                                           \
+        }                                                        \
+    } while (0)
 
-    CHECK(SUNContext_Create(NULL, &ctx) == 0, "SUNContext_Create");
-    y = N_VNew_Serial(HYD_NSTATE, ctx);
-    tmp = N_VNew_Serial(HYD_NSTATE, ctx);
-    atol = N_VNew_Serial(HYD_NSTATE, ctx);
-    CHECK(y && tmp && atol, "N_VNew_Serial");
+    /* SUNContext_Create's logger uses some of its allocations unchecked: room
+     * for them is taken here, checked, and handed back just before (a thread's
+     * freed memory serves its next small allocations). */
+    oom_what = "SUNContext_Create";
+    reserve = hyd_sim_fault() ? NULL : malloc(CTX_RESERVE);
+    if (!reserve) { flag = CV_MEM_FAIL; goto oom; }
+    free(reserve);
+    if (SUNContext_Create(NULL, &ctx) != 0) { flag = CV_MEM_FAIL; goto oom; }
+    NEW(y, N_VNew_Serial(HYD_NSTATE, ctx), "N_VNew_Serial");
+    NEW(tmp, N_VNew_Serial(HYD_NSTATE, ctx), "N_VNew_Serial");
+    NEW(atol, N_VNew_Serial(HYD_NSTATE, ctx), "N_VNew_Serial");
+    oom_what = "N_VClone_Serial";
+    if (pool_begin(&pool, y, atol, &pool_prev)) { flag = CV_MEM_FAIL; goto oom; }
     for (i = 0; i < HYD_NSTATE; i++) NV_Ith_S(atol, i) = o->atol[i];
 
     /* the initial state, the controller's first sample and the row at t = 0 */
     DRIVE(hyd_drive_begin(&d, m, cmd, o, r, N_VGetArrayPointer(y)));
 
-    mem = CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx);
-    CHECK(mem, "CVodeCreate");
+    NEW(mem, CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx), "CVodeCreate");
     CVodeSetErrHandlerFn(mem, f_err, r);
-    CHECK(CVodeInit(mem, f_rhs, 0.0, y) == 0, "CVodeInit");
-    CHECK(CVodeSVtolerances(mem, o->rtol, atol) == 0, "CVodeSVtolerances");
+    ALLOC(CVodeInit(mem, f_rhs, 0.0, y), CV_MEM_FAIL, "CVodeInit");
+    ALLOC(CVodeSVtolerances(mem, o->rtol, atol), CV_MEM_FAIL, "CVodeSVtolerances");
     CHECK(CVodeSetUserData(mem, &d) == 0, "CVodeSetUserData");
-    A = SUNDenseMatrix(HYD_NSTATE, HYD_NSTATE, ctx);
-    CHECK(A, "SUNDenseMatrix");
-    LS = SUNLinSol_Dense(y, A, ctx);
-    CHECK(LS, "SUNLinSol_Dense");
-    CHECK(CVodeSetLinearSolver(mem, LS, A) == 0, "CVodeSetLinearSolver");
-    CHECK(CVodeRootInit(mem, HYD_NROOT, f_roots) == 0, "CVodeRootInit");
+    NEW(A, SUNDenseMatrix(HYD_NSTATE, HYD_NSTATE, ctx), "SUNDenseMatrix");
+    oom_what = "SUNMatClone_Dense";
+    if (pool_matrix(&pool, A)) { flag = CV_MEM_FAIL; goto oom; }
+    NEW(LS, SUNLinSol_Dense(y, A, ctx), "SUNLinSol_Dense");
+    ALLOC(CVodeSetLinearSolver(mem, LS, A), CVLS_MEM_FAIL, "CVodeSetLinearSolver");
+    with_ls = 1;
+    ALLOC(CVodeRootInit(mem, HYD_NROOT, f_roots), CV_MEM_FAIL, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
     CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
     if (hyd_drive_hmax(&d) > 0)
@@ -144,26 +339,31 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
             k++;
         }
         if (t >= o->t_end - eps) break;
-        add_stats(mem, &r->stats);
+        add_stats(mem, with_ls, &r->stats);
         r->stats.restarts++;
         CHECK(CVodeReInit(mem, t, y) == 0, "CVodeReInit");
     }
-    add_stats(mem, &r->stats);
+    add_stats(mem, with_ls, &r->stats);
     flag = 0;
     goto done;
 
+oom:
+    hyd_sim_setmsg(r, "out of memory (%s)", oom_what);
 fail:
-    if (mem) add_stats(mem, &r->stats);
+    if (mem) add_stats(mem, with_ls, &r->stats);
     r->status = -1;
     r->flag = flag;
     if (!r->msg[0]) hyd_sim_setmsg(r, "CVode failed with flag %d", flag);
 done:
 #undef CHECK
 #undef DRIVE
+#undef NEW
+#undef ALLOC
     hyd_drive_end(&d);
     CVodeFree(&mem);
     SUNLinSolFree(LS);
     SUNMatDestroy(A);
+    pool_end(&pool, pool_prev);
     N_VDestroy(atol);
     N_VDestroy(tmp);
     N_VDestroy(y);

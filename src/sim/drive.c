@@ -37,6 +37,16 @@ int hyd_sim_fail(hyd_result *r, int flag, double t, const char *fmt, ...)
     return -1;
 }
 
+/* --- fault injection (tests) ---------------------------------------------- */
+
+long hyd_sim_fault_at, hyd_sim_fault_n;
+
+int hyd_sim_fault(void)
+{
+    if (hyd_sim_fault_at <= 0) return 0;     /* reads only: runs share nothing */
+    return ++hyd_sim_fault_n == hyd_sim_fault_at;
+}
+
 /* --- rows and samples ------------------------------------------------------ */
 
 /* Appends one output row (state y, command u, the current mode; with r->closed,
@@ -46,11 +56,11 @@ static int result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, 
 {
     if (r->nrows == r->cap) {
         size_t cap = r->cap ? 2 * r->cap : 1024;
-        double *p = realloc(r->data, cap * HYD_NCOL * sizeof *p);
+        double *p = hyd_sim_fault() ? NULL : realloc(r->data, cap * HYD_NCOL * sizeof *p);
         if (!p) return -1;
         r->data = p;
         if (r->closed) {
-            p = realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
+            p = hyd_sim_fault() ? NULL : realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
             if (!p) return -1;
             r->xdata = p;
         }
@@ -210,8 +220,11 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     if (check_signal(d)) return -1;
     if (o->ctl) {
         if (o->ctl->state_size) {
-            d->cstate = calloc(1, o->ctl->state_size);
-            if (!d->cstate) { hyd_sim_setmsg(r, "controller: out of memory"); return -1; }
+            d->cstate = hyd_sim_fault() ? NULL : calloc(1, o->ctl->state_size);
+            if (!d->cstate) {
+                hyd_sim_setmsg(r, "out of memory (the controller's state)");
+                return -1;
+            }
         }
         if (o->ctl->start && o->ctl->start(o->ctl->ctx, d->cstate) != 0)
             return drive_fail(d, 2, 0.0, "controller");
@@ -299,7 +312,7 @@ int hyd_drive_push(hyd_drive *d, double t, const double *y)
     if (d->o->ctl && drive_signal(d, t, &ref)) return -1;
     if (result_push(d->r, d->m, &d->mode, t, y, u, ref) == 0) return 0;
     d->r->t_fail = t;
-    hyd_sim_setmsg(d->r, "output: out of memory");
+    hyd_sim_setmsg(d->r, "out of memory (output rows at t = %.9g s)", t);
     return -1;
 }
 

@@ -79,6 +79,17 @@ int hyd_drive_push(hyd_drive *d, double t, const double *y);
 #define HYD_GAS_HITS 50
 int hyd_drive_poll(hyd_drive *d, double t, long steps);
 
+/* Fault injection, for tests only: with hyd_sim_fault_at = n > 0, the n-th
+ * allocation the driver makes (counted in hyd_sim_fault_n) fails as if out of
+ * memory; hyd_sim_fault() says whether this one must. 0, as in every other
+ * use, writes nothing: concurrent runs share nothing. */
+extern long hyd_sim_fault_at, hyd_sim_fault_n;
+int hyd_sim_fault(void);
+/* cvode.c, while hyd_sim_fault_at > 0: the most vectors CVODE has cloned from
+ * one run's pool, and the clones it made past the pool (which must not happen:
+ * SUNDIALS uses those unchecked). */
+extern long hyd_cvode_pool_peak, hyd_cvode_pool_misses;
+
 /* The two loops behind hyd_simulate: they fill r (initialised by the caller)
  * and return r->status. */
 int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,

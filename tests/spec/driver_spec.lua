@@ -131,3 +131,46 @@ describe("a Lua function command", function()
     assert.are.equal(final(run, "x"), st.rows[1].x)
   end)
 end)
+
+describe("out of memory", function()
+  local helpers = require "helpers"
+  local asan = helpers.run({ "sh", "-c", 'ldd "$0" | grep -q libasan', helpers.HYDLUA }).code == 0
+    or (os.getenv("LD_PRELOAD") or ""):match("asan")
+
+  -- A 32-worker sweep under ulimit -v: runs fail their rows with "out of memory",
+  -- none crashes the process (it did, in N_VClone inside CVodeInit, and in
+  -- SUNDIALS' own unchecked clones at the first step). ASan reserves more address
+  -- space than any such limit, so that stage skips it.
+  local script = [[
+    local hyd = require("hyd")
+    local S = hyd.signal
+    local vols = {}
+    for i = 1, 64 do vols[i] = 2 + i / 16 end
+    local st = hyd.sweep{ params = hyd.presets.tm101644(), vary = { ["accumulator.volume"] = vols },
+      command = 0.3 * (S.step(0.2) - S.step(0.7)), t_end = 1, output_dt = 1e-4,
+      outputs = { x = "final:x" }, workers = 32 }
+    local ok, failed, other = 0, 0, {}
+    for _, r in ipairs(st.rows) do
+      if r.status == "ok" then ok = ok + 1
+      else
+        failed = failed + 1
+        if not r.message:match("out of memory") then other[#other + 1] = r.message end
+      end
+    end
+    print(("rows %d ok %d failed %d other %d %s"):format(#st.rows, ok, failed, #other, other[1] or ""))
+  ]]
+  for _, kb in ipairs({ 300000, 200000, 150000 }) do
+    it(("fails rows, not the process, under ulimit -v %d"):format(kb), function()
+      if asan then return end
+      local dir = helpers.tmpdir()
+      local path = dir .. "/oom.lua"
+      local f = assert(io.open(path, "w"))
+      f:write(script)
+      f:close()
+      local r = helpers.run({ "sh", "-c", ("ulimit -v %d && exec \"$0\" \"$1\""):format(kb),
+                              helpers.HYDLUA, path })
+      assert.are.equal(0, r.code, r.stderr)
+      assert.matches("^rows 64 ok %d+ failed %d+ other 0", r.stdout)
+    end)
+  end
+end)
