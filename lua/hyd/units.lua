@@ -25,7 +25,8 @@
 --
 -- For compatibility, hyd.units.<column> is still the unit of an output column in
 -- the inch-lbf core (hyd.units.x == "in"), as hyd.units was before; the table of
--- them is units.columns.
+-- them is units.columns. units.column_unit(name [, "si"]) gives a column's unit in
+-- either system and the factor an SI run shows it with (src/model/columns.c).
 local core = require("hyd.core")
 
 local M = {}

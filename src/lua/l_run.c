@@ -123,6 +123,11 @@ static int col_index(lua_State *L, const run_box *run, int idx, const char *fn)
     int c;
     for (c = 0; c < run->ncol; c++)
         if (strcmp(name, run->col[c].name) == 0) return c;
+    c = hyd_column_find(name);
+    if (c >= 0)      /* a column of the table that this kind of run does not have */
+        return luaL_error(L, "run:%s: unknown column '%s' (it appears only in %s runs; "
+                          "see run:columns())", fn, name,
+                          hyd_columns[c].when == HYD_WHEN_SI ? "SI" : "closed-loop");
     return luaL_error(L, "run:%s: unknown column '%s' (see run:columns())", fn, name);
 }
 
