@@ -132,6 +132,41 @@ describe("every schema key round-trips through Lua and C", function()
   end)
 end)
 
+describe("the cross-field rules", function()
+  -- each rule broken once: the core alone (hyd.core.system, no Lua validation)
+  -- refuses it with the message hyd.params.validate gives, naming the field
+  local breaks = {
+    { "actuator.rod", function(p) p.actuator.rod = 2 end },
+    { "actuator.stroke_min", function(p) p.actuator.stroke_min = 16.5 end },
+    { "actuator.stroke_max", function(p) p.actuator.stroke_max = 17 end },
+    { "actuator.x0", function(p) p.actuator.x0 = -0.5 end },
+    { "actuator.weight_piston + actuator.weight_load", function(p)
+      p.actuator.weight_piston, p.actuator.weight_load = 0, 0 end },
+    { "actuator.coulomb", function(p) p.actuator.coulomb = 76 end },
+    { "supply.return_pressure", function(p) p.supply.return_pressure = 3000 end },
+    { "accumulator.precharge", function(p) p.accumulator.precharge = 3014.7 end },
+    { "limits.p_min", function(p) p.limits.p_min = -20 end },
+    { "constants.in3s_per_gpm", function(p) p.constants.in3s_per_gpm = 4 end },
+    { "KACCM", function(p) p.accumulator.volume = 1e300 end },
+    { "IPROD", function(p) p.actuator.weight_load = 1e5 end },
+    { "valve.tau", function(p) p.valve.tau = 0.006 end },
+    { "valve.tau", function(p) p.valve.bandwidth_hz = nil end },
+  }
+  it("are checked in C, with the same message as hyd.params.validate", function()
+    for _, b in ipairs(breaks) do
+      local p = hyd.presets.tm101644()
+      b[2](p)
+      local v, msg = hyd.params.validate(p)
+      assert.is_nil(v, b[1])
+      assert.truthy(msg:find(b[1], 1, true), msg)
+      local ok, err = pcall(hyd.core.system, p)
+      assert.is_false(ok, b[1])
+      assert.are.equal("hyd.system: " .. msg, (tostring(err):gsub("^[^:]*:%d+: ", "")))
+    end
+    assert.are.equal(#S.cross_rules, 13)
+  end)
+end)
+
 describe("sys:derived()", function()
   it("gives every quantity of the schema's derived table, and tau", function()
     local d = hyd.system(hyd.presets.tm101644()):derived()
