@@ -40,11 +40,14 @@ function M.tm101644(opts)
       length = 17.0, bore = 2.0, rod = 1.375,
       -- Table I: 2050 lbm of piston and load; the listing: WACTR 500 + WLOAD 2000.
       weight_piston = listing and 500.0 or 50.0, weight_load = 2000.0,
+      angle_deg = 90.0,                               -- vertical, extending upward
+      rod_cap = 0.0,                                  -- single rod
       viscous = 50.0, stick_force = 75.0, coulomb = 50.0,
       leakage = listing and 0.01 or 0.0,              -- Table I: Kq_act 0.0
       stroke_min = 0.5, stroke_max = 16.5, x0 = 0.0,
       end_stop = "listing",
     },
+    load = { spring_rate = 0.0, spring_x0 = 0.0, damping = 0.0 },   -- none in the paper
     limits = { p_min = 5.0, p_max = 5000.0 },
     constants = { atm = 14.7, g = 386.4, in3_per_gal = 231.0, in3s_per_gpm = 3.85 },
   }

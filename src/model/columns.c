@@ -44,6 +44,9 @@ const hyd_column hyd_columns[HYD_NCOLUMN] = {
     { "delvol", HYD_COL_DELVOL, A, "in^3", "m^3", VOL, "oil delivered by the accumulator (DELVOL)" },
     { "ftotl", HYD_COL_FTOTL, A, "lbf", "N", FORCE, "net force on the piston without Coulomb friction (FTOTL)" },
     { "fcf", HYD_COL_FCF, A, "lbf", "N", FORCE, "friction force (FCF)" },
+    { "fload", HYD_COL_FLOAD, A, "lbf", "N", FORCE, "external load force on the rod, + along +x (the run's load_force)" },
+    { "fspring", HYD_COL_FSPRING, A, "lbf", "N", FORCE, "spring force on the rod, -load.spring_rate (x - load.spring_x0)" },
+    { "fdamp", HYD_COL_FDAMP, A, "lbf", "N", FORCE, "damper force on the rod, -load.damping xdot" },
     /* The reference is stored as the script gave it, in the system's units (m
      * for an SI system), so its factor is 1 in both. */
     { "ref", HYD_NCOL + HYD_XCOL_REF, HYD_WHEN_CLOSED, "in", "m", 1,

@@ -8,6 +8,7 @@
 int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
 {
     m->p = *p;
+    m->fext = 0.0;
     return hyd_params_derive(&m->p, &m->d, err, n);
 }
 
@@ -70,7 +71,9 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
 
     v->fcyl = pcap * d->acap - prod * d->arod;                    /* eq. (9) */
     v->fvisc = p->kfv * xdot;
-    v->ftotl = v->fcyl - v->fvisc - d->fstat;
+    /* FTOTL = FCYL - FVISC - FSTAT with FSTAT along the rod, plus the external
+     * force, spring and damper (load.c): the listing's line when they are 0 */
+    v->ftotl = (v->fcyl - v->fvisc) + hyd_load_eval(p, d, x, xdot, m->fext, &v->load);
     v->fcf = mode->stuck ? -v->ftotl : mode->fasf;                /* FCF = RSW(STUCK, ...) */
     v->xddot = (v->ftotl + v->fcf) / d->mtotl;
 
@@ -308,8 +311,10 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mod
     s[HYD_YV] = 0.0;
     s[HYD_X] = m->d.x0;
     s[HYD_XDOT] = 0.0;
-    s[HYD_PCAP] = m->d.ipcap;
-    s[HYD_PROD] = m->d.iprod;
+    /* IPCAP/IPROD balance the static load at x0, the run's external force at
+     * t = 0 included (= the derived ipcap, iprod when it is 0) */
+    hyd_load_balance(&m->p, &m->d, hyd_load_static(&m->p, &m->d, m->d.x0, m->fext),
+                     &s[HYD_PCAP], &s[HYD_PROD]);
     s[HYD_DELVOL] = 0.0;
     mode->stuck = 1;                    /* STUCK = XDOT .EQ. 0.0 */
     mode->stop = 0;
@@ -353,4 +358,7 @@ void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
     row[HYD_COL_DELVOL] = s[HYD_DELVOL];
     row[HYD_COL_FTOTL] = v.ftotl;
     row[HYD_COL_FCF] = v.fcf;
+    row[HYD_COL_FLOAD] = v.load.fext;
+    row[HYD_COL_FSPRING] = v.load.fspring;
+    row[HYD_COL_FDAMP] = v.load.fdamp;
 }

@@ -6,6 +6,7 @@
 #define HYD_MODEL_H
 
 #include "columns.h"
+#include "load.h"
 #include "params.h"
 #include "states.h"   /* the continuous states HYD_YV ... HYD_NSTATE and their table */
 
@@ -41,12 +42,18 @@ typedef struct hyd_vars {
     double pacc, psrvp, psrvt, psrva, psrvb;
     double dp_a, dp_b;           /* pressure drops across the two active edges */
     double fcyl, fvisc, ftotl, fcf, xddot;
+    hyd_load load;               /* gravity, external force, spring, damper (load.c) */
     double pdcap, pdrod;         /* unclamped pressure derivatives */
 } hyd_vars;
 
 typedef struct hyd_model {
     hyd_params p;
     hyd_derived d;
+    /* The external load force on the rod at the instant evaluated, lbf, + along
+     * +x: an input like the valve command, which the driver sets (from the run's
+     * load_force) before each evaluation on its own copy of the model; 0 for a
+     * model that no run drives (hyd_model_init). INITIAL balances its value. */
+    double fext;
 } hyd_model;
 
 /* Builds the model from parameters; -1 and a message when they are unusable. */

@@ -35,6 +35,9 @@ typedef struct hyd_params {
     double roddia;      /* rod diameter, in (RODDIA) */
     double wactr;       /* piston and rod weight, lbf (WACTR) */
     double wload;       /* load weight, lbf (WLOAD) */
+    double angle;       /* rod angle above horizontal, deg: 90 vertical (the paper's),
+                         * 0 horizontal; gravity along the rod scales by sin (load.c) */
+    double rodcap;      /* diameter of a rod on the cap side (through-rod), in; 0 none */
     double kfv;         /* viscous damping, lbf s/in (KFV) */
     double fstk;        /* breakaway (sticking) force, lbf (FSTK) */
     double fcol;        /* Coulomb friction force, lbf (FCOL) */
@@ -42,6 +45,10 @@ typedef struct hyd_params {
     double all, aul;    /* stroke limits of the X integrator, in (ALL, AUL) */
     double ix;          /* initial position, in (IX) */
     int end_stop;       /* enum hyd_end_stop */
+    /* load on the rod besides gravity (load.c): spring and damper to ground */
+    double kspr;        /* spring rate, lbf/in: force -kspr (x - xspr) */
+    double xspr;        /* the spring's free position, in */
+    double cdamp;       /* damper to ground, lbf s/in: force -cdamp xdot */
     /* pressure integrator limits, psig (LL, UL) */
     double ll, ul;
     /* constants */
@@ -54,8 +61,8 @@ typedef struct hyd_params {
 /* Quantities the listing's INITIAL section computes once. */
 typedef struct hyd_derived {
     double acap, arod;  /* piston areas, in^2 */
-    double fstat;       /* static (gravity) force, lbf */
-    double mtotl;       /* moving mass, lbf s^2/in */
+    double fstat;       /* gravity along the rod, (WACTR + WLOAD) sin(angle), lbf */
+    double mtotl;       /* moving mass, (WACTR + WLOAD)/ACCG, lbf s^2/in */
     double kqser;       /* valve flow coefficient, in^4/(s lbf^0.5), eq. (13) */
     double vln20;       /* initial gas volume, in^3 */
     double kaccm;       /* isentropic constant P V^gamma, eq. (14) */

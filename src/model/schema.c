@@ -65,10 +65,17 @@ const hyd_param_field hyd_param_fields[] = {
       "CYDIA", "piston diameter", HYD_RULE_POS, NULL, NULL },
     { "actuator", "rod", AT(roddia), D, "in", "m", IN, NULL,
       "RODDIA", "rod diameter", HYD_RULE_NONNEG, NULL, NULL },
+    /* A through-rod (double-rod) cylinder: ACAP loses the cap rod's section. */
+    { "actuator", "rod_cap", AT(rodcap), D, "in", "m", IN, NULL,
+      "-", "diameter of a rod on the cap side (double-rod cylinder); 0 = single rod", HYD_RULE_NONNEG, NULL, NULL },
     { "actuator", "weight_piston", AT(wactr), D, "lbf", "N", LBF, NULL,
       "WACTR", "piston and rod weight", HYD_RULE_NONNEG, NULL, NULL },
     { "actuator", "weight_load", AT(wload), D, "lbf", "N", LBF, NULL,
       "WLOAD", "load weight", HYD_RULE_NONNEG, NULL, NULL },
+    /* Gravity along the rod is (WACTR + WLOAD) sin(angle); the mass does not change. */
+    { "actuator", "angle_deg", AT(angle), D, "deg", "deg", 1, NULL,
+      "-", "rod angle above horizontal: 90 vertical, extending upward (the paper's); 0 horizontal",
+      HYD_RULE_ANGLE, NULL, NULL },
     { "actuator", "viscous", AT(kfv), D, "lbf s/in", "N s/m", LBF / IN, NULL,
       "KFV", "viscous damping", HYD_RULE_NONNEG, NULL, NULL },
     { "actuator", "stick_force", AT(fstk), D, "lbf", "N", LBF, NULL,
@@ -86,6 +93,13 @@ const hyd_param_field hyd_param_fields[] = {
     { "actuator", "end_stop", AT(end_stop), HYD_STORE_INT, "-", "-", 1, NULL,
       "-", "\"listing\" (x held, XDOT integrates) or \"inelastic\" (velocity zeroed)",
       HYD_RULE_ENUM, NULL, end_stops },
+    /* The load besides gravity (src/model/load.c): spring and damper to ground. */
+    { "load", "spring_rate", AT(kspr), D, "lbf/in", "N/m", LBF / IN, NULL,
+      "-", "spring to ground, force -k (x - spring_x0)", HYD_RULE_NONNEG, NULL, NULL },
+    { "load", "spring_x0", AT(xspr), D, "in", "m", IN, NULL,
+      "-", "the spring's free position", HYD_RULE_ANY, NULL, NULL },
+    { "load", "damping", AT(cdamp), D, "lbf s/in", "N s/m", LBF / IN, NULL,
+      "-", "damper to ground, force -c xdot", HYD_RULE_NONNEG, NULL, NULL },
     { "limits", "p_min", AT(ll), D, "psig", "Pa (gauge)", PSI, NULL,
       "LL", "lower limit of the pressure integrators", HYD_RULE_ANY, NULL, NULL },
     { "limits", "p_max", AT(ul), D, "psig", "Pa (gauge)", PSI, NULL,
@@ -126,11 +140,12 @@ const hyd_param_field *hyd_param_find_path(const char *path)
     return NULL;
 }
 
-static const char *const rule_names[] = { "any", "pos", "nonneg", "frac", "gamma", "enum" };
+static const char *const rule_names[] = { "any", "pos", "nonneg", "frac", "gamma", "angle",
+    "enum" };
 /* 1.4 for nitrogen; 5/3 (monatomic ideal gas) is the physical ceiling, 2 leaves
  * room for real-gas fits while keeping VLN20^GAMM (eq. 14) far from overflow. */
 static const char *const rule_texts[] = { "a finite number", "a finite number > 0",
-    "a finite number >= 0", "a number in [0, 1)", "a number in (1, 2]" };
+    "a finite number >= 0", "a number in [0, 1)", "a number in (1, 2]", "a number in [-90, 90]" };
 
 const char *hyd_rule_name(int rule)
 {
@@ -164,6 +179,7 @@ int hyd_rule_ok(int rule, double v)
     case HYD_RULE_NONNEG: return v >= 0;
     case HYD_RULE_FRAC: return v >= 0 && v < 1;
     case HYD_RULE_GAMMA: return v > 1 && v <= 2;
+    case HYD_RULE_ANGLE: return v >= -90 && v <= 90;
     default: return 0;
     }
 }

@@ -28,6 +28,7 @@ static int bad(hyd_param_problem *pb, const char *lhs, double lv, const char *ex
 const char *const hyd_param_cross_rules[] = {
     "exactly one of valve.tau and valve.bandwidth_hz",
     "actuator.rod < actuator.bore",
+    "actuator.rod_cap < actuator.bore",
     "actuator.stroke_min < actuator.stroke_max < actuator.length",
     "0 <= actuator.x0 <= actuator.length",
     "actuator.weight_piston + actuator.weight_load > 0",
@@ -64,6 +65,9 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
 
     if (!(p->roddia < p->cydia))
         return bad(pb, "actuator.rod", p->roddia, lt, "actuator.bore", p->cydia, NULL);
+    /* a cap-side rod as wide as the bore leaves the cap chamber no area */
+    if (!(p->rodcap < p->cydia))
+        return bad(pb, "actuator.rod_cap", p->rodcap, lt, "actuator.bore", p->cydia, NULL);
     if (!(p->all < p->aul))
         return bad(pb, "actuator.stroke_min", p->all, lt, "actuator.stroke_max", p->aul, NULL);
     /* Strictly: at x = length the rod chamber has no volume, eq. (8) divides by it. */

@@ -23,6 +23,7 @@ static inline hyd_params table1(void)
     p.cystk = 17.0; p.cydia = 2.0; p.roddia = 1.375;
     p.wactr = 50.0; p.wload = 2000.0; p.kfv = 50.0;
     p.fstk = 75.0; p.fcol = 50.0; p.kqact = 0.0;
+    p.angle = 90.0;   /* vertical; rod_cap, spring and damper 0 as in the paper */
     p.all = 0.5; p.aul = 16.5; p.ix = 0.0; p.end_stop = HYD_STOP_LISTING;
     p.ll = 5.0; p.ul = 5000.0;
     p.atm = 14.7; p.accg = 386.4; p.inpgal = 231.0; p.cnvrt = 3.85;

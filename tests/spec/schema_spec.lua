@@ -16,8 +16,9 @@ end
 
 -- A valid value of row other than the preset's: 0.1 % more, or a small positive
 -- number for a zero (x0, leakage, laminar_dp); every cross-field rule still holds.
-local function other_value(v)
+local function other_value(v, row)
   if v == 0 then return 1e-3 end
+  if row and row.rule == "angle" then return v * 0.999 end   -- 90 is the rule's bound
   return v * 1.001
 end
 
@@ -79,7 +80,7 @@ describe("every schema key round-trips through Lua and C", function()
           n = n + 1
         end
       else
-        local v = other_value(p[row.section][row.key])
+        local v = other_value(p[row.section][row.key], row)
         p[row.section][row.key] = v
         local got = hyd.system(p):core_params()
         if row.key == "bandwidth_hz" then   -- stored as tau = 1/(2 pi f) and back
