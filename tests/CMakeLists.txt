@@ -82,6 +82,16 @@ foreach(script ${HYD_CASES})
   set_tests_properties(case.${name} PROPERTIES ENVIRONMENT "HYD_ROOT=${PROJECT_SOURCE_DIR}")
 endforeach()
 
+# Scripts users copy that are no paper case: the same check, one by one.
+foreach(name horizontal_load)
+  add_test(NAME case.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DHYDLUA=$<TARGET_FILE:hydlua> -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/${name}.lua -DNAME=${name}
+      -DWORKDIR=${CMAKE_BINARY_DIR}/scenarios/${name}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
+  set_tests_properties(case.${name} PROPERTIES ENVIRONMENT "HYD_ROOT=${PROJECT_SOURCE_DIR}")
+endforeach()
+
 # --- layering: no object calls up a layer, none of a layer calls another in a
 # cycle (tests/layers.sh reads the symbols of the core's objects with nm) ---------
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh "$<TARGET_OBJECTS:hyd_objs>")

@@ -28,8 +28,8 @@
 -- and the outputs are in the units of an SI run (the C column table's); each row's
 -- set is converted to inch-lbf once, as hyd.system converts it.
 --
--- Runs: the command, t_end, output_dt and solver options are sys:simulate's and
--- shared by every run. A signal command runs on `workers` threads (default: the
+-- Runs: the command, load_force, t_end, output_dt and solver options are
+-- sys:simulate's and shared by every run. A signal command runs on `workers` threads (default: the
 -- CPUs online); a Lua function command runs one run after another on the calling
 -- thread, since only it may call into Lua (study.note says so). Each row is ok or
 -- failed with its message: an invalid parameter set ("hyd.system: ..."), a solver
@@ -633,7 +633,7 @@ end
 -- --- running ------------------------------------------------------------------------------------------
 
 local COMMON_KEYS = { "params", "command", "reference", "controller", "t_end", "output_dt", "solver", "outputs", "workers",
-  "shard", "progress", "chunk" }
+  "shard", "progress", "chunk", "load_force" }
 local SWEEP_KEYS = set_of(COMMON_KEYS); SWEEP_KEYS.vary = true; SWEEP_KEYS.zip = true
 local MC_KEYS = set_of(COMMON_KEYS); MC_KEYS.samples = true; MC_KEYS.seed = true; MC_KEYS.draw = true
 
@@ -728,7 +728,8 @@ local function run_design(o, what, design, meta)
   if shard then first, step = shard[1], shard[2] end
   for i = first, design.n, step do ids[#ids + 1] = i end
 
-  local copts = { command = o.command, reference = o.reference, controller = o.controller, t_end = o.t_end, output_dt = o.output_dt, solver = o.solver,
+  local copts = { command = o.command, reference = o.reference, controller = o.controller, load_force = o.load_force,
+                  t_end = o.t_end, output_dt = o.output_dt, solver = o.solver,
                   outputs = reductions, workers = workers, units = si and "si" or nil }
   local rows, elapsed, used, note = {}, 0.0, 1, nil
   local start = 1

@@ -82,7 +82,9 @@ typedef struct cmd_ctx {
     hyd_signal *sig;       /* the command, when it is a signal (the caller's reference) */
     int idx;               /* its stack index (a function or a hyd.Fn stays there) */
     int fn;                /* registry ref of a Lua function command, or LUA_NOREF */
-    const char *what;      /* "command" or "reference", for messages */
+    const char *what;      /* "command", "reference" or "load_force", for messages */
+    double scale;          /* a function's value is taken times this (1; an SI
+                            * load_force: lbf per N) */
     char err[1024];
 } cmd_ctx;
 /* Reads the value at idx: a signal or a number (a new reference in c->sig and
@@ -93,6 +95,10 @@ void cmd_read(lua_State *L, int idx, const char *what, cmd_ctx *c, hyd_input *in
  * raise (memory); cmd_unref drops it (never raises). */
 void cmd_ref(lua_State *L, cmd_ctx *c);
 void cmd_unref(lua_State *L, cmd_ctx *c);
+/* l_load.c: the run's load_force at idx (nil: none, *in untouched and 0 returned)
+ * as cmd_read reads a command, converted from N to the core's lbf when si. Returns
+ * 1 when there is one. Raises, naming load_force, for anything else. */
+int load_read(lua_State *L, int idx, int si, cmd_ctx *c, hyd_input *in);
 int fn_open(lua_State *L);       /* l_command.c: hyd.signal.fn and hyd.Fn, after signal_open */
 
 /* l_options.c: option tables (all may raise, naming `what` and the field). */

@@ -37,7 +37,7 @@ static int cmd_eval_function(void *ctx, double t, double *v)
     lua_pushnumber(L, t);
     ok = lua_pcall(L, 1, 1, -3) == LUA_OK;
     if (ok && lua_type(L, -1) == LUA_TNUMBER && isfinite(lua_tonumber(L, -1))) {
-        *v = (double)lua_tonumber(L, -1);
+        *v = c->scale * (double)lua_tonumber(L, -1);
         lua_pop(L, 2);
         return 0;
     }
@@ -61,6 +61,7 @@ void cmd_read(lua_State *L, int idx, const char *what, cmd_ctx *c, hyd_input *in
     c->fn = LUA_NOREF;
     c->what = what;
     c->idx = idx;
+    c->scale = 1.0;
     if (lua_isfunction(L, idx) || (f = luaL_testudata(L, idx, HYD_FN_MT)) != NULL) {
         in->fn = cmd_eval_function;
         in->ctx = c;

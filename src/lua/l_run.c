@@ -277,6 +277,8 @@ static int run_close(lua_State *L)
     hyd_result_free(&run->r);
     hyd_signal_release(run->sig);
     run->sig = NULL;
+    hyd_signal_release(run->load);
+    run->load = NULL;
     run->open = 0;
     return 0;
 }

@@ -19,6 +19,7 @@ typedef struct run_col {
 typedef struct run_box {
     hyd_result r;
     hyd_signal *sig;     /* the command the run was made with (kept alive) */
+    hyd_signal *load;    /* its load_force signal, or NULL (kept alive too) */
     double t_end;
     int open;
     int si;              /* set before run_finish: columns in SI (l_run.c) */

@@ -19,17 +19,18 @@
 
 #define SWEEP_GUARD_MT "hyd.SweepGuard"
 
-/* Owns what a sweep holds that Lua's GC does not: the command's reference. An
- * error anywhere before the end leaves the release to __gc. */
+/* Owns what a sweep holds that Lua's GC does not: the command's reference and
+ * the load force's. An error anywhere before the end leaves the release to __gc. */
 typedef struct {
-    hyd_signal *sig;
+    hyd_signal *sig, *load;
 } sweep_guard;
 
 static int guard_gc(lua_State *L)
 {
     sweep_guard *g = luaL_checkudata(L, 1, SWEEP_GUARD_MT);
     hyd_signal_release(g->sig);
-    g->sig = NULL;
+    hyd_signal_release(g->load);
+    g->sig = g->load = NULL;
     return 0;
 }
 
@@ -37,7 +38,7 @@ static int guard_gc(lua_State *L)
 
 static const char *const sweep_keys[] = { "command", "reference", "controller", "t_end",
     "output_dt", "solver",
-    "outputs", "workers", "progress", "units", NULL };
+    "outputs", "workers", "progress", "units", "load_force", NULL };
 /* --- reductions --------------------------------------------------------------- */
 
 static const char *const op_names[] = { "max", "min", "absmax", "ptp", "mean", "rms",
@@ -203,8 +204,8 @@ static int sweep_run(lua_State *L)
     hyd_reduction *red;
     double *values, w = 0;
     size_t njobs, nred, k;
-    cmd_ctx c;
-    hyd_input in;
+    cmd_ctx c, lc;
+    hyd_input in, lin;
     sweep_guard *g;
     progress_ctx pc;
     const char *note = NULL;
@@ -275,7 +276,7 @@ static int sweep_run(lua_State *L)
     /* the controller (ictl) and cc stay on the stack, anchored, until we return */
 
     g = lua_newuserdatauv(L, sizeof *g, 0);
-    g->sig = NULL;
+    g->sig = g->load = NULL;
     luaL_setmetatable(L, SWEEP_GUARD_MT);
     {
         const char *what = cc ? "reference" : "command";
@@ -289,6 +290,18 @@ static int sweep_run(lua_State *L)
         workers = 1;
         note = "the command is a Lua function, which only the calling thread may call: "
                "the runs went one by one on that thread";
+    }
+    /* load_force, as sys:simulate reads it (l_load.c); it stays on the stack */
+    memset(&lc, 0, sizeof lc);
+    lua_getfield(L, 2, "load_force");
+    if (load_read(L, -1, si, &lc, &lin)) {
+        g->load = lc.sig;
+        o.load = &lin;
+        if (!lc.sig) {
+            workers = 1;
+            note = "the load_force is a Lua function, which only the calling thread may "
+                   "call: the runs went one by one on that thread";
+        }
     }
 
     /* Every set is read here, on the calling thread, before any worker starts. */
@@ -328,25 +341,26 @@ static int sweep_run(lua_State *L)
     s.progress_ctx = &pc;
     s.interval = 0.5;
     interrupt_begin(L);
-    if (c.sig && !(cc && !cc->is_pid)) {
+    if (c.sig && !(o.load && !lc.sig) && !(cc && !cc->is_pid)) {
         hyd_sweep_run(&s);
     } else {
         /* A Lua function: one run after another here, each error in its own row. */
         double t0 = hyd_sweep_clock(), last = t0;
         size_t done = 0, total = 0;
         cmd_ref(L, &c);
+        if (o.load) cmd_ref(L, &lc);
         for (k = 0; k < njobs; k++) total += !jobs[k].skip;
         for (k = 0; k < njobs && !hyd_interrupted(); k++) {
             if (jobs[k].skip) continue;
-            c.err[0] = '\0';
+            c.err[0] = lc.err[0] = '\0';
             if (cc) { cc->err[0] = '\0'; ctl_ref(L, ictl, cc); }   /* a fresh state */
             hyd_sweep_job_run(&s, &jobs[k]);
             if (cc) ctl_unref(L, cc);
-            if (c.err[0] || (cc && cc->err[0])) {
+            if (c.err[0] || lc.err[0] || (cc && cc->err[0])) {
                 jobs[k].status = -1;
                 jobs[k].skip = 1;             /* report the message as it stands */
                 snprintf(jobs[k].msg, sizeof jobs[k].msg, "simulate: %.480s",
-                         c.err[0] ? c.err : cc->err);
+                         c.err[0] ? c.err : lc.err[0] ? lc.err : cc->err);
             }
             done++;
             if (s.progress && hyd_sweep_clock() - last >= s.interval) {
@@ -355,12 +369,14 @@ static int sweep_run(lua_State *L)
             }
         }
         cmd_unref(L, &c);
+        if (o.load) cmd_unref(L, &lc);
         s.workers_used = 1;
         s.elapsed = hyd_sweep_clock() - t0;
         if (s.progress) s.progress(&pc, total, total, s.elapsed);
     }
     hyd_signal_release(g->sig);
-    g->sig = c.sig = NULL;
+    hyd_signal_release(g->load);
+    g->sig = c.sig = g->load = lc.sig = NULL;
     /* A signal stopped the workers (or the calling thread's loop, whose Lua
      * function may have caught it as an error in one row): the study is not
      * whole, so the script gets an error, not rows. */

@@ -61,24 +61,26 @@ static int system_new(lua_State *L)
 /* --- simulate ---------------------------------------------------------- */
 
 static const char *const sim_keys[] = { "command", "reference", "controller", "t_end",
-    "output_dt", "solver", NULL };
+    "output_dt", "solver", "load_force", NULL };
 /* sys:simulate{ command = sig|number|function|hyd.Fn, t_end = 1, output_dt = 1e-3,
  * solver = { method = "bdf"|"adams", rtol, atol, max_steps, max_events, h0, hmax,
  * max_order } or { method = "rk4", dt = 1e-4, max_steps, max_events } }
  * Closed loop: reference = sig|number|function and controller = hyd.PID or
  * { rate_hz, init, update } instead of command.
+ * load_force = sig|number|function|hyd.Fn: an external force on the rod (lbf, N
+ * for an SI system), + along +x; its breakpoints are stop times as well.
  * Returns a hyd.Run. A solver failure does not raise: the run carries
  * status "failed", the message, and the rows computed before it. */
 static int system_simulate(lua_State *L)
 {
     system_box *b = system_check(L, 1);
     hyd_sim_opts o;
-    cmd_ctx c;
+    cmd_ctx c, lc;
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
-    hyd_input in;
+    hyd_input in, lin;
     run_box *run;
-    int ok, closed, src, ictl;
+    int ok, closed, src, ictl, iload;
 
     luaL_checktype(L, 2, LUA_TTABLE);
     opts_check_keys(L, 2, "simulate", sim_keys);
@@ -118,28 +120,37 @@ static int system_simulate(lua_State *L)
     }
 
     cmd_read(L, src, closed ? "reference" : "command", &c, &in);
+    lua_getfield(L, 2, "load_force");
+    iload = lua_gettop(L);
 
     /* The run exists (closed) before anything is allocated: an error from here on
      * is collected by its __gc. The signal is parked in its user value. */
     run = run_push(L, c.sig);
     run->si = b->si;
+    memset(&lc, 0, sizeof lc);
+    if (load_read(L, iload, b->si, &lc, &lin)) {
+        run->load = lc.sig;             /* owned by the run from here on */
+        o.load = &lin;
+    }
     cmd_ref(L, &c);
+    if (o.load) cmd_ref(L, &lc);
     if (cc) ctl_ref(L, ictl, cc);
     interrupt_begin(L);
     hyd_simulate(&b->m, &in, &o, &run->r);
     cmd_unref(L, &c);
+    if (o.load) cmd_unref(L, &lc);
     if (cc) ctl_unref(L, cc);
     /* Interrupted: the rows so far, status "interrupted", even when the signal
      * reached a Lua command as an error ("interrupted!" from the host's hook). */
     if (interrupt_end(L)) {
         run->r.status = HYD_STATUS_INTERRUPTED;
-        c.err[0] = '\0';
+        c.err[0] = lc.err[0] = '\0';
         if (cc) cc->err[0] = '\0';
     }
-    ok = c.err[0] == 0 && !(cc && cc->err[0]);
+    ok = c.err[0] == 0 && lc.err[0] == 0 && !(cc && cc->err[0]);
     if (!ok) {
         hyd_result_free(&run->r);
-        return luaL_error(L, "simulate: %s", c.err[0] ? c.err : cc->err);
+        return luaL_error(L, "simulate: %s", c.err[0] ? c.err : lc.err[0] ? lc.err : cc->err);
     }
     run_finish(L, run, o.t_end);
     return 1;

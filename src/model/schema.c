@@ -245,10 +245,11 @@ void hyd_param_problem_format(const hyd_param_problem *pb, const char *lv, const
 
 #define AT(member) offsetof(hyd_derived, member)
 const hyd_derived_field hyd_derived_fields[] = {
-    { "acap", AT(acap), "in^2", "ACAP = (PI/4) CYDIA^2", "cap-side piston area" },
+    { "acap", AT(acap), "in^2", "ACAP = (PI/4) CYDIA^2", "cap-side piston area (less a cap-side rod's)" },
     { "arod", AT(arod), "in^2", "AROD = ACAP - (PI/4) RODDIA^2", "rod-side piston area" },
-    { "fstat", AT(fstat), "lbf", "FSTAT = WACTR + WLOAD", "static (gravity) force" },
-    { "mtotl", AT(mtotl), "lbf s^2/in", "MTOTL = FSTAT/ACCG", "moving mass" },
+    { "fstat", AT(fstat), "lbf", "FSTAT = WACTR + WLOAD",
+      "static (gravity) force along the rod, times sin(actuator.angle_deg)" },
+    { "mtotl", AT(mtotl), "lbf s^2/in", "MTOTL = FSTAT/ACCG", "moving mass, (WACTR + WLOAD)/ACCG at any angle" },
     { "kqser", AT(kqser), "in^4/(s lbf^0.5)", "KQSER = CNVRT SERVFL / SQRT(SERVPR)",
       "valve flow coefficient Kv, eq. (13)" },
     { "vln20", AT(vln20), "in^3", "VLN20 = VOLACC INPGAL PN2CHG / (POILCG + ATM)",

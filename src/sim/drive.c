@@ -102,27 +102,39 @@ static const char *input_name(const hyd_drive *d)
     return d->o->ctl ? "reference" : "command";
 }
 
-/* The command (open loop) or the reference (closed loop) at t. A segment ends
- * at the next breakpoint at the latest and sees the left limit there: a signal
- * by its segment start (hyd_signal_eval_seg), a callback by being asked just
- * before it, so the right-hand side stays smooth up to the stop time. */
-static int drive_signal(hyd_drive *d, double t, double *v)
+/* Input in's value at t. A segment ends at the input's next breakpoint bnext
+ * at the latest and sees the left limit there: a signal by its segment start
+ * (hyd_signal_eval_seg), a callback by being asked just before it, so the
+ * right-hand side stays smooth up to the stop time. */
+static int input_value(const hyd_drive *d, const hyd_input *in, double bnext, double t,
+                       double *v)
 {
-    const hyd_input *in = d->cmd;
     if (in->sig) {
         *v = hyd_signal_eval_seg(in->sig, t, d->ts);
         return 0;
     }
-    if (t >= d->bnext) t = nextafter(d->bnext, -HUGE_VAL);
-    if (in->fn(in->ctx, t, v) == 0) return 0;
+    if (t >= bnext) t = nextafter(bnext, -HUGE_VAL);
+    return in->fn(in->ctx, t, v);
+}
+
+/* The command (open loop) or the reference (closed loop) at t. */
+static int drive_signal(hyd_drive *d, double t, double *v)
+{
+    if (input_value(d, d->cmd, d->bnext, t, v) == 0) return 0;
     return drive_fail(d, 1, t, input_name(d));
+}
+
+/* The load force at t into the run's model (nothing without one). */
+static int drive_load(hyd_drive *d, double t)
+{
+    if (!d->o->load || input_value(d, d->o->load, d->lnext, t, &d->mload.fext) == 0) return 0;
+    return drive_fail(d, 1, t, "load_force");
 }
 
 /* The input's first breakpoint after `after` (HUGE_VAL: none): the signal's,
  * or the first declared one. */
-static double next_break(const hyd_drive *d, double after)
+static double next_break(const hyd_input *in, double after)
 {
-    const hyd_input *in = d->cmd;
     double b = HUGE_VAL;
     size_t lo = 0, hi = in->nbreaks;
     if (in->sig) {
@@ -141,9 +153,9 @@ static double next_break(const hyd_drive *d, double after)
  * more than max_steps of them before t_end, or with edges below that
  * tolerance, fails here, from its tree alone, instead of after max_steps
  * restarts (or never: issue 12, a square wave at 1e300 Hz). */
-static int check_signal(hyd_drive *d)
+static int check_signal(hyd_drive *d, const hyd_input *in, const char *name)
 {
-    const hyd_signal *s = d->cmd->sig;
+    const hyd_signal *s = in->sig;
     char expr[120];
     double gap, n;
     if (!s) return 0;
@@ -155,18 +167,19 @@ static int check_signal(hyd_drive *d)
     if (gap < d->eps)
         hyd_sim_setmsg(d->r, "the %s %s has edges %.3g s apart, below the solver's time "
                        "resolution (1e-12 t_end = %.3g s): lower its frequency",
-                       input_name(d), expr, gap, d->eps);
+                       name, expr, gap, d->eps);
     else
         hyd_sim_setmsg(d->r, "the %s %s has up to %.3g breakpoints before t_end = %g s, "
                        "more than max_steps = %ld (the solver stops at each): lower its "
-                       "frequency or raise solver.max_steps", input_name(d), expr, n,
+                       "frequency or raise solver.max_steps", name, expr, n,
                        d->o->t_end, d->o->max_steps);
     return -1;
 }
 
-/* The valve command at t in the current segment. */
+/* The valve command at t in the current segment, and the load force. */
 static int drive_input(hyd_drive *d, double t, double *u)
 {
+    if (drive_load(d, t)) return -1;
     if (d->o->ctl) { *u = d->u; return 0; }
     return drive_signal(d, t, u);
 }
@@ -216,8 +229,15 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     d->m = m; d->cmd = cmd; d->o = o; d->r = r;
     d->eps = 1e-12 * o->t_end;
     r->closed = o->ctl != NULL;
-    d->bnext = next_break(d, d->eps);
-    if (check_signal(d)) return -1;
+    d->bnext = next_break(cmd, d->eps);
+    d->lnext = o->load ? next_break(o->load, d->eps) : HUGE_VAL;
+    if (check_signal(d, cmd, input_name(d)) || (o->load && check_signal(d, o->load, "load_force")))
+        return -1;
+    if (o->load) {              /* the run's own model: its fext is the load force */
+        d->mload = *m;
+        d->m = &d->mload;
+        if (drive_load(d, 0.0)) return -1;
+    }
     if (o->ctl) {
         if (o->ctl->state_size) {
             d->cstate = hyd_sim_fault() ? NULL : calloc(1, o->ctl->state_size);
@@ -231,7 +251,7 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     } else if (drive_signal(d, 0.0, &u0)) {
         return -1;
     }
-    hyd_model_initial(m, u0, y, &d->mode);
+    hyd_model_initial(d->m, u0, y, &d->mode);   /* balances the load at t = 0 */
     if (o->ctl && drive_sample(d, 0.0, y)) return -1;
     return hyd_drive_push(d, 0.0, y);
 }
@@ -247,6 +267,7 @@ double hyd_drive_tstop(const hyd_drive *d)
     const hyd_sim_opts *o = d->o;
     double t = o->t_end, ts = next_sample(d);
     if (d->bnext < t - d->eps) t = d->bnext;
+    if (d->lnext < t - d->eps) t = d->lnext;
     if (ts < t - d->eps) t = ts;
     return t;
 }
@@ -256,6 +277,11 @@ double hyd_drive_hmax(const hyd_drive *d)
     double h = d->o->hmax;
     if (!d->cmd->sig && !d->o->ctl) {   /* a reference only counts at the samples */
         double cap = d->cmd->max_step > 0 ? d->cmd->max_step : d->o->output_dt;
+        if (!(h > 0) || cap < h) h = cap;
+    }
+    if (d->o->load && !d->o->load->sig) {   /* a callback load force, likewise */
+        const hyd_input *l = d->o->load;
+        double cap = l->max_step > 0 ? l->max_step : d->o->output_dt;
         if (!(h > 0) || cap < h) h = cap;
     }
     return h;
@@ -299,7 +325,8 @@ int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
         hyd_model_refresh(d->m, &d->mode, y, u);
         /* only a stop passes a breakpoint: a segment restarted by an event just
          * before one must still stop there, to switch the signal's branch */
-        while (d->bnext <= t + d->eps) d->bnext = next_break(d, d->bnext);
+        while (d->bnext <= t + d->eps) d->bnext = next_break(d->cmd, d->bnext);
+        while (d->lnext <= t + d->eps) d->lnext = next_break(o->load, d->lnext);
     }
     if (o->ctl && next_sample(d) <= t + d->eps && drive_sample(d, t, y)) return -1;
     return 0;

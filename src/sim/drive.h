@@ -20,6 +20,9 @@ typedef struct hyd_drive {
     double eps;            /* time tolerance: 1e-12 t_end */
     double bnext;          /* the next breakpoint after the segment's start, or
                             * HUGE_VAL: found one at a time (hyd_signal_next_breakpoint) */
+    double lnext;          /* the same for the load force (o->load) */
+    hyd_model mload;       /* with o->load: the run's copy of the model, whose fext
+                            * the load force sets before each evaluation (d->m) */
     long kc;               /* next controller sample */
     double u;              /* closed loop: the output held since the last sample */
     void *cstate;          /* closed loop: the controller's per-run state */

@@ -49,6 +49,9 @@ typedef struct hyd_sim_opts {
      * are stop times like the breakpoints. Read-only: the per-run state of the
      * controller lives in the driver, so runs may share it. */
     const hyd_controller *ctl;
+    /* The external load force on the rod, lbf, + along +x (load.c): a signal or
+     * a callback like the command, its breakpoints stop times too; NULL: none. */
+    const hyd_input *load;
 } hyd_sim_opts;
 
 typedef struct hyd_stats {

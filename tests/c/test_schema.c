@@ -88,12 +88,16 @@ static void test_cross_rules(void)
     REFUSED(p.servfl = -1.0, "valve.rated_flow = -1: expected a finite number > 0 (gpm)");
     REFUSED(p.dband = NAN, "valve.deadband");
     REFUSED(p.end_stop = 7, "actuator.end_stop");
+    REFUSED(p.rodcap = 2.0, "actuator.rod_cap = 2: expected less than actuator.bore = 2");
+    REFUSED(p.angle = 91.0, "actuator.angle_deg = 91: expected a number in [-90, 90] (deg)");
+    REFUSED(p.kspr = -1.0, "load.spring_rate = -1: expected a finite number >= 0 (lbf/in)");
+    REFUSED(p.cdamp = -1.0, "load.damping = -1: expected a finite number >= 0 (lbf s/in)");
 #undef REFUSED
     /* each rule in words, for the docs: as many as there are checks above them */
     {
         size_t n = 0;
         while (hyd_param_cross_rules[n]) n++;
-        CHECK(n == 13);
+        CHECK(n == 14);
     }
 }
 
