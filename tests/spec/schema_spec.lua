@@ -137,6 +137,7 @@ describe("the cross-field rules", function()
   -- each rule broken once: the core alone (hyd.core.system, no Lua validation)
   -- refuses it with the message hyd.params.validate gives, naming the field
   local breaks = {
+    { "actuator.rod_cap", function(p) p.actuator.rod_cap = 2 end },
     { "actuator.rod", function(p) p.actuator.rod = 2 end },
     { "actuator.stroke_min", function(p) p.actuator.stroke_min = 16.5 end },
     { "actuator.stroke_max", function(p) p.actuator.stroke_max = 17 end },
@@ -164,7 +165,7 @@ describe("the cross-field rules", function()
       assert.is_false(ok, b[1])
       assert.are.equal("hyd.system: " .. msg, (tostring(err):gsub("^[^:]*:%d+: ", "")))
     end
-    assert.are.equal(#S.cross_rules, 13)
+    assert.are.equal(#S.cross_rules, 14)
   end)
 end)
 
