@@ -19,9 +19,9 @@ local sweeps = {
 local sys = hyd.system(hyd.presets.tm101644())
 local ref = B.reference(sys, c)
 local dir = path:match("^(.*)/[^/]*$")
-if dir then os.execute("mkdir -p '" .. dir .. "'") end
-local f = assert(io.open(path, "w"))
-f:write("method,setting,time_ms,time_min_ms,time_max_ms,rhs_evals,steps,jac_evals,events,status,max_dx_in\n")
+if dir then hyd.core.mkdir_p(dir) end
+-- Written at the end by the one writer (atomic, as every file hydlua writes).
+local lines = { "method,setting,time_ms,time_min_ms,time_max_ms,rhs_evals,steps,jac_evals,events,status,max_dx_in\n" }
 print(string.format("%-6s %-8s %9s %9s %9s %7s %6s %5s %9s", "method", "setting", "median ms",
   "min ms", "max ms", "rhs", "steps", "jac", "max|dx|"))
 for _, method in ipairs { "bdf", "adams", "rk4" } do
@@ -32,13 +32,13 @@ for _, method in ipairs { "bdf", "adams", "rk4" } do
     local run, med, lo, hi = B.time(sys, { command = c.command, t_end = c.t_end,
       output_dt = c.t_end, solver = solver }, reps, batches)
     local st = run.stats
-    f:write(string.format("%s,%g,%.5f,%.5f,%.5f,%d,%d,%d,%d,%s,%.6e\n", method, v, med, lo, hi,
-      st.rhs_evals, st.steps, st.jac_evals, st.events, run.status, dx))
+    lines[#lines + 1] = string.format("%s,%g,%.5f,%.5f,%.5f,%d,%d,%d,%d,%s,%.6e\n", method, v, med, lo, hi,
+      st.rhs_evals, st.steps, st.jac_evals, st.events, run.status, dx)
     print(string.format("%-6s %-8g %9.4f %9.4f %9.4f %7d %6d %5d %9.2e", method, v, med, lo, hi,
       st.rhs_evals, st.steps, st.jac_evals, dx))
   end
 end
-f:close()
+assert(hyd.core.write_file(path, table.concat(lines)))
 print("wrote " .. path)
 local png = path:gsub("%.csv$", "") .. ".png"
 local gp = io.popen("gnuplot 2>/dev/null", "w")
