@@ -59,9 +59,11 @@
 --                        S.fn(function(t) return base(t)^2 end).
 --
 -- A signal is called for its value, sig(t), prints as its expression
--- (tostring; it reads back as Lua), sig:breakpoints([t_end]) returns its sorted
--- breakpoint times (t_end is required for a periodic signal), sig:periodic()
--- tells whether it has infinitely many. Arguments must be finite numbers;
+-- (tostring; it reads back as Lua), sig:breakpoints([t_end [, limit]]) returns
+-- its sorted breakpoint times (t_end is required for a periodic signal; more
+-- than limit, default 100000, is an error), sig:periodic() tells whether it has
+-- infinitely many. The solver never lists them: it asks for the next one as it
+-- goes, and refuses at once a signal with more before t_end than max_steps. Arguments must be finite numbers;
 -- strings are not coerced; errors name the function, argument, value and rule.
 local core = require("hyd.core").signal
 

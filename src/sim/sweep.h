@@ -3,10 +3,10 @@
  * Knows the driver (simulate.h), not Lua; never prints: progress goes to a
  * callback on the calling thread, failures into each job's status and message.
  *
- * Threads share the command (hyd_input) and the options read-only: the input's
- * eval must be safe to call from several threads at once (a signal tree is; a
- * Lua function is not: run those with workers = 1, which uses the calling
- * thread only). Each run creates its own CVODE instance and SUNContext inside
+ * Threads share the command (hyd_input) and the options read-only: a signal
+ * tree is safe to evaluate from several threads at once; a callback (a Lua
+ * function) is not: run those with workers = 1, which uses the calling thread
+ * only. Each run creates its own CVODE instance and SUNContext inside
  * hyd_simulate, so runs share no solver state. Jobs are handed out in index
  * order, and each result lands in its own job, so the results do not depend on
  * the number of workers. */
