@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tests/valgrind.sh [BUILD_DIR]: valgrind memcheck over the three case scripts,
 # one script of failure paths (solver failure, an erroring command function, closed
-# objects) and the C test of the core's failure paths (tests/c/test_robust.c),
+# objects) and the C tests of the core's failure paths (tests/c/test_robust.c,
+# tests/c/test_oom.c),
 # each in a scratch directory. Fails unless every run reports 0 errors
 # and no definitely-lost bytes; prints one line per run. BUILD_DIR defaults to
 # ./build (a Release build: valgrind does not mix with the sanitizer build).
@@ -39,8 +40,8 @@ assert(not ok)
 do
   local r <close> = sys:simulate { command = cmd, t_end = 0.5 }
   assert(#r == 1001)
-  ok = pcall(r.write_csv, r, "/nonexistent/dir/x.csv")
-  assert(not ok)
+  -- an I/O failure is nil, message (the one writer), not an error
+  assert(r:write_csv("/nonexistent/dir/x.csv") == nil)
 end
 local lin = sys:linearize { x = 8.5, paper_assumptions = true }
 lin:bode { 1, 10, 100 }
@@ -75,5 +76,9 @@ done
 run_one failures "$hydlua" "$work/failures.lua"
 if [[ -x $build/tests/test_robust ]]; then
   run_one test_robust "$build/tests/test_robust"
+fi
+# every allocation of a run failed in turn: each path frees what it made
+if [[ -x $build/tests/test_oom ]]; then
+  run_one test_oom "$build/tests/test_oom"
 fi
 exit $status
