@@ -34,7 +34,7 @@ function M.tm101644(opts)
     valve = valve,
     accumulator = { volume = 5.0, precharge = 1800.0, gamma = 1.4 },
     piping = { k_supply = 0.0125, k_return = 0.0125, k_cap = 0.0125, k_rod = 0.0125 },
-    supply = { pressure = 3000.0, return_pressure = 25.0 },
+    supply = { pressure = 3000.0, return_pressure = 25.0, kind = "accumulator" },
     fluid = { bulk_modulus = 100000.0 },
     actuator = {
       length = 17.0, bore = 2.0, rod = 1.375,

@@ -2,6 +2,7 @@
  * Between events the discrete state (hyd_mode) is frozen, so the right-hand side
  * CVODE sees is smooth; each switching surface has a root function. */
 #include "model.h"
+#include "supply.h"
 
 #include <math.h>
 
@@ -45,7 +46,7 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     v->vrod = d->arod * (p->cystk - x);
     v->ql = p->kqact * (pcap - prod);                             /* eq. (1) */
 
-    v->pacc = d->kaccm / pow(d->vln20 + s[HYD_DELVOL], p->gamm) - p->atm; /* eq. (18) */
+    v->pacc = hyd_supply_pressure(p, d, s[HYD_DELVOL]);          /* eq. (18), supply.c */
     /* QSUP/QRET = FCNSW(Y, ...): the listing takes them from the piston motion. */
     v->qsup = mode->region > 0 ? v->qcap : mode->region < 0 ? -v->qrod : 0.0;
     v->qret = mode->region > 0 ? v->qrod : mode->region < 0 ? -v->qcap : 0.0;
@@ -118,7 +119,7 @@ static int inelastic_x(const hyd_model *m, int k)
  * step, and fails the run when none stays in the gas). */
 static int gas_status(const hyd_model *m, const double *s)
 {
-    return m->d.vln20 + s[HYD_DELVOL] > 0 ? HYD_RHS_OK : HYD_RHS_NO_GAS;
+    return hyd_supply_defined(&m->p, &m->d, s[HYD_DELVOL]) ? HYD_RHS_OK : HYD_RHS_NO_GAS;
 }
 
 /* dy/dt from an evaluated DERIVATIVE section, with held states frozen; its

@@ -29,6 +29,7 @@ typedef struct hyd_params {
     double poilcg;      /* initial system pressure, psig (POILCG) */
     double pret;        /* return pressure, psig (PRET) */
     double bulk;        /* fluid bulk modulus, psi (B) */
+    int supply_kind;    /* enum hyd_supply_kind (supply.h): accumulator or ideal */
     /* actuator */
     double cystk;       /* cylinder length, in (CYSTK) */
     double cydia;       /* bore, in (CYDIA) */

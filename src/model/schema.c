@@ -22,6 +22,8 @@ static const double PI = 3.14159265358979323846;
 #define D HYD_STORE_DOUBLE
 
 static const char *const end_stops[] = { "listing", "inelastic", NULL };
+/* enum hyd_supply_kind (supply.h), in its order */
+static const char *const supply_kinds[] = { "accumulator", "ideal", NULL };
 
 /* Gauge, absolute and differential pressures convert alike (a scale, no offset).
  * The gal and gpm fields convert with the set's own gallon (si_per). */
@@ -57,6 +59,9 @@ const hyd_param_field hyd_param_fields[] = {
       "POILCG", "initial system (supply) pressure", HYD_RULE_POS, NULL, NULL },
     { "supply", "return_pressure", AT(pret), D, "psig", "Pa (gauge)", PSI, NULL,
       "PRET", "return pressure", HYD_RULE_NONNEG, NULL, NULL },
+    { "supply", "kind", AT(supply_kind), HYD_STORE_INT, "-", "-", 1, NULL,
+      "-", "\"accumulator\" (the listing's gas accumulator) or \"ideal\" (constant supply.pressure)",
+      HYD_RULE_ENUM, NULL, supply_kinds },
     { "fluid", "bulk_modulus", AT(bulk), D, "psi", "Pa", PSI, NULL,
       "B", "fluid bulk modulus", HYD_RULE_POS, NULL, NULL },
     { "actuator", "length", AT(cystk), D, "in", "m", IN, NULL,

@@ -8,6 +8,7 @@
 
 #include "params.h"
 #include "schema.h"
+#include "supply.h"
 
 /* Fills pb for "<lhs> = lv: expected <expect> [<rhs> = rv]<note>"; returns -1. */
 static int bad(hyd_param_problem *pb, const char *lhs, double lv, const char *expect,
@@ -139,6 +140,8 @@ int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
     }
     if (p->end_stop != HYD_STOP_LISTING && p->end_stop != HYD_STOP_INELASTIC)
         return bad(pb, "actuator.end_stop", p->end_stop, "0 (listing) or 1 (inelastic)", NULL, 0, NULL);
+    if (p->supply_kind != HYD_SUPPLY_ACCUMULATOR && p->supply_kind != HYD_SUPPLY_IDEAL)
+        return bad(pb, "supply.kind", p->supply_kind, "0 (accumulator) or 1 (ideal)", NULL, 0, NULL);
     hyd_params_initial(p, &d);
     return cross_check(p, &d, pb);
 }

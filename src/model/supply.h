@@ -1,0 +1,22 @@
+/* supply.h: what feeds the valve's pressure port (supply.kind): the paper's gas
+ * accumulator, or an ideal constant-pressure source. The supply line's K Q|Q| loss
+ * (eq. 19, model.c) sits between either and the valve. Plain C99 + libm. */
+#ifndef HYD_SUPPLY_H
+#define HYD_SUPPLY_H
+
+#include "params.h"
+
+/* supply.kind, in the schema's order of choices (schema.c). */
+enum hyd_supply_kind {
+    HYD_SUPPLY_ACCUMULATOR = 0,  /* the listing's accumulator, eqs. (14)-(18) */
+    HYD_SUPPLY_IDEAL = 1         /* constant pressure POILCG, whatever the flow */
+};
+
+/* The source's pressure PACC, psig, with delvol = DELVOL (oil delivered, in^3). */
+double hyd_supply_pressure(const hyd_params *p, const hyd_derived *d, double delvol);
+
+/* Whether the source has a pressure at delvol: an accumulator needs gas left
+ * (VLN20 + DELVOL > 0, eq. 18); an ideal source always has one. */
+int hyd_supply_defined(const hyd_params *p, const hyd_derived *d, double delvol);
+
+#endif
