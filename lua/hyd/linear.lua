@@ -24,13 +24,17 @@ end
 
 -- Eqs. (23)-(26) evaluated for system sys at position x (inch-lbf). Areas, mass,
 -- Kv and tau are the core's INITIAL values (sys:derived()), never recomputed here.
+-- A load spring k and damper c_d to ground (src/model/load.c) add to the
+-- hydraulic stiffness and the viscous damping: M s^2 + (C + c_d) s + B (Ac^2/Vc +
+-- Ar^2/Vr) + k, so W_N^2 = (B (Ac^2/Vc + Ar^2/Vr) + k) / M.
 function M.paper_figures(sys, x)
   local p, d = sys:params(), sys:derived()
   local acap, arod, m, kv = d.acap, d.arod, d.mtotl, d.kqser                  -- kv: eq. (13)
   local vc, vr = acap * x, arod * (p.actuator.length - x)
-  local b, c = p.fluid.bulk_modulus, p.actuator.viscous
+  local b, c = p.fluid.bulk_modulus, p.actuator.viscous + p.load.damping
+  local k = p.load.spring_rate
   local psp = p.supply.pressure
-  local wn = math.sqrt(b / m * (arod ^ 2 / vr + acap ^ 2 / vc))               -- eq. (25)
+  local wn = math.sqrt((b * (arod ^ 2 / vr + acap ^ 2 / vc) + k) / m)         -- eq. (25) + k
   local flow_gain = kv * math.sqrt(psp / 2)
   local tau = d.tau
   return {
@@ -38,8 +42,11 @@ function M.paper_figures(sys, x)
     zeta = c / (2 * wn * m),                                                  -- eq. (26)
     flow_gain = flow_gain,                                                    -- Kv sqrt(Psp/2)
     gain = b * flow_gain * (arod / vr + acap / vc) / m,                       -- eq. (23) numerator
-    velocity_gain = flow_gain * (arod * vc + acap * vr) / (arod ^ 2 * vc + acap ^ 2 * vr),  -- eq. (24)
-    den = { 1, c / m, b / m * (arod ^ 2 / vr + acap ^ 2 / vc) },              -- S^2 + C/M S + W_N^2
+    -- eq. (24); with a spring the pressures ramp to hold it back and the steady
+    -- velocity is B Kv (Ar/Vr + Ac/Vc) / (B (Ar^2/Vr + Ac^2/Vc) + k)
+    velocity_gain = k == 0 and flow_gain * (arod * vc + acap * vr) / (arod ^ 2 * vc + acap ^ 2 * vr)
+      or flow_gain * b * (arod / vr + acap / vc) / (b * (arod ^ 2 / vr + acap ^ 2 / vc) + k),
+    den = { 1, c / m, wn ^ 2 },                                               -- S^2 + C/M S + W_N^2
     tau = tau, mass = m, vcap = vc, vrod = vr, acap = acap, arod = arod, kv = kv,
   }
 end

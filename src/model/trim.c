@@ -34,13 +34,20 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
                  "piston cannot be at rest there, so there is no equilibrium", ycmd, p->dband);
         return fail(err, n, buf);
     }
-    if (p->kqact > 0) {
-        /* Seal leakage equalises the chambers: the rod section carries the load. */
-        pcap = prod = d->fstat / (d->acap - d->arod);
+    if (p->kqact > 0 && d->acap != d->arod) {
+        /* Seal leakage equalises the chambers: the rod section carries the static
+         * load (gravity along the rod and the spring at x, load.c). */
+        pcap = prod = hyd_load_static(p, d, x, 0.0) / (d->acap - d->arod);
+    } else if (p->kqact > 0 && hyd_load_static(p, d, x, 0.0) != 0) {
+        /* equal areas (a double-rod cylinder): equal pressures give no force */
+        snprintf(buf, sizeof buf, "with leakage and equal piston areas (actuator.rod_cap = "
+                 "actuator.rod) the chambers cannot hold the static load of %.6g lbf at "
+                 "x = %.9g in: there is no equilibrium", hyd_load_static(p, d, x, 0.0), x);
+        return fail(err, n, buf);
     } else {
-        /* Any split with PCAP*ACAP - PROD*AROD = FSTAT is at rest; take INITIAL's. */
-        prod = d->iprod;
-        pcap = d->ipcap;
+        /* Any split with PCAP*ACAP - PROD*AROD = the static load at x is at rest;
+         * take INITIAL's split (IPROD, IPCAP at x0 without a spring). */
+        hyd_load_balance(p, d, hyd_load_static(p, d, x, 0.0), &pcap, &prod);
     }
     if (pcap < p->ll || pcap > p->ul || prod < p->ll || prod > p->ul) {
         snprintf(buf, sizeof buf, "the static chamber pressures (cap %.6g, rod %.6g psig) lie "

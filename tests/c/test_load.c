@@ -6,6 +6,7 @@
 
 #include "check.h"
 #include "model/model.h"
+#include "model/trim.h"
 #include "fixtures.h"
 
 static const double PI = 3.14159265358979323846;
@@ -115,8 +116,40 @@ static void test_vertical_is_horizontal_plus_force(void)
     CHECK(a.ftotl == b.ftotl && a.xddot == b.xddot);
 }
 
+/* The trim holds the static load at its x: W sin(angle) + k (x - x_s). With
+ * leakage the chambers equalise, and equal areas (double rod) then hold no load. */
+static void test_trim(void)
+{
+    hyd_params p = table1();
+    hyd_model m;
+    hyd_mode md;
+    double s[HYD_NSTATE];
+    char err[256] = "";
+    p.kspr = 100.0; p.xspr = 6.0;
+    m = model_of(&p);
+    CHECK(hyd_model_trim(&m, 9.0, 0.0, 1, s, &md, err, sizeof err) == 0);
+    CHECK_NEAR(2050.0 + 300.0, s[HYD_PCAP] * m.d.acap - s[HYD_PROD] * m.d.arod, 1e-9);
+    p.kqact = 0.01;                      /* leakage: PCAP = PROD, the rod section carries it */
+    m = model_of(&p);
+    CHECK(hyd_model_trim(&m, 9.0, 0.0, 1, s, &md, err, sizeof err) == 0);
+    CHECK_NEAR(s[HYD_PCAP], s[HYD_PROD], 0);
+    CHECK_NEAR(2350.0 / (m.d.acap - m.d.arod), s[HYD_PCAP], 1e-9);
+    p.rodcap = p.roddia; p.angle = 0.0; p.kspr = 0.0;   /* double rod, nothing to hold */
+    m = model_of(&p);
+    CHECK(m.d.acap == m.d.arod);
+    CHECK(hyd_model_trim(&m, 9.0, 0.0, 1, s, &md, err, sizeof err) == 0);
+    CHECK_NEAR(1500.0, s[HYD_PCAP], 1e-9);
+    p.angle = 90.0;                      /* ... but the weight: no equilibrium */
+    p.ix = 8.0;
+    m.p = p;
+    hyd_params_initial(&m.p, &m.d);
+    CHECK(hyd_model_trim(&m, 9.0, 0.0, 1, s, &md, err, sizeof err) != 0);
+    CHECK(strstr(err, "no equilibrium") != NULL);
+}
+
 int main(void)
 {
+    test_trim();
     test_angle();
     test_force_balance();
     test_initial_balance();
