@@ -25,7 +25,21 @@ endif()
 # SUNDIALS::<lib> INTERFACE aliases of the _shared ones; we use the aliases.
 find_package(SUNDIALS REQUIRED)
 find_package(Lua 5.4 REQUIRED)
-find_package(LAPACK REQUIRED)
+# LAPACK is not linked: src/sim/lapack.c loads it on first use (dlopen), the
+# reference BLAS + LAPACK of Debian's libblas3/liblapack3 first, so no process
+# pays for it at start-up and no OpenBLAS thread pool ever starts for a 6x6
+# eigenproblem. Their alternatives' directories under the multiarch libdir:
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  set(HYD_LIBDIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+else()
+  set(HYD_LIBDIR /usr/lib)
+endif()
+set(HYD_REF_BLAS "${HYD_LIBDIR}/blas/libblas.so.3" CACHE FILEPATH "reference BLAS, loaded on first use")
+set(HYD_REF_LAPACK "${HYD_LIBDIR}/lapack/liblapack.so.3" CACHE FILEPATH "reference LAPACK, loaded on first use")
+if(NOT EXISTS ${HYD_REF_LAPACK})
+  message(WARNING "${HYD_REF_LAPACK} not found (apt-get install liblapack3): "
+    "linearize will try the system's liblapack.so.3")
+endif()
 find_package(Threads REQUIRED)   # src/sim/sweep.c's worker pool
 foreach(t cvode nvecserial sunmatrixdense sunlinsoldense)
   if(NOT TARGET SUNDIALS::${t})
@@ -52,8 +66,10 @@ set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
   INCLUDE_DIRECTORIES "${LUA_INCLUDE_DIR}")
 set(HYD_LINK_LIBS
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-  SUNDIALS::sunlinsoldense ${LAPACK_LIBRARIES} Threads::Threads m)
+  SUNDIALS::sunlinsoldense Threads::Threads ${CMAKE_DL_LIBS} m)
 target_link_libraries(hyd_objs PUBLIC ${HYD_LINK_LIBS})
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/lapack.c PROPERTIES
+  COMPILE_DEFINITIONS "HYD_REF_BLAS=\"${HYD_REF_BLAS}\";HYD_REF_LAPACK=\"${HYD_REF_LAPACK}\"")
 
 # Static archive of the same objects for the C tests: they pull only what
 # they use, so a model test needs no Lua symbols.

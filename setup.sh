@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-PKGS=(liblua5.4-dev lua5.4 libsundials-dev liblapack-dev lua-busted gnuplot-nox
+# liblapack3/libblas3: the reference LAPACK and BLAS, loaded on first use (src/sim/lapack.c)
+PKGS=(liblua5.4-dev lua5.4 libsundials-dev liblapack3 libblas3 lua-busted gnuplot-nox
       cmake gcc libc6-dev make pkg-config)
 
 die() { echo "setup.sh: $*" >&2; exit 1; }

@@ -7,6 +7,7 @@
 #include <lua.h>
 
 #include "binding.h"
+#include "../sim/lapack.h"
 #include "../sim/linear.h"
 
 #define MAXN 32
@@ -57,6 +58,7 @@ static int linear_eig(lua_State *L)
     int n = square_size(L, 1, "eig: A"), i, info;
     read_matrix(L, 1, "eig: A", n, n, A);
     info = hyd_eig(n, A, wr, wi);
+    if (info == HYD_NO_LAPACK) return luaL_error(L, "eig: %s", hyd_lapack_error());
     if (info != 0) return luaL_error(L, "eig: LAPACK dgeev failed (info %d)", info);
     lua_createtable(L, n, 0);
     for (i = 0; i < n; i++) {
@@ -93,6 +95,7 @@ static int linear_freqresp(lua_State *L)
         w = (double)lua_tonumber(L, -1);
         lua_pop(L, 1);
         info = hyd_freqresp(n, A, B, ny, C, NULL, w, G);
+        if (info == HYD_NO_LAPACK) return luaL_error(L, "freqresp: %s", hyd_lapack_error());
         if (info != 0)
             return luaL_error(L, "freqresp: singular at w = %f rad/s (a pole on the imaginary axis?)", (lua_Number)w);
         lua_createtable(L, ny, 0);

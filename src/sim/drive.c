@@ -49,23 +49,43 @@ int hyd_sim_fault(void)
 
 /* --- rows and samples ------------------------------------------------------ */
 
+/* Room for cap rows in all. -1 when out of memory (what was there stays). */
+static int result_reserve(hyd_result *r, size_t cap)
+{
+    double *p;
+    if (cap <= r->cap) return 0;
+    if (cap > (size_t)-1 / (HYD_NCOL * sizeof *p)) return -1;
+    p = hyd_sim_fault() ? NULL : realloc(r->data, cap * HYD_NCOL * sizeof *p);
+    if (!p) return -1;
+    r->data = p;
+    if (r->closed) {
+        p = hyd_sim_fault() ? NULL : realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
+        if (!p) return -1;
+        r->xdata = p;
+    }
+    r->cap = cap;
+    return 0;
+}
+
+/* The rows of a whole run at once (a run has one per output sample), so a run
+ * holds what it needs and no doubling slack (issue 12 item 9), and a run that
+ * cannot have them fails here, before the solver starts (in a sweep under
+ * `ulimit -v`: the row, not the process). */
+static int result_begin(hyd_result *r, const hyd_sim_opts *o)
+{
+    size_t n = hyd_sim_sample_count(o);
+    if (result_reserve(r, n) == 0) return 0;
+    hyd_sim_setmsg(r, "out of memory (the run's %zu output rows, %.0f MB)", n,
+                   (double)n * (HYD_NCOL + (r->closed ? HYD_NXCOL : 0)) * sizeof(double) / 1e6);
+    return -1;
+}
+
 /* Appends one output row (state y, command u, the current mode; with r->closed,
  * ref and u also go to xdata). -1 when out of memory. */
 static int result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, double t,
                        const double *y, double u, double ref)
 {
-    if (r->nrows == r->cap) {
-        size_t cap = r->cap ? 2 * r->cap : 1024;
-        double *p = hyd_sim_fault() ? NULL : realloc(r->data, cap * HYD_NCOL * sizeof *p);
-        if (!p) return -1;
-        r->data = p;
-        if (r->closed) {
-            p = hyd_sim_fault() ? NULL : realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
-            if (!p) return -1;
-            r->xdata = p;
-        }
-        r->cap = cap;
-    }
+    if (r->nrows == r->cap && result_reserve(r, r->cap ? 2 * r->cap : 1024)) return -1;
     hyd_model_outputs(m, mode, t, y, u, r->data + r->nrows * HYD_NCOL);
     if (r->closed) {
         r->xdata[r->nrows * HYD_NXCOL + HYD_XCOL_REF] = ref;
@@ -229,6 +249,7 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     d->m = m; d->cmd = cmd; d->o = o; d->r = r;
     d->eps = 1e-12 * o->t_end;
     r->closed = o->ctl != NULL;
+    if (result_begin(r, o)) return -1;
     d->bnext = next_break(cmd, d->eps);
     d->lnext = o->load ? next_break(o->load, d->eps) : HUGE_VAL;
     if (check_signal(d, cmd, input_name(d)) || (o->load && check_signal(d, o->load, "load_force")))

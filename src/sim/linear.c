@@ -1,16 +1,11 @@
 /* linear.c: Jacobian, eigenvalues and frequency response. */
 #include "linear.h"
+#include "lapack.h"   /* loaded on first use */
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* LAPACK (Fortran calling convention, column-major). */
-extern void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a,
-                   const int *lda, double *wr, double *wi, double *vl, const int *ldvl,
-                   double *vr, const int *ldvr, double *work, const int *lwork, int *info);
-extern void zgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv,
-                   double *b, const int *ldb, int *info);
 
 void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, double u,
                   double *A, double *B)
@@ -39,12 +34,15 @@ void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, dou
 int hyd_eig(int n, const double *A, double *wr, double *wi)
 {
     int i, j, info = 0, lwork = 8 * n + 16, one = 1;
-    double *a = malloc((size_t)(n * n + lwork) * sizeof *a), *work, dummy = 0;
+    const hyd_lapack *la = hyd_lapack_get();
+    double *a, *work, dummy = 0;
+    if (!la) return HYD_NO_LAPACK;
+    a = malloc((size_t)(n * n + lwork) * sizeof *a);
     if (!a) return -100;
     work = a + n * n;
     for (i = 0; i < n; i++)
         for (j = 0; j < n; j++) a[j * n + i] = A[i * n + j];   /* to column-major */
-    dgeev_("N", "N", &n, a, &n, wr, wi, &dummy, &one, &dummy, &one, work, &lwork, &info);
+    la->dgeev("N", "N", &n, a, &n, wr, wi, &dummy, &one, &dummy, &one, work, &lwork, &info);
     free(a);
     return info;
 }
@@ -53,9 +51,12 @@ int hyd_freqresp(int n, const double *A, const double *B, int ny, const double *
                  const double *D, double w, double *G)
 {
     int i, j, info = 0, one = 1;
-    double *a = malloc((size_t)(2 * n * n + 2 * n) * sizeof *a);
-    int *ipiv = malloc((size_t)n * sizeof *ipiv);
-    double *b;
+    const hyd_lapack *la = hyd_lapack_get();
+    double *a, *b;
+    int *ipiv;
+    if (!la) return HYD_NO_LAPACK;
+    a = malloc((size_t)(2 * n * n + 2 * n) * sizeof *a);
+    ipiv = malloc((size_t)n * sizeof *ipiv);
     if (!a || !ipiv) { free(a); free(ipiv); return -100; }
     b = a + 2 * n * n;
     /* (jw I - A) in column-major complex, right-hand side B */
@@ -67,7 +68,7 @@ int hyd_freqresp(int n, const double *A, const double *B, int ny, const double *
         b[2 * i] = B[i];
         b[2 * i + 1] = 0.0;
     }
-    zgesv_(&n, &one, a, &n, ipiv, b, &n, &info);
+    la->zgesv(&n, &one, a, &n, ipiv, b, &n, &info);
     if (info == 0) {
         for (i = 0; i < ny; i++) {
             double re = D ? D[i] : 0.0, im = 0.0;

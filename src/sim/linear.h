@@ -11,12 +11,17 @@
 void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, double u,
                   double *A, double *B);
 
+/* What hyd_eig and hyd_freqresp return when LAPACK cannot be loaded (lapack.h:
+ * hyd_lapack_error() says why). */
+#define HYD_NO_LAPACK (-101)
+
 /* Eigenvalues of the n x n row-major matrix A into wr, wi. Returns LAPACK's info
- * (0 on success), or -100 when out of memory. */
+ * (0 on success), -100 when out of memory, or HYD_NO_LAPACK. */
 int hyd_eig(int n, const double *A, double *wr, double *wi);
 
 /* G = C (jw I - A)^-1 B + D for ny outputs (C is ny x n row-major). G holds
- * (re, im) pairs. Returns LAPACK's info (> 0: jw is an eigenvalue). */
+ * (re, im) pairs. Returns LAPACK's info (> 0: jw is an eigenvalue), -100 when
+ * out of memory, or HYD_NO_LAPACK. */
 int hyd_freqresp(int n, const double *A, const double *B, int ny, const double *C,
                  const double *D, double w, double *G);
 

@@ -152,6 +152,8 @@ typedef struct pool {
     int active;            /* workers not yet out of jobs */
 } pool;
 
+#define HYD_WORKER_STACK ((size_t)1 << 20)
+
 static void *worker(void *arg)
 {
     pool *p = arg;
@@ -211,6 +213,7 @@ void hyd_sweep_run(hyd_sweep *s)
     pthread_t *tid = NULL;
     pthread_condattr_t ca;
     sigset_t block, old;
+    pthread_attr_t ta;
     size_t j;
     pool p;
 
@@ -232,18 +235,23 @@ void hyd_sweep_run(hyd_sweep *s)
     /* Workers start with SIGINT and SIGTERM blocked, so the calling thread takes
      * them: the handler (which may touch the Lua state) runs there, and workers
      * only see the flag. */
+    /* A worker runs CVODE and RK4 on a few kB of stack: 1 MiB, not the default 8,
+     * so 32 workers ask for 32 MiB of address space, not 256 (ulimit -v). */
+    pthread_attr_init(&ta);
+    pthread_attr_setstacksize(&ta, HYD_WORKER_STACK);
     sigemptyset(&block);
     sigaddset(&block, SIGINT);
     sigaddset(&block, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &block, &old);
     pthread_mutex_lock(&p.mu);
     for (i = 0; i < want; i++) {
-        if (pthread_create(&tid[started], NULL, worker, &p) != 0) break;
+        if (pthread_create(&tid[started], &ta, worker, &p) != 0) break;
         started++;
         p.active++;
     }
     pthread_mutex_unlock(&p.mu);
     pthread_sigmask(SIG_SETMASK, &old, NULL);
+    pthread_attr_destroy(&ta);
     if (started == 0) {
         run_here(s, total, t0);
     } else {
