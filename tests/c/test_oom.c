@@ -61,7 +61,10 @@ static void fail_each(const char *what, const hyd_model *m, const hyd_input *in,
         hyd_result_free(&r);
     }
     hyd_sim_fault_at = 0;
-    CHECK(mid_run >= 1);          /* a row buffer grew mid-run and failed there */
+    /* rows are allocated at once for the run's samples (drive.c result_begin):
+     * the failures after it (the solver's set-up) keep the row at t = 0; RK4 has
+     * that one allocation alone */
+    CHECK(mid_run >= 1 || n == 1);
 }
 
 static void test_runs(void)
@@ -77,16 +80,16 @@ static void test_runs(void)
 
     CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
     hyd_sim_defaults(&o);
-    o.output_dt = 2e-4;           /* 5001 rows: the row buffer grows three times */
+    o.output_dt = 2e-4;           /* 5001 rows, in one buffer sized up front */
     /* SUNContext, 3 N_Vectors, the pool (32 + 1), CVodeCreate, CVodeInit,
      * CVodeSVtolerances, the matrix and its clone, the solver, CVodeSetLinearSolver,
-     * CVodeRootInit; 4 row buffers */
-    fail_each("bdf", &m, &in, &o, 12 + 33 + 4);
+     * CVodeRootInit; the row buffer */
+    fail_each("bdf", &m, &in, &o, 12 + 33 + 1);
     o.method = HYD_METHOD_ADAMS;
-    fail_each("adams", &m, &in, &o, 12 + 33 + 4);
+    fail_each("adams", &m, &in, &o, 12 + 33 + 1);
     o.method = HYD_METHOD_RK4;
     o.dt = 1e-3;
-    fail_each("rk4", &m, &in, &o, 4);   /* rows only: RK4 allocates nothing else */
+    fail_each("rk4", &m, &in, &o, 1);   /* rows only: RK4 allocates nothing else */
 
     /* the vectors CVODE clones come from the run's pool, which never runs dry
      * (past it SUNDIALS clones unchecked): Adams at order 12 needs the most */
@@ -101,7 +104,7 @@ static void test_runs(void)
     o.method = HYD_METHOD_BDF;
     o.t_end = 0.5;
     o.ctl = &ctl;
-    fail_each("bdf closed loop", &m, &in, &o, 12 + 33 + 1 + 2 * 3);   /* + xdata buffers */
+    fail_each("bdf closed loop", &m, &in, &o, 12 + 33 + 1 + 2);   /* + the state, xdata */
     hyd_signal_release(cmd);
 }
 
