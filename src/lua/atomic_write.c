@@ -33,10 +33,12 @@ static char *join(const char *a, size_t na, const char *b)
 }
 
 /* /dev/stdout, /dev/fd/1 and /proc/self/fd/1 are links to whatever the process
- * has open, possibly a regular file: replacing that would cut it off from the fd. */
+ * has open, possibly a regular file: replacing that would cut it off from the fd.
+ * /dev/shm is a plain tmpfs of regular files, written like any other. */
 static int under_sys(const char *p)
 {
-    return strncmp(p, "/dev/", 5) == 0 || strncmp(p, "/proc/", 6) == 0;
+    return (strncmp(p, "/dev/", 5) == 0 && strncmp(p, "/dev/shm/", 9) != 0)
+           || strncmp(p, "/proc/", 6) == 0;
 }
 
 /* The end of path's symlink chain (path itself when it is no link), a relative

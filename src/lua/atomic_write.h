@@ -9,8 +9,8 @@
  *    an existing file keeps its permission bits, a new one gets 0666 & ~umask;
  *  - a symlink (or a chain of them, dangling or not): resolved, and its target
  *    replaced as above; the link stays a link;
- *  - a device, FIFO, socket, or any path reached through /dev/ or /proc/
- *    (/dev/stdout, /dev/fd/N): written directly, never replaced;
+ *  - a device, FIFO, socket, or any path reached through /dev/ (but /dev/shm/)
+ *    or /proc/ (/dev/stdout, /dev/fd/N): written directly, never replaced;
  *  - a directory: refused (EISDIR).
  * The temporary file is removed on every failure. Only a kill that no handler
  * sees (SIGKILL, a power cut) can leave one behind; the next write to the same

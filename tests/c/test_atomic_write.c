@@ -174,6 +174,24 @@ int main(void)
   close(fd);
   clear();
 
+  /* /dev/shm holds plain files: replaced by rename like any other (a hard link
+   * keeps the old inode), not written through as /dev's devices are. */
+  {
+    char shm[64], hard[80];
+    struct stat sa;
+    snprintf(shm, sizeof shm, "/dev/shm/hyd-test-aw-%ld", (long)getpid());
+    snprintf(hard, sizeof hard, "%s.hard", shm);
+    if (stat("/dev/shm", &sa) == 0 && S_ISDIR(sa.st_mode) && access("/dev/shm", W_OK) == 0) {
+      spit(shm, "old");
+      CHECK(link(shm, hard) == 0);
+      CHECK_INT(0, write_s(shm, "new", msg));
+      CHECK_STR("new", slurp(shm));
+      CHECK_STR("old", slurp(hard));
+      unlink(shm);
+      unlink(hard);
+    }
+  }
+
   /* A FIFO is written directly (a child reads it) and stays a FIFO. */
   CHECK(mkfifo(at("fifo"), 0600) == 0);
   {

@@ -72,5 +72,25 @@ int main(void)
   }
   CHECK_INT(0, bad_trip);
   CHECK_INT(0, not_shortest);
+
+  /* The integral fast path prints what %.15g prints, up to the edge at 1e15. */
+  {
+    static const double ints[] = { 0, 1, -1, 7, 10, -10, 123456789, 999999999999999.0,
+      -999999999999999.0, 1e15, -1e15, 1e15 + 2, 4503599627370496.0, 1e14, 0.5, -2.5 };
+    char ref[HYD_NUMTEXT_SIZE];
+    int mismatches = 0;
+    for (i = 0; i < (int)(sizeof ints / sizeof ints[0]); i++) {
+      hyd_numtext(buf, ints[i]);
+      snprintf(ref, sizeof ref, "%.15g", ints[i]);
+      if (strtod(ref, NULL) == ints[i] && strcmp(ref, buf) != 0) mismatches++;
+    }
+    for (i = -100000; i <= 100000; i++) {
+      double v = (double)i * 7919.0;
+      hyd_numtext(buf, v);
+      snprintf(ref, sizeof ref, "%.15g", v);
+      if (strcmp(ref, buf) != 0) mismatches++;
+    }
+    CHECK_INT(0, mismatches);
+  }
   return check_summary();
 }
