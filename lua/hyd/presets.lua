@@ -46,6 +46,7 @@ function M.tm101644(opts)
       leakage = listing and 0.01 or 0.0,              -- Table I: Kq_act 0.0
       stroke_min = 0.5, stroke_max = 16.5, x0 = 0.0,
       end_stop = "listing",
+      stop_stiffness = 0.0, stop_damping = 0.0,      -- for end_stop = "compliant"
     },
     load = { spring_rate = 0.0, spring_x0 = 0.0, damping = 0.0 },   -- none in the paper
     limits = { p_min = 5.0, p_max = 5000.0 },

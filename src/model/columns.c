@@ -47,6 +47,7 @@ const hyd_column hyd_columns[HYD_NCOLUMN] = {
     { "fload", HYD_COL_FLOAD, A, "lbf", "N", FORCE, "external load force on the rod, + along +x (the run's load_force)" },
     { "fspring", HYD_COL_FSPRING, A, "lbf", "N", FORCE, "spring force on the rod, -load.spring_rate (x - load.spring_x0)" },
     { "fdamp", HYD_COL_FDAMP, A, "lbf", "N", FORCE, "damper force on the rod, -load.damping xdot" },
+    { "fstop", HYD_COL_FSTOP, A, "lbf", "N", FORCE, "compliant end stop's contact force, + along +x (0 off contact)" },
     /* The reference is stored as the script gave it, in the system's units (m
      * for an SI system), so its factor is 1 in both. */
     { "ref", HYD_NCOL + HYD_XCOL_REF, HYD_WHEN_CLOSED, "in", "m", 1,

@@ -75,6 +75,9 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     /* FTOTL = FCYL - FVISC - FSTAT with FSTAT along the rod, plus the external
      * force, spring and damper (load.c): the listing's line when they are 0 */
     v->ftotl = (v->fcyl - v->fvisc) + hyd_load_eval(p, d, x, xdot, m->fext, &v->load);
+    /* a compliant end stop in contact pushes back (stop.c) */
+    v->fstop = mode->contact ? hyd_stop_force(p, mode->contact, x, xdot) : 0.0;
+    if (mode->contact) v->ftotl += v->fstop;
     v->fcf = mode->stuck ? -v->ftotl : mode->fasf;                /* FCF = RSW(STUCK, ...) */
     v->xddot = (v->ftotl + v->fcf) / d->mtotl;
 
@@ -111,6 +114,12 @@ static double lim_deriv(int k, const double *s, const hyd_vars *v)
 static int inelastic_x(const hyd_model *m, int k)
 {
     return k == HYD_LIM_X && m->p.end_stop == HYD_STOP_INELASTIC;
+}
+
+/* The compliant stop: x is no limited integrator; its limits are contact surfaces. */
+static int compliant_x(const hyd_model *m, int k)
+{
+    return k == HYD_LIM_X && m->p.end_stop == HYD_STOP_COMPLIANT;
 }
 
 /* Eq. (18) needs gas left. QSUP comes from the piston's motion, so oil driven
@@ -162,7 +171,7 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
         if (inelastic_x(m, k)) {
             *gl = mode->stop ? 1.0 : x - lo;
             *gh = mode->stop ? 1.0 : hi - x;
-        } else if (mode->hold[k] == 0) {
+        } else if (compliant_x(m, k) || mode->hold[k] == 0) {   /* contact at a crossing */
             *gl = x - lo;
             *gh = hi - x;
         } else {           /* held: released when the derivative turns back */
@@ -250,6 +259,10 @@ int hyd_model_event(const hyd_model *m, hyd_mode *mode, double *s, double ycmd,
         changes++;
         if (inelastic_x(m, k)) {
             if (!mode->stop) rest_on_stop(mode, s, lo_hit ? -1 : 1, lo_hit ? lo : hi);
+        } else if (compliant_x(m, k)) {
+            /* x - ALL falling (AUL - x falling) enters the lower (upper) stop */
+            if (lo_hit) mode->contact = lo_hit < 0 ? -1 : 0;
+            if (hi_hit) mode->contact = hi_hit < 0 ? 1 : 0;
         } else if (mode->hold[k] == 0) {
             mode->hold[k] = lo_hit ? -1 : 1;
             s[lim_state(k)] = lo_hit ? lo : hi;
@@ -295,6 +308,15 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
             else if (s[i] >= hi && out_hi) { rest_on_stop(mode, s, 1, hi); changes++; }
             continue;
         }
+        if (compliant_x(m, k)) {
+            /* in contact beyond a limit; at the limit (within rounding of the
+             * located root) the motion decides */
+            const double tol = 1e-12 * (fabs(hi) + 1.0);
+            int c = s[i] < lo - tol || (s[i] <= lo + tol && out_lo) ? -1
+                  : s[i] > hi + tol || (s[i] >= hi - tol && out_hi) ? 1 : 0;
+            if (c != mode->contact) { mode->contact = c; changes++; }
+            continue;
+        }
         if (mode->hold[k] == 0) {
             if (s[i] <= lo && out_lo) { mode->hold[k] = -1; s[i] = lo; changes++; }
             else if (s[i] >= hi && out_hi) { mode->hold[k] = 1; s[i] = hi; changes++; }
@@ -322,6 +344,7 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mod
     mode->fasf = 0.0;
     for (k = 0; k < HYD_NLIM; k++) mode->hold[k] = 0;
     mode->region = 0;
+    mode->contact = 0;
     hyd_model_refresh(m, mode, s, ycmd);
 }
 
@@ -362,4 +385,5 @@ void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
     row[HYD_COL_FLOAD] = v.load.fext;
     row[HYD_COL_FSPRING] = v.load.fspring;
     row[HYD_COL_FDAMP] = v.load.fdamp;
+    row[HYD_COL_FSTOP] = v.fstop;
 }

@@ -7,6 +7,7 @@
 
 #include "columns.h"
 #include "load.h"
+#include "stop.h"
 #include "params.h"
 #include "states.h"   /* the continuous states HYD_YV ... HYD_NSTATE and their table */
 
@@ -31,6 +32,7 @@ typedef struct hyd_mode {
     double fasf;          /* FASF: Coulomb force set at the last velocity event, lbf */
     int hold[HYD_NLIM];   /* LIMINT: -1 held at lower bound, +1 at upper, 0 free */
     int region;           /* spool: -1 below -DBAND, 0 inside the deadband, +1 above */
+    int contact;          /* compliant stop: -1/+1 in contact with the lower/upper one */
 } hyd_mode;
 
 /* Everything the DERIVATIVE section computes at one instant. */
@@ -43,6 +45,7 @@ typedef struct hyd_vars {
     double dp_a, dp_b;           /* pressure drops across the two active edges */
     double fcyl, fvisc, ftotl, fcf, xddot;
     hyd_load load;               /* gravity, external force, spring, damper (load.c) */
+    double fstop;                /* compliant stop's contact force, + along +x (stop.c) */
     double pdcap, pdrod;         /* unclamped pressure derivatives */
 } hyd_vars;
 

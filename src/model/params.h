@@ -9,7 +9,8 @@
 /* How the piston meets an end of stroke. */
 enum hyd_end_stop {
     HYD_STOP_LISTING = 0,   /* LIMINT on X: x is held, XDOT keeps integrating */
-    HYD_STOP_INELASTIC = 1  /* x is held and the velocity is zeroed at impact */
+    HYD_STOP_INELASTIC = 1, /* x is held and the velocity is zeroed at impact */
+    HYD_STOP_COMPLIANT = 2  /* a spring and damper beyond the limits (stop.c) */
 };
 
 typedef struct hyd_params {
@@ -46,6 +47,8 @@ typedef struct hyd_params {
     double all, aul;    /* stroke limits of the X integrator, in (ALL, AUL) */
     double ix;          /* initial position, in (IX) */
     int end_stop;       /* enum hyd_end_stop */
+    double kstop;       /* compliant stop stiffness, lbf/in */
+    double cstop;       /* compliant stop damping, lbf s/in */
     /* load on the rod besides gravity (load.c): spring and damper to ground */
     double kspr;        /* spring rate, lbf/in: force -kspr (x - xspr) */
     double xspr;        /* the spring's free position, in */

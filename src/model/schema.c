@@ -21,7 +21,7 @@ static const double PI = 3.14159265358979323846;
 #define AT(member) #member, offsetof(hyd_params, member)
 #define D HYD_STORE_DOUBLE
 
-static const char *const end_stops[] = { "listing", "inelastic", NULL };
+static const char *const end_stops[] = { "listing", "inelastic", "compliant", NULL };
 /* enum hyd_supply_kind (supply.h), in its order */
 static const char *const supply_kinds[] = { "accumulator", "ideal", NULL };
 
@@ -98,6 +98,11 @@ const hyd_param_field hyd_param_fields[] = {
     { "actuator", "end_stop", AT(end_stop), HYD_STORE_INT, "-", "-", 1, NULL,
       "-", "\"listing\" (x held, XDOT integrates) or \"inelastic\" (velocity zeroed)",
       HYD_RULE_ENUM, NULL, end_stops },
+    /* The compliant stop (stop.c): spring and damper beyond ALL and AUL. */
+    { "actuator", "stop_stiffness", AT(kstop), D, "lbf/in", "N/m", LBF / IN, NULL,
+      "-", "compliant end stop stiffness (end_stop = \"compliant\")", HYD_RULE_NONNEG, NULL, NULL },
+    { "actuator", "stop_damping", AT(cstop), D, "lbf s/in", "N s/m", LBF / IN, NULL,
+      "-", "compliant end stop damping (end_stop = \"compliant\")", HYD_RULE_NONNEG, NULL, NULL },
     /* The load besides gravity (src/model/load.c): spring and damper to ground. */
     { "load", "spring_rate", AT(kspr), D, "lbf/in", "N/m", LBF / IN, NULL,
       "-", "spring to ground, force -k (x - spring_x0)", HYD_RULE_NONNEG, NULL, NULL },

@@ -62,6 +62,7 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
     s[HYD_DELVOL] = 0.0;
     mode->stuck = 0;
     mode->stop = 0;
+    mode->contact = 0;
     mode->fasf = 0.0;
     for (k = 0; k < HYD_NLIM; k++) mode->hold[k] = 0;
     mode->region = ycmd > p->dband ? 1 : ycmd < -p->dband ? -1

@@ -30,6 +30,7 @@ const char *const hyd_param_cross_rules[] = {
     "exactly one of valve.tau and valve.bandwidth_hz",
     "actuator.rod < actuator.bore",
     "actuator.rod_cap < actuator.bore",
+    "actuator.stop_stiffness > 0 when actuator.end_stop = \"compliant\"",
     "actuator.stroke_min < actuator.stroke_max < actuator.length",
     "0 <= actuator.x0 <= actuator.length",
     "actuator.weight_piston + actuator.weight_load > 0",
@@ -69,6 +70,10 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
     /* a cap-side rod as wide as the bore leaves the cap chamber no area */
     if (!(p->rodcap < p->cydia))
         return bad(pb, "actuator.rod_cap", p->rodcap, lt, "actuator.bore", p->cydia, NULL);
+    /* a compliant stop without stiffness would let the piston through the cylinder */
+    if (p->end_stop == HYD_STOP_COMPLIANT && !(p->kstop > 0))
+        return bad(pb, "actuator.stop_stiffness", p->kstop, "> 0 with actuator.end_stop = "
+                   "\"compliant\"", NULL, 0, NULL);
     if (!(p->all < p->aul))
         return bad(pb, "actuator.stroke_min", p->all, lt, "actuator.stroke_max", p->aul, NULL);
     /* Strictly: at x = length the rod chamber has no volume, eq. (8) divides by it. */
@@ -138,8 +143,10 @@ int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
             return -1;
         }
     }
-    if (p->end_stop != HYD_STOP_LISTING && p->end_stop != HYD_STOP_INELASTIC)
-        return bad(pb, "actuator.end_stop", p->end_stop, "0 (listing) or 1 (inelastic)", NULL, 0, NULL);
+    if (p->end_stop != HYD_STOP_LISTING && p->end_stop != HYD_STOP_INELASTIC
+        && p->end_stop != HYD_STOP_COMPLIANT)
+        return bad(pb, "actuator.end_stop", p->end_stop, "0 (listing), 1 (inelastic) or 2 (compliant)",
+                   NULL, 0, NULL);
     if (p->supply_kind != HYD_SUPPLY_ACCUMULATOR && p->supply_kind != HYD_SUPPLY_IDEAL)
         return bad(pb, "supply.kind", p->supply_kind, "0 (accumulator) or 1 (ideal)", NULL, 0, NULL);
     hyd_params_initial(p, &d);

@@ -147,9 +147,41 @@ static void test_trim(void)
     CHECK(strstr(err, "no equilibrium") != NULL);
 }
 
+/* The compliant stop: F = K (ALL - x) - C xdot below ALL, -K (x - AUL) - C xdot
+ * above AUL; contact switches at the X roots, and the force is in FTOTL. */
+static void test_compliant_stop(void)
+{
+    hyd_params p = table1();
+    hyd_model m;
+    hyd_mode md;
+    hyd_vars v, v0;
+    double s[HYD_NSTATE] = { 0.0, 0.49, -3.0, 1500.0, 1400.0, 0.0 };
+    int dir[HYD_NROOT];
+    p.end_stop = HYD_STOP_COMPLIANT; p.kstop = 1e5; p.cstop = 20.0;
+    m = model_of(&p);
+    CHECK_NEAR(1e5 * 0.01 + 20.0 * 3.0, hyd_stop_force(&p, -1, 0.49, -3.0), 1e-9);
+    CHECK_NEAR(-1e5 * 0.02 - 20.0 * 3.0, hyd_stop_force(&p, 1, 16.52, 3.0), 1e-9);
+    CHECK(hyd_stop_force(&p, 0, 0.49, -3.0) == 0.0);
+    memset(&md, 0, sizeof md);
+    hyd_model_eval(&m, &md, s, 0.0, &v0);
+    memset(dir, 0, sizeof dir);
+    dir[HYD_ROOT_LIM + 2 * HYD_LIM_X] = -1;          /* x - ALL fell through 0 */
+    hyd_model_event(&m, &md, s, 0.0, dir);
+    CHECK(md.contact == -1);
+    CHECK(md.hold[HYD_LIM_X] == 0 && s[HYD_X] == 0.49);   /* not held: x moves on */
+    hyd_model_eval(&m, &md, s, 0.0, &v);
+    CHECK_NEAR(1060.0, v.fstop, 1e-9);
+    CHECK_NEAR(v0.ftotl + 1060.0, v.ftotl, 1e-9);
+    s[HYD_X] = 0.6; s[HYD_XDOT] = 2.0;                 /* back inside: leaves contact */
+    dir[HYD_ROOT_LIM + 2 * HYD_LIM_X] = 1;
+    hyd_model_event(&m, &md, s, 0.0, dir);
+    CHECK(md.contact == 0);
+}
+
 int main(void)
 {
     test_trim();
+    test_compliant_stop();
     test_angle();
     test_force_balance();
     test_initial_balance();

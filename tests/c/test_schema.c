@@ -97,7 +97,7 @@ static void test_cross_rules(void)
     {
         size_t n = 0;
         while (hyd_param_cross_rules[n]) n++;
-        CHECK(n == 14);
+        CHECK(n == 15);
     }
 }
 
@@ -120,7 +120,7 @@ static void test_formats(void)
     hyd_param_problem_format(&pb, "nil", "nil", buf, 12);   /* truncated, terminated */
     CHECK(strlen(buf) == 11);
     CHECK(strcmp(hyd_param_rule_text(hyd_param_find("actuator", "end_stop"), buf, sizeof buf),
-                 "\"listing\" or \"inelastic\"") == 0);
+                 "\"listing\", \"inelastic\" or \"compliant\"") == 0);
 }
 
 int main(void)

@@ -61,8 +61,8 @@ describe("the column table", function()
       local path = helpers.tmpdir() .. "/run.csv"
       r:write_csv(path)
       assert.are.equal(table.concat(head, ","), helpers.read(path):match("^[^\n]*"))
-      -- how many: 27, 31 in SI, 29 closed loop, 33 both
-      assert.are.equal(27 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
+      -- how many: 28, 32 in SI, 30 closed loop, 34 both
+      assert.are.equal(28 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
     end)
   end
 

@@ -11,7 +11,10 @@ local S = hyd.core.schema()
 -- The preset that holds a field: tau only exists in the listing variant.
 local function base_for(row)
   if row.key == "tau" then return hyd.presets.tm101644 { variant = "listing" } end
-  return hyd.presets.tm101644()
+  local p = hyd.presets.tm101644()
+  -- every end_stop choice valid: "compliant" needs a stiffness
+  if row.key == "end_stop" then p.actuator.stop_stiffness = 1e5 end
+  return p
 end
 
 -- A valid value of row other than the preset's: 0.1 % more, or a small positive
@@ -138,6 +141,7 @@ describe("the cross-field rules", function()
   -- refuses it with the message hyd.params.validate gives, naming the field
   local breaks = {
     { "actuator.rod_cap", function(p) p.actuator.rod_cap = 2 end },
+    { "actuator.stop_stiffness", function(p) p.actuator.end_stop = "compliant" end },
     { "actuator.rod", function(p) p.actuator.rod = 2 end },
     { "actuator.stroke_min", function(p) p.actuator.stroke_min = 16.5 end },
     { "actuator.stroke_max", function(p) p.actuator.stroke_max = 17 end },
@@ -165,7 +169,7 @@ describe("the cross-field rules", function()
       assert.is_false(ok, b[1])
       assert.are.equal("hyd.system: " .. msg, (tostring(err):gsub("^[^:]*:%d+: ", "")))
     end
-    assert.are.equal(#S.cross_rules, 14)
+    assert.are.equal(#S.cross_rules, 15)
   end)
 end)
 
