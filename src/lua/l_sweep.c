@@ -209,7 +209,7 @@ static int sweep_run(lua_State *L)
     sweep_guard *g;
     progress_ctx pc;
     const char *note = NULL;
-    static const char *const unit_names[] = { "in-lbf", "si", NULL };
+    static const char *const unit_names[] = { "in-lbf", "si" };
     int workers = 1, ictl, si, closed;
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
@@ -222,7 +222,11 @@ static int sweep_run(lua_State *L)
     /* units = "si": the sets are in inch-lbf (sweep.lua converted them), their
      * runs shown in SI, as a system built from an SI set shows them. */
     lua_getfield(L, 2, "units");
-    si = luaL_checkoption(L, -1, "in-lbf", unit_names);
+    si = lua_isnil(L, -1) ? 0 : lua_type(L, -1) == LUA_TSTRING
+        ? find_name(lua_tostring(L, -1), unit_names, 2) : -1;
+    if (si < 0)
+        luaL_error(L, "hyd.sweep: units must be \"in-lbf\" or \"si\", got %s",
+                   luaL_tolstring(L, -1, NULL));
     lua_pop(L, 1);
     closed = lua_getfield(L, 2, "controller") != LUA_TNIL;
     lua_pop(L, 1);

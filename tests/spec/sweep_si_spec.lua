@@ -89,6 +89,12 @@ describe("a study on an SI parameter set", function()
     assert.truthy(err:find("qcap_lpm", 1, true) and err:find("only in SI runs", 1, true), err)
   end)
 
+  it("core.sweep names a bad units option", function()
+    local ok, err = pcall(hyd.core.sweep, {}, { command = 0.1, units = "cgs" })
+    assert.is_false(ok)
+    assert.truthy(err:find('units must be "in-lbf" or "si", got cgs', 1, true), err)
+  end)
+
   it("fails a row whose SI value is invalid with the SI value in the message", function()
     local st = sweep{ params = hyd.presets.tm101644{ units = "si" },
       vary = { ["actuator.rod"] = { 1.0 * IN, 5.0 * IN } }, command = cmd, t_end = 0.1, progress = false,
