@@ -83,8 +83,8 @@ typedef struct cmd_ctx {
     int idx;               /* its stack index (a function or a hyd.Fn stays there) */
     int fn;                /* registry ref of a Lua function command, or LUA_NOREF */
     const char *what;      /* "command", "reference" or "load_force", for messages */
-    double scale;          /* a function's value is taken times this (1; an SI
-                            * load_force: lbf per N) */
+    double scale;          /* a function's value is taken times this (1, or the
+                            * core's unit per SI unit: cmd_scale) */
     char err[1024];
 } cmd_ctx;
 /* Reads the value at idx: a signal or a number (a new reference in c->sig and
@@ -95,6 +95,10 @@ void cmd_read(lua_State *L, int idx, const char *what, cmd_ctx *c, hyd_input *in
  * raise (memory); cmd_unref drops it (never raises). */
 void cmd_ref(lua_State *L, cmd_ctx *c);
 void cmd_unref(lua_State *L, cmd_ctx *c);
+/* Converts what cmd_read read to the core's units at this edge: its values times k
+ * (a signal becomes k * signal, a function's values are multiplied). No-op for
+ * k == 1. May raise (memory), with c->sig released. */
+void cmd_scale(lua_State *L, cmd_ctx *c, hyd_input *in, double k);
 /* l_load.c: the run's load_force at idx (nil: none, *in untouched and 0 returned)
  * as cmd_read reads a command, converted from N to the core's lbf when si. Returns
  * 1 when there is one. Raises, naming load_force, for anything else. */

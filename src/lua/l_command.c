@@ -80,6 +80,20 @@ void cmd_read(lua_State *L, int idx, const char *what, cmd_ctx *c, hyd_input *in
     in->sig = c->sig = signal_take(L, idx, what);
 }
 
+void cmd_scale(lua_State *L, cmd_ctx *c, hyd_input *in, double k)
+{
+    if (k == 1.0) return;
+    c->scale = k;                        /* a function's values */
+    if (c->sig) {                        /* a signal's: times the same factor */
+        hyd_signal *ks = hyd_signal_const(k);
+        hyd_signal *s = ks ? hyd_signal_mul(ks, c->sig) : NULL;
+        hyd_signal_release(ks);
+        hyd_signal_release(c->sig);
+        in->sig = c->sig = s;
+        if (!s) luaL_error(L, "not enough memory");
+    }
+}
+
 void cmd_ref(lua_State *L, cmd_ctx *c)
 {
     if (c->sig || c->fn != LUA_NOREF) return;

@@ -129,7 +129,7 @@ static int pid_tostring(lua_State *L)
 
 static void scale_meas(const ctl_ctx *c, const hyd_meas *m, hyd_meas *s)
 {
-    s->ref = m->ref;             /* the reference is already in the system's units */
+    s->ref = m->ref * c->scale[HYD_COL_X];   /* a position, as x */
     s->x = m->x * c->scale[HYD_COL_X];
     s->xdot = m->xdot * c->scale[HYD_COL_XDOT];
     s->pcap = m->pcap * c->scale[HYD_COL_PCAP];

@@ -15,15 +15,6 @@ int load_read(lua_State *L, int idx, int si, cmd_ctx *c, hyd_input *in)
     idx = lua_absindex(L, idx);
     if (lua_isnil(L, idx)) return 0;
     cmd_read(L, idx, "load_force", c, in);
-    if (!si) return 1;
-    c->scale = 1.0 / HYD_N_PER_LBF;      /* a function's newtons */
-    if (c->sig) {                        /* a signal's: times the same factor */
-        hyd_signal *k = hyd_signal_const(1.0 / HYD_N_PER_LBF);
-        hyd_signal *s = k ? hyd_signal_mul(k, c->sig) : NULL;
-        hyd_signal_release(k);
-        hyd_signal_release(c->sig);
-        in->sig = c->sig = s;
-        if (!s) luaL_error(L, "not enough memory");
-    }
+    if (si) cmd_scale(L, c, in, 1.0 / HYD_N_PER_LBF);   /* newtons to lbf */
     return 1;
 }

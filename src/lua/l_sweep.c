@@ -288,6 +288,8 @@ static int sweep_run(lua_State *L)
         if (lua_getfield(L, 2, what) == LUA_TNIL)
             luaL_error(L, "hyd.sweep: %s is required (a signal, number or function)", what);
         cmd_read(L, -1, what, &c, &in);
+        /* a reference is a position: into the core's inches, as sys:simulate does */
+        if (cc) cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
     }
     g->sig = c.sig;
     if (!c.sig) {

@@ -120,6 +120,8 @@ static int system_simulate(lua_State *L)
     }
 
     cmd_read(L, src, closed ? "reference" : "command", &c, &in);
+    /* A reference is a position: into the core's inches as x comes out of it. */
+    if (cc) cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
     lua_getfield(L, 2, "load_force");
     iload = lua_gettop(L);
 

@@ -48,10 +48,10 @@ const hyd_column hyd_columns[HYD_NCOLUMN] = {
     { "fspring", HYD_COL_FSPRING, A, "lbf", "N", FORCE, "spring force on the rod, -load.spring_rate (x - load.spring_x0)" },
     { "fdamp", HYD_COL_FDAMP, A, "lbf", "N", FORCE, "damper force on the rod, -load.damping xdot" },
     { "fstop", HYD_COL_FSTOP, A, "lbf", "N", FORCE, "compliant end stop's contact force, + along +x (0 off contact)" },
-    /* The reference is stored as the script gave it, in the system's units (m
-     * for an SI system), so its factor is 1 in both. */
-    { "ref", HYD_NCOL + HYD_XCOL_REF, HYD_WHEN_CLOSED, "in", "m", 1,
-      "closed loop: the position reference, as given" },
+    /* The reference enters the core in inches (the binding converts an SI
+     * system's metres), like every input. */
+    { "ref", HYD_NCOL + HYD_XCOL_REF, HYD_WHEN_CLOSED, "in", "m", LEN,
+      "closed loop: the position reference" },
     { "u", HYD_NCOL + HYD_XCOL_U, HYD_WHEN_CLOSED, "-", "-", 1,
       "closed loop: the controller's output, the valve command it holds (equals ycmd)" },
 };

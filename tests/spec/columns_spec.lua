@@ -78,6 +78,23 @@ describe("the column table", function()
     assert.is.rel_near(a[30] * 0.016387064 * 60, b[30], 1e-15)
   end)
 
+  it("takes an SI reference in metres into the core's inches and shows it back in metres", function()
+    local ip = hyd.system(hyd.presets.tm101644())
+    local si = hyd.system(hyd.presets.tm101644{ units = "si" })
+    local pid_in, pid_si = hyd.controller.pid{ kp = 0.45 }, hyd.controller.pid{ kp = 0.45 / 0.0254 }
+    for _, ref in ipairs { { 0.5 + 2 * S.step(0.01), 0.0254 * 0.5 + 0.0254 * 2 * S.step(0.01) },
+                           { function(t) return 0.5 + 40 * t end, function(t) return 0.0254 * (0.5 + 40 * t) end } } do
+      local a = ip:simulate{ reference = ref[1], controller = pid_in, t_end = 0.05 }
+      local b = si:simulate{ reference = ref[2], controller = pid_si, t_end = 0.05 }
+      local ra, rb, xa, xb = a:get("ref"), b:get("ref"), a:get("x"), b:get("x")
+      for i = 1, #ra, 5 do
+        assert.is.rel_near(ra[i] * 0.0254, rb[i], 1e-15)
+        assert.is.rel_near(xa[i] * 0.0254, xb[i], 1e-12)
+      end
+      assert.are.equal("m", b:unit("ref"))
+    end
+  end)
+
   it("refuses a column the run does not have, naming it", function()
     local r = run_of(false, false)
     local ok, err = pcall(r.get, r, "qcap_lpm")
