@@ -43,6 +43,7 @@ function M.tm101644(opts)
       angle_deg = 90.0,                               -- vertical, extending upward
       rod_cap = 0.0,                                  -- single rod
       viscous = 50.0, stick_force = 75.0, coulomb = 50.0,
+      stribeck_velocity = 0.0,                        -- constant Coulomb friction
       leakage = listing and 0.01 or 0.0,              -- Table I: Kq_act 0.0
       stroke_min = 0.5, stroke_max = 16.5, x0 = 0.0,
       end_stop = "listing",

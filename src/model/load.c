@@ -33,6 +33,15 @@ double hyd_load_eval(const hyd_params *p, const hyd_derived *d, double x, double
     return ((l->fgrav + l->fext) + l->fspring) + l->fdamp;
 }
 
+double hyd_friction_sliding(const hyd_params *p, double fasf, double xdot)
+{
+    if (!(p->vstrib > 0)) return fasf;                  /* FASF, the listing's */
+    {
+        const double r = xdot / p->vstrib;
+        return copysign(p->fcol + (p->fstk - p->fcol) * exp(-r * r), fasf);
+    }
+}
+
 double hyd_load_static(const hyd_params *p, const hyd_derived *d, double x, double fext)
 {
     /* at rest (xdot = 0) the cylinder cancels the load: FCYL = -(load's sum) */

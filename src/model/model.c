@@ -78,7 +78,8 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     /* a compliant end stop in contact pushes back (stop.c) */
     v->fstop = mode->contact ? hyd_stop_force(p, mode->contact, x, xdot) : 0.0;
     if (mode->contact) v->ftotl += v->fstop;
-    v->fcf = mode->stuck ? -v->ftotl : mode->fasf;                /* FCF = RSW(STUCK, ...) */
+    /* FCF = RSW(STUCK, -FTOTL, FASF); FASF with a Stribeck curve (load.c) */
+    v->fcf = mode->stuck ? -v->ftotl : hyd_friction_sliding(p, mode->fasf, xdot);
     v->xddot = (v->ftotl + v->fcf) / d->mtotl;
 
     v->pdcap = (v->qvc - v->qcap - v->ql) * (p->bulk / v->vcap);  /* eq. (7) */

@@ -43,6 +43,7 @@ typedef struct hyd_params {
     double kfv;         /* viscous damping, lbf s/in (KFV) */
     double fstk;        /* breakaway (sticking) force, lbf (FSTK) */
     double fcol;        /* Coulomb friction force, lbf (FCOL) */
+    double vstrib;      /* Stribeck velocity, in/s; 0 = the listing's constant FCOL */
     double kqact;       /* piston seal leakage, in^5/(lbf s) (KQACT) */
     double all, aul;    /* stroke limits of the X integrator, in (ALL, AUL) */
     double ix;          /* initial position, in (IX) */

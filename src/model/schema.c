@@ -87,6 +87,10 @@ const hyd_param_field hyd_param_fields[] = {
       "FSTK", "sticking (breakaway) force", HYD_RULE_NONNEG, NULL, NULL },
     { "actuator", "coulomb", AT(fcol), D, "lbf", "N", LBF, NULL,
       "FCOL", "Coulomb friction force", HYD_RULE_NONNEG, NULL, NULL },
+    /* Optional Stribeck curve (load.c): breakaway -> Coulomb with speed. */
+    { "actuator", "stribeck_velocity", AT(vstrib), D, "in/s", "m/s", IN, NULL,
+      "-", "Stribeck velocity: moving friction FCOL + (FSTK - FCOL) exp(-(xdot/v)^2); 0 = constant FCOL",
+      HYD_RULE_NONNEG, NULL, NULL },
     { "actuator", "leakage", AT(kqact), D, "in^5/(lbf s)", "m^5/(N s)", IN3 / PSI, NULL,
       "KQACT", "piston seal leakage, QL = K (PCAP - PROD)", HYD_RULE_NONNEG, NULL, NULL },
     { "actuator", "stroke_min", AT(all), D, "in", "m", IN, NULL,
