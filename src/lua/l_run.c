@@ -66,8 +66,23 @@ static void run_columns_init(run_box *run)
 }
 
 /* The user value holds the fields of the run: stats, status, message. */
+/* The rows live in C memory the collector cannot see (200 kB for a 1000-sample
+ * run, against a userdata of 1 kB): without this, a loop of runs dropped
+ * without run:close() let tens of MB pile up before a cycle (issue 12 item 9).
+ * Counted as if Lua had allocated them, as large-buffer bindings do, so the
+ * collector paces itself by what runs really hold. Not when the script stopped
+ * the collector. */
+static void run_account(lua_State *L, const run_box *run)
+{
+    size_t per_row = (HYD_NCOL + (run->r.closed ? HYD_NXCOL : 0)) * sizeof(double);
+    size_t kb = run->r.cap * per_row / 1024;
+    if (kb > 0 && lua_gc(L, LUA_GCISRUNNING))
+        lua_gc(L, LUA_GCSTEP, kb > (size_t)1 << 30 ? 1 << 30 : (int)kb);
+}
+
 void run_finish(lua_State *L, run_box *run, double t_end)
 {
+    run_account(L, run);
     const hyd_stats *s = &run->r.stats;
     run->t_end = t_end;
     run_columns_init(run);
