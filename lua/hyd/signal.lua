@@ -114,11 +114,17 @@ local function from_csv(path, tcol, vcol)
         name, type(c)), 2)
     end
   end
-  local f, err = io.open(path, "r")
+  -- I/O failures are nil, message naming the function and the path (a directory
+  -- opens, and fails at the first read: "Is a directory")
+  local f, err = io.open(path, "rb")
   if not f then return nil, "hyd.signal.table.from_csv: " .. err end
+  local text, rerr = f:read("a")
+  f:close()
+  if not text then return nil, string.format("hyd.signal.table.from_csv: %s: %s", path, tostring(rerr)) end
+  text = text:gsub("^\239\187\191", "")   -- a UTF-8 byte order mark (spreadsheet exports)
   local knots, header, ti, vi = {}, nil, nil, nil
   local lineno, msg = 0, nil
-  for line in f:lines() do
+  for line in text:gmatch("([^\n]*)\n?") do
     lineno = lineno + 1
     line = line:gsub("\r$", "")
     if line:match("%S") and not line:match("^%s*#") then
@@ -144,7 +150,6 @@ local function from_csv(path, tcol, vcol)
     end
     ::continue::
   end
-  f:close()
   if not msg and #knots == 0 then msg = "no data rows" end
   if msg then return nil, string.format("hyd.signal.table.from_csv: %s: %s", path, msg) end
   local ok, sig = pcall(core.table, knots)

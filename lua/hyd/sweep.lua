@@ -512,8 +512,10 @@ function M.read_csv(path)
   end
   local f, err = io.open(path, "rb")
   if not f then error(fmt("hyd.sweep.read_csv: cannot read '%s': %s", tostring(path), err), 2) end
-  local s = f:read("a")
+  local s, rerr = f:read("a")
   f:close()
+  if not s then error(fmt("hyd.sweep.read_csv: cannot read '%s': %s", tostring(path), tostring(rerr)), 2) end
+  s = s:gsub("^\239\187\191", "")   -- a UTF-8 byte order mark
   local recs = parse_csv(s, path)
   if #recs == 0 then error(fmt("hyd.sweep.read_csv: '%s' is empty", path), 2) end
   local columns, units = {}, {}

@@ -412,25 +412,42 @@ static int incomplete(lua_State *L, int status)
   return 0;
 }
 
-/* Prompts, reads a line and pushes it; 0 at end of input. */
+/* Prompts, reads a line of any length and pushes it (without its newline); 0 at
+ * end of input. fgets in MAXINPUT pieces until the newline: readline is not
+ * linked, and one fgets split a longer line into two statements. */
 static int pushline(lua_State *L, int firstline)
 {
   char b[MAXINPUT];
-  size_t l;
+  luaL_Buffer lb;
+  int got = 0;
   int top = lua_gettop(L);
   const char *prmt = firstline ? "> " : ">> ";
+  const char *line;
   if (lua_getglobal(L, firstline ? "_PROMPT" : "_PROMPT2") != LUA_TNIL)
     prmt = luaL_tolstring(L, -1, NULL);
   fputs(prmt, stdout);
   fflush(stdout);
   lua_settop(L, top);
-  if (fgets(b, sizeof b, stdin) == NULL) return 0;
-  l = strlen(b);
-  if (l > 0 && b[l - 1] == '\n') b[--l] = '\0';
-  if (firstline && b[0] == '=') /* Lua 5.1 habit: '=expr' prints expr */
-    lua_pushfstring(L, "return %s", b + 1);
-  else
-    lua_pushlstring(L, b, l);
+  luaL_buffinit(L, &lb);
+  while (fgets(b, sizeof b, stdin) != NULL) {
+    size_t l = strlen(b);
+    got = 1;
+    if (l > 0 && b[l - 1] == '\n') {
+      luaL_addlstring(&lb, b, l - 1);
+      break;
+    }
+    luaL_addlstring(&lb, b, l);
+  }
+  if (!got) {
+    lua_settop(L, top); /* the buffer's placeholder */
+    return 0;
+  }
+  luaL_pushresult(&lb);
+  line = lua_tostring(L, -1);
+  if (firstline && line[0] == '=') { /* Lua 5.1 habit: '=expr' prints expr */
+    lua_pushfstring(L, "return %s", line + 1);
+    lua_remove(L, -2);
+  }
   return 1;
 }
 

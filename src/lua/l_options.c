@@ -12,6 +12,7 @@
 #include <lua.h>
 
 #include "binding.h"
+#include "../model/numtext.h"
 #include "suggest.h"
 
 static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
@@ -286,9 +287,19 @@ void opts_read_run(lua_State *L, int t, const char *what, hyd_sim_opts *o)
     if (o->output_dt > o->t_end)
         luaL_error(L, "%s: output_dt must be <= t_end (%f), got %f", what,
                    (lua_Number)o->t_end, (lua_Number)o->output_dt);
-    if (o->t_end / o->output_dt > 1e8)
-        luaL_error(L, "%s: t_end / output_dt = %f samples is more than 1e8", what,
-                   (lua_Number)(o->t_end / o->output_dt));
+    if (!(o->output_dt > 0)) {   /* t_end / 1000 underflowed (t_end = 5e-324) */
+        char te[HYD_NUMTEXT_SIZE];
+        hyd_numtext(te, o->t_end);
+        luaL_error(L, "%s: t_end = %s s is too short to sample: its output_dt (t_end / 1000) "
+                   "is 0; expected t_end >= 1e-300 s, or an output_dt > 0", what, te);
+    }
+    if (!(o->t_end / o->output_dt <= 1e8)) {   /* also when the quotient overflows */
+        char te[HYD_NUMTEXT_SIZE], dt[HYD_NUMTEXT_SIZE];
+        hyd_numtext(te, o->t_end);
+        hyd_numtext(dt, o->output_dt);
+        luaL_error(L, "%s: t_end = %s s with output_dt = %s s is more than 1e8 samples; "
+                   "expected output_dt >= t_end / 1e8", what, te, dt);
+    }
     if (lua_getfield(L, t, "solver") == LUA_TTABLE) read_solver(L, lua_gettop(L), what, o);
     else if (!lua_isnil(L, -1))
         luaL_error(L, "%s: solver must be a table, got %s", what, luaL_typename(L, -1));

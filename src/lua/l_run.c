@@ -80,6 +80,15 @@ static void run_account(lua_State *L, const run_box *run)
         lua_gc(L, LUA_GCSTEP, kb > (size_t)1 << 30 ? 1 << 30 : (int)kb);
 }
 
+void run_push_failure(lua_State *L, double t_fail, int flag, int cvode_said, const char *msg)
+{
+    if (cvode_said)
+        lua_pushfstring(L, "solver failed at t = %f s (CVODE flag %d): %s", (lua_Number)t_fail,
+                        flag, msg);
+    else
+        lua_pushfstring(L, "solver failed at t = %f s: %s", (lua_Number)t_fail, msg);
+}
+
 void run_finish(lua_State *L, run_box *run, double t_end)
 {
     run_account(L, run);
@@ -114,8 +123,7 @@ void run_finish(lua_State *L, run_box *run, double t_end)
                         (int)n);
         lua_setfield(L, -2, "message");
     } else if (run->r.status != 0) {
-        lua_pushfstring(L, "solver failed at t = %f s (CVODE flag %d): %s",
-                        (lua_Number)run->r.t_fail, run->r.flag, run->r.msg);
+        run_push_failure(L, run->r.t_fail, run->r.flag, run->r.cvode_said, run->r.msg);
         lua_setfield(L, -2, "message");
         setnum(L, "t_fail", run->r.t_fail);
         setint(L, "flag", run->r.flag);
@@ -193,6 +201,7 @@ static int run_at(lua_State *L)
     run_box *run = run_check(L, 1);
     double t = luaL_checknumber(L, 2);
     int c = col_index(L, run, 3, "at");
+    if (t != t) return luaL_error(L, "run:at: t is NaN, expected a time in the run's [0, t_end]");
     size_t lo = 0, hi = run->r.nrows ? run->r.nrows - 1 : 0;
     double t0, t1;
     if (run->r.nrows == 0) return luaL_error(L, "run:at: the run has no samples");

@@ -30,6 +30,11 @@ typedef struct run_box {
 /* Pushes a new, closed run that owns sig (may be NULL). May raise (memory). */
 run_box *run_push(lua_State *L, hyd_signal *sig);
 
+/* Pushes a failed run's message: "solver failed at t = ... s", CVODE's flag when
+ * the words are CVODE's (cvode_said), and msg. Shared with l_sweep.c's rows.
+ * May raise (memory). */
+void run_push_failure(lua_State *L, double t_fail, int flag, int cvode_said, const char *msg);
+
 /* Opens the run on top of the stack once its result is filled. May raise. */
 void run_finish(lua_State *L, run_box *run, double t_end);
 

@@ -182,8 +182,7 @@ static void push_job(lua_State *L, const hyd_sweep_job *j, const hyd_reduction *
         lua_pushstring(L, j->msg);
     } else {
         /* The words of run.message (l_run.c run_finish). */
-        lua_pushfstring(L, "solver failed at t = %f s (CVODE flag %d): %s",
-                        (lua_Number)j->t_fail, j->flag, j->msg);
+        run_push_failure(L, j->t_fail, j->flag, j->cvode_said, j->msg);
         lua_pushnumber(L, j->t_fail);
         lua_setfield(L, -3, "t_fail");
     }

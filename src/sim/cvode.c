@@ -29,7 +29,10 @@ static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 static void f_err(int code, const char *module, const char *function, char *msg, void *ud)
 {
     (void)module;
-    if (code < 0) hyd_sim_setmsg(ud, "%s: %s", function, msg);
+    if (code < 0) {
+        hyd_sim_setmsg(ud, "%s: %s", function, msg);
+        ((hyd_result *)ud)->cvode_said = 1;   /* the message may cite CVODE's flag */
+    }
 }
 
 /* --- the vectors CVODE makes ------------------------------------------------

@@ -13,6 +13,7 @@
 static void vsetmsg(hyd_result *r, const char *fmt, va_list ap)
 {
     vsnprintf(r->msg, sizeof r->msg, fmt, ap);
+    r->cvode_said = 0;   /* our words; cvode.c's error handler sets it after */
 }
 
 void hyd_sim_setmsg(hyd_result *r, const char *fmt, ...)

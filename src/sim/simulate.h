@@ -74,6 +74,9 @@ typedef struct hyd_result {
     int flag;              /* CVODE's return code when it failed, else 0 */
     double t_fail;
     int interrupted;       /* set by the loops' poll when the flag stopped them */
+    int cvode_said;        /* 1: msg is CVODE's own words for its failure, and flag
+                            * its return code; 0: the driver's or RK4's words (the
+                            * binding then cites no CVODE flag) */
     char msg[512];
 } hyd_result;
 

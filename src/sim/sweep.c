@@ -134,6 +134,7 @@ void hyd_sweep_job_run(const hyd_sweep *s, hyd_sweep_job *j)
     hyd_simulate(&j->m, s->cmd, s->opts, &r);
     j->status = r.status;
     j->flag = r.flag;
+    j->cvode_said = r.cvode_said;
     j->t_fail = r.t_fail;
     j->stats = r.stats;
     j->nrows = r.nrows;

@@ -56,6 +56,7 @@ typedef struct hyd_sweep_job {
     int skip;         /* 1: not run (the caller already failed it) */
     int status;       /* 0 finished, -1 failed, HYD_STATUS_INTERRUPTED */
     int flag;         /* as hyd_result */
+    int cvode_said;   /* as hyd_result */
     double t_fail;
     hyd_stats stats;
     size_t nrows;

@@ -34,7 +34,10 @@ local function assert_failed(run)
   assert(t, "message without the time: " .. run.message)
   assert.is_number(run.t_fail)
   assert.is.near(run.t_fail, tonumber(t), 1e-9 * math.max(1, run.t_fail))
-  assert.matches("CVODE flag %-%d+", run.message)
+  -- CVODE's flag is cited only with CVODE's own words (RK4's and the driver's
+  -- failures are not CVODE's), and then it is run.flag
+  local cited = run.message:match("%(CVODE flag (%-%d+)%)")
+  if cited then assert.are.equal(run.flag, tonumber(cited)) end
   assert.is_number(run.flag)
   assert.is_true(run.flag < 0)
   assert.is_true(#run >= 1)
@@ -71,6 +74,7 @@ describe("solver failure", function()
     assert.are.equal(0, run.t_fail)
     assert.are.equal(1, #run)                    -- the initial row
     assert.matches("CVode", run.message)
+    assert.matches("%(CVODE flag %-2%): CVode: ", run.message)   -- CV_TOO_MUCH_ACC, in CVODE's words
   end)
 
   it("fails at the step limit when the system is too stiff for the method", function()

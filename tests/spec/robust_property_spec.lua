@@ -81,7 +81,7 @@ local function check(run)
     return nil
   elseif run.status == "failed" then
     local msg = run.message or ""
-    if not msg:match("at t = [%d%.e%-%+]+ s") or not msg:match("CVODE flag %-%d+") then
+    if not msg:match("at t = [%d%.e%-%+]+ s") or type(run.flag) ~= "number" then
       return "failed without time and flag: " .. msg
     end
     if type(run.t_fail) ~= "number" or #run < 1 or t[#t] > run.t_fail + 1e-12 then
@@ -116,7 +116,7 @@ local function property(n, spread, seed)
         ok = ok + 1
       else
         failed = failed + 1
-        local kind = run.message:match("%(CVODE flag %-%d+%): (.-) ?[%d=]") or run.message
+        local kind = run.message:match("^solver failed at t = [^:]*: (.-) ?[%d=]") or run.message
         reasons[kind] = (reasons[kind] or 0) + 1
       end
       run:close()
