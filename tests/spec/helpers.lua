@@ -148,6 +148,13 @@ end
 -- helpers.read(path): the whole file (binary-safe); raises when it cannot be read.
 helpers.read = slurp
 
+-- helpers.write(path, s): writes s as the whole file (binary); raises on failure.
+function helpers.write(path, s)
+  local f = assert(io.open(path, "wb"))
+  assert(f:write(s))
+  assert(f:close())
+end
+
 -- helpers.hydlua({ "-e", "print(1)" } [, opts]): helpers.run with this build's hydlua.
 function helpers.hydlua(args, opts)
   local argv = { helpers.HYDLUA }

@@ -11,11 +11,7 @@ local S = hyd.signal
 local sys = hyd.system(hyd.presets.tm101644())
 local case1 = hyd.presets.tm101644_cases()[1].command
 
-local function write(path, s)
-  local f = assert(io.open(path, "wb"))
-  f:write(s)
-  f:close()
-end
+local write = helpers.write
 
 describe("messages", function()
   it("from_csv on a directory: nil, the function and the path", function()

@@ -23,11 +23,7 @@ local function study(o)
 end
 
 local function read(path) return helpers.read(path) end
-local function write(path, s)
-  local f = assert(io.open(path, "wb"))
-  f:write(s)
-  f:close()
-end
+local write = helpers.write
 
 local function merge_err(paths)
   local ok, err = pcall(sweep.merge, paths)
