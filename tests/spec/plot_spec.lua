@@ -257,8 +257,14 @@ describe("hyd.plot", function()
     end)
 
     it("a missing gnuplot (HYD_GNUPLOT) gives the install hint", function()
-      local lua = "lua5.4"
-      if not os.execute("command -v lua5.4 >/dev/null 2>&1") then pending("no lua5.4") return end
+      -- The child is the interpreter running the specs: plot.lua needs hyd.core
+      -- (the one writer), which a sanitizer build's lua5.4 child could load only
+      -- with LD_PRELOAD, and hydlua has preloaded.
+      local lua = package.preload["hyd.core"] and require("helpers").quote(require("helpers").HYDLUA)
+        or "lua5.4"
+      if lua == "lua5.4" and not os.execute("command -v lua5.4 >/dev/null 2>&1") then
+        pending("no lua5.4") return
+      end
       local path = dir .. "/a.png"
       write(path, "old")
       local code = ([[
