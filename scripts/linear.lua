@@ -45,11 +45,13 @@ end
 -- Bode data at mid-stroke under the paper's assumptions (zero overlap: with the
 -- preset's deadband the closed valve passes no small signal at all).
 local lin = sys:linearize{ x = 8.5, paper_assumptions = true }
-local bode = lin:bode(hyd.linear.logspace(0.1, 100, 20))
+-- 0.1-100 Hz, 40 per decade, and dense around each mode (lin:bode_freqs).
+local freqs = lin:bode_freqs()
+local bode = lin:bode(freqs)
 require("hyd.core").mkdir_p(opts.out)
 local path = opts.out .. "/bode.csv"
 assert(hyd.linear.write_bode_csv(bode, path))
-print("\nwrote " .. path .. " (X/Ycmd, xdot, pcap, prod per unit ycmd at x = 8.5 in, 0.1-100 Hz)")
-local png, err = lin:plot_bode(opts.out .. "/bode.png")
+print(string.format("\nwrote %s (X/Ycmd, xdot, pcap, prod per unit ycmd at x = 8.5 in, 0.1-100 Hz, %d frequencies)", path, #freqs))
+local png, err = lin:plot_bode(opts.out .. "/bode.png", { freqs = freqs })
 if not png then error(err, 0) end
 print("wrote " .. png)

@@ -1,11 +1,12 @@
--- scripts/paper.lua: reproduces section 4 of NASA TM-101644 in out/paper/: the
+-- scripts/paper.lua: reproduces section 4 of NASA TM-101644 in out/paper/ (or in
+-- DIR itself with --out DIR): the
 -- three cases' figures for both parameter sets (Table I and the listing), and a
 -- Markdown report (out/paper/README.md) putting the numbers section 4 quotes next
 -- to the paper's sentences, with the linear analysis's pole table.
 --   hydlua scripts/paper.lua [--out DIR] [--no-plot]
 local hyd = require("hyd")
 local opts = hyd.scenario.args(arg)
-local dir = opts.out .. "/paper"
+local dir = opts.out_given and opts.out or "out/paper"
 hyd.core.mkdir_p(dir)
 
 local variants = { "table1", "listing" }
@@ -81,7 +82,7 @@ row("peak supply flow [gpm]", "%+.2f", "qsupg_max", "Figures 3e-5e (QSUPG)")
 row("peak acceleration [g]", "%.3f", "xg_peak", "\"large initial acceleration\" (4.1); \"much lower peak acceleration than in Case 1\" (4.2); \"again reduced\" (4.3)")
 row("velocity while held [in/s]", "%.2f", "v_hold", "\"velocity remains fairly constant\" (4.1); \"Maximum velocity and flows are similar\" (4.2, 4.3)")
 row("peak velocity [in/s]", "%.2f", "xdot_max", "\"The magnitude of the servovalve command determine piston and load slew rate\"")
-row("accumulator pressure drop [psi]", "%.1f", "pacc_drop", "\"decreasing slightly as accumulator pressure decreases\" (4.1)")
+row("accumulator pressure drop [psid]", "%.1f", "pacc_drop", "\"decreasing slightly as accumulator pressure decreases\" (4.1)")
 row("velocity reversals after closing", "%d", "reversals", "\"Oscillation ... damped by viscous and coulomb friction\" (4.1); \"much less pronounced\" (4.2); \"almost non-existent\" (4.3)")
 row("x peak-to-peak 50 ms after closing [in]", "%.4f", "x_pp", "residual oscillation (and, with leakage, sinking)")
 row("sticks again at [s]", "%.3f", "restick", "sticking at zero velocity (listing's DISCRETE STICK)")

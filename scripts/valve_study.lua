@@ -86,7 +86,7 @@ if opts.plot then
   end
   local layout = {
     title = "TM-101644 case 1: valve bandwidth and accumulator volume",
-    x = "valve.bandwidth_hz", x_label = "valve bandwidth [Hz]", logx = true,
+    x = "valve.bandwidth_hz", x_label = "valve bandwidth [Hz]", logx = true, points = true,
     panels = {
       { title = "peak acceleration", left = { "xg_max" }, left_label = "max xg [g]" },
       { title = "peak deceleration", left = { "xg_min" }, left_label = "min xg [g]" },

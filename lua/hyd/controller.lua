@@ -74,6 +74,7 @@ function M.lua_pid(opts)
 end
 
 local INFO_KEYS = { from = true, to = true, t0 = true, band = true, column = true, tail = true }
+M.step_info_options = INFO_KEYS   -- the option names (README documents each)
 
 function M.step_info(run, o)
   if type(o) ~= "table" then error("controller.step_info: expected an options table", 2) end

@@ -211,24 +211,53 @@ function M.bode_run(bode, outputs)
   }
 end
 
+-- lin:bode_freqs([f0, f1, per_decade]) -> increasing frequencies in Hz: a log grid
+-- (default 0.1-100 Hz, 40 per decade) plus, around each oscillatory mode in the range
+-- (a pole pair with natural frequency fn, damping zeta), 41 points across
+-- fn (1 +- 3 zeta) (its half-power band is fn (1 +- zeta)), so the resonance peak is
+-- resolved however lightly damped it is.
+function Linear:bode_freqs(f0, f1, per_decade)
+  f0, f1 = f0 or 0.1, f1 or 100
+  local f = M.logspace(f0, f1, per_decade or 40)
+  for _, p in ipairs(self.poles) do
+    local wn = math.sqrt(p.re ^ 2 + p.im ^ 2)
+    local fn, zeta = wn / (2 * math.pi), wn > 0 and -p.re / wn or 1
+    if p.im > 0 and zeta > 0 and zeta < 0.5 and fn >= f0 and fn <= f1 then
+      for k = -20, 20 do
+        local v = fn * (1 + 3 * zeta * k / 20)
+        if v >= f0 and v <= f1 then f[#f + 1] = v end
+      end
+    end
+  end
+  table.sort(f)
+  local out = {}
+  for _, v in ipairs(f) do
+    if #out == 0 or v > out[#out] * (1 + 1e-9) then out[#out + 1] = v end
+  end
+  return out
+end
+
 -- lin:plot_bode(path [, { freqs = {...}, outputs = {"x", ...}, title = ... }]):
--- magnitude and phase of each output per unit command, one panel each (gnuplot;
--- returns the path, or nil and a message as hyd.plot does).
+-- for each output per unit command, two stacked panels sharing a log frequency axis:
+-- magnitude in dB over phase in degrees (gnuplot; returns the path, or nil and a
+-- message as hyd.plot does). freqs default to lin:bode_freqs().
 function Linear:plot_bode(path, opts)
   opts = opts or {}
   options.check(opts, { "freqs", "outputs", "title" }, "plot_bode")
-  local outputs = opts.outputs or { "x", "xdot" }
-  local freqs = opts.freqs or M.logspace(0.1, 100, 50)
+  local outputs = opts.outputs or { "x" }
+  local freqs = opts.freqs or self:bode_freqs()
   local panels = {}
-  for i, o in ipairs(outputs) do
-    panels[i] = { title = o .. " / ycmd", left = { o .. "_mag" }, right = { o .. "_phase" },
-      left_label = "magnitude [dB]", right_label = "phase [deg]" }
+  for _, o in ipairs(outputs) do
+    panels[#panels + 1] = { title = o .. " / ycmd: magnitude", left = { o .. "_mag" },
+      left_label = "magnitude [dB]" }
+    panels[#panels + 1] = { title = o .. " / ycmd: phase", left = { o .. "_phase" },
+      left_label = "phase [deg]" }
   end
   local title = opts.title or string.format("Bode plot at x = %g in%s", self.op.x,
     self.paper_assumptions and " (paper's assumptions)" or "")
   local layout = { title = title, x = "f_hz", x_label = "f [Hz]", logx = true, panels = panels }
   return require("hyd.plot").run(M.bode_run(self:bode(freqs), outputs), path, layout,
-    { height = 60 + 300 * #outputs })
+    { height = 60 + 280 * #panels })
 end
 
 M.Linear = Linear

@@ -57,8 +57,32 @@ end
 local order = S.sections
 M.sections = order
 
-local PATHS = {}
-for _, row in ipairs(M.schema) do PATHS[#PATHS + 1] = row.path end
+local PATHS, KEYS = {}, {}
+for _, row in ipairs(M.schema) do
+  PATHS[#PATHS + 1] = row.path
+  KEYS[row.section] = KEYS[row.section] or {}
+  table.insert(KEYS[row.section], row.key)
+end
+
+-- "; did you mean X?" for an unknown "section.key": a key of its section within the
+-- small edit distance of the key alone (so actuator.force suggests nothing, while
+-- actuator.broe suggests actuator.bore), else the same key in another section, else a
+-- near whole path (a misspelt section); "" when nothing is close.
+function M.suggest_path(path)
+  path = tostring(path)
+  local s, k = path:match("^([^.]+)%.(.+)$")
+  if s and KEYS[s] then
+    local near = core.suggest(k, KEYS[s])
+    if near then return "; did you mean " .. s .. "." .. near .. "?" end
+  end
+  if k then
+    for _, sec in ipairs(S.sections) do
+      if sections[sec][k] then return "; did you mean " .. sec .. "." .. k .. "?" end
+    end
+  end
+  if s and KEYS[s] then return "" end
+  return suggest(path, PATHS)
+end
 
 -- The row of section.key, or nil.
 function M.field(section, key)
@@ -95,7 +119,7 @@ function check(p)
     if sec == nil then fail("missing parameter section " .. s) end
     for k in pairs(sec) do
       if not sections[s][k] then
-        fail("unknown parameter " .. s .. "." .. tostring(k) .. suggest(s .. "." .. tostring(k), PATHS))
+        fail("unknown parameter " .. s .. "." .. tostring(k) .. M.suggest_path(s .. "." .. tostring(k)))
       end
     end
   end

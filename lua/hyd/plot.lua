@@ -10,7 +10,9 @@
 --                                 left_label = "...", right_label = "..." }, ... } }
 -- Panels are stacked top to bottom; the x axis is t unless layout.x names another
 -- column (layout.x_label labels it, layout.logx = true makes it logarithmic, as for
--- Bode plots). Axis labels default to "name [unit]". The output type follows the extension of path: .png (pngcairo) or .svg.
+-- Bode plots; its ticks are 1-2-5 per decade with minor ticks between), layout.points =
+-- true marks every data point (sparse data such as a study's rows). Axis labels default
+-- to "name [unit]"; the x label is on the bottom panel only, the key above each plot. The output type follows the extension of path: .png (pngcairo) or .svg.
 -- opts: width, height (pixels; default 900 x 300 per panel), title (overrides
 -- layout.title), labels (one key label per run), gnuplot (executable; default env
 -- HYD_GNUPLOT, then "gnuplot").
@@ -41,7 +43,8 @@ M.install_hint = "gnuplot not found: install it with `apt-get install gnuplot-no
 
 local OPTION_KEYS = { width = true, height = true, title = true, labels = true,
   gnuplot = true }
-local LAYOUT_KEYS = { title = true, panels = true, x = true, x_label = true, logx = true }
+local LAYOUT_KEYS = { title = true, panels = true, x = true, x_label = true, logx = true,
+  points = true }
 local PANEL_KEYS = { title = true, left = true, right = true, left_label = true,
   right_label = true }
 
@@ -94,8 +97,10 @@ local function check_layout(layout)
   check_string(layout.title, "layout.title", true)
   check_string(layout.x, "layout.x", true)
   check_string(layout.x_label, "layout.x_label", true)
-  if layout.logx ~= nil and type(layout.logx) ~= "boolean" then
-    misuse("layout.logx: expected a boolean, got %s", type(layout.logx))
+  for _, k in ipairs({ "logx", "points" }) do
+    if layout[k] ~= nil and type(layout[k]) ~= "boolean" then
+      misuse("layout.%s: expected a boolean, got %s", k, type(layout[k]))
+    end
   end
   local panels = layout.panels
   if type(panels) ~= "table" or #panels == 0 then
@@ -283,9 +288,28 @@ local function dirname(p)
   return p:match("^(.*)/[^/]*$") or "."
 end
 
+-- Tick values 1, 2, 5 per decade over [lo, hi] (positive x of a log axis), with the
+-- decades' ends around them, so a range like 5-200 Hz shows more than 10 and 100.
+local function log_tics(range)
+  local lo, hi = range[1], range[2]
+  if not (lo and hi and lo > 0 and hi >= lo) then return { "1", "10", "100" } end
+  local out = {}
+  local d0 = math.floor(math.log(lo, 10) + 1e-9)
+  local d1 = math.ceil(math.log(hi, 10) - 1e-9)
+  for d = d0, d1 do
+    for _, m in ipairs({ 1, 2, 5 }) do
+      local v = m * 10.0 ^ d
+      if v >= lo * (1 - 1e-9) / 2 and v <= hi * 2 * (1 + 1e-9) then
+        out[#out + 1] = fmt("'%s' %s", fmt("%g", v), fmt("%.17g", v))
+      end
+    end
+  end
+  return out
+end
+
 -- The gnuplot script for blocks of data in `datafile` (block k = run k; column 1 = t,
 -- column i = names[i]).
-local function script(ext, out, datafile, layout, opts, runs, names, width, height)
+local function script(ext, out, datafile, layout, opts, runs, names, width, height, runs_x)
   local L = {}
   local function add(...) L[#L + 1] = fmt(...) end
   local col = {}
@@ -316,16 +340,25 @@ local function script(ext, out, datafile, layout, opts, runs, names, width, heig
   add("set grid xtics ytics lt 1 lc rgb '#d0d0d0' lw 1")
   add("set border lw 1")
   add("set ytics nomirror")
-  -- The key sits above the plot area, under the panel title: never over the data.
-  add("set key below center horizontal samplen 3 spacing 1 font 'sans,9'")
+  -- The key sits in the top margin, under the panel title: never over the data, and
+  -- away from the x label below the plot.
+  add("set key tmargin center horizontal samplen 3 spacing 1 font 'sans,9'")
   local x = layout.x or "t"
-  add("set xlabel %s", gq(layout.x_label or (x .. " [" .. (unit_of(first, x) or (x == "t" and "s" or "-")) .. "]")))
-  if layout.logx then add("set logscale x") end
+  local xlabel = layout.x_label or (x .. " [" .. (unit_of(first, x) or (x == "t" and "s" or "-")) .. "]")
+  if layout.logx then
+    add("set logscale x")
+    add("set xtics (%s)", table.concat(log_tics(runs_x), ", "))
+    add("set mxtics 10")
+    add("set grid mxtics lt 1 lc rgb '#ececec' lw 1")
+  end
+  local style = layout.points and "linespoints pt 7 ps 0.8" or "lines"
 
   for pi, p in ipairs(layout.panels) do
     local left, right = p.left or {}, p.right or {}
     add("# panel %d", pi)
     add("set title %s", gq(p.title or ""))
+    -- Stacked panels share the x axis: label it once, under the bottom one.
+    if pi == np then add("set xlabel %s", gq(xlabel)) else add("unset xlabel") end
     -- Colour an axis like its series when it carries exactly one (single-run plots).
     local series = {}
     for _, n in ipairs(left) do series[#series + 1] = { name = n, axis = "x1y1" } end
@@ -356,11 +389,12 @@ local function script(ext, out, datafile, layout, opts, runs, names, width, heig
         local color = multi and M.colors[(ri - 1) % #M.colors + 1] or s.color
         -- Several runs: colour by run, dash by series; one run: colour by series.
         local dt = multi and si or 1
-        local side = s.axis == "x1y1" and "left" or "right"
-        local key = fmt("%s (%s)", s.name, side)
+        -- Name the axis only when there are two to choose from.
+        local key = s.name
+        if #right > 0 then key = fmt("%s (%s)", s.name, s.axis == "x1y1" and "left" or "right") end
         if rlabel then key = rlabel .. ": " .. key end
-        items[#items + 1] = fmt("DATA index %d using 1:%d axes %s with lines lw 1.5 dt %d lc rgb '%s' title %s",
-          ri - 1, col[s.name], s.axis, dt, color, gq(key))
+        items[#items + 1] = fmt("DATA index %d using 1:%d axes %s with %s lw 1.5 dt %d lc rgb '%s' title %s",
+          ri - 1, col[s.name], s.axis, style, dt, color, gq(key))
       end
     end
     add("plot %s", table.concat(items, ", \\\n     "))
@@ -411,18 +445,42 @@ local function prepare(path, layout, runs, opts)
       buf[#buf + 1] = table.concat(fields, " ") .. "\n"
     end
   end
-  return ext, opts, names, table.concat(buf)
+  -- The positive range of the x column (for a log axis' ticks).
+  local lo, hi
+  for _, d in ipairs(data) do
+    for _, v in ipairs(d.cols[1]) do
+      if v > 0 and v < math.huge then
+        lo = lo and math.min(lo, v) or v
+        hi = hi and math.max(hi, v) or v
+      end
+    end
+  end
+  return ext, opts, names, table.concat(buf), { lo, hi }
 end
 
-local function draw(path, layout, runs, opts)
-  local ok, ext, names, data
-  ok, ext, opts, names, data = pcall(prepare, path, layout, runs, opts)
+local function checked(path, layout, runs, opts, level)
+  local ok, ext, names, data, range
+  ok, ext, opts, names, data, range = pcall(prepare, path, layout, runs, opts)
   if not ok then
-    if getmetatable(ext) == MISUSE then error(ext.msg, 3) end
+    if getmetatable(ext) == MISUSE then error(ext.msg, level + 1) end
     error(ext, 0)
   end
   local width = opts.width or M.default_width
   local height = opts.height or M.panel_height * #layout.panels
+  return ext, opts, names, data, range, width, height
+end
+
+--- The gnuplot script plot.runs would run (data and output files named 'DATA' and
+--- 'OUT'): for reading, and for specs of the figure's layout.
+function M.script(path, layout, runs, opts)
+  local ext, o, names, _, range, width, height = checked(path, layout, runs, opts, 2)
+  return script(ext, "OUT", "DATA", layout, o, runs, names, width, height, range)
+end
+
+local function draw(path, layout, runs, opts)
+  local ext, names, data, range, width, height
+  ext, opts, names, data, range, width, height = checked(path, layout, runs, opts, 3)
+  local ok
 
   -- Runtime from here on: failures return nil, message.
   local exe = gnuplot_exe(opts)
@@ -443,7 +501,7 @@ local function draw(path, layout, runs, opts)
 
   ok, err = write_file(datafile, data)
   if not ok then return nil, "hyd.plot: cannot write data file: " .. tostring(err) end
-  local text = script(ext, out, datafile, layout, opts, runs, names, width, height)
+  local text = script(ext, out, datafile, layout, opts, runs, names, width, height, range)
   ok, err = write_file(scriptfile, text)
   if not ok then return nil, "hyd.plot: cannot write gnuplot script: " .. tostring(err) end
 

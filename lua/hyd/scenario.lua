@@ -6,7 +6,8 @@ local M = {}
 
 local USAGE = "options: --variant table1|listing, --t-end SECONDS, --out DIR, --no-plot"
 
--- Options from a script's arg table: { variant, t_end, out, plot }.
+-- Options from a script's arg table: { variant, t_end, out, plot, out_given } (out_given:
+-- --out was on the command line, out is then exactly that directory).
 function M.args(argv)
   local o = { variant = "table1", out = "out", plot = true }
   local i = 1
@@ -22,7 +23,7 @@ function M.args(argv)
     elseif a == "--t-end" then
       o.t_end = tonumber(value())
       if not o.t_end or o.t_end <= 0 then error("--t-end: expected a number > 0, got " .. argv[i], 0) end
-    elseif a == "--out" then o.out = value()
+    elseif a == "--out" then o.out, o.out_given = value(), true
     elseif a == "--no-plot" then o.plot = false
     elseif a == "--help" or a == "-h" then io.write(USAGE, "\n"); os.exit(0)
     else require("hyd.options").flag_error(a, { "--variant", "--t-end", "--out", "--no-plot", "--help" }, USAGE) end

@@ -93,7 +93,7 @@ local function check_path(path, what)
   if type(path) ~= "string" then bad("%s: parameter path must be a string, got %s", what, type(path)) end
   if UNIT[path] then return path end
   bad("%s: unknown parameter %s (expected section.key from hyd.params.schema%s)", what, show(path),
-    params.suggest(path, PATHS))
+    params.suggest_path(path))
 end
 
 -- Sets p[section][key]; valve.tau and valve.bandwidth_hz replace each other

@@ -15,7 +15,8 @@
 --     Every parameter of the schema, one line each in schema order: its path,
 --     value ("(unset)" if absent), unit (the SI unit for a set with units = "si"),
 --     listing name and meaning, like the comment block of the paper's listing.
---     Written to file (default io.stdout; false writes nothing); returned too.
+--     Returned; written only when file (an open file) is given, so
+--     print(hyd.describe(p)) shows it once. (false, as before, writes nothing.)
 local params = require("hyd.params")
 
 local M = {}
@@ -113,7 +114,7 @@ function M.describe(p, file)
     out[#out + 1] = (string.format(fmt, table.unpack(cells)):gsub("%s+$", ""))
   end
   local text = table.concat(out, "\n") .. "\n"
-  if file ~= false then (file or io.stdout):write(text) end
+  if file then file:write(text) end
   return text
 end
 

@@ -197,6 +197,24 @@ static int report(lua_State *L, int status)
   return status;
 }
 
+/* A usage error of hyd: error() called by one of hyd's own Lua modules (a file
+ * .../hyd/NAME.lua), whose message already names the caller's line and what was
+ * expected ("linearize: x ... must be a number, got nil"). Its traceback would
+ * only show hyd's insides, so it is left out (HYD_TRACEBACK=1 keeps it). */
+static int hyd_usage_error(lua_State *L)
+{
+  lua_Debug ar;
+  const char *src, *env = getenv("HYD_TRACEBACK");
+  size_t n;
+  if (env != NULL && *env != '\0' && strcmp(env, "0") != 0) return 0;
+  if (!lua_getstack(L, 1, &ar) || !lua_getinfo(L, "Sn", &ar)) return 0;
+  if (strcmp(ar.what, "C") != 0 || ar.name == NULL || strcmp(ar.name, "error") != 0) return 0;
+  if (!lua_getstack(L, 2, &ar) || !lua_getinfo(L, "S", &ar)) return 0;
+  src = ar.source;
+  n = strlen(src);
+  return src[0] == '@' && strstr(src, "/hyd/") != NULL && n > 4 && strcmp(src + n - 4, ".lua") == 0;
+}
+
 static int msghandler(lua_State *L)
 {
   const char *msg = lua_tostring(L, 1);
@@ -205,6 +223,7 @@ static int msghandler(lua_State *L)
       return 1;
     msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
   }
+  if (hyd_usage_error(L)) return 1;   /* the message as it is */
   luaL_traceback(L, L, msg, 1);
   return 1;
 }

@@ -28,7 +28,9 @@ size_t hyd_edit_distance(const char *a, const char *b)
 
 const char *hyd_suggest(const char *name, const char *const *cands, size_t n)
 {
-    size_t len = strlen(name), limit = len / 3 > 2 ? len / 3 : 2, best_d = (size_t)-1, i;
+    /* A guess only within a small distance: one edit up to 7 letters, then one per
+     * 4 letters, so "force" does not become "bore" (2 edits of 5 letters). */
+    size_t len = strlen(name), limit = len / 4 > 1 ? len / 4 : 1, best_d = (size_t)-1, i;
     const char *best = NULL;
     if (limit >= len) limit = len ? len - 1 : 0;   /* something of the name must stay */
     for (i = 0; i < n; i++) {

@@ -15,7 +15,7 @@
 size_t hyd_edit_distance(const char *a, const char *b);
 
 /* The candidate nearest to name (the first of equals), if it is near enough:
- * distance <= max(2, len/3) and < len, len = strlen(name); else NULL. */
+ * distance <= max(1, len/4) and < len, len = strlen(name); else NULL. */
 const char *hyd_suggest(const char *name, const char *const *cands, size_t n);
 
 #endif

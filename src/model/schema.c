@@ -243,8 +243,16 @@ void hyd_param_problem_format(const hyd_param_problem *pb, const char *lv, const
         snprintf(buf, n, "missing parameter %s (%s, %s)", lhs,
                  pb->field ? pb->field->meaning : "?", pb->unit ? pb->unit : "-");
     } else if (pb->kind == HYD_PROBLEM_ALT) {
-        snprintf(buf, n, "%s = %s, %s = %s: expected exactly one of them", lhs, lv,
-                 pb->rhs, rv);
+        /* Both given (a preset has one, the user set the other): say which to clear,
+         * and that hyd.merge drops the other by itself. */
+        if (strcmp(lv, "nil") != 0 && strcmp(rv, "nil") != 0)
+            snprintf(buf, n, "%s = %s, %s = %s: expected exactly one of them; clear one "
+                     "(set %s = nil to keep %s, or %s = nil to keep %s), or set it with "
+                     "hyd.merge(p, { ... }), which drops the other", lhs, lv, pb->rhs, rv,
+                     pb->rhs, lhs, lhs, pb->rhs);
+        else
+            snprintf(buf, n, "%s = %s, %s = %s: expected exactly one of them", lhs, lv,
+                     pb->rhs, rv);
     } else {
         snprintf(buf, n, "%s = %s: expected%s%s%s%s%s%s%s%s%s", lhs, lv,
                  pb->expect[0] ? " " : "", pb->expect,

@@ -11,8 +11,8 @@ const hyd_state_info hyd_states[HYD_NSTATE] = {
     { "yv", "-", "-", 1, 1.0, "spool position, fraction of full opening (YV)" },
     { "x", "in", "m", HYD_M_PER_IN, 1.0, "piston position (X)" },
     { "xdot", "in/s", "m/s", HYD_M_PER_IN, 10.0, "piston velocity (XDOT)" },
-    { "pcap", "psi", "Pa", HYD_PA_PER_PSI, 1000.0, "cap-side pressure, gauge (PCAP)" },
-    { "prod", "psi", "Pa", HYD_PA_PER_PSI, 1000.0, "rod-side pressure, gauge (PROD)" },
+    { "pcap", "psig", "Pa", HYD_PA_PER_PSI, 1000.0, "cap-side pressure, gauge (PCAP)" },
+    { "prod", "psig", "Pa", HYD_PA_PER_PSI, 1000.0, "rod-side pressure, gauge (PROD)" },
     { "delvol", "in^3", "m^3", HYD_M3_PER_IN3, 10.0, "oil delivered by the accumulator (DELVOL)" },
 };
 

@@ -117,6 +117,9 @@ static void test_formats(void)
     pb.rhs = "valve.bandwidth_hz";
     hyd_param_problem_format(&pb, "nil", "nil", buf, sizeof buf);
     CHECK(strcmp(buf, "valve.tau = nil, valve.bandwidth_hz = nil: expected exactly one of them") == 0);
+    hyd_param_problem_format(&pb, "0.01", "25.0", buf, sizeof buf);  /* both given */
+    CHECK(strstr(buf, "set valve.bandwidth_hz = nil to keep valve.tau") != NULL);
+    CHECK(strstr(buf, "hyd.merge") != NULL);
     hyd_param_problem_format(&pb, "nil", "nil", buf, 12);   /* truncated, terminated */
     CHECK(strlen(buf) == 11);
     CHECK(strcmp(hyd_param_rule_text(hyd_param_find("actuator", "end_stop"), buf, sizeof buf),

@@ -30,6 +30,11 @@ int main(void)
   CHECK_STR("command", hyd_suggest("commands", run_opts, n));
   CHECK_STR("controller", hyd_suggest("controler", run_opts, n));
   CHECK(hyd_suggest("zzz", run_opts, n) == NULL);        /* nothing near: no guess */
+  {
+    static const char *const actuator[] = { "bore", "rod", "stroke", "mass" };
+    CHECK(hyd_suggest("force", actuator, 4) == NULL);     /* 2 edits of 5: not close */
+    CHECK_STR("bore", hyd_suggest("broe", actuator, 4));  /* one transposition */
+  }
   CHECK(hyd_suggest("", run_opts, n) == NULL);
   CHECK(hyd_suggest("x", run_opts, 0) == NULL);
   {

@@ -193,7 +193,9 @@ describe("scripts/linear.lua", function()
       for l in f:lines() do lines[#lines + 1] = l end
       f:close()
       assert.matches("^f %[Hz%],x_mag %[dB%],x_phase %[deg%],xdot_mag", lines[1])
-      assert.are.equal(1 + 61, #lines)                     -- 0.1-100 Hz, 20 per decade
+      local n = tonumber(r.stdout:match("(%d+) frequencies%)"))
+      assert.are.equal(1 + n, #lines)
+      assert.is_true(n > 121)                   -- 0.1-100 Hz, 40 per decade, + each mode's
     end)
   end
 end)

@@ -7,7 +7,7 @@ local figures = require("hyd.figures")
 local ORDER = { "t", "ycmd", "yv", "y", "x", "xdot", "xddot", "xg", "pcap", "prod", "pacc",
   "qcap", "qrod", "qsup", "qret", "qcapg", "qrodg", "qsupg", "qretg", "ql", "stuck" }
 local UNITS = { t = "s", ycmd = "-", yv = "-", y = "-", x = "in", xdot = "in/s",
-  xddot = "in/s^2", xg = "g", pcap = "psi", prod = "psi", pacc = "psi", qcap = "in^3/s",
+  xddot = "in/s^2", xg = "g", pcap = "psig", prod = "psig", pacc = "psig", qcap = "in^3/s",
   qrod = "in^3/s", qsup = "in^3/s", qret = "in^3/s", qcapg = "gpm", qrodg = "gpm",
   qsupg = "gpm", qretg = "gpm", ql = "in^3/s", stuck = "-" }
 

@@ -56,16 +56,18 @@ describe("scripts/case*.lua", function()
 end)
 
 describe("scripts/paper.lua", function()
-  it("writes the section 4 report for both presets", function()
-    local code, _, err, dir = hydlua(nil, helpers.path("scripts/paper.lua") .. " --no-plot")
+  it("writes the section 4 report for both presets into --out DIR itself", function()
+    local code, _, err, dir = hydlua(nil, helpers.path("scripts/paper.lua") .. " --no-plot --out report")
     assert.are.equal(0, code, err)
-    local f = assert(io.open(dir .. "/out/paper/README.md"))
+    assert.is_false(exists(dir .. "/report/paper"))
+    assert.is_false(exists(dir .. "/out"))
+    local f = assert(io.open(dir .. "/report/README.md"))
     local report = f:read("a")
     f:close()
     for _, needle in ipairs { "peak cap flow", "about +15GPM", "velocity reversals after closing",
         "W_N eq. 25", "| listing | 8.5 |" } do
       assert.truthy(report:find(needle, 1, true), needle)
     end
-    assert.is_true(exists(dir .. "/out/paper/case3_listing.csv"))
+    assert.is_true(exists(dir .. "/report/case3_listing.csv"))
   end)
 end)

@@ -90,7 +90,16 @@ describe("hyd.tools", function()
       assert.matches("valve%.rated_flow%s+[%d.e+-]+%s+m%^3/s%s+SERVFL", text)
     end)
 
-    it("writes to a file, stdout by default", function()
+    it("returns the text and prints nothing by itself: print(hyd.describe(p)) shows it once", function()
+      local r = require("helpers").hydlua { "-e",
+        'local hyd = require "hyd"; print(hyd.describe(hyd.presets.tm101644()))' }
+      assert.are.equal(0, r.code, r.stderr)
+      local _, n = r.stdout:gsub("hyd parameters", "")
+      assert.are.equal(1, n)
+      assert.matches("valve%.rated_flow", r.stdout)
+    end)
+
+    it("writes to a file when given one", function()
       local path = os.tmpname()
       local f = assert(io.open(path, "w"))
       local text = tools.describe(presets.tm101644(), f)

@@ -53,7 +53,7 @@ describe("hyd.units conversions", function()
   it("still gives each output column's inch-lbf unit", function()
     assert.are.equal("in", U.x)
     assert.are.equal("gpm", U.qcapg)
-    assert.are.equal("psi", U.columns.pcap)
+    assert.are.equal("psig", U.columns.pcap)
   end)
 
   it("has the same factors as the C side (run columns)", function()
