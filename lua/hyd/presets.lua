@@ -26,7 +26,10 @@ function M.tm101644(opts)
       tostring(variant)), 2)
   end
   local listing = variant == "listing"
-  local valve = { rated_flow = 40.0, rated_dp = 1000.0, deadband = 0.02, laminar_dp = 0.0 }
+  -- order 1: the listing's first-order spool; wn_hz, zeta serve order 2 only, and
+  -- rate_limit = 0 is none
+  local valve = { rated_flow = 40.0, rated_dp = 1000.0, deadband = 0.02, laminar_dp = 0.0,
+    order = 1, wn_hz = 0.0, zeta = 0.0, rate_limit = 0.0 }
   if listing then valve.tau = 0.006 else valve.bandwidth_hz = 25.0 end
   return {
     name = "tm101644",

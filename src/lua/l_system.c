@@ -236,9 +236,9 @@ static void trim_args(lua_State *L, int t, const char *what, system_box *b, doub
 /* The state s (core units) as a table in the system's units, with ycmd. */
 static void push_state(lua_State *L, const system_box *b, const double *s, double u)
 {
-    int i;
-    lua_createtable(L, 0, HYD_NSTATE + 1);
-    for (i = 0; i < HYD_NSTATE; i++) {
+    int i, n = hyd_model_nstate(&b->m);   /* the system's states */
+    lua_createtable(L, 0, n + 1);
+    for (i = 0; i < n; i++) {
         lua_pushnumber(L, s[i] * state_factor(b, i));
         lua_setfield(L, -2, hyd_states[i].name);
     }
@@ -250,7 +250,7 @@ static void push_state(lua_State *L, const system_box *b, const double *s, doubl
 static int system_trim(lua_State *L)
 {
     system_box *b = system_check(L, 1);
-    double s[HYD_NSTATE], u;
+    double s[HYD_NSTATE] = { 0 }, u;
     hyd_mode mode;
     trim_args(L, 2, "trim", b, s, &mode, &u);
     push_state(L, b, s, u);
@@ -264,37 +264,37 @@ static int system_trim(lua_State *L)
 static int system_jacobian(lua_State *L)
 {
     system_box *b = system_check(L, 1);
-    double s[HYD_NSTATE], u, A[HYD_NSTATE * HYD_NSTATE], B[HYD_NSTATE];
+    double s[HYD_NSTATE] = { 0 }, u, A[HYD_NSTATE * HYD_NSTATE], B[HYD_NSTATE];
     hyd_mode mode;
-    int i, j;
+    int i, j, n = hyd_model_nstate(&b->m);   /* A's first n rows and columns */
     trim_args(L, 2, "linearize", b, s, &mode, &u);
     hyd_jacobian(&b->m, &mode, s, u, A, B);
-    for (i = 0; i < HYD_NSTATE; i++) {
-        for (j = 0; j < HYD_NSTATE; j++)
+    for (i = 0; i < n; i++) {
+        for (j = 0; j < n; j++)
             A[i * HYD_NSTATE + j] = A[i * HYD_NSTATE + j] * state_factor(b, i) / state_factor(b, j);
         B[i] *= state_factor(b, i);
     }
     lua_createtable(L, 0, 5);
     push_state(L, b, s, u);
     lua_setfield(L, -2, "op");
-    lua_createtable(L, HYD_NSTATE, 0);
-    for (i = 0; i < HYD_NSTATE; i++) {
-        lua_createtable(L, HYD_NSTATE, 0);
-        for (j = 0; j < HYD_NSTATE; j++) {
+    lua_createtable(L, n, 0);
+    for (i = 0; i < n; i++) {
+        lua_createtable(L, n, 0);
+        for (j = 0; j < n; j++) {
             lua_pushnumber(L, A[i * HYD_NSTATE + j]);
             lua_rawseti(L, -2, j + 1);
         }
         lua_rawseti(L, -2, i + 1);
     }
     lua_setfield(L, -2, "A");
-    lua_createtable(L, HYD_NSTATE, 0);
-    for (i = 0; i < HYD_NSTATE; i++) {
+    lua_createtable(L, n, 0);
+    for (i = 0; i < n; i++) {
         lua_pushnumber(L, B[i]);
         lua_rawseti(L, -2, i + 1);
     }
     lua_setfield(L, -2, "B");
-    lua_createtable(L, HYD_NSTATE, 0);
-    for (i = 0; i < HYD_NSTATE; i++) {
+    lua_createtable(L, n, 0);
+    for (i = 0; i < n; i++) {
         lua_pushstring(L, hyd_states[i].name);
         lua_rawseti(L, -2, i + 1);
     }

@@ -3,6 +3,7 @@
  * CVODE sees is smooth; each switching surface has a root function. */
 #include "model.h"
 #include "supply.h"
+#include "valve.h"
 
 #include <math.h>
 
@@ -35,7 +36,13 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     const double kq = d->kqser;
 
     v->ycmd = ycmd;
-    v->ydot = (ycmd - s[HYD_YV]) / p->tau;                        /* eq. (10) */
+    {   /* eq. (10), or the second-order spool (valve.c) */
+        hyd_spool sp;
+        hyd_valve_spool(p, mode->rate, s[HYD_YV], p->vorder == 2 ? s[HYD_YVDOT] : 0.0, ycmd, &sp);
+        v->ydot = sp.ydot;
+        v->yfree = sp.free;
+        v->yacc = sp.acc;
+    }
     /* Y = DEAD(-DBAND, DBAND, YV), with the side frozen by the mode. */
     v->y = mode->region > 0 ? s[HYD_YV] - p->dband
          : mode->region < 0 ? s[HYD_YV] + p->dband : 0.0;
@@ -84,6 +91,21 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
 
     v->pdcap = (v->qvc - v->qcap - v->ql) * (p->bulk / v->vcap);  /* eq. (7) */
     v->pdrod = (v->qvr + v->qrod + v->ql) * (p->bulk / v->vrod);  /* eq. (8) */
+}
+
+int hyd_model_nstate(const hyd_model *m)
+{
+    return m->p.vorder == 2 ? HYD_YVDOT + 1 : HYD_DELVOL + 1;
+}
+
+/* The spool's valve.c state as hyd_spool, from evaluated variables. */
+static hyd_spool spool_of(const hyd_vars *v)
+{
+    hyd_spool sp;
+    sp.ydot = v->ydot;
+    sp.free = v->yfree;
+    sp.acc = v->yacc;
+    return sp;
 }
 
 /* The state index, bounds and unclamped derivative of limited integrator k. */
@@ -143,6 +165,9 @@ static int rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     dydt[HYD_PCAP] = mode->hold[HYD_LIM_PCAP] ? 0.0 : v->pdcap;
     dydt[HYD_PROD] = mode->hold[HYD_LIM_PROD] ? 0.0 : v->pdrod;
     dydt[HYD_DELVOL] = v->qsup;          /* eq. (16) */
+    /* order 2: VV frozen against a spool stop or at the rate limit */
+    if (m->p.vorder == 2)
+        dydt[HYD_YVDOT] = mode->hold[HYD_LIM_YV] || mode->rate ? 0.0 : v->yacc;
     /* no gas: the NaN stays for callers that only read dydt */
     if (gas_status(m, s) != HYD_RHS_OK) {
         dydt[HYD_DELVOL] = NAN;
@@ -176,9 +201,15 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
             *gl = x - lo;
             *gh = hi - x;
         } else {           /* held: released when the derivative turns back */
-            *gl = mode->hold[k] < 0 ? lim_deriv(k, s, v) : 1.0;
-            *gh = mode->hold[k] > 0 ? lim_deriv(k, s, v) : 1.0;
+            /* a second-order spool at its stop rests (VV = 0): its acceleration */
+            double dv = k == HYD_LIM_YV && m->p.vorder == 2 ? v->yacc : lim_deriv(k, s, v);
+            *gl = mode->hold[k] < 0 ? dv : 1.0;
+            *gh = mode->hold[k] > 0 ? dv : 1.0;
         }
+    }
+    {
+        hyd_spool sp = spool_of(v);
+        hyd_valve_rate_roots(&m->p, mode->rate, &sp, &g[HYD_ROOT_RATE_LO], &g[HYD_ROOT_RATE_HI]);
     }
 
     g[HYD_ROOT_DB_LO] = s[HYD_YV] + m->p.dband;
@@ -267,8 +298,17 @@ int hyd_model_event(const hyd_model *m, hyd_mode *mode, double *s, double ycmd,
         } else if (mode->hold[k] == 0) {
             mode->hold[k] = lo_hit ? -1 : 1;
             s[lim_state(k)] = lo_hit ? lo : hi;
+            if (k == HYD_LIM_YV && m->p.vorder == 2) s[HYD_YVDOT] = 0.0;   /* spool stop */
         } else {
             mode->hold[k] = 0;
+        }
+    }
+    if (dir[HYD_ROOT_RATE_LO] || dir[HYD_ROOT_RATE_HI]) {   /* spool rate limit, valve.c */
+        if (mode->rate == 0) {
+            mode->rate = dir[HYD_ROOT_RATE_HI] ? 1 : -1;
+            if (m->p.vorder == 2) s[HYD_YVDOT] = mode->rate * m->p.rate_limit;
+        } else {
+            mode->rate = 0;
         }
     }
     for (k = HYD_ROOT_DB_LO; k < HYD_NROOT; k++)
@@ -282,6 +322,16 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
     int k, changes = 0, region;
     hyd_model_eval(m, mode, s, ycmd, &v);
 
+    {   /* the spool's rate limit first: the spool velocity decides the region's tie */
+        hyd_spool sp = spool_of(&v);
+        int rate = hyd_valve_rate_mode(&m->p, mode->rate, m->p.vorder == 2 ? s[HYD_YVDOT] : 0.0, &sp);
+        if (rate != mode->rate) {
+            mode->rate = rate;
+            if (rate && m->p.vorder == 2) s[HYD_YVDOT] = rate * m->p.rate_limit;
+            hyd_model_eval(m, mode, s, ycmd, &v);
+            changes++;
+        }
+    }
     region = classify_region(s[HYD_YV], v.ydot, m->p.dband);
     if (region != mode->region) { mode->region = region; changes++; }
 
@@ -299,7 +349,7 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
         const int i = lim_state(k);
         double lo, hi, dv = lim_deriv(k, s, &v);
         /* For x a zero velocity says nothing; the acceleration decides. */
-        double d2 = k == HYD_LIM_X ? v.xddot : 0.0;
+        double d2 = k == HYD_LIM_X ? v.xddot : k == HYD_LIM_YV ? v.yacc : 0.0;
         int out_lo = dv < 0 || (dv == 0 && d2 < 0);
         int out_hi = dv > 0 || (dv == 0 && d2 > 0);
         lim_bounds(m, k, &lo, &hi);
@@ -321,6 +371,7 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
         if (mode->hold[k] == 0) {
             if (s[i] <= lo && out_lo) { mode->hold[k] = -1; s[i] = lo; changes++; }
             else if (s[i] >= hi && out_hi) { mode->hold[k] = 1; s[i] = hi; changes++; }
+            if (mode->hold[k] && k == HYD_LIM_YV && m->p.vorder == 2) s[HYD_YVDOT] = 0.0;
         } else if ((mode->hold[k] < 0 && out_hi) || (mode->hold[k] > 0 && out_lo)) {
             mode->hold[k] = 0;
             changes++;
@@ -340,6 +391,8 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mod
     hyd_load_balance(&m->p, &m->d, hyd_load_static(&m->p, &m->d, m->d.x0, m->fext),
                      &s[HYD_PCAP], &s[HYD_PROD]);
     s[HYD_DELVOL] = 0.0;
+    if (m->p.vorder == 2) s[HYD_YVDOT] = 0.0;   /* the spool starts at rest */
+    mode->rate = 0;
     mode->stuck = 1;                    /* STUCK = XDOT .EQ. 0.0 */
     mode->stop = 0;
     mode->fasf = 0.0;
@@ -360,6 +413,7 @@ void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
     row[HYD_COL_T] = t;
     row[HYD_COL_YCMD] = ycmd;
     row[HYD_COL_YV] = s[HYD_YV];
+    row[HYD_COL_YVDOT] = dydt[HYD_YV];
     row[HYD_COL_Y] = v.y;
     row[HYD_COL_X] = s[HYD_X];
     row[HYD_COL_XDOT] = s[HYD_XDOT];

@@ -22,6 +22,8 @@ enum {
     HYD_ROOT_DB_HI,                         /* spool at +DBAND */
     HYD_ROOT_EDGE_A,                        /* dp across the supply-side metering edge */
     HYD_ROOT_EDGE_B,                        /* dp across the return-side metering edge */
+    HYD_ROOT_RATE_LO,                       /* spool rate at -valve.rate_limit (valve.c) */
+    HYD_ROOT_RATE_HI,                       /* spool rate at +valve.rate_limit */
     HYD_NROOT
 };
 
@@ -33,11 +35,14 @@ typedef struct hyd_mode {
     int hold[HYD_NLIM];   /* LIMINT: -1 held at lower bound, +1 at upper, 0 free */
     int region;           /* spool: -1 below -DBAND, 0 inside the deadband, +1 above */
     int contact;          /* compliant stop: -1/+1 in contact with the lower/upper one */
+    int rate;             /* spool rate limit (valve.c): -1/+1 limited at -R/+R, 0 free */
 } hyd_mode;
 
 /* Everything the DERIVATIVE section computes at one instant. */
 typedef struct hyd_vars {
     double ycmd, y, ydot;
+    double yfree, yacc;          /* valve.c's hyd_spool: the rate the limit compares, the
+                                    order-2 spool acceleration (0 for order 1) */
     double vcap, vrod;
     double qcap, qrod;           /* listing signs: ACAP*XDOT, AROD*XDOT */
     double qsup, qret, ql, qvc, qvr;
@@ -61,6 +66,12 @@ typedef struct hyd_model {
 
 /* Builds the model from parameters; -1 and a message when they are unusable. */
 int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n);
+
+/* How many states of the table (states.h) the system's state vector holds: the
+ * listing's six (HYD_YV ... HYD_DELVOL), and HYD_YVDOT with valve.order = 2.
+ * The solvers' vectors have this length; the model reads and writes no entry
+ * beyond it. */
+int hyd_model_nstate(const hyd_model *m);
 
 /* The listing's INITIAL section: initial states and the initial discrete state. */
 void hyd_model_initial(const hyd_model *m, double ycmd, double *y, hyd_mode *mode);

@@ -20,6 +20,10 @@ typedef struct hyd_params {
     double dband;       /* overlap deadband, fraction of full opening (DBAND) */
     double tau;         /* spool time constant, s (TAU = 1/(2 pi f)) */
     double laminar_dp;  /* psid; 0 = the listing's pure square root law */
+    double vorder;      /* spool dynamics: 1 the listing's lag (TAU), 2 second order (valve.c) */
+    double wn_hz;       /* order 2: natural frequency, Hz */
+    double zeta;        /* order 2: damping ratio */
+    double rate_limit;  /* spool velocity limit, fraction of full stroke per s; 0 none */
     /* accumulator */
     double pn2chg;      /* gas precharge, psia (PN2CHG) */
     double volacc;      /* accumulator volume, gal (VOLACC) */

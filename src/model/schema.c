@@ -41,6 +41,15 @@ const hyd_param_field hyd_param_fields[] = {
       "TAU", "servovalve time constant (give this or bandwidth_hz)", HYD_RULE_POS, "bandwidth_hz", NULL },
     { "valve", "laminar_dp", AT(laminar_dp), D, "psid", "Pa (diff)", PSI, NULL,
       "-", "laminar transition of the orifice law; 0 = pure square root", HYD_RULE_NONNEG, NULL, NULL },
+    /* Spool dynamics (src/model/valve.c): the listing's lag, or a catalogue's wn, zeta. */
+    { "valve", "order", AT(vorder), D, "-", "-", 1, NULL,
+      "-", "spool dynamics: 1 first-order lag (tau), 2 second order (wn_hz, zeta)", HYD_RULE_ORDER, NULL, NULL },
+    { "valve", "wn_hz", AT(wn_hz), D, "Hz", "Hz", 1, NULL,
+      "-", "order 2: spool natural frequency (0 with order 1)", HYD_RULE_NONNEG, NULL, NULL },
+    { "valve", "zeta", AT(zeta), D, "-", "-", 1, NULL,
+      "-", "order 2: spool damping ratio (0 with order 1)", HYD_RULE_NONNEG, NULL, NULL },
+    { "valve", "rate_limit", AT(rate_limit), D, "1/s", "1/s", 1, NULL,
+      "-", "spool velocity limit, fraction of full stroke per s; 0 = none", HYD_RULE_NONNEG, NULL, NULL },
     { "accumulator", "volume", AT(volacc), D, "gal", "m^3", IN3, "constants.in3_per_gal",
       "VOLACC", "accumulator volume", HYD_RULE_POS, NULL, NULL },
     { "accumulator", "precharge", AT(pn2chg), D, "psia", "Pa (abs)", PSI, NULL,
@@ -155,11 +164,11 @@ const hyd_param_field *hyd_param_find_path(const char *path)
 }
 
 static const char *const rule_names[] = { "any", "pos", "nonneg", "frac", "gamma", "angle",
-    "enum" };
+    "order", "enum" };
 /* 1.4 for nitrogen; 5/3 (monatomic ideal gas) is the physical ceiling, 2 leaves
  * room for real-gas fits while keeping VLN20^GAMM (eq. 14) far from overflow. */
 static const char *const rule_texts[] = { "a finite number", "a finite number > 0",
-    "a finite number >= 0", "a number in [0, 1)", "a number in (1, 2]", "a number in [-90, 90]" };
+    "a finite number >= 0", "a number in [0, 1)", "a number in (1, 2]", "a number in [-90, 90]", "1 or 2" };
 
 const char *hyd_rule_name(int rule)
 {
@@ -194,6 +203,7 @@ int hyd_rule_ok(int rule, double v)
     case HYD_RULE_FRAC: return v >= 0 && v < 1;
     case HYD_RULE_GAMMA: return v > 1 && v <= 2;
     case HYD_RULE_ANGLE: return v >= -90 && v <= 90;
+    case HYD_RULE_ORDER: return v == 1 || v == 2;
     default: return 0;
     }
 }

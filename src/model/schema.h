@@ -19,6 +19,7 @@ enum hyd_rule {
     HYD_RULE_FRAC,    /* in [0, 1) */
     HYD_RULE_GAMMA,   /* in (1, 2] */
     HYD_RULE_ANGLE,   /* in [-90, 90] (degrees above horizontal) */
+    HYD_RULE_ORDER,   /* 1 or 2 (valve.order) */
     HYD_RULE_ENUM     /* one of the names in choices (stored as its index, an int) */
 };
 

@@ -15,6 +15,9 @@ enum {
     HYD_PCAP,    /* cap-side pressure, psig */
     HYD_PROD,    /* rod-side pressure, psig */
     HYD_DELVOL,  /* oil delivered by the accumulator, in^3 */
+    /* States only some systems have follow; hyd_model_nstate (model.h) says how
+     * many of the table a system's state vector holds. */
+    HYD_YVDOT,   /* valve.order = 2: spool velocity, 1/s */
     HYD_NSTATE
 };
 

@@ -60,6 +60,8 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
     s[HYD_PCAP] = pcap;
     s[HYD_PROD] = prod;
     s[HYD_DELVOL] = 0.0;
+    if (p->vorder == 2) s[HYD_YVDOT] = 0.0;   /* the spool at rest */
+    mode->rate = 0;
     mode->stuck = 0;
     mode->stop = 0;
     mode->contact = 0;

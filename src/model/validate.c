@@ -28,6 +28,7 @@ static int bad(hyd_param_problem *pb, const char *lhs, double lv, const char *ex
 
 const char *const hyd_param_cross_rules[] = {
     "exactly one of valve.tau and valve.bandwidth_hz",
+    "valve.order = 2: valve.wn_hz > 0 and valve.zeta > 0",
     "actuator.rod < actuator.bore",
     "actuator.rod_cap < actuator.bore",
     "actuator.stop_stiffness > 0 when actuator.end_stop = \"compliant\"",
@@ -65,6 +66,11 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
     };
     size_t i;
 
+    /* A second-order spool needs its natural frequency and damping (valve.c). */
+    if (p->vorder == 2 && !(p->wn_hz > 0))
+        return bad(pb, "valve.wn_hz", p->wn_hz, "> 0 with valve.order = 2", NULL, 0, NULL);
+    if (p->vorder == 2 && !(p->zeta > 0))
+        return bad(pb, "valve.zeta", p->zeta, "> 0 with valve.order = 2", NULL, 0, NULL);
     if (!(p->roddia < p->cydia))
         return bad(pb, "actuator.rod", p->roddia, lt, "actuator.bore", p->cydia, NULL);
     /* a cap-side rod as wide as the bore leaves the cap chamber no area */

@@ -225,6 +225,7 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     size_t k = 0;
     int rootdir[HYD_NROOT];
     int flag, i;
+    const int n = hyd_model_nstate(m);   /* the system's states (model.h) */
     const char *oom_what = "";
     vpool pool;
     void *pool_prev = NULL, *reserve;
@@ -267,12 +268,12 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     if (!reserve) { flag = CV_MEM_FAIL; goto oom; }
     free(reserve);
     if (SUNContext_Create(NULL, &ctx) != 0) { flag = CV_MEM_FAIL; goto oom; }
-    NEW(y, N_VNew_Serial(HYD_NSTATE, ctx), "N_VNew_Serial");
-    NEW(tmp, N_VNew_Serial(HYD_NSTATE, ctx), "N_VNew_Serial");
-    NEW(atol, N_VNew_Serial(HYD_NSTATE, ctx), "N_VNew_Serial");
+    NEW(y, N_VNew_Serial(n, ctx), "N_VNew_Serial");
+    NEW(tmp, N_VNew_Serial(n, ctx), "N_VNew_Serial");
+    NEW(atol, N_VNew_Serial(n, ctx), "N_VNew_Serial");
     oom_what = "N_VClone_Serial";
     if (pool_begin(&pool, y, atol, &pool_prev)) { flag = CV_MEM_FAIL; goto oom; }
-    for (i = 0; i < HYD_NSTATE; i++) NV_Ith_S(atol, i) = o->atol[i];
+    for (i = 0; i < n; i++) NV_Ith_S(atol, i) = o->atol[i];
 
     /* the initial state, the controller's first sample and the row at t = 0 */
     DRIVE(hyd_drive_begin(&d, m, cmd, o, r, N_VGetArrayPointer(y)));
@@ -282,7 +283,7 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     ALLOC(CVodeInit(mem, f_rhs, 0.0, y), CV_MEM_FAIL, "CVodeInit");
     ALLOC(CVodeSVtolerances(mem, o->rtol, atol), CV_MEM_FAIL, "CVodeSVtolerances");
     CHECK(CVodeSetUserData(mem, &d) == 0, "CVodeSetUserData");
-    NEW(A, SUNDenseMatrix(HYD_NSTATE, HYD_NSTATE, ctx), "SUNDenseMatrix");
+    NEW(A, SUNDenseMatrix(n, n, ctx), "SUNDenseMatrix");
     oom_what = "SUNMatClone_Dense";
     if (pool_matrix(&pool, A)) { flag = CV_MEM_FAIL; goto oom; }
     NEW(LS, SUNLinSol_Dense(y, A, ctx), "SUNLinSol_Dense");

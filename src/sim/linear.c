@@ -11,8 +11,13 @@ void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, dou
                   double *A, double *B)
 {
     double sp[HYD_NSTATE], fp[HYD_NSTATE], fm[HYD_NSTATE];
+    const int n = hyd_model_nstate(m);   /* rows/columns beyond it are 0 */
     int i, j;
-    for (j = 0; j < HYD_NSTATE; j++) {
+    memset(A, 0, sizeof(double) * HYD_NSTATE * HYD_NSTATE);
+    memset(B, 0, sizeof(double) * HYD_NSTATE);
+    memset(fp, 0, sizeof fp);
+    memset(fm, 0, sizeof fm);
+    for (j = 0; j < n; j++) {
         /* Central differences: error O(h^2); h ~ eps^(1/3) of the state's size. */
         const double scale = hyd_states[j].scale;   /* src/model/states.c */
         double h = 6e-6 * (fabs(s[j]) > scale ? fabs(s[j]) : scale);
@@ -21,13 +26,13 @@ void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, dou
         hyd_model_rhs(m, mode, sp, u, fp);
         sp[j] = s[j] - h;
         hyd_model_rhs(m, mode, sp, u, fm);
-        for (i = 0; i < HYD_NSTATE; i++) A[i * HYD_NSTATE + j] = (fp[i] - fm[i]) / (2 * h);
+        for (i = 0; i < n; i++) A[i * HYD_NSTATE + j] = (fp[i] - fm[i]) / (2 * h);
     }
     {
         const double h = 1e-6;
         hyd_model_rhs(m, mode, s, u + h, fp);
         hyd_model_rhs(m, mode, s, u - h, fm);
-        for (i = 0; i < HYD_NSTATE; i++) B[i] = (fp[i] - fm[i]) / (2 * h);
+        for (i = 0; i < n; i++) B[i] = (fp[i] - fm[i]) / (2 * h);
     }
 }
 

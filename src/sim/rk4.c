@@ -141,6 +141,10 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
 
     memset(&k, 0, sizeof k);
     k.r = r;
+    /* the model fills the system's hyd_model_nstate entries; the rest stay 0 */
+    memset(y, 0, sizeof y); memset(f0, 0, sizeof f0); memset(y1, 0, sizeof y1);
+    memset(f1, 0, sizeof f1); memset(ys, 0, sizeof ys); memset(ka, 0, sizeof ka);
+    memset(kb, 0, sizeof kb); memset(kc, 0, sizeof kc);
     if (!(dt > 0) || !isfinite(dt)) {
         return hyd_sim_fail(r, -1, 0.0, "rk4: dt must be a finite number > 0, got %g", dt);
     }

@@ -70,6 +70,9 @@ static void test_cross_rules(void)
      CHECK(m != NULL && strstr(m, name) != NULL && strstr(m, "expected") != NULL))
     p = table1();
     CHECK(problem(&p, buf, sizeof buf) == NULL);
+    REFUSED(p.vorder = 2, "valve.wn_hz = 0: expected > 0 with valve.order = 2");
+    REFUSED((p.vorder = 2, p.wn_hz = 60), "valve.zeta = 0: expected > 0 with valve.order = 2");
+    REFUSED(p.vorder = 3, "valve.order = 3: expected 1 or 2");
     REFUSED(p.roddia = 2.0, "actuator.rod = 2: expected less than actuator.bore = 2");
     REFUSED(p.all = 16.5, "actuator.stroke_min");
     REFUSED(p.aul = 17.0, "actuator.stroke_max");
@@ -97,7 +100,7 @@ static void test_cross_rules(void)
     {
         size_t n = 0;
         while (hyd_param_cross_rules[n]) n++;
-        CHECK(n == 15);
+        CHECK(n == 16);
     }
 }
 

@@ -61,8 +61,8 @@ describe("the column table", function()
       local path = helpers.tmpdir() .. "/run.csv"
       r:write_csv(path)
       assert.are.equal(table.concat(head, ","), helpers.read(path):match("^[^\n]*"))
-      -- how many: 28, 32 in SI, 30 closed loop, 34 both
-      assert.are.equal(28 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
+      -- how many: 29, 33 in SI, 31 closed loop, 35 both
+      assert.are.equal(29 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
     end)
   end
 
@@ -115,18 +115,22 @@ describe("the state table", function()
       names[k] = s.name
       assert.truthy(s.scale > 0 and s.si_factor > 0 and #s.meaning > 0, s.name)
     end
-    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol" }, names)
+    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot" }, names)
     local sys = hyd.system(hyd.presets.tm101644())
     local atol = {}
     for _, s in ipairs(hyd.states) do atol[s.name] = 1e-6 * s.scale end
     assert.are.equal("ok", sys:simulate{ command = 0.1, t_end = 0.01, solver = { atol = atol } }.status)
     local ok, err = pcall(sys.simulate, sys, { command = 0.1, t_end = 0.01, solver = { atol = { ycmd = 1 } } })
     assert.is_false(ok)
-    assert.truthy(tostring(err):find("yv, x, xdot, pcap, prod, delvol", 1, true), tostring(err))
+    assert.truthy(tostring(err):find("yv, x, xdot, pcap, prod, delvol, yvdot", 1, true), tostring(err))
+    -- a system has the table's first hyd_model_nstate states: the paper's six, and
+    -- yvdot with a second-order spool (valve_spec)
+    local six = { table.unpack(names, 1, 6) }
     local lin = sys:linearize{ x = 8.5 }
-    assert.are.same(names, lin.states)
+    assert.are.same(six, lin.states)
     local st = sys:trim{ x = 8.5 }
-    for _, n in ipairs(names) do assert.is_number(st[n], n) end
+    for _, n in ipairs(six) do assert.is_number(st[n], n) end
+    assert.is_nil(st.yvdot)
   end)
 
   it("converts trim's and linearize's states to SI with the table's factors", function()
@@ -134,11 +138,12 @@ describe("the state table", function()
     local si = hyd.system(hyd.presets.tm101644{ units = "si" })
     local a, b = ip:trim{ x = 8.5 }, si:trim{ x = 8.5 * 0.0254 }
     local la, lb = ip:linearize{ x = 8.5 }, si:linearize{ x = 8.5 * 0.0254 }
-    for i, st in ipairs(hyd.states) do
+    local states = { table.unpack(hyd.states, 1, #la.states) }
+    for i, st in ipairs(states) do
       assert.are.equal(a[st.name] * st.si_factor, b[st.name], st.name)
       assert.are.equal(la.op[st.name] * st.si_factor, lb.op[st.name], st.name)
       assert.are.equal(la.B[i] * st.si_factor, lb.B[i], st.name)
-      for j, sj in ipairs(hyd.states) do
+      for j, sj in ipairs(states) do
         assert.are.equal(la.A[i][j] * st.si_factor / sj.si_factor, lb.A[i][j])
       end
     end

@@ -36,6 +36,7 @@ local OUT_OF_RANGE = {
   frac = { 1, 1.5, -0.01 },
   gt1 = { 1, 0.5, -2 },
   gamma = { 1, 0.5, 2.5 },
+  order = { 0, 3, 1.5, -1 },
 }
 -- Fields whose range is a cross-field rule (or a tighter one than their row's).
 local FIELD_OUT = {

@@ -14,6 +14,8 @@ local function base_for(row)
   local p = hyd.presets.tm101644()
   -- every end_stop choice valid: "compliant" needs a stiffness
   if row.key == "end_stop" then p.actuator.stop_stiffness = 1e5 end
+  -- order 2 needs its wn_hz and zeta (a cross rule)
+  if row.path == "valve.order" then p.valve.wn_hz, p.valve.zeta = 60, 0.5 end
   return p
 end
 
@@ -22,6 +24,7 @@ end
 local function other_value(v, row)
   if v == 0 then return 1e-3 end
   if row and row.rule == "angle" then return v * 0.999 end   -- 90 is the rule's bound
+  if row and row.rule == "order" then return 3 - v end         -- 1 or 2
   return v * 1.001
 end
 
@@ -140,6 +143,8 @@ describe("the cross-field rules", function()
   -- each rule broken once: the core alone (hyd.core.system, no Lua validation)
   -- refuses it with the message hyd.params.validate gives, naming the field
   local breaks = {
+    { "valve.wn_hz", function(p) p.valve.order = 2 end },
+    { "valve.zeta", function(p) p.valve.order, p.valve.wn_hz = 2, 60 end },
     { "actuator.rod_cap", function(p) p.actuator.rod_cap = 2 end },
     { "actuator.stop_stiffness", function(p) p.actuator.end_stop = "compliant" end },
     { "actuator.rod", function(p) p.actuator.rod = 2 end },
@@ -169,7 +174,7 @@ describe("the cross-field rules", function()
       assert.is_false(ok, b[1])
       assert.are.equal("hyd.system: " .. msg, (tostring(err):gsub("^[^:]*:%d+: ", "")))
     end
-    assert.are.equal(#S.cross_rules, 15)
+    assert.are.equal(#S.cross_rules, 16)
   end)
 end)
 
