@@ -136,4 +136,9 @@ function M.copy(t)
   return c
 end
 
+-- hyd.params.save(p, path) and hyd.params.load(path): parameter files
+-- (lua/hyd/paramfile.lua), loaded on first use.
+function M.save(p, path) return require("hyd.paramfile").save(p, path) end
+function M.load(path) return require("hyd.paramfile").load(path) end
+
 return M
