@@ -12,18 +12,18 @@
 HYD_EXPORT int luaopen_hyd_core(lua_State *L)
 {
     lua_newtable(L);
-    signal_open(L);
-    fn_open(L);
-    schema_open(L);
-    system_open(L);
-    controller_open(L);
-    run_open(L);
-    columns_open(L);
-    fs_open(L);
-    linear_open(L);
-    sweep_open(L);
-    options_open(L);
-    numtext_open(L);
+    hydL_signal_open(L);
+    hydL_fn_open(L);
+    hydL_schema_open(L);
+    hydL_system_open(L);
+    hydL_controller_open(L);
+    hydL_run_open(L);
+    hydL_columns_open(L);
+    hydL_fs_open(L);
+    hydL_linear_open(L);
+    hydL_sweep_open(L);
+    hydL_options_open(L);
+    hydL_numtext_open(L);
     lua_pushstring(L, HYD_VERSION);
     lua_setfield(L, -2, "version");
     return 1;

@@ -119,7 +119,7 @@ static void lstop(lua_State *L, lua_Debug *ar)
 {
   (void)ar;
   lua_sethook(L, NULL, 0, 0);
-  if (!interrupt_busy()) hyd_interrupt_take();
+  if (!hydL_interrupt_busy()) hyd_interrupt_take();
   luaL_error(L, "interrupted!");
 }
 
@@ -564,7 +564,7 @@ static int pmain(lua_State *L)
     lua_setfield(L, LUA_REGISTRYINDEX, "LUA_NOENV");
   }
   luaL_openlibs(L);
-  interrupt_hosted(L); /* laction sets the C core's flag: no handler of hyd.core's */
+  hydL_interrupt_hosted(L); /* laction sets the C core's flag: no handler of hyd.core's */
   open_hyd(L, argv[0]);
   createargtable(L, argv, argc, script);
   lua_gc(L, LUA_GCRESTART);

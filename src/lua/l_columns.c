@@ -27,7 +27,7 @@ static void setnum(lua_State *L, const char *k, double v)
     lua_setfield(L, -2, k);
 }
 
-int columns_find(lua_State *L, const char *name, int si, int closed, const char *what)
+int hydL_columns_find(lua_State *L, const char *name, int si, int closed, const char *what)
 {
     int c = hyd_column_find(name);
     if (c < 0)
@@ -38,7 +38,7 @@ int columns_find(lua_State *L, const char *name, int si, int closed, const char 
     return c;
 }
 
-int columns_open(lua_State *L)
+int hydL_columns_open(lua_State *L)
 {
     int c;
     lua_createtable(L, HYD_NCOLUMN, 0);     /* columns */

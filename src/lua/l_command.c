@@ -32,7 +32,7 @@ static int cmd_eval_function(void *ctx, double t, double *v)
     lua_State *L = c->L;
     int ok;
     if (hyd_interrupted()) return -1;   /* stopping: the binding reports it */
-    lua_pushcfunction(L, run_traceback);
+    lua_pushcfunction(L, hydL_run_traceback);
     lua_rawgeti(L, LUA_REGISTRYINDEX, c->fn);
     lua_pushnumber(L, t);
     ok = lua_pcall(L, 1, 1, -3) == LUA_OK;
@@ -51,7 +51,7 @@ static int cmd_eval_function(void *ctx, double t, double *v)
     return -1;
 }
 
-void cmd_read(lua_State *L, int idx, const char *what, cmd_ctx *c, hyd_input *in)
+void hydL_cmd_read(lua_State *L, int idx, const char *what, cmd_ctx *c, hyd_input *in)
 {
     fn_box *f = NULL;
     idx = lua_absindex(L, idx);
@@ -77,10 +77,10 @@ void cmd_read(lua_State *L, int idx, const char *what, cmd_ctx *c, hyd_input *in
     if (lua_type(L, idx) != LUA_TNUMBER && !luaL_testudata(L, idx, HYD_SIGNAL_MT))
         luaL_error(L, "bad %s: expected a signal, number or function, got %s", what,
                    luaL_typename(L, idx));
-    in->sig = c->sig = signal_take(L, idx, what);
+    in->sig = c->sig = hydL_signal_take(L, idx, what);
 }
 
-void cmd_scale(lua_State *L, cmd_ctx *c, hyd_input *in, double k)
+void hydL_cmd_scale(lua_State *L, cmd_ctx *c, hyd_input *in, double k)
 {
     if (k == 1.0) return;
     c->scale = k;                        /* a function's values */
@@ -94,7 +94,7 @@ void cmd_scale(lua_State *L, cmd_ctx *c, hyd_input *in, double k)
     }
 }
 
-void cmd_ref(lua_State *L, cmd_ctx *c)
+void hydL_cmd_ref(lua_State *L, cmd_ctx *c)
 {
     if (c->sig || c->fn != LUA_NOREF) return;
     if (lua_isfunction(L, c->idx)) lua_pushvalue(L, c->idx);
@@ -102,7 +102,7 @@ void cmd_ref(lua_State *L, cmd_ctx *c)
     c->fn = luaL_ref(L, LUA_REGISTRYINDEX);
 }
 
-void cmd_unref(lua_State *L, cmd_ctx *c)
+void hydL_cmd_unref(lua_State *L, cmd_ctx *c)
 {
     if (c->fn == LUA_NOREF) return;
     luaL_unref(L, LUA_REGISTRYINDEX, c->fn);
@@ -138,8 +138,8 @@ static int fn_new(lua_State *L)
         return luaL_error(L, "hyd.signal.fn: options must be a table { breakpoints =, "
                           "max_step = }, got %s", luaL_typename(L, 2));
     lua_settop(L, 2);
-    opts_check_keys(L, 2, "hyd.signal.fn", keys);
-    opts_num(L, 2, "hyd.signal.fn", "max_step", 0, &max_step);
+    hydL_opts_check_keys(L, 2, "hyd.signal.fn", keys);
+    hydL_opts_num(L, 2, "hyd.signal.fn", "max_step", 0, &max_step);
     switch (lua_getfield(L, 2, "breakpoints")) {
     case LUA_TNIL: break;
     case LUA_TTABLE: n = (size_t)luaL_len(L, 3); break;
@@ -232,7 +232,7 @@ static int fn_tostring(lua_State *L)
     return 1;
 }
 
-int fn_open(lua_State *L)
+int hydL_fn_open(lua_State *L)
 {
     static const luaL_Reg methods[] = {
         { "breakpoints", fn_breakpoints }, { "max_step", fn_max_step }, { "close", fn_close },

@@ -48,17 +48,17 @@ static int pid_new(lua_State *L)
     char err[256];
     int ty;
     luaL_checktype(L, 1, LUA_TTABLE);
-    opts_check_keys(L, 1, what, pid_keys);
+    hydL_opts_check_keys(L, 1, what, pid_keys);
     hyd_pid_defaults(&c);
-    if (!opts_finite(L, 1, what, "kp", &c.kp))
+    if (!hydL_opts_finite(L, 1, what, "kp", &c.kp))
         luaL_error(L, "%s: kp is required (proportional gain: valve opening per unit of "
                    "position error, 1/in or 1/m)", what);
-    opts_finite(L, 1, what, "ki", &c.ki);
-    opts_finite(L, 1, what, "kd", &c.kd);
-    opts_finite(L, 1, what, "rate_hz", &c.rate_hz);
-    opts_finite(L, 1, what, "out_min", &c.out_min);
-    opts_finite(L, 1, what, "out_max", &c.out_max);
-    if (opts_finite(L, 1, what, "d_filter_hz", &c.d_filter_hz) && !(c.d_filter_hz > 0))
+    hydL_opts_finite(L, 1, what, "ki", &c.ki);
+    hydL_opts_finite(L, 1, what, "kd", &c.kd);
+    hydL_opts_finite(L, 1, what, "rate_hz", &c.rate_hz);
+    hydL_opts_finite(L, 1, what, "out_min", &c.out_min);
+    hydL_opts_finite(L, 1, what, "out_max", &c.out_max);
+    if (hydL_opts_finite(L, 1, what, "d_filter_hz", &c.d_filter_hz) && !(c.d_filter_hz > 0))
         luaL_error(L, "%s: d_filter_hz must be > 0 (omit it for no filter), got %f", what,
                    (lua_Number)c.d_filter_hz);
     ty = lua_getfield(L, 1, "anti_windup");
@@ -213,7 +213,7 @@ static int ctl_lua_update(const void *ctx, void *state, double t, const hyd_meas
     int base;
     (void)state;
     a.c = c; a.t = t; a.m = m;
-    lua_pushcfunction(L, run_traceback);
+    lua_pushcfunction(L, hydL_run_traceback);
     base = lua_gettop(L);
     lua_pushcfunction(L, ctl_call);
     lua_pushlightuserdata(L, &a);
@@ -241,7 +241,7 @@ static int ctl_lua_start(const void *ctx, void *state)
     int base;
     (void)state;
     if (c->init == LUA_NOREF) return 0;
-    lua_pushcfunction(L, run_traceback);
+    lua_pushcfunction(L, hydL_run_traceback);
     base = lua_gettop(L);
     lua_pushcfunction(L, ctl_init_call);
     lua_pushlightuserdata(L, c);
@@ -255,8 +255,8 @@ static int ctl_lua_start(const void *ctx, void *state)
 }
 
 /* Checks the controller at idx (a hyd.PID or a table { rate_hz, init, update })
- * and fills c and ctl; takes no references yet (ctl_ref does). Raises. */
-void ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl)
+ * and fills c and ctl; takes no references yet (hydL_ctl_ref does). Raises. */
+void hydL_ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl)
 {
     const char *what = "simulate: controller";
     memset(ctl, 0, sizeof *ctl);
@@ -275,9 +275,9 @@ void ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl)
         luaL_error(L, "%s must be a hyd.controller.pid{...} or a table { rate_hz = , init = "
                    "function(state), update = function(t, meas, state) }, got %s", what,
                    luaL_typename(L, idx));
-    opts_check_keys(L, idx, what, luactl_keys);
+    hydL_opts_check_keys(L, idx, what, luactl_keys);
     ctl->rate_hz = 1000.0;
-    opts_num(L, idx, what, "rate_hz", 0, &ctl->rate_hz);
+    hydL_opts_num(L, idx, what, "rate_hz", 0, &ctl->rate_hz);
     if (lua_getfield(L, idx, "update") != LUA_TFUNCTION)
         luaL_error(L, "%s: update must be a function(t, meas, state) returning the valve "
                    "command, got %s", what, luaL_typename(L, -1));
@@ -290,7 +290,7 @@ void ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl)
 }
 
 /* A Lua controller's functions and a fresh state table, referenced for the run. */
-void ctl_ref(lua_State *L, int idx, ctl_ctx *c)
+void hydL_ctl_ref(lua_State *L, int idx, ctl_ctx *c)
 {
     if (c->is_pid) return;
     lua_getfield(L, idx, "update");
@@ -301,7 +301,7 @@ void ctl_ref(lua_State *L, int idx, ctl_ctx *c)
     c->state = luaL_ref(L, LUA_REGISTRYINDEX);
 }
 
-void ctl_unref(lua_State *L, ctl_ctx *c)
+void hydL_ctl_unref(lua_State *L, ctl_ctx *c)
 {
     luaL_unref(L, LUA_REGISTRYINDEX, c->update);
     luaL_unref(L, LUA_REGISTRYINDEX, c->init);
@@ -318,7 +318,7 @@ static const luaL_Reg pid_meta[] = {
     { NULL, NULL }
 };
 
-int controller_open(lua_State *L)
+int hydL_controller_open(lua_State *L)
 {
     /* core.pid{...}: hyd.controller.pid */
     luaL_newmetatable(L, HYD_PID_MT);

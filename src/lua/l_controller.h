@@ -20,11 +20,11 @@ typedef struct {
 
 /* Checks the controller at idx (a hyd.PID or a Lua controller table) and fills ctl
  * to run it through c. Raises on a bad controller, before anything is acquired. */
-void ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl);
+void hydL_ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl);
 
 /* A Lua controller's functions and a fresh state table, referenced for one run;
- * ctl_unref lets them go. Neither raises but for memory. */
-void ctl_ref(lua_State *L, int idx, ctl_ctx *c);
-void ctl_unref(lua_State *L, ctl_ctx *c);
+ * hydL_ctl_unref lets them go. Neither raises but for memory. */
+void hydL_ctl_ref(lua_State *L, int idx, ctl_ctx *c);
+void hydL_ctl_unref(lua_State *L, ctl_ctx *c);
 
 #endif

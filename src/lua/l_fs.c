@@ -11,7 +11,7 @@
 #include "atomic_write.h"
 #include "binding.h"
 
-const char *fs_check_path(lua_State *L, int idx, const char *what)
+const char *hydL_fs_check_path(lua_State *L, int idx, const char *what)
 {
     size_t n;
     const char *path = luaL_checklstring(L, idx, &n);
@@ -20,7 +20,7 @@ const char *fs_check_path(lua_State *L, int idx, const char *what)
     return path;
 }
 
-int fs_push_written(lua_State *L, int err, const char *msg)
+int hydL_fs_push_written(lua_State *L, int err, const char *msg)
 {
     if (!err) {
         lua_pushboolean(L, 1);
@@ -38,12 +38,12 @@ int fs_push_written(lua_State *L, int err, const char *msg)
  * default "write_file"), or on non-string data. */
 static int fs_write_file(lua_State *L)
 {
-    const char *path = fs_check_path(L, 1, luaL_optstring(L, 3, "write_file"));
+    const char *path = hydL_fs_check_path(L, 1, luaL_optstring(L, 3, "write_file"));
     size_t n;
     const char *data = luaL_checklstring(L, 2, &n);
     char msg[512];
     int err = hyd_write_file(path, data, n, msg, sizeof msg);
-    return fs_push_written(L, err, msg);
+    return hydL_fs_push_written(L, err, msg);
 }
 
 /* core.mkdir_p(path): creates path and its missing parents; true, or raises
@@ -70,7 +70,7 @@ static int fs_mkdir_p(lua_State *L)
     return 1;
 }
 
-int fs_open(lua_State *L)
+int hydL_fs_open(lua_State *L)
 {
     lua_pushcfunction(L, fs_mkdir_p);
     lua_setfield(L, -2, "mkdir_p");

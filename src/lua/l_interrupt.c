@@ -33,7 +33,7 @@ static void on_signal(int sig)
         p->sa_handler(sig);
 }
 
-void interrupt_hosted(lua_State *L)
+void hydL_interrupt_hosted(lua_State *L)
 {
     lua_pushboolean(L, 1);
     lua_setfield(L, LUA_REGISTRYINDEX, HOSTED_KEY);
@@ -48,7 +48,7 @@ static int is_hosted(lua_State *L)
     return h;
 }
 
-void interrupt_begin(lua_State *L)
+void hydL_interrupt_begin(lua_State *L)
 {
     int i;
     if (depth++ > 0 || is_hosted(L)) return;
@@ -64,12 +64,12 @@ void interrupt_begin(lua_State *L)
     }
 }
 
-int interrupt_busy(void)
+int hydL_interrupt_busy(void)
 {
     return depth > 0;
 }
 
-int interrupt_end(lua_State *L)
+int hydL_interrupt_end(lua_State *L)
 {
     int i, sig;
     (void)L;

@@ -112,7 +112,7 @@ static int linear_freqresp(lua_State *L)
     return 1;
 }
 
-int linear_open(lua_State *L)
+int hydL_linear_open(lua_State *L)
 {
     lua_pushcfunction(L, linear_eig);
     lua_setfield(L, -2, "eig");

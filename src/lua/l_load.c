@@ -10,11 +10,11 @@
 #include "binding.h"
 #include "../model/units.h"
 
-int load_read(lua_State *L, int idx, int si, cmd_ctx *c, hyd_input *in)
+int hydL_load_read(lua_State *L, int idx, int si, cmd_ctx *c, hyd_input *in)
 {
     idx = lua_absindex(L, idx);
     if (lua_isnil(L, idx)) return 0;
-    cmd_read(L, idx, "load_force", c, in);
-    if (si) cmd_scale(L, c, in, 1.0 / HYD_N_PER_LBF);   /* newtons to lbf */
+    hydL_cmd_read(L, idx, "load_force", c, in);
+    if (si) hydL_cmd_scale(L, c, in, 1.0 / HYD_N_PER_LBF);   /* newtons to lbf */
     return 1;
 }

@@ -21,7 +21,7 @@ static int numtext_fmt(lua_State *L)
     return 1;
 }
 
-int numtext_open(lua_State *L)
+int hydL_numtext_open(lua_State *L)
 {
     lua_pushcfunction(L, numtext_fmt);
     lua_setfield(L, -2, "fmt");

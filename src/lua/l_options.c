@@ -20,7 +20,7 @@ static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps"
 /* CVODE's options, which the fixed-step RK4 has no use for. */
 static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
 /* solver.atol's keys: the state names of the table of states (states.c),
- * NULL-terminated as opts_check_keys walks them. */
+ * NULL-terminated as hydL_opts_check_keys walks them. */
 static void state_keys(const char *keys[HYD_NSTATE + 1])
 {
     int i;
@@ -28,7 +28,7 @@ static void state_keys(const char *keys[HYD_NSTATE + 1])
     keys[HYD_NSTATE] = NULL;
 }
 
-const char *opts_push_unknown(lua_State *L, int key, const char *what, const char *noun,
+const char *hydL_opts_push_unknown(lua_State *L, int key, const char *what, const char *noun,
                               const char *const *keys, size_t n)
 {
     int top = lua_gettop(L);
@@ -73,12 +73,12 @@ static int opts_find_unknown(lua_State *L, int t, const char *const *keys, size_
 }
 
 /* Raises on a key of table t not in keys (LuaFileSystem's checkfieldnames). */
-void opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys)
+void hydL_opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys)
 {
     size_t n = 0;
     while (keys[n]) n++;
     if (opts_find_unknown(L, t, keys, n)) {
-        opts_push_unknown(L, -1, what, "option", keys, n);
+        hydL_opts_push_unknown(L, -1, what, "option", keys, n);
         lua_error(L);
     }
 }
@@ -135,7 +135,7 @@ static int options_error(lua_State *L)
         lua_pushnil(L);
         return 1;
     }
-    opts_push_unknown(L, -1, what, noun, names, n);
+    hydL_opts_push_unknown(L, -1, what, noun, names, n);
     return 1;
 }
 
@@ -154,7 +154,7 @@ static int options_suggest(lua_State *L)
     return 1;
 }
 
-int options_open(lua_State *L)
+int hydL_options_open(lua_State *L)
 {
     lua_pushcfunction(L, options_error);
     lua_setfield(L, -2, "option_error");
@@ -165,7 +165,7 @@ int options_open(lua_State *L)
 
 /* An optional finite number field of table t (any sign): 1 and *out, or 0 when
  * the field is absent. */
-int opts_finite(lua_State *L, int t, const char *what, const char *key, double *out)
+int hydL_opts_finite(lua_State *L, int t, const char *what, const char *key, double *out)
 {
     int ty = lua_getfield(L, t, key);
     double v;
@@ -180,7 +180,7 @@ int opts_finite(lua_State *L, int t, const char *what, const char *key, double *
 }
 
 /* An optional number field of table t: positive (or >= 0 when zero_ok). */
-int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok,
+int hydL_opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok,
              double *out)
 {
     double v;
@@ -188,7 +188,7 @@ int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok
         luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
                    zero_ok ? ">=" : ">", (lua_Number)lua_tonumber(L, -1));
     lua_pop(L, 1);
-    if (!opts_finite(L, t, what, key, &v)) return 0;
+    if (!hydL_opts_finite(L, t, what, key, &v)) return 0;
     if (v < 0 || (v == 0 && !zero_ok))
         luaL_error(L, "%s: %s must be a finite number %s 0, got %f", what, key,
                    zero_ok ? ">=" : ">", (lua_Number)v);
@@ -197,9 +197,9 @@ int opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok
 }
 
 /* An optional count: an integer in [1, 2^53], so the cast to long is exact. */
-int opts_count(lua_State *L, int t, const char *what, const char *key, double *out)
+int hydL_opts_count(lua_State *L, int t, const char *what, const char *key, double *out)
 {
-    if (!opts_num(L, t, what, key, 0, out)) return 0;
+    if (!hydL_opts_num(L, t, what, key, 0, out)) return 0;
     if (*out != floor(*out) || *out > 9007199254740992.0)
         luaL_error(L, "%s: %s must be an integer in [1, 2^53], got %f", what, key, (lua_Number)*out);
     return 1;
@@ -212,7 +212,7 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
     int ty;
     snprintf(what, sizeof what, "%s: solver", run_what);
     snprintf(atol_what, sizeof atol_what, "%s: solver.atol", run_what);
-    opts_check_keys(L, t, what, solver_keys);
+    hydL_opts_check_keys(L, t, what, solver_keys);
     lua_getfield(L, t, "method");
     if (!lua_isnil(L, -1)) {
         const char *m = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
@@ -232,7 +232,7 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
             lua_pop(L, 1);
         }
         o->dt = o->t_end < 1e-4 ? o->t_end : 1e-4;     /* ACSL-like default */
-        opts_num(L, t, what, "dt", 0, &o->dt);
+        hydL_opts_num(L, t, what, "dt", 0, &o->dt);
         if (o->dt > o->t_end)
             luaL_error(L, "%s: dt must be <= t_end (%f), got %f", what, (lua_Number)o->t_end,
                        (lua_Number)o->dt);
@@ -247,43 +247,43 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
     } else {
         lua_pop(L, 1);
     }
-    if (opts_num(L, t, what, "rtol", 0, &o->rtol)) hyd_sim_atol_for(o->rtol, o->atol);
+    if (hydL_opts_num(L, t, what, "rtol", 0, &o->rtol)) hyd_sim_atol_for(o->rtol, o->atol);
     ty = lua_getfield(L, t, "atol");
     if (ty == LUA_TNUMBER) {
         int i;
-        opts_num(L, t, what, "atol", 0, &v);
+        hydL_opts_num(L, t, what, "atol", 0, &v);
         for (i = 0; i < HYD_NSTATE; i++) o->atol[i] = v;
     } else if (ty == LUA_TTABLE) {
         int i, at = lua_gettop(L);
         const char *keys[HYD_NSTATE + 1];
         state_keys(keys);
-        opts_check_keys(L, at, atol_what, keys);
-        for (i = 0; i < HYD_NSTATE; i++) opts_num(L, at, atol_what, hyd_states[i].name, 0, &o->atol[i]);
+        hydL_opts_check_keys(L, at, atol_what, keys);
+        for (i = 0; i < HYD_NSTATE; i++) hydL_opts_num(L, at, atol_what, hyd_states[i].name, 0, &o->atol[i]);
     } else if (ty != LUA_TNIL) {
         luaL_error(L, "%s: atol must be a number or a table of per-state values, got %s",
                    what, luaL_typename(L, -1));
     }
     lua_pop(L, 1);
-    if (opts_count(L, t, what, "max_steps", &v)) o->max_steps = (long)v;
-    if (opts_count(L, t, what, "max_events", &v)) o->max_events = (long)v;
-    if (opts_num(L, t, what, "max_order", 0, &v)) {
+    if (hydL_opts_count(L, t, what, "max_steps", &v)) o->max_steps = (long)v;
+    if (hydL_opts_count(L, t, what, "max_events", &v)) o->max_events = (long)v;
+    if (hydL_opts_num(L, t, what, "max_order", 0, &v)) {
         int maxo = o->method == HYD_METHOD_ADAMS ? 12 : 5;
         if (v != floor(v) || v > maxo)
             luaL_error(L, "%s: max_order must be an integer in [1, %d], got %f", what, maxo, (lua_Number)v);
         o->max_order = (int)v;
     }
-    opts_num(L, t, what, "h0", 0, &o->h0);
-    opts_num(L, t, what, "hmax", 0, &o->hmax);
+    hydL_opts_num(L, t, what, "h0", 0, &o->h0);
+    hydL_opts_num(L, t, what, "hmax", 0, &o->hmax);
 }
 
 /* t_end (default 1 s), output_dt (default t_end / 1000) and the solver table of an
  * options table, with what ("simulate", "hyd.sweep") naming the caller in errors. */
-void opts_read_run(lua_State *L, int t, const char *what, hyd_sim_opts *o)
+void hydL_opts_read_run(lua_State *L, int t, const char *what, hyd_sim_opts *o)
 {
     hyd_sim_defaults(o);
-    opts_num(L, t, what, "t_end", 0, &o->t_end);
+    hydL_opts_num(L, t, what, "t_end", 0, &o->t_end);
     o->output_dt = o->t_end / 1000.0;
-    opts_num(L, t, what, "output_dt", 0, &o->output_dt);
+    hydL_opts_num(L, t, what, "output_dt", 0, &o->output_dt);
     if (o->output_dt > o->t_end)
         luaL_error(L, "%s: output_dt must be <= t_end (%f), got %f", what,
                    (lua_Number)o->t_end, (lua_Number)o->output_dt);

@@ -17,7 +17,7 @@
 #include "binding.h"
 #include "l_run.h"
 
-run_box *run_push(lua_State *L, hyd_signal *sig)
+run_box *hydL_run_push(lua_State *L, hyd_signal *sig)
 {
     run_box *run = lua_newuserdatauv(L, sizeof *run, 1);
     memset(run, 0, sizeof *run);
@@ -26,7 +26,7 @@ run_box *run_push(lua_State *L, hyd_signal *sig)
     return run;
 }
 
-int run_traceback(lua_State *L)
+int hydL_run_traceback(lua_State *L)
 {
     const char *msg = lua_tostring(L, 1);
     if (!msg) msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
@@ -80,7 +80,7 @@ static void run_account(lua_State *L, const run_box *run)
         lua_gc(L, LUA_GCSTEP, kb > (size_t)1 << 30 ? 1 << 30 : (int)kb);
 }
 
-void run_push_failure(lua_State *L, double t_fail, int flag, int cvode_said, const char *msg)
+void hydL_run_push_failure(lua_State *L, double t_fail, int flag, int cvode_said, const char *msg)
 {
     if (cvode_said)
         lua_pushfstring(L, "solver failed at t = %f s (CVODE flag %d): %s", (lua_Number)t_fail,
@@ -89,7 +89,7 @@ void run_push_failure(lua_State *L, double t_fail, int flag, int cvode_said, con
         lua_pushfstring(L, "solver failed at t = %f s: %s", (lua_Number)t_fail, msg);
 }
 
-void run_finish(lua_State *L, run_box *run, double t_end)
+void hydL_run_finish(lua_State *L, run_box *run, double t_end)
 {
     run_account(L, run);
     const hyd_stats *s = &run->r.stats;
@@ -123,7 +123,7 @@ void run_finish(lua_State *L, run_box *run, double t_end)
                         (int)n);
         lua_setfield(L, -2, "message");
     } else if (run->r.status != 0) {
-        run_push_failure(L, run->r.t_fail, run->r.flag, run->r.cvode_said, run->r.msg);
+        hydL_run_push_failure(L, run->r.t_fail, run->r.flag, run->r.cvode_said, run->r.msg);
         lua_setfield(L, -2, "message");
         setnum(L, "t_fail", run->r.t_fail);
         setint(L, "flag", run->r.flag);
@@ -255,7 +255,7 @@ static int run_len(lua_State *L)
 static int run_write_csv(lua_State *L)
 {
     run_box *run = run_check(L, 1);
-    const char *path = fs_check_path(L, 2, "run:write_csv");
+    const char *path = hydL_fs_check_path(L, 2, "run:write_csv");
     int cols[RUN_MAXCOL * 4], ncols = 0, err;
     size_t i;
     hyd_wfile w;
@@ -276,7 +276,7 @@ static int run_write_csv(lua_State *L)
     }
     /* Nothing below raises: w is committed or aborted on every path. */
     err = hyd_wfile_open(&w, path, msg, sizeof msg);
-    if (err) return fs_push_written(L, err, msg);
+    if (err) return hydL_fs_push_written(L, err, msg);
     for (i = 0; i < (size_t)ncols; i++)
         fprintf(w.f, "%s%s [%s]", i ? "," : "", run->col[cols[i]].name, run->col[cols[i]].unit);
     fputc('\n', w.f);
@@ -291,7 +291,7 @@ static int run_write_csv(lua_State *L)
         fputc('\n', w.f);
     }
     err = hyd_wfile_commit(&w, path, msg, sizeof msg);
-    return fs_push_written(L, err, msg);
+    return hydL_fs_push_written(L, err, msg);
 }
 
 /* One idempotent close for close, __gc and __close. */
@@ -351,7 +351,7 @@ static const luaL_Reg run_meta[] = {
     { NULL, NULL }
 };
 
-int run_open(lua_State *L)
+int hydL_run_open(lua_State *L)
 {
     luaL_newmetatable(L, HYD_RUN_MT);
     luaL_setfuncs(L, run_meta, 0);

@@ -22,23 +22,23 @@ typedef struct run_box {
     hyd_signal *load;    /* its load_force signal, or NULL (kept alive too) */
     double t_end;
     int open;
-    int si;              /* set before run_finish: columns in SI (l_run.c) */
-    int ncol;            /* the columns shown, set by run_finish */
+    int si;              /* set before hydL_run_finish: columns in SI (l_run.c) */
+    int ncol;            /* the columns shown, set by hydL_run_finish */
     run_col col[RUN_MAXCOL];
 } run_box;
 
 /* Pushes a new, closed run that owns sig (may be NULL). May raise (memory). */
-run_box *run_push(lua_State *L, hyd_signal *sig);
+run_box *hydL_run_push(lua_State *L, hyd_signal *sig);
 
 /* Pushes a failed run's message: "solver failed at t = ... s", CVODE's flag when
  * the words are CVODE's (cvode_said), and msg. Shared with l_sweep.c's rows.
  * May raise (memory). */
-void run_push_failure(lua_State *L, double t_fail, int flag, int cvode_said, const char *msg);
+void hydL_run_push_failure(lua_State *L, double t_fail, int flag, int cvode_said, const char *msg);
 
 /* Opens the run on top of the stack once its result is filled. May raise. */
-void run_finish(lua_State *L, run_box *run, double t_end);
+void hydL_run_finish(lua_State *L, run_box *run, double t_end);
 
 /* Message handler for lua_pcall: appends a traceback. */
-int run_traceback(lua_State *L);
+int hydL_run_traceback(lua_State *L);
 
 #endif

@@ -145,7 +145,7 @@ static int params_read(lua_State *L, int t, hyd_params *p, hyd_param_problem *pb
     return 0;
 }
 
-void read_params(lua_State *L, int t, hyd_params *p)
+void hydL_read_params(lua_State *L, int t, hyd_params *p)
 {
     hyd_param_problem pb;
     t = lua_absindex(L, t);
@@ -153,7 +153,7 @@ void read_params(lua_State *L, int t, hyd_params *p)
         luaL_error(L, "hyd.system: %s", push_problem(L, t, &pb));
 }
 
-int params_check(lua_State *L, int t, hyd_params *p)
+int hydL_params_check(lua_State *L, int t, hyd_params *p)
 {
     hyd_param_problem pb;
     t = lua_absindex(L, t);
@@ -167,7 +167,7 @@ static int schema_check(lua_State *L)
 {
     hyd_params p;
     luaL_checktype(L, 1, LUA_TTABLE);
-    if (params_check(L, 1, &p) == 0) lua_pushnil(L);
+    if (hydL_params_check(L, 1, &p) == 0) lua_pushnil(L);
     return 1;
 }
 
@@ -248,7 +248,7 @@ static int schema_table(lua_State *L)
     return 1;
 }
 
-void params_push(lua_State *L, const hyd_params *p)
+void hydL_params_push(lua_State *L, const hyd_params *p)
 {
     size_t i;
     lua_newtable(L);
@@ -269,7 +269,7 @@ void params_push(lua_State *L, const hyd_params *p)
     }
 }
 
-void derived_push(lua_State *L, const hyd_derived *d)
+void hydL_derived_push(lua_State *L, const hyd_derived *d)
 {
     size_t i;
     lua_createtable(L, 0, (int)hyd_derived_nfields + 1);
@@ -279,7 +279,7 @@ void derived_push(lua_State *L, const hyd_derived *d)
     }
 }
 
-int schema_open(lua_State *L)
+int hydL_schema_open(lua_State *L)
 {
     lua_pushcfunction(L, schema_table);
     lua_setfield(L, -2, "schema");

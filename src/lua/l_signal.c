@@ -1,7 +1,7 @@
 /* l_signal.c: the Lua face of command signals (src/sim/signal.c): the
  * hyd.signal constructors (const, step, ramp; pulse, sine, square, chirp from
  * option tables; table from knots), the hyd.Signal userdata (arithmetic, call,
- * tostring, breakpoints, clamp, delay, rate_limit) and signal_take, which lets
+ * tostring, breakpoints, clamp, delay, rate_limit) and hydL_signal_take, which lets
  * other bindings accept a signal or a number wherever a command is expected. */
 #include <math.h>
 #include <stdio.h>
@@ -114,7 +114,7 @@ static hyd_signal *signal_ref(lua_State *L, int idx)
     return hyd_signal_retain(((signal_box *)lua_touserdata(L, idx))->s);
 }
 
-hyd_signal *signal_take(lua_State *L, int idx, const char *what)
+hyd_signal *hydL_signal_take(lua_State *L, int idx, const char *what)
 {
     hyd_signal *s;
     signal_checkoperand(L, idx, what);
@@ -231,7 +231,7 @@ static void signal_opts(lua_State *L, const char *fn, const sig_opt *o, int n, d
         if (!known) {
             const char *names[16];
             for (i = 0; i < n && i < 16; i++) names[i] = o[i].name;
-            opts_push_unknown(L, -1, fn, "option", names, (size_t)i);
+            hydL_opts_push_unknown(L, -1, fn, "option", names, (size_t)i);
             lua_error(L);
         }
     }
@@ -641,7 +641,7 @@ static const luaL_Reg signal_metamethods[] = {
     { NULL, NULL }
 };
 
-int signal_open(lua_State *L)
+int hydL_signal_open(lua_State *L)
 {
     luaL_newmetatable(L, HYD_SIGNAL_MT);
     luaL_setfuncs(L, signal_metamethods, 0);

@@ -93,7 +93,7 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
             char what[48];
             const hyd_column *h;
             snprintf(what, sizeof what, "hyd.sweep: outputs[%d]", (int)k + 1);
-            h = &hyd_columns[columns_find(L, col, si, closed, what)];
+            h = &hyd_columns[hydL_columns_find(L, col, si, closed, what)];
             d->col = h->src;
             d->scale = si ? h->si_factor : 1.0;
         }
@@ -146,14 +146,14 @@ static void print_progress(void *ctx, size_t done, size_t total, double elapsed)
 
 /* --- core.sweep ---------------------------------------------------------------- */
 
-/* Protected: read_params raises naming the field; that fails one run only. */
+/* Protected: hydL_read_params raises naming the field; that fails one run only. */
 static int read_one(lua_State *L)
 {
     hyd_params *p = lua_touserdata(L, 1);
     if (!lua_istable(L, 2))
         return luaL_error(L, "hyd.system: parameters must be a table, got %s",
                           luaL_typename(L, 2));
-    read_params(L, 2, p);
+    hydL_read_params(L, 2, p);
     return 0;
 }
 
@@ -181,8 +181,8 @@ static void push_job(lua_State *L, const hyd_sweep_job *j, const hyd_reduction *
          * error of a Lua function command */
         lua_pushstring(L, j->msg);
     } else {
-        /* The words of run.message (l_run.c run_finish). */
-        run_push_failure(L, j->t_fail, j->flag, j->cvode_said, j->msg);
+        /* The words of run.message (l_run.c hydL_run_finish). */
+        hydL_run_push_failure(L, j->t_fail, j->flag, j->cvode_said, j->msg);
         lua_pushnumber(L, j->t_fail);
         lua_setfield(L, -3, "t_fail");
     }
@@ -216,8 +216,8 @@ static int sweep_run(lua_State *L)
     luaL_checktype(L, 1, LUA_TTABLE);
     luaL_checktype(L, 2, LUA_TTABLE);
     lua_settop(L, 2);
-    opts_check_keys(L, 2, "hyd.sweep", sweep_keys);
-    opts_read_run(L, 2, "hyd.sweep", &o);
+    hydL_opts_check_keys(L, 2, "hyd.sweep", sweep_keys);
+    hydL_opts_read_run(L, 2, "hyd.sweep", &o);
     /* units = "si": the sets are in inch-lbf (sweep.lua converted them), their
      * runs shown in SI, as a system built from an SI set shows them. */
     lua_getfield(L, 2, "units");
@@ -230,7 +230,7 @@ static int sweep_run(lua_State *L)
     closed = lua_getfield(L, 2, "controller") != LUA_TNIL;
     lua_pop(L, 1);
     red = read_outputs(L, 2, &o, si, closed, &nred);
-    if (opts_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
+    if (hydL_opts_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
         if (w != floor(w) || w < 1 || w > 1024)
             luaL_error(L, "hyd.sweep: workers must be an integer in [1, 1024], got %f",
                        (lua_Number)w);
@@ -241,9 +241,9 @@ static int sweep_run(lua_State *L)
         double v = 0;
         int t = lua_gettop(L);
         pc.on = isatty(fileno(stderr));
-        if (opts_num(L, t, "hyd.sweep: progress", "before", 1, &v)) pc.before = (size_t)v;
-        if (opts_num(L, t, "hyd.sweep: progress", "total", 1, &v)) pc.total = (size_t)v;
-        opts_num(L, t, "hyd.sweep: progress", "elapsed", 1, &pc.elapsed);
+        if (hydL_opts_num(L, t, "hyd.sweep: progress", "before", 1, &v)) pc.before = (size_t)v;
+        if (hydL_opts_num(L, t, "hyd.sweep: progress", "total", 1, &v)) pc.total = (size_t)v;
+        hydL_opts_num(L, t, "hyd.sweep: progress", "elapsed", 1, &pc.elapsed);
     } else if (lua_toboolean(L, -1)) {
         pc.on = isatty(fileno(stderr));
     }
@@ -264,7 +264,7 @@ static int sweep_run(lua_State *L)
         memset(cc, 0, sizeof *cc);
         cc->L = L;
         hyd_columns_scale(si, cc->scale);
-        ctl_read(L, ictl, cc, &ctl);
+        hydL_ctl_read(L, ictl, cc, &ctl);
         o.ctl = &ctl;
         if (!cc->is_pid) {
             workers = 1;
@@ -286,9 +286,9 @@ static int sweep_run(lua_State *L)
         /* the value stays on the stack, anchored (a hyd.Fn's breakpoints are in it) */
         if (lua_getfield(L, 2, what) == LUA_TNIL)
             luaL_error(L, "hyd.sweep: %s is required (a signal, number or function)", what);
-        cmd_read(L, -1, what, &c, &in);
+        hydL_cmd_read(L, -1, what, &c, &in);
         /* a reference is a position: into the core's inches, as sys:simulate does */
-        if (cc) cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
+        if (cc) hydL_cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
     }
     g->sig = c.sig;
     if (!c.sig) {
@@ -299,7 +299,7 @@ static int sweep_run(lua_State *L)
     /* load_force, as sys:simulate reads it (l_load.c); it stays on the stack */
     memset(&lc, 0, sizeof lc);
     lua_getfield(L, 2, "load_force");
-    if (load_read(L, -1, si, &lc, &lin)) {
+    if (hydL_load_read(L, -1, si, &lc, &lin)) {
         g->load = lc.sig;
         o.load = &lin;
         if (!lc.sig) {
@@ -345,22 +345,22 @@ static int sweep_run(lua_State *L)
     s.progress = pc.on ? print_progress : NULL;
     s.progress_ctx = &pc;
     s.interval = 0.5;
-    interrupt_begin(L);
+    hydL_interrupt_begin(L);
     if (c.sig && !(o.load && !lc.sig) && !(cc && !cc->is_pid)) {
         hyd_sweep_run(&s);
     } else {
         /* A Lua function: one run after another here, each error in its own row. */
         double t0 = hyd_sweep_clock(), last = t0;
         size_t done = 0, total = 0;
-        cmd_ref(L, &c);
-        if (o.load) cmd_ref(L, &lc);
+        hydL_cmd_ref(L, &c);
+        if (o.load) hydL_cmd_ref(L, &lc);
         for (k = 0; k < njobs; k++) total += !jobs[k].skip;
         for (k = 0; k < njobs && !hyd_interrupted(); k++) {
             if (jobs[k].skip) continue;
             c.err[0] = lc.err[0] = '\0';
-            if (cc) { cc->err[0] = '\0'; ctl_ref(L, ictl, cc); }   /* a fresh state */
+            if (cc) { cc->err[0] = '\0'; hydL_ctl_ref(L, ictl, cc); }   /* a fresh state */
             hyd_sweep_job_run(&s, &jobs[k]);
-            if (cc) ctl_unref(L, cc);
+            if (cc) hydL_ctl_unref(L, cc);
             if (c.err[0] || lc.err[0] || (cc && cc->err[0])) {
                 jobs[k].status = -1;
                 jobs[k].skip = 1;             /* report the message as it stands */
@@ -373,8 +373,8 @@ static int sweep_run(lua_State *L)
                 s.progress(&pc, done, total, last - t0);
             }
         }
-        cmd_unref(L, &c);
-        if (o.load) cmd_unref(L, &lc);
+        hydL_cmd_unref(L, &c);
+        if (o.load) hydL_cmd_unref(L, &lc);
         s.workers_used = 1;
         s.elapsed = hyd_sweep_clock() - t0;
         if (s.progress) s.progress(&pc, total, total, s.elapsed);
@@ -385,7 +385,7 @@ static int sweep_run(lua_State *L)
     /* A signal stopped the workers (or the calling thread's loop, whose Lua
      * function may have caught it as an error in one row): the study is not
      * whole, so the script gets an error, not rows. */
-    if (interrupt_end(L))
+    if (hydL_interrupt_end(L))
         return luaL_error(L, "hyd.sweep: interrupted");
 
     lua_createtable(L, (int)njobs, 0);
@@ -421,7 +421,7 @@ static int sweep_clock(lua_State *L)
     return 1;
 }
 
-int sweep_open(lua_State *L)
+int hydL_sweep_open(lua_State *L)
 {
     int i;
     luaL_newmetatable(L, SWEEP_GUARD_MT);

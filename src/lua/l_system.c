@@ -44,7 +44,7 @@ static int system_new(lua_State *L)
     /* core.system(params [, units]): params in inch-lbf; "si" makes its runs SI */
     si = luaL_checkoption(L, 2, "in-lbf", unit_names);
     lua_settop(L, 1);
-    if (params_check(L, 1, &p) != 0)
+    if (hydL_params_check(L, 1, &p) != 0)
         return luaL_error(L, "hyd.system: %s", lua_tostring(L, -1));
     b = lua_newuserdatauv(L, sizeof *b, 1);
     memset(b, 0, sizeof *b);
@@ -83,8 +83,8 @@ static int system_simulate(lua_State *L)
     int ok, closed, src, ictl, iload;
 
     luaL_checktype(L, 2, LUA_TTABLE);
-    opts_check_keys(L, 2, "simulate", sim_keys);
-    opts_read_run(L, 2, "simulate", &o);
+    hydL_opts_check_keys(L, 2, "simulate", sim_keys);
+    hydL_opts_read_run(L, 2, "simulate", &o);
 
     /* Open loop: command. Closed loop: reference and controller, not command. */
     lua_getfield(L, 2, "controller");
@@ -105,7 +105,7 @@ static int system_simulate(lua_State *L)
         memset(cc, 0, sizeof *cc);
         cc->L = L;
         hyd_columns_scale(b->si, cc->scale);
-        ctl_read(L, ictl, cc, &ctl);
+        hydL_ctl_read(L, ictl, cc, &ctl);
         if (o.t_end * ctl.rate_hz > 1e7)
             luaL_error(L, "simulate: t_end * controller rate_hz = %f samples is more than 1e7",
                        (lua_Number)(o.t_end * ctl.rate_hz));
@@ -119,32 +119,32 @@ static int system_simulate(lua_State *L)
             luaL_error(L, "simulate: command is required (a signal, number or function)");
     }
 
-    cmd_read(L, src, closed ? "reference" : "command", &c, &in);
+    hydL_cmd_read(L, src, closed ? "reference" : "command", &c, &in);
     /* A reference is a position: into the core's inches as x comes out of it. */
-    if (cc) cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
+    if (cc) hydL_cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
     lua_getfield(L, 2, "load_force");
     iload = lua_gettop(L);
 
     /* The run exists (closed) before anything is allocated: an error from here on
      * is collected by its __gc. The signal is parked in its user value. */
-    run = run_push(L, c.sig);
+    run = hydL_run_push(L, c.sig);
     run->si = b->si;
     memset(&lc, 0, sizeof lc);
-    if (load_read(L, iload, b->si, &lc, &lin)) {
+    if (hydL_load_read(L, iload, b->si, &lc, &lin)) {
         run->load = lc.sig;             /* owned by the run from here on */
         o.load = &lin;
     }
-    cmd_ref(L, &c);
-    if (o.load) cmd_ref(L, &lc);
-    if (cc) ctl_ref(L, ictl, cc);
-    interrupt_begin(L);
+    hydL_cmd_ref(L, &c);
+    if (o.load) hydL_cmd_ref(L, &lc);
+    if (cc) hydL_ctl_ref(L, ictl, cc);
+    hydL_interrupt_begin(L);
     hyd_simulate(&b->m, &in, &o, &run->r);
-    cmd_unref(L, &c);
-    if (o.load) cmd_unref(L, &lc);
-    if (cc) ctl_unref(L, cc);
+    hydL_cmd_unref(L, &c);
+    if (o.load) hydL_cmd_unref(L, &lc);
+    if (cc) hydL_ctl_unref(L, cc);
     /* Interrupted: the rows so far, status "interrupted", even when the signal
      * reached a Lua command as an error ("interrupted!" from the host's hook). */
-    if (interrupt_end(L)) {
+    if (hydL_interrupt_end(L)) {
         run->r.status = HYD_STATUS_INTERRUPTED;
         c.err[0] = lc.err[0] = '\0';
         if (cc) cc->err[0] = '\0';
@@ -154,7 +154,7 @@ static int system_simulate(lua_State *L)
         hyd_result_free(&run->r);
         return luaL_error(L, "simulate: %s", c.err[0] ? c.err : lc.err[0] ? lc.err : cc->err);
     }
-    run_finish(L, run, o.t_end);
+    hydL_run_finish(L, run, o.t_end);
     return 1;
 }
 
@@ -178,7 +178,7 @@ static int system_params(lua_State *L)
 static int system_derived(lua_State *L)
 {
     system_box *b = system_check(L, 1);
-    derived_push(L, &b->m.d);
+    hydL_derived_push(L, &b->m.d);
     lua_pushnumber(L, b->m.p.tau);
     lua_setfield(L, -2, "tau");
     return 1;
@@ -189,7 +189,7 @@ static int system_derived(lua_State *L)
 static int system_core_params(lua_State *L)
 {
     system_box *b = system_check(L, 1);
-    params_push(L, &b->m.p);
+    hydL_params_push(L, &b->m.p);
     return 1;
 }
 
@@ -209,7 +209,7 @@ static void trim_args(lua_State *L, int t, const char *what, system_box *b, doub
     double x, dir = 1;
     char err[512];
     luaL_checktype(L, t, LUA_TTABLE);
-    opts_check_keys(L, t, what, keys);
+    hydL_opts_check_keys(L, t, what, keys);
     if (lua_getfield(L, t, "x") != LUA_TNUMBER)
         luaL_error(L, "%s: x (the operating position, %s) must be a number, got %s", what,
                    b->si ? hyd_states[HYD_X].si_unit : hyd_states[HYD_X].unit,
@@ -339,7 +339,7 @@ static const luaL_Reg system_meta[] = {
 };
 
 
-int system_open(lua_State *L)
+int hydL_system_open(lua_State *L)
 {
     luaL_newmetatable(L, HYD_SYSTEM_MT);
     luaL_setfuncs(L, system_meta, 0);
