@@ -38,6 +38,10 @@ function M.tm101644(opts)
     accumulator = { volume = 5.0, precharge = 1800.0, gamma = 1.4 },
     piping = { k_supply = 0.0125, k_return = 0.0125, k_cap = 0.0125, k_rod = 0.0125 },
     supply = { pressure = 3000.0, return_pressure = 25.0, kind = "accumulator" },
+    -- supply.kind = "pump" only: a 12 gpm pump (flow, or displacement x speed),
+    -- a 20 in^3 pressure line, relief cracking at 3000 psig, full flow at 3200
+    pump = { flow = 12.0, displacement = 0.0, speed_rpm = 0.0, node_volume = 20.0 },
+    relief = { crack_pressure = 3000.0, full_flow_pressure = 3200.0 },
     fluid = { bulk_modulus = 100000.0 },
     actuator = {
       length = 17.0, bore = 2.0, rod = 1.375,

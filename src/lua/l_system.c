@@ -193,11 +193,11 @@ static int system_core_params(lua_State *L)
     return 1;
 }
 
-/* The SI factor of state i for system b (1 for an inch-lbf system): trim and
+/* The SI factor of the state vector's entry i for system b (1 for an inch-lbf system): trim and
  * linearize convert at this edge, with the factors of the state table. */
 static double state_factor(const system_box *b, int i)
 {
-    return b->si ? hyd_states[i].si_factor : 1.0;
+    return b->si ? hyd_states[hyd_model_state_of(&b->m, i)].si_factor : 1.0;
 }
 
 /* Reads { x =, ycmd = 0, direction = 1 } (x in the system's units) and trims in
@@ -240,7 +240,7 @@ static void push_state(lua_State *L, const system_box *b, const double *s, doubl
     lua_createtable(L, 0, n + 1);
     for (i = 0; i < n; i++) {
         lua_pushnumber(L, s[i] * state_factor(b, i));
-        lua_setfield(L, -2, hyd_states[i].name);
+        lua_setfield(L, -2, hyd_states[hyd_model_state_of(&b->m, i)].name);
     }
     lua_pushnumber(L, u);
     lua_setfield(L, -2, "ycmd");
@@ -295,7 +295,7 @@ static int system_jacobian(lua_State *L)
     lua_setfield(L, -2, "B");
     lua_createtable(L, n, 0);
     for (i = 0; i < n; i++) {
-        lua_pushstring(L, hyd_states[i].name);
+        lua_pushstring(L, hyd_states[hyd_model_state_of(&b->m, i)].name);
         lua_rawseti(L, -2, i + 1);
     }
     lua_setfield(L, -2, "states");

@@ -3,6 +3,7 @@
  * CVODE sees is smooth; each switching surface has a root function. */
 #include "model.h"
 #include "supply.h"
+#include "pump.h"
 #include "valve.h"
 
 #include <math.h>
@@ -53,11 +54,22 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     v->vrod = d->arod * (p->cystk - x);
     v->ql = p->kqact * (pcap - prod);                             /* eq. (1) */
 
-    v->pacc = hyd_supply_pressure(p, d, s[HYD_DELVOL]);          /* eq. (18), supply.c */
+    {   /* eq. (18), or the pump's node (supply.c, pump.c) */
+        const int at = hyd_model_state_at(m, HYD_PNODE);
+        const double pnode = at >= 0 ? s[at] : 0.0;
+        v->pacc = hyd_supply_pressure(p, d, s[HYD_DELVOL], pnode);
+    }
     /* QSUP/QRET = FCNSW(Y, ...): the listing takes them from the piston motion. */
     v->qsup = mode->region > 0 ? v->qcap : mode->region < 0 ? -v->qrod : 0.0;
     v->qret = mode->region > 0 ? v->qrod : mode->region < 0 ? -v->qcap : 0.0;
     v->psrvp = v->pacc - loss(p->kqsup, v->qsup);                 /* eq. (19) */
+    if (p->supply_kind == HYD_SUPPLY_PUMP) {   /* node continuity, pump.c */
+        v->qpump = hyd_pump_flow(p);
+        v->qrelief = hyd_relief_flow(p, mode->relief, v->pacc);
+        v->pdnode = hyd_node_dpdt(p, v->qpump, v->qrelief, v->qsup);
+    } else {
+        v->qpump = v->qrelief = v->pdnode = 0.0;
+    }
     v->psrvt = p->pret + loss(p->kqret, v->qret);                 /* eq. (22) */
     v->psrva = prod - loss(p->kqrod, v->qrod);                    /* eq. (21) */
     v->psrvb = pcap + loss(p->kqcap, v->qcap);                    /* eq. (20) */
@@ -95,7 +107,24 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
 
 int hyd_model_nstate(const hyd_model *m)
 {
-    return m->p.vorder == 2 ? HYD_YVDOT + 1 : HYD_DELVOL + 1;
+    return HYD_DELVOL + 1 + (m->p.vorder == 2) + (m->p.supply_kind == HYD_SUPPLY_PUMP);
+}
+
+int hyd_model_state_at(const hyd_model *m, int k)
+{
+    const int spool = m->p.vorder == 2, pump = m->p.supply_kind == HYD_SUPPLY_PUMP;
+    if (k <= HYD_DELVOL) return k;
+    if (k == HYD_YVDOT) return spool ? HYD_DELVOL + 1 : -1;
+    if (k == HYD_PNODE) return pump ? HYD_DELVOL + 1 + spool : -1;
+    return -1;
+}
+
+int hyd_model_state_of(const hyd_model *m, int i)
+{
+    int k;
+    for (k = 0; k < HYD_NSTATE; k++)
+        if (hyd_model_state_at(m, k) == i) return k;
+    return -1;
 }
 
 /* The spool's valve.c state as hyd_spool, from evaluated variables. */
@@ -168,6 +197,8 @@ static int rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     /* order 2: VV frozen against a spool stop or at the rate limit */
     if (m->p.vorder == 2)
         dydt[HYD_YVDOT] = mode->hold[HYD_LIM_YV] || mode->rate ? 0.0 : v->yacc;
+    if (m->p.supply_kind == HYD_SUPPLY_PUMP)
+        dydt[hyd_model_state_at(m, HYD_PNODE)] = v->pdnode;
     /* no gas: the NaN stays for callers that only read dydt */
     if (gas_status(m, s) != HYD_RHS_OK) {
         dydt[HYD_DELVOL] = NAN;
@@ -211,6 +242,8 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
         hyd_spool sp = spool_of(v);
         hyd_valve_rate_roots(&m->p, mode->rate, &sp, &g[HYD_ROOT_RATE_LO], &g[HYD_ROOT_RATE_HI]);
     }
+    /* the relief cracks (opens) as PNODE rises through PCRACK, shuts as it falls */
+    g[HYD_ROOT_RELIEF] = m->p.supply_kind == HYD_SUPPLY_PUMP ? v->pacc - m->p.relief_crack : 1.0;
 
     g[HYD_ROOT_DB_LO] = s[HYD_YV] + m->p.dband;
     g[HYD_ROOT_DB_HI] = s[HYD_YV] - m->p.dband;
@@ -311,6 +344,7 @@ int hyd_model_event(const hyd_model *m, hyd_mode *mode, double *s, double ycmd,
             mode->rate = 0;
         }
     }
+    if (dir[HYD_ROOT_RELIEF]) mode->relief = dir[HYD_ROOT_RELIEF] > 0;
     for (k = HYD_ROOT_DB_LO; k < HYD_NROOT; k++)
         if (dir[k]) changes++;          /* region follows from the state below */
     return changes + hyd_model_refresh(m, mode, s, ycmd);
@@ -328,6 +362,15 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
         if (rate != mode->rate) {
             mode->rate = rate;
             if (rate && m->p.vorder == 2) s[HYD_YVDOT] = rate * m->p.rate_limit;
+            hyd_model_eval(m, mode, s, ycmd, &v);
+            changes++;
+        }
+    }
+    if (m->p.supply_kind == HYD_SUPPLY_PUMP) {   /* relief open past crack, or at it and rising */
+        const double dp = v.pacc - m->p.relief_crack;
+        int open = dp > 0 || (dp == 0 && (mode->relief ? v.pdnode >= 0 : v.pdnode > 0));
+        if (open != mode->relief) {
+            mode->relief = open;
             hyd_model_eval(m, mode, s, ycmd, &v);
             changes++;
         }
@@ -392,7 +435,11 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mod
                      &s[HYD_PCAP], &s[HYD_PROD]);
     s[HYD_DELVOL] = 0.0;
     if (m->p.vorder == 2) s[HYD_YVDOT] = 0.0;   /* the spool starts at rest */
+    /* the pump's node starts at the system pressure, relief shut (the refresh opens
+     * it when that is past crack) */
+    if (m->p.supply_kind == HYD_SUPPLY_PUMP) s[hyd_model_state_at(m, HYD_PNODE)] = m->p.poilcg;
     mode->rate = 0;
+    mode->relief = 0;
     mode->stuck = 1;                    /* STUCK = XDOT .EQ. 0.0 */
     mode->stop = 0;
     mode->fasf = 0.0;
@@ -414,6 +461,11 @@ void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
     row[HYD_COL_YCMD] = ycmd;
     row[HYD_COL_YV] = s[HYD_YV];
     row[HYD_COL_YVDOT] = dydt[HYD_YV];
+    row[HYD_COL_PNODE] = v.pacc;         /* the node is the source for the other kinds */
+    row[HYD_COL_QPUMP] = v.qpump;
+    row[HYD_COL_QRELIEF] = v.qrelief;
+    row[HYD_COL_QPUMPG] = v.qpump / c;
+    row[HYD_COL_QRELIEFG] = v.qrelief / c;
     row[HYD_COL_Y] = v.y;
     row[HYD_COL_X] = s[HYD_X];
     row[HYD_COL_XDOT] = s[HYD_XDOT];

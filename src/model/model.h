@@ -24,6 +24,7 @@ enum {
     HYD_ROOT_EDGE_B,                        /* dp across the return-side metering edge */
     HYD_ROOT_RATE_LO,                       /* spool rate at -valve.rate_limit (valve.c) */
     HYD_ROOT_RATE_HI,                       /* spool rate at +valve.rate_limit */
+    HYD_ROOT_RELIEF,                        /* pump node at relief.crack_pressure (pump.c) */
     HYD_NROOT
 };
 
@@ -36,6 +37,7 @@ typedef struct hyd_mode {
     int region;           /* spool: -1 below -DBAND, 0 inside the deadband, +1 above */
     int contact;          /* compliant stop: -1/+1 in contact with the lower/upper one */
     int rate;             /* spool rate limit (valve.c): -1/+1 limited at -R/+R, 0 free */
+    int relief;           /* pump's relief valve (pump.c): 1 open (past crack), 0 shut */
 } hyd_mode;
 
 /* Everything the DERIVATIVE section computes at one instant. */
@@ -47,6 +49,7 @@ typedef struct hyd_vars {
     double qcap, qrod;           /* listing signs: ACAP*XDOT, AROD*XDOT */
     double qsup, qret, ql, qvc, qvr;
     double pacc, psrvp, psrvt, psrva, psrvb;
+    double qpump, qrelief, pdnode;  /* supply.kind = "pump" (pump.c); 0 otherwise */
     double dp_a, dp_b;           /* pressure drops across the two active edges */
     double fcyl, fvisc, ftotl, fcf, xddot;
     hyd_load load;               /* gravity, external force, spring, damper (load.c) */
@@ -68,10 +71,15 @@ typedef struct hyd_model {
 int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n);
 
 /* How many states of the table (states.h) the system's state vector holds: the
- * listing's six (HYD_YV ... HYD_DELVOL), and HYD_YVDOT with valve.order = 2.
- * The solvers' vectors have this length; the model reads and writes no entry
- * beyond it. */
+ * listing's six (HYD_YV ... HYD_DELVOL) first, at their table indices, then
+ * HYD_YVDOT with valve.order = 2 and HYD_PNODE with supply.kind = "pump", in the
+ * table's order. The solvers' vectors have this length; the model reads and
+ * writes no entry beyond it. */
 int hyd_model_nstate(const hyd_model *m);
+/* Where state k (a table index) sits in the vector, or -1 when the system has
+ * none; and the table index of the vector's entry i. */
+int hyd_model_state_at(const hyd_model *m, int k);
+int hyd_model_state_of(const hyd_model *m, int i);
 
 /* The listing's INITIAL section: initial states and the initial discrete state. */
 void hyd_model_initial(const hyd_model *m, double ycmd, double *y, hyd_mode *mode);

@@ -34,7 +34,14 @@ typedef struct hyd_params {
     double poilcg;      /* initial system pressure, psig (POILCG) */
     double pret;        /* return pressure, psig (PRET) */
     double bulk;        /* fluid bulk modulus, psi (B) */
-    int supply_kind;    /* enum hyd_supply_kind (supply.h): accumulator or ideal */
+    int supply_kind;    /* enum hyd_supply_kind (supply.h): accumulator, ideal or pump */
+    /* supply.kind = "pump" (pump.c): delivery, node, relief valve */
+    double pump_flow;   /* delivery, gpm; 0 = from displacement and speed */
+    double pump_disp;   /* displacement, in^3/rev */
+    double pump_rpm;    /* shaft speed, rev/min */
+    double node_vol;    /* pressure-line node volume, in^3 */
+    double relief_crack;/* relief cracking pressure, psig */
+    double relief_full; /* relief pressure at the full pump flow, psig */
     /* actuator */
     double cystk;       /* cylinder length, in (CYSTK) */
     double cydia;       /* bore, in (CYDIA) */

@@ -23,7 +23,7 @@ static const double PI = 3.14159265358979323846;
 
 static const char *const end_stops[] = { "listing", "inelastic", "compliant", NULL };
 /* enum hyd_supply_kind (supply.h), in its order */
-static const char *const supply_kinds[] = { "accumulator", "ideal", NULL };
+static const char *const supply_kinds[] = { "accumulator", "ideal", "pump", NULL };
 
 /* Gauge, absolute and differential pressures convert alike (a scale, no offset).
  * The gal and gpm fields convert with the set's own gallon (si_per). */
@@ -69,8 +69,21 @@ const hyd_param_field hyd_param_fields[] = {
     { "supply", "return_pressure", AT(pret), D, "psig", "Pa (gauge)", PSI, NULL,
       "PRET", "return pressure", HYD_RULE_NONNEG, NULL, NULL },
     { "supply", "kind", AT(supply_kind), HYD_STORE_INT, "-", "-", 1, NULL,
-      "-", "\"accumulator\" (the listing's gas accumulator) or \"ideal\" (constant supply.pressure)",
-      HYD_RULE_ENUM, NULL, supply_kinds },
+      "-", "\"accumulator\" (the listing's gas accumulator), \"ideal\" (constant supply.pressure) "
+      "or \"pump\" (pump + relief into a node)", HYD_RULE_ENUM, NULL, supply_kinds },
+    /* supply.kind = "pump" (src/model/pump.c); unused by the other kinds */
+    { "pump", "flow", AT(pump_flow), D, "gpm", "m^3/s", IN3, "constants.in3s_per_gpm",
+      "-", "pump delivery; 0 = displacement x speed_rpm", HYD_RULE_NONNEG, NULL, NULL },
+    { "pump", "displacement", AT(pump_disp), D, "in^3", "m^3", IN3, NULL,
+      "-", "pump displacement per revolution (with speed_rpm, when flow = 0)", HYD_RULE_NONNEG, NULL, NULL },
+    { "pump", "speed_rpm", AT(pump_rpm), D, "rpm", "rpm", 1, NULL,
+      "-", "pump shaft speed", HYD_RULE_NONNEG, NULL, NULL },
+    { "pump", "node_volume", AT(node_vol), D, "in^3", "m^3", IN3, NULL,
+      "-", "oil volume of the pressure-line node between pump and valve", HYD_RULE_POS, NULL, NULL },
+    { "relief", "crack_pressure", AT(relief_crack), D, "psig", "Pa (gauge)", PSI, NULL,
+      "-", "relief valve cracking pressure", HYD_RULE_POS, NULL, NULL },
+    { "relief", "full_flow_pressure", AT(relief_full), D, "psig", "Pa (gauge)", PSI, NULL,
+      "-", "relief pressure passing the whole pump flow (linear from crack)", HYD_RULE_POS, NULL, NULL },
     { "fluid", "bulk_modulus", AT(bulk), D, "psi", "Pa", PSI, NULL,
       "B", "fluid bulk modulus", HYD_RULE_POS, NULL, NULL },
     { "actuator", "length", AT(cystk), D, "in", "m", IN, NULL,

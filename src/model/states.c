@@ -16,6 +16,7 @@ const hyd_state_info hyd_states[HYD_NSTATE] = {
     { "delvol", "in^3", "m^3", HYD_M3_PER_IN3, 10.0, "oil delivered by the accumulator (DELVOL)" },
     /* 1/TAU of the paper's 25 Hz valve is 157 /s: full opening in tens of ms */
     { "yvdot", "1/s", "1/s", 1, 100.0, "spool velocity, fraction of full opening per s (valve.order = 2 only)" },
+    { "pnode", "psig", "Pa", HYD_PA_PER_PSI, 1000.0, "pump's pressure-line node, gauge (supply.kind = \"pump\" only)" },
 };
 
 int hyd_state_find(const char *name)

@@ -18,6 +18,7 @@ enum {
     /* States only some systems have follow; hyd_model_nstate (model.h) says how
      * many of the table a system's state vector holds. */
     HYD_YVDOT,   /* valve.order = 2: spool velocity, 1/s */
+    HYD_PNODE,   /* supply.kind = "pump": pressure-line node pressure, psig */
     HYD_NSTATE
 };
 

@@ -3,8 +3,11 @@
 
 #include <math.h>
 
-double hyd_supply_pressure(const hyd_params *p, const hyd_derived *d, double delvol)
+double hyd_supply_pressure(const hyd_params *p, const hyd_derived *d, double delvol,
+                           double pnode)
 {
+    /* Pump: the node's pressure state, pump.c */
+    if (p->supply_kind == HYD_SUPPLY_PUMP) return pnode;
     /* Ideal source: PACC = POILCG for any QSUP; DELVOL still counts the oil it gave. */
     if (p->supply_kind == HYD_SUPPLY_IDEAL) return p->poilcg;
     /* VOLN2 = VLN20 + DELVOL, PACC = KACCM / VOLN2^GAMM - ATM, eqs. (14), (15), (18) */
@@ -13,5 +16,5 @@ double hyd_supply_pressure(const hyd_params *p, const hyd_derived *d, double del
 
 int hyd_supply_defined(const hyd_params *p, const hyd_derived *d, double delvol)
 {
-    return p->supply_kind == HYD_SUPPLY_IDEAL || d->vln20 + delvol > 0;
+    return p->supply_kind != HYD_SUPPLY_ACCUMULATOR || d->vln20 + delvol > 0;
 }

@@ -1,5 +1,6 @@
 /* trim.c: static equilibrium at a given position and command. */
 #include "trim.h"
+#include "supply.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -62,6 +63,10 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
     s[HYD_DELVOL] = 0.0;
     if (p->vorder == 2) s[HYD_YVDOT] = 0.0;   /* the spool at rest */
     mode->rate = 0;
+    /* a pump at rest with the valve shut: all its flow through the open relief,
+     * at relief.full_flow_pressure (pump.c) */
+    mode->relief = p->supply_kind == HYD_SUPPLY_PUMP;
+    if (mode->relief) s[hyd_model_state_at(m, HYD_PNODE)] = p->relief_full;
     mode->stuck = 0;
     mode->stop = 0;
     mode->contact = 0;

@@ -29,6 +29,8 @@ static int bad(hyd_param_problem *pb, const char *lhs, double lv, const char *ex
 const char *const hyd_param_cross_rules[] = {
     "exactly one of valve.tau and valve.bandwidth_hz",
     "valve.order = 2: valve.wn_hz > 0 and valve.zeta > 0",
+    "supply.kind = \"pump\": pump.flow > 0, or pump.displacement > 0 and pump.speed_rpm > 0",
+    "supply.kind = \"pump\": supply.return_pressure < relief.crack_pressure < relief.full_flow_pressure",
     "actuator.rod < actuator.bore",
     "actuator.rod_cap < actuator.bore",
     "actuator.stop_stiffness > 0 when actuator.end_stop = \"compliant\"",
@@ -71,6 +73,22 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
         return bad(pb, "valve.wn_hz", p->wn_hz, "> 0 with valve.order = 2", NULL, 0, NULL);
     if (p->vorder == 2 && !(p->zeta > 0))
         return bad(pb, "valve.zeta", p->zeta, "> 0 with valve.order = 2", NULL, 0, NULL);
+    /* A pump delivers: its flow, or displacement and speed (pump.c). */
+    if (p->supply_kind == HYD_SUPPLY_PUMP && !(p->pump_flow > 0)) {
+        if (!(p->pump_disp > 0))
+            return bad(pb, "pump.displacement", p->pump_disp,
+                       "> 0 with supply.kind = \"pump\" and pump.flow = 0", NULL, 0, NULL);
+        if (!(p->pump_rpm > 0))
+            return bad(pb, "pump.speed_rpm", p->pump_rpm,
+                       "> 0 with supply.kind = \"pump\" and pump.flow = 0", NULL, 0, NULL);
+    }
+    /* The relief's characteristic rises from crack to full flow (pump.c divides by it). */
+    if (p->supply_kind == HYD_SUPPLY_PUMP && !(p->relief_crack > p->pret))
+        return bad(pb, "relief.crack_pressure", p->relief_crack, "greater than",
+                   "supply.return_pressure", p->pret, NULL);
+    if (p->supply_kind == HYD_SUPPLY_PUMP && !(p->relief_full > p->relief_crack))
+        return bad(pb, "relief.full_flow_pressure", p->relief_full, "greater than",
+                   "relief.crack_pressure", p->relief_crack, NULL);
     if (!(p->roddia < p->cydia))
         return bad(pb, "actuator.rod", p->roddia, lt, "actuator.bore", p->cydia, NULL);
     /* a cap-side rod as wide as the bore leaves the cap chamber no area */
@@ -153,8 +171,9 @@ int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
         && p->end_stop != HYD_STOP_COMPLIANT)
         return bad(pb, "actuator.end_stop", p->end_stop, "0 (listing), 1 (inelastic) or 2 (compliant)",
                    NULL, 0, NULL);
-    if (p->supply_kind != HYD_SUPPLY_ACCUMULATOR && p->supply_kind != HYD_SUPPLY_IDEAL)
-        return bad(pb, "supply.kind", p->supply_kind, "0 (accumulator) or 1 (ideal)", NULL, 0, NULL);
+    if (p->supply_kind < HYD_SUPPLY_ACCUMULATOR || p->supply_kind > HYD_SUPPLY_PUMP)
+        return bad(pb, "supply.kind", p->supply_kind, "0 (accumulator), 1 (ideal) or 2 (pump)",
+                   NULL, 0, NULL);
     hyd_params_initial(p, &d);
     return cross_check(p, &d, pb);
 }

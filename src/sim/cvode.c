@@ -273,7 +273,7 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     NEW(atol, N_VNew_Serial(n, ctx), "N_VNew_Serial");
     oom_what = "N_VClone_Serial";
     if (pool_begin(&pool, y, atol, &pool_prev)) { flag = CV_MEM_FAIL; goto oom; }
-    for (i = 0; i < n; i++) NV_Ith_S(atol, i) = o->atol[i];
+    for (i = 0; i < n; i++) NV_Ith_S(atol, i) = o->atol[hyd_model_state_of(m, i)];
 
     /* the initial state, the controller's first sample and the row at t = 0 */
     DRIVE(hyd_drive_begin(&d, m, cmd, o, r, N_VGetArrayPointer(y)));

@@ -19,7 +19,7 @@ void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, dou
     memset(fm, 0, sizeof fm);
     for (j = 0; j < n; j++) {
         /* Central differences: error O(h^2); h ~ eps^(1/3) of the state's size. */
-        const double scale = hyd_states[j].scale;   /* src/model/states.c */
+        const double scale = hyd_states[hyd_model_state_of(m, j)].scale;   /* states.c */
         double h = 6e-6 * (fabs(s[j]) > scale ? fabs(s[j]) : scale);
         memcpy(sp, s, sizeof sp);
         sp[j] = s[j] + h;

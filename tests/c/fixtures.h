@@ -18,6 +18,8 @@ static inline hyd_params table1(void)
     p.servfl = 40.0; p.servpr = 1000.0; p.dband = 0.02;
     p.tau = 1.0 / (2.0 * 3.14159265358979323846 * 25.0); p.laminar_dp = 0.0;
     p.vorder = 1.0;   /* first-order spool; wn_hz, zeta, rate_limit 0 */
+    p.pump_flow = 12.0; p.node_vol = 20.0;   /* the presets' (unused) pump */
+    p.relief_crack = 3000.0; p.relief_full = 3200.0;
     p.pn2chg = 1800.0; p.volacc = 5.0; p.gamm = 1.4;
     p.kqsup = p.kqret = p.kqcap = p.kqrod = 0.0125;
     p.poilcg = 3000.0; p.pret = 25.0; p.bulk = 100000.0;

@@ -36,9 +36,9 @@ static void test_column_kinds(void)
         n_cl += hyd_column_shown(&hyd_columns[c], 0, 1);
         n_si_cl += hyd_column_shown(&hyd_columns[c], 1, 1);
     }
-    CHECK_INT(29, n_in);
-    CHECK_INT(33, n_si);
-    CHECK_INT(31, n_cl);
+    CHECK_INT(34, n_in);
+    CHECK_INT(38, n_si);
+    CHECK_INT(36, n_cl);
     CHECK_INT(HYD_NCOLUMN, n_si_cl);
     /* an SI run shows the L/min flows right after the gpm ones */
     c = hyd_column_find("qretg");
@@ -70,7 +70,7 @@ static void test_column_factors(void)
 static void test_states(void)
 {
     int i;
-    static const char *const names[HYD_NSTATE] = { "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot" };
+    static const char *const names[HYD_NSTATE] = { "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode" };
     for (i = 0; i < HYD_NSTATE; i++) {
         CHECK_STR(names[i], hyd_states[i].name);
         CHECK_INT(i, hyd_state_find(names[i]));

@@ -100,7 +100,7 @@ static void test_cross_rules(void)
     {
         size_t n = 0;
         while (hyd_param_cross_rules[n]) n++;
-        CHECK(n == 16);
+        CHECK(n == 18);
     }
 }
 

@@ -174,7 +174,7 @@ describe("the cross-field rules", function()
       assert.is_false(ok, b[1])
       assert.are.equal("hyd.system: " .. msg, (tostring(err):gsub("^[^:]*:%d+: ", "")))
     end
-    assert.are.equal(#S.cross_rules, 16)
+    assert.are.equal(#S.cross_rules, 18)
   end)
 end)
 

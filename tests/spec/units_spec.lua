@@ -121,7 +121,8 @@ end)
 -- numbers (the preset converts back exactly), so the runs agree to rounding.
 local FACTOR = {
   x = { "in", "m" }, xdot = { "in", "m" }, xddot = { "in", "m" },
-  pcap = { "psi", "Pa" }, prod = { "psi", "Pa" }, pacc = { "psi", "Pa" },
+  pcap = { "psi", "Pa" }, prod = { "psi", "Pa" }, pacc = { "psi", "Pa" }, pnode = { "psi", "Pa" },
+  qpump = { "in3/s", "m3/s" }, qrelief = { "in3/s", "m3/s" },
   qcap = { "in3/s", "m3/s" }, qrod = { "in3/s", "m3/s" }, qsup = { "in3/s", "m3/s" },
   qret = { "in3/s", "m3/s" }, ql = { "in3/s", "m3/s" }, delvol = { "in3", "m3" },
   ftotl = { "lbf", "N" }, fcf = { "lbf", "N" },

@@ -1,0 +1,122 @@
+-- pump_spec.lua: supply.kind = "pump" (src/model/pump.c, docs/MODEL.md section 10):
+-- a fixed-displacement pump and a relief valve on a pressure-line node.
+--
+-- Derived here from the node's continuity, (V/B) dP/dt = QP - QR - QSUP, with
+-- QR = QP (P - PC)/(PF - PC) past crack (0 below), QSUP the valve's draw:
+--   valve shut (QSUP = 0), from P0 < PC: P rises linearly, P0 + QP B t / V, until
+--   crack at tc = (PC - P0) V / (B QP); then P -> PC + QP grad (grad = (PF - PC)/QP,
+--   i.e. PF) with the time constant V (PF - PC) / (B QP).
+--   At every sample: QP t = INT QR dt + DELVOL + (V/B)(P - P0) (DELVOL = INT QSUP).
+local hyd = require "hyd"
+local S = hyd.signal
+
+local function pump_preset(edit)
+  local p = hyd.presets.tm101644()
+  p.supply.kind = "pump"
+  if edit then edit(p) end
+  return p
+end
+
+local function refused(p, text)
+  local ok, err = pcall(hyd.system, p)
+  assert.is_false(ok)
+  assert.truthy(tostring(err):find(text, 1, true), tostring(err))
+end
+
+describe("supply.kind = \"pump\"", function()
+  it("valve shut: rises at QP B / V, cracks at tc, settles at crack + Q gradient", function()
+    local p = pump_preset(function(q) q.supply.pressure = 2800 end)
+    local sys = hyd.system(p)
+    local B, V = p.fluid.bulk_modulus, p.pump.node_volume
+    local QP = p.pump.flow * p.constants.in3s_per_gpm
+    local PC, PF = p.relief.crack_pressure, p.relief.full_flow_pressure
+    local tc = (PC - 2800) * V / (B * QP)
+    local tau = V * (PF - PC) / (B * QP)
+    local r = sys:simulate{ command = 0, t_end = 30 * tau, output_dt = tc / 50, solver = { rtol = 1e-9 } }
+    assert.are.equal("ok", r.status)
+    assert.are.equal(1, r.stats.events)          -- the relief cracking, nothing else
+    local t, pn, qr = r:get("t"), r:get("pnode"), r:get("qrelief")
+    local worst_rise, worst_exp = 0, 0
+    for i = 1, #t do
+      assert.are.equal(QP, r:get("qpump")[i])
+      if t[i] < tc * (1 - 1e-9) then
+        worst_rise = math.max(worst_rise, math.abs(pn[i] - (2800 + QP * B * t[i] / V)))
+        assert.are.equal(0, qr[i])
+      elseif t[i] > tc * (1 + 1e-9) then
+        local want = PF - (PF - PC) * math.exp(-(t[i] - tc) / tau)
+        worst_exp = math.max(worst_exp, math.abs(pn[i] - want))
+      end
+    end
+    local final = PC + QP * ((PF - PC) / QP)
+    print(string.format("pump_spec: crack at %.6g s, tau %.6g s; end %.6f psig vs crack + Q grad %.6f"
+      .. " (rel %.2g); rise off by %.2g psi, approach by %.2g psi", tc, tau, pn[#pn], final,
+      math.abs(pn[#pn] - final) / final, worst_rise, worst_exp))
+    assert.is_true(math.abs(pn[#pn] - final) <= 0.01 * final)
+    assert.is_true(math.abs(pn[#pn] - final) <= 1e-3)   -- and far closer than the 1 %
+    assert.is_true(worst_rise < 1e-3)
+    assert.is_true(worst_exp < 1e-3)
+  end)
+
+  it("displacement x speed gives the same pump as its flow", function()
+    local p = pump_preset(function(q)
+      q.pump.flow, q.pump.displacement, q.pump.speed_rpm = 0, 0.5, 1386   -- 11.55 in^3/s = 3 gpm
+    end)
+    local r = hyd.system(p):simulate{ command = 0, t_end = 0.05 }
+    assert.is.near(0.5 * 1386 / 60, r:get("qpump")[1], 1e-12)
+    assert.is.near(3.0, r:get("qpumpg")[1], 1e-12)
+  end)
+
+  it("balances the flows at every sample through a step: pump = relief + actuator + compressibility", function()
+    local p = pump_preset()
+    local B, V = p.fluid.bulk_modulus, p.pump.node_volume
+    local r = hyd.system(p):simulate{ command = 0.3 * (S.step(0.2) - S.step(0.5)), t_end = 1.0,
+      output_dt = 2e-5 }
+    assert.are.equal("ok", r.status)
+    local t, qp, qr, dv, pn = r:get("t"), r:get("qpump"), r:get("qrelief"), r:get("delvol"), r:get("pnode")
+    local relief_vol, worst, pumped = 0, 0, 0
+    for i = 2, #t do
+      local h = t[i] - t[i - 1]
+      relief_vol = relief_vol + 0.5 * h * (qr[i] + qr[i - 1])      -- trapezoid
+      pumped = qp[i] * t[i]
+      local stored = V / B * (pn[i] - pn[1])
+      worst = math.max(worst, math.abs(pumped - (relief_vol + dv[i] + stored)))
+    end
+    print(string.format("pump_spec: flow balance over %d samples: pumped %.4f in^3, worst imbalance %.3g in^3",
+      #t, pumped, worst))
+    assert.is_true(r:min("pnode") < p.relief.crack_pressure - 100)   -- the step draws it down
+    assert.is_true(r:max("qrelief") > 0.9 * qp[1])                   -- and the relief takes it all after
+    assert.is_true(worst < 1e-4 * pumped)
+  end)
+
+  it("adds the node pressure to the states: trim and linearize see it", function()
+    local sys = hyd.system(pump_preset())
+    local lin = sys:linearize{ x = 8.0 }
+    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "pnode" }, lin.states)
+    local tr = sys:trim{ x = 8.0 }
+    assert.are.equal(3200, tr.pnode)                     -- shut valve: the relief's full-flow point
+    -- node pole: -B QP / (V (PF - PC)), the relief's slope against the node's capacitance
+    local p = pump_preset()
+    local want = -p.fluid.bulk_modulus * p.pump.flow * p.constants.in3s_per_gpm
+      / (p.pump.node_volume * (p.relief.full_flow_pressure - p.relief.crack_pressure))
+    local found
+    for _, pl in ipairs(lin.poles) do
+      if math.abs(pl.im) == 0 and math.abs(pl.re - want) < 1e-6 * math.abs(want) then found = true end
+    end
+    assert.is_true(found)
+    local both = hyd.system(pump_preset(function(q)
+      q.valve.order, q.valve.wn_hz, q.valve.zeta = 2, 60, 0.5 end)):linearize{ x = 8.0 }
+    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode" }, both.states)
+  end)
+
+  it("is refused by name: full flow below crack, crack below return, no delivery", function()
+    refused(pump_preset(function(q) q.relief.full_flow_pressure = 2900 end),
+      "relief.full_flow_pressure = 2900: expected greater than relief.crack_pressure = 3000")
+    refused(pump_preset(function(q) q.relief.crack_pressure = 20 end),
+      "relief.crack_pressure = 20: expected greater than supply.return_pressure = 25")
+    refused(pump_preset(function(q) q.pump.flow = 0 end), "pump.displacement = 0")
+    refused(pump_preset(function(q) q.pump.flow, q.pump.displacement = 0, 1 end), "pump.speed_rpm = 0")
+    -- the same full-flow value is fine for the other supplies, which do not use it
+    local p = hyd.presets.tm101644(); p.relief.full_flow_pressure = 2900
+    assert.is_truthy(hyd.system(p))
+  end)
+end)
