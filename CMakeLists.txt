@@ -53,8 +53,16 @@ file(GLOB HYD_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.c)
 file(GLOB HYD_LUA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/lua/*.c)
 list(FILTER HYD_LUA_SOURCES EXCLUDE REGEX "/hydlua\\.c$")
 
+# The source revision (core.revision, run metadata): `git describe` at every build.
+set(HYD_REVISION_C ${CMAKE_BINARY_DIR}/generated/revision.c)
+add_custom_target(hyd_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${HYD_REVISION_C}
+          -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${HYD_REVISION_C} VERBATIM)
+
 add_library(hyd_objs OBJECT
-  ${HYD_MODEL_SOURCES} ${HYD_SIM_SOURCES} ${HYD_LUA_SOURCES})
+  ${HYD_MODEL_SOURCES} ${HYD_SIM_SOURCES} ${HYD_LUA_SOURCES} ${HYD_REVISION_C})
+add_dependencies(hyd_objs hyd_revision)
 # Hidden by default: core.so exports luaopen_hyd_core alone (HYD_EXPORT in
 # src/lua/binding.h), so no core name can capture a same-named function of a C
 # module loaded later, and hydlua (-Wl,-E below) re-exports none of them.

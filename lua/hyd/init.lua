@@ -22,21 +22,28 @@ local hyd = {
 -- checks) and returns a hyd.System built from a private copy of the table.
 -- A set with units = "si" is converted to the core's inch-lbf units first (hyd.units),
 -- and the system's runs come back in SI.
+local make_system
 function hyd.system(p)
+  local sys = make_system(p)
+  require("hyd.meta").systems[sys] = params.copy(p)   -- for run metadata
+  return sys
+end
+
+function make_system(p)
   local units = type(p) == "table" and p.units
   if units then
     if units ~= "si" and units ~= "in-lbf" then
       error(string.format("hyd.system: units = %s: expected \"si\" or \"in-lbf\"",
-        type(units) == "string" and string.format("%q", units) or tostring(units)), 2)
+        type(units) == "string" and string.format("%q", units) or tostring(units)), 3)
     end
     local ip = units == "si" and hyd.units.params_from_si(p) or params.copy(p)
     ip.units = nil
     local ok, msg = params.validate(ip)
-    if not ok then error("hyd.system: " .. (units == "si" and hyd.units.si_message(msg, p) or msg), 2) end
+    if not ok then error("hyd.system: " .. (units == "si" and hyd.units.si_message(msg, p) or msg), 3) end
     return core.system(ip, units)
   end
   local ok, msg = params.validate(p)
-  if not ok then error("hyd.system: " .. msg, 2) end
+  if not ok then error("hyd.system: " .. msg, 3) end
   return core.system(params.copy(p))
 end
 
@@ -54,6 +61,25 @@ function core.System.trim(sys, opts)
   return require("hyd.linear").trim(c_trim, sys, opts)
 end
 
+-- Run metadata (lua/hyd/meta.lua): each run remembers what it was made from, and
+-- run:write_csv(path [, names], { meta = true }) writes it beside the CSV.
+local c_simulate = core.System.simulate
+function core.System.simulate(sys, opts)
+  local run = c_simulate(sys, opts)
+  require("hyd.meta").record(run, sys, opts)
+  return run
+end
+local c_write_csv = core.Run.write_csv
+function core.Run.write_csv(run, path, names, opts)
+  if opts == nil then return c_write_csv(run, path, names) end
+  if type(opts) ~= "table" then error("run:write_csv: opts must be a table, got " .. type(opts), 2) end
+  require("hyd.options").check(opts, { meta = true }, "run:write_csv")
+  local ok, err = c_write_csv(run, path, names)
+  if not ok then return nil, err end
+  if opts.meta then return require("hyd.meta").write(run, path, names) end
+  return true
+end
+
 -- run:plot(path [, layout [, opts]]): the run drawn with hyd.plot; the paper's
 -- five-panel layout when none is given. Returns the path, or nil and a message.
 function core.Run.plot(run, path, layout, opts)
@@ -64,7 +90,7 @@ end
 -- hyd.figures, hyd.scenario, hyd.linear, and hyd.sweep (with hyd.montecarlo and
 -- hyd.dist from the same module).
 local LAZY = { plot = "hyd.plot", figures = "hyd.figures", scenario = "hyd.scenario",
-  linear = "hyd.linear", sweep = "hyd.sweep" }
+  linear = "hyd.linear", sweep = "hyd.sweep", meta = "hyd.meta" }
 setmetatable(hyd, { __index = function(t, k)
   if LAZY[k] then
     local m = require(LAZY[k])

@@ -56,34 +56,68 @@ local function problem(p)
   return msg
 end
 
-function M.save(p, path)
-  if type(p) ~= "table" then error("hyd.params.save: params must be a table, got " .. type(p), 2) end
-  if type(path) ~= "string" then error("hyd.params.save: path must be a string, got " .. type(path), 2) end
-  local msg = problem(p)
-  if msg then error("hyd.params.save: " .. msg, 2) end
+-- Appends to L the fields of p (its own fields, then each section's in the schema's
+-- order, with unit, listing name and meaning as comments), indented by ind.
+function M.param_lines(p, ind, L)
   local si = p.units == "si"
-  local L = { "-- hydlua parameter set (hyd.params.save; read it with hyd.params.load).",
-    "-- Units: " .. (si and "SI" or "the listing's inch, lbf, second") .. ", as each comment says.",
-    "return {" }
   for _, k in ipairs(META) do
-    if p[k] ~= nil then L[#L + 1] = fmt("  %s = %s,", k, value_text(p[k])) end
+    if p[k] ~= nil then L[#L + 1] = fmt("%s%s = %s,", ind, k, value_text(p[k])) end
   end
   local section
   for _, row in ipairs(params.schema) do
     local sec = p[row.section]
     local v = sec and sec[row.key]
     if row.section ~= section then
-      if section then L[#L + 1] = "  }," end
+      if section then L[#L + 1] = ind .. "}," end
       section = row.section
-      L[#L + 1] = fmt("  %s = {", section)
+      L[#L + 1] = fmt("%s%s = {", ind, section)
     end
     if v ~= nil then
       local listing = row.listing ~= "-" and (", " .. row.listing) or ""
-      L[#L + 1] = fmt("    %s = %s,  -- [%s]%s: %s", row.key, value_text(v),
+      L[#L + 1] = fmt("%s  %s = %s,  -- [%s]%s: %s", ind, row.key, value_text(v),
         si and row.si_unit or row.unit, listing, row.meaning)
     end
   end
-  if section then L[#L + 1] = "  }," end
+  if section then L[#L + 1] = ind .. "}," end
+  return L
+end
+
+-- A plain value (number, string, boolean, nested tables with string keys or an
+-- array part) as a table literal the reader below accepts, keys sorted.
+function M.literal(v, ind)
+  ind = ind or ""
+  if type(v) ~= "table" then
+    if type(v) == "number" and (v ~= v or v == math.huge or v == -math.huge) then
+      error("hyd.paramfile.literal: a non-finite number cannot be written", 2)
+    end
+    return value_text(v)
+  end
+  local keys, n = {}, #v
+  for k in pairs(v) do
+    if not (math.type(k) == "integer" and k >= 1 and k <= n) then keys[#keys + 1] = tostring(k) end
+  end
+  table.sort(keys)
+  if n == 0 and #keys == 0 then return "{}" end
+  local L = { "{" }
+  for i = 1, n do L[#L + 1] = fmt("%s  %s,", ind, M.literal(v[i], ind .. "  ")) end
+  for _, k in ipairs(keys) do
+    local name = k:match("^[%a_][%w_]*$") and k or fmt("[%q]", k)
+    L[#L + 1] = fmt("%s  %s = %s,", ind, name, M.literal(v[k], ind .. "  "))
+  end
+  L[#L + 1] = ind .. "}"
+  return table.concat(L, "\n")
+end
+
+function M.save(p, path)
+  if type(p) ~= "table" then error("hyd.params.save: params must be a table, got " .. type(p), 2) end
+  if type(path) ~= "string" then error("hyd.params.save: path must be a string, got " .. type(path), 2) end
+  local msg = problem(p)
+  if msg then error("hyd.params.save: " .. msg, 2) end
+  local L = { "-- hydlua parameter set (hyd.params.save; read it with hyd.params.load).",
+    "-- Units: " .. (p.units == "si" and "SI" or "the listing's inch, lbf, second")
+      .. ", as each comment says.",
+    "return {" }
+  M.param_lines(p, "  ", L)
   L[#L + 1] = "}"
   local ok, err = core.write_file(path, table.concat(L, "\n") .. "\n", "hyd.params.save")
   if not ok then return nil, err end
@@ -161,25 +195,36 @@ local function parse(src)
     return t
   end
   local value
+  -- prefix: nil at the top, the section's name one level down, false deeper (the
+  -- lines of the top two levels are kept, for messages).
   local function tbl(prefix)
     take("{")
-    local t = {}
+    local t, n = {}, 0
     while peek()[1] ~= "}" do
       local tk = peek()
       local key
-      if tk[1] == "name" then
+      if tk[1] == "name" and toks[pos + 1][1] == "=" then
         key = tk[2]; pos = pos + 1
       elseif tk[1] == "[" then
         pos = pos + 1
         key = take("string")[2]
         take("]")
-      else
-        bad(tk[3], "expected a field name near '%s'", tk[2])
       end
-      take("=")
-      if t[key] ~= nil then bad(tk[3], "field '%s' given twice", key) end
-      lines[prefix and (prefix .. "." .. key) or key] = tk[3]
-      t[key] = value(prefix == nil and key or nil)
+      if key ~= nil then
+        take("=")
+        if t[key] ~= nil then bad(tk[3], "field '%s' given twice", key) end
+        if prefix ~= false then lines[prefix and (prefix .. "." .. key) or key] = tk[3] end
+        local sub = false
+        if prefix == nil then sub = key end
+        t[key] = value(sub)
+      else
+        if tk[1] ~= "{" and tk[1] ~= "string" and tk[1] ~= "number" and tk[1] ~= "-"
+            and not (tk[1] == "name" and (tk[2] == "true" or tk[2] == "false")) then
+          bad(tk[3], "expected a field name near '%s'", tk[2])
+        end
+        n = n + 1
+        t[n] = value(false)
+      end
       local sep = peek()[1]
       if sep == "," or sep == ";" then pos = pos + 1
       elseif sep ~= "}" then bad(peek()[3], "expected ',' or '}' near '%s'", peek()[2]) end
@@ -210,19 +255,27 @@ local function parse(src)
   return t, lines
 end
 
-function M.load(path)
-  if type(path) ~= "string" then error("hyd.params.load: path must be a string, got " .. type(path), 2) end
-  if path:find("\0", 1, true) then error("hyd.params.load: path contains a NUL byte", 2) end
+-- Reads a table-literal file (as M.literal writes): t, lines (field path -> line),
+-- or nil, "path:line: message". Misuse (a non-string path) raises.
+function M.read(path, who)
+  if type(path) ~= "string" then error(who .. ": path must be a string, got " .. type(path), 3) end
+  if path:find("\0", 1, true) then error(who .. ": path contains a NUL byte", 3) end
   local f, err = io.open(path, "rb")
-  if not f then return nil, "hyd.params.load: " .. err end
+  if not f then return nil, who .. ": " .. err end
   local src = f:read("a")
   f:close()
-  if not src then return nil, "hyd.params.load: " .. path .. ": cannot read" end
-  local ok, p, lines = pcall(parse, src)
+  if not src then return nil, who .. ": " .. path .. ": cannot read" end
+  local ok, t, lines = pcall(parse, src)
   if not ok then
-    if getmetatable(p) == Bad then return nil, fmt("hyd.params.load: %s:%d: %s", path, p.line, p.msg) end
-    error(p, 0)
+    if getmetatable(t) == Bad then return nil, fmt("%s: %s:%d: %s", who, path, t.line, t.msg) end
+    error(t, 0)
   end
+  return t, lines
+end
+
+function M.load(path)
+  local p, lines = M.read(path, "hyd.params.load")
+  if not p then return nil, lines end
   local msg = problem(p)
   if msg then
     -- the line of the first field the message names

@@ -4,6 +4,7 @@
 #include <lua.h>
 
 #include "binding.h"
+#include "revision.h"
 
 #ifndef HYD_VERSION
 #define HYD_VERSION "0.1.0"
@@ -26,5 +27,7 @@ HYD_EXPORT int luaopen_hyd_core(lua_State *L)
     hydL_numtext_open(L);
     lua_pushstring(L, HYD_VERSION);
     lua_setfield(L, -2, "version");
+    lua_pushstring(L, hyd_source_revision);
+    lua_setfield(L, -2, "revision");
     return 1;
 }
