@@ -66,9 +66,10 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     if (p->supply_kind == HYD_SUPPLY_PUMP) {   /* node continuity, pump.c */
         v->qpump = hyd_pump_flow(p);
         v->qrelief = hyd_relief_flow(p, mode->relief, v->pacc);
-        v->pdnode = hyd_node_dpdt(p, v->qpump, v->qrelief, v->qsup);
+        v->pdnode = hyd_node_dpdt(p, v->qpump, v->qrelief, v->qsup, v->pacc,
+                                  d->vln20 + s[HYD_DELVOL], &v->qacc);
     } else {
-        v->qpump = v->qrelief = v->pdnode = 0.0;
+        v->qpump = v->qrelief = v->pdnode = v->qacc = 0.0;
     }
     v->psrvt = p->pret + loss(p->kqret, v->qret);                 /* eq. (22) */
     v->psrva = prod - loss(p->kqrod, v->qrod);                    /* eq. (21) */
@@ -107,12 +108,13 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
 
 int hyd_model_nstate(const hyd_model *m)
 {
-    return HYD_DELVOL + 1 + (m->p.vorder == 2) + (m->p.supply_kind == HYD_SUPPLY_PUMP);
+    return HYD_DELVOL + 1 + (m->p.vorder == 2) + (hyd_model_state_at(m, HYD_PNODE) >= 0);
 }
 
 int hyd_model_state_at(const hyd_model *m, int k)
 {
-    const int spool = m->p.vorder == 2, pump = m->p.supply_kind == HYD_SUPPLY_PUMP;
+    /* a pump's node has its own pressure state unless the accumulator holds it */
+    const int spool = m->p.vorder == 2, pump = m->p.supply_kind == HYD_SUPPLY_PUMP && !m->p.pump_acc;
     if (k <= HYD_DELVOL) return k;
     if (k == HYD_YVDOT) return spool ? HYD_DELVOL + 1 : -1;
     if (k == HYD_PNODE) return pump ? HYD_DELVOL + 1 + spool : -1;
@@ -193,11 +195,12 @@ static int rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     dydt[HYD_XDOT] = v->xddot;           /* 0 when stuck: FCF cancels FTOTL */
     dydt[HYD_PCAP] = mode->hold[HYD_LIM_PCAP] ? 0.0 : v->pdcap;
     dydt[HYD_PROD] = mode->hold[HYD_LIM_PROD] ? 0.0 : v->pdrod;
-    dydt[HYD_DELVOL] = v->qsup;          /* eq. (16) */
+    /* eq. (16); a pump's accumulator gives its oil to the node (pump.c) */
+    dydt[HYD_DELVOL] = m->p.supply_kind == HYD_SUPPLY_PUMP && m->p.pump_acc ? v->qacc : v->qsup;
     /* order 2: VV frozen against a spool stop or at the rate limit */
     if (m->p.vorder == 2)
         dydt[HYD_YVDOT] = mode->hold[HYD_LIM_YV] || mode->rate ? 0.0 : v->yacc;
-    if (m->p.supply_kind == HYD_SUPPLY_PUMP)
+    if (hyd_model_state_at(m, HYD_PNODE) >= 0)
         dydt[hyd_model_state_at(m, HYD_PNODE)] = v->pdnode;
     /* no gas: the NaN stays for callers that only read dydt */
     if (gas_status(m, s) != HYD_RHS_OK) {
@@ -437,7 +440,7 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mod
     if (m->p.vorder == 2) s[HYD_YVDOT] = 0.0;   /* the spool starts at rest */
     /* the pump's node starts at the system pressure, relief shut (the refresh opens
      * it when that is past crack) */
-    if (m->p.supply_kind == HYD_SUPPLY_PUMP) s[hyd_model_state_at(m, HYD_PNODE)] = m->p.poilcg;
+    if (hyd_model_state_at(m, HYD_PNODE) >= 0) s[hyd_model_state_at(m, HYD_PNODE)] = m->p.poilcg;
     mode->rate = 0;
     mode->relief = 0;
     mode->stuck = 1;                    /* STUCK = XDOT .EQ. 0.0 */

@@ -50,6 +50,7 @@ typedef struct hyd_vars {
     double qsup, qret, ql, qvc, qvr;
     double pacc, psrvp, psrvt, psrva, psrvb;
     double qpump, qrelief, pdnode;  /* supply.kind = "pump" (pump.c); 0 otherwise */
+    double qacc;                    /* pump with its accumulator: its oil into the node */
     double dp_a, dp_b;           /* pressure drops across the two active edges */
     double fcyl, fvisc, ftotl, fcf, xddot;
     hyd_load load;               /* gravity, external force, spring, damper (load.c) */

@@ -42,6 +42,7 @@ typedef struct hyd_params {
     double node_vol;    /* pressure-line node volume, in^3 */
     double relief_crack;/* relief cracking pressure, psig */
     double relief_full; /* relief pressure at the full pump flow, psig */
+    int pump_acc;       /* 1: the accumulator sits on the pump's node (enum: "none", "node") */
     /* actuator */
     double cystk;       /* cylinder length, in (CYSTK) */
     double cydia;       /* bore, in (CYDIA) */

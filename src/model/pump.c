@@ -6,6 +6,11 @@
  * valve shut (QSUP = 0) the node settles where QR = QP, at
  * PNODE = PCRACK + QP (PFULL - PCRACK)/QP = relief.full_flow_pressure, i.e. crack +
  * Q x gradient with the gradient (PFULL - PCRACK)/QP in psi per in^3/s.
+ * With the accumulator on the node (pump.accumulator = "node") the gas and the
+ * node share one pressure, PNODE = KACCM/VOLN2^GAMM - ATM (eq. 18), and the
+ * continuity becomes (V/B + VOLN2/(GAMM (P + ATM))) dP/dt = QP - QR - QSUP, the
+ * gas volume following with dDELVOL/dt = -VOLN2/(GAMM (P + ATM)) dP/dt; the node
+ * then needs no state of its own (DELVOL holds it).
  * The relief's opening at PNODE = PCRACK is a root (HYD_ROOT_RELIEF, model.c): the
  * branch is the frozen mode between events, never a smoothed switch. */
 #include "pump.h"
@@ -22,7 +27,11 @@ double hyd_relief_flow(const hyd_params *p, int open, double pnode)
     return hyd_pump_flow(p) * (pnode - p->relief_crack) / (p->relief_full - p->relief_crack);
 }
 
-double hyd_node_dpdt(const hyd_params *p, double qpump, double qrelief, double qsup)
+double hyd_node_dpdt(const hyd_params *p, double qpump, double qrelief, double qsup,
+                     double pnode, double voln2, double *qacc)
 {
-    return (qpump - qrelief - qsup) * (p->bulk / p->node_vol);
+    const double cgas = p->pump_acc ? voln2 / (p->gamm * (pnode + p->atm)) : 0.0;
+    const double dpdt = (qpump - qrelief - qsup) / (p->node_vol / p->bulk + cgas);
+    *qacc = -cgas * dpdt;
+    return dpdt;
 }

@@ -16,7 +16,11 @@ double hyd_pump_flow(const hyd_params *p);
 double hyd_relief_flow(const hyd_params *p, int open, double pnode);
 
 /* dPNODE/dt, psi/s, for the flows in and out of the node (in^3/s):
- * (QP - QR - QSUP) B / V, the node's oil compressibility. */
-double hyd_node_dpdt(const hyd_params *p, double qpump, double qrelief, double qsup);
+ * (QP - QR - QSUP) / C with the node's capacitance C = V/B, plus, with the
+ * accumulator on the node at gas volume voln2 (in^3) and pressure pnode, the gas
+ * compliance VOLN2 / (GAMM (PNODE + ATM)) (isentropic, eq. 14). *qacc is then the
+ * accumulator's oil into the node, dVOLN2/dt = -VOLN2/(GAMM (P + ATM)) dP/dt. */
+double hyd_node_dpdt(const hyd_params *p, double qpump, double qrelief, double qsup,
+                     double pnode, double voln2, double *qacc);
 
 #endif

@@ -24,6 +24,7 @@ static const double PI = 3.14159265358979323846;
 static const char *const end_stops[] = { "listing", "inelastic", "compliant", NULL };
 /* enum hyd_supply_kind (supply.h), in its order */
 static const char *const supply_kinds[] = { "accumulator", "ideal", "pump", NULL };
+static const char *const pump_accs[] = { "none", "node", NULL };
 
 /* Gauge, absolute and differential pressures convert alike (a scale, no offset).
  * The gal and gpm fields convert with the set's own gallon (si_per). */
@@ -80,6 +81,9 @@ const hyd_param_field hyd_param_fields[] = {
       "-", "pump shaft speed", HYD_RULE_NONNEG, NULL, NULL },
     { "pump", "node_volume", AT(node_vol), D, "in^3", "m^3", IN3, NULL,
       "-", "oil volume of the pressure-line node between pump and valve", HYD_RULE_POS, NULL, NULL },
+    { "pump", "accumulator", AT(pump_acc), HYD_STORE_INT, "-", "-", 1, NULL,
+      "-", "\"none\" or \"node\" (the accumulator.* gas accumulator on the pump's node)",
+      HYD_RULE_ENUM, NULL, pump_accs },
     { "relief", "crack_pressure", AT(relief_crack), D, "psig", "Pa (gauge)", PSI, NULL,
       "-", "relief valve cracking pressure", HYD_RULE_POS, NULL, NULL },
     { "relief", "full_flow_pressure", AT(relief_full), D, "psig", "Pa (gauge)", PSI, NULL,

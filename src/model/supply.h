@@ -22,4 +22,8 @@ double hyd_supply_pressure(const hyd_params *p, const hyd_derived *d, double del
  * (VLN20 + DELVOL > 0, eq. 18); an ideal source always has one. */
 int hyd_supply_defined(const hyd_params *p, const hyd_derived *d, double delvol);
 
+/* Whether the supply has the gas accumulator (DELVOL then being its oil out):
+ * supply.kind = "accumulator", or a pump with pump.accumulator = "node". */
+int hyd_supply_has_gas(const hyd_params *p);
+
 #endif

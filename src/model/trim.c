@@ -66,7 +66,10 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
     /* a pump at rest with the valve shut: all its flow through the open relief,
      * at relief.full_flow_pressure (pump.c) */
     mode->relief = p->supply_kind == HYD_SUPPLY_PUMP;
-    if (mode->relief) s[hyd_model_state_at(m, HYD_PNODE)] = p->relief_full;
+    if (mode->relief && p->pump_acc)   /* the gas at that pressure, eq. (14) */
+        s[HYD_DELVOL] = pow(d->kaccm / (p->relief_full + p->atm), 1.0 / p->gamm) - d->vln20;
+    else if (mode->relief)
+        s[hyd_model_state_at(m, HYD_PNODE)] = p->relief_full;
     mode->stuck = 0;
     mode->stop = 0;
     mode->contact = 0;

@@ -119,4 +119,72 @@ describe("supply.kind = \"pump\"", function()
     local p = hyd.presets.tm101644(); p.relief.full_flow_pressure = 2900
     assert.is_truthy(hyd.system(p))
   end)
+
+describe("pump.accumulator = \"node\"", function()
+  -- The gas shares the node's pressure: (V/B + VOLN2/(GAMM (P + ATM))) dP/dt =
+  -- QP - QR - QSUP, VOLN2 = (KACCM/(P + ATM))^(1/GAMM) (eq. 14). From P0 to crack
+  -- the pump fills the node's oil compressibility and the gas it compresses:
+  --   QP tc = (V/B)(PC - P0) + VOLN2(P0) - VOLN2(PC).
+  local function with_acc(edit)
+    return pump_preset(function(q)
+      q.pump.accumulator = "node"
+      q.supply.pressure = 2800
+      if edit then edit(q) end
+    end)
+  end
+
+  it("cracks when the gas is compressed to crack and settles at the full-flow pressure", function()
+    local p = with_acc()
+    local sys = hyd.system(p)
+    local d = sys:derived()
+    local B, V, g, atm = p.fluid.bulk_modulus, p.pump.node_volume, p.accumulator.gamma, p.constants.atm
+    local QP = p.pump.flow * p.constants.in3s_per_gpm
+    local PC, PF = p.relief.crack_pressure, p.relief.full_flow_pressure
+    local function vgas(P) return (d.kaccm / (P + atm)) ^ (1 / g) end
+    local tc = (V / B * (PC - 2800) + vgas(2800) - vgas(PC)) / QP
+    local dt = tc / 401.3   -- no sample at tc itself
+    local r = sys:simulate{ command = 0, t_end = 30, output_dt = dt, solver = { rtol = 1e-9 } }
+    assert.are.equal("ok", r.status)
+    local t, qr = r:get("t"), r:get("qrelief")
+    local first
+    for i = 1, #t do if qr[i] > 0 then first = t[i]; break end end
+    print(string.format("pump_spec: accumulator on the node cracks at %.6f s (derived %.6f s), ends at %.4f psig",
+      first, tc, r:get("pnode")[#t]))
+    assert.is_true(first > tc * (1 - 1e-6) and first - dt < tc * (1 + 1e-6))
+    -- before crack every sample lies on QP t = (V/B)(P - P0) + VOLN2(P0) - VOLN2(P)
+    local pn, worst = r:get("pnode"), 0
+    for i = 1, #t do
+      if t[i] < tc then
+        worst = math.max(worst, math.abs(QP * t[i] - (V / B * (pn[i] - 2800) + vgas(2800) - vgas(pn[i]))))
+      end
+    end
+    print(string.format("pump_spec: rise to crack off the isentrope by %.3g in^3 (of %.4g)", worst, QP * tc))
+    assert.is_true(worst < 1e-6 * QP * tc)
+    assert.is.near(PF, r:get("pnode")[#t], 0.01 * PF)
+    assert.are.same(r:get("pnode"), r:get("pacc"))       -- one pressure for gas and node
+    local lin = sys:linearize{ x = 8.0 }                 -- DELVOL holds the node: no pnode
+    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol" }, lin.states)
+  end)
+
+  it("balances: pump = relief + actuator + node compressibility - accumulator's oil, every sample", function()
+    local p = with_acc(function(q) q.supply.pressure = 3000 end)
+    local B, V = p.fluid.bulk_modulus, p.pump.node_volume
+    local r = hyd.system(p):simulate{ command = 0.3 * (S.step(0.2) - S.step(0.5)), t_end = 1.0,
+      output_dt = 2e-5 }
+    assert.are.equal("ok", r.status)
+    local t, qp, qr, qs, dv, pn = r:get("t"), r:get("qpump"), r:get("qrelief"), r:get("qsup"),
+      r:get("delvol"), r:get("pnode")
+    local vr, vs, worst = 0, 0, 0
+    for i = 2, #t do
+      local h = t[i] - t[i - 1]
+      vr = vr + 0.5 * h * (qr[i] + qr[i - 1])
+      vs = vs + 0.5 * h * (qs[i] + qs[i - 1])
+      worst = math.max(worst, math.abs(qp[i] * t[i] - (vr + vs + V / B * (pn[i] - pn[1]) - dv[i])))
+    end
+    print(string.format("pump_spec: with the accumulator, worst imbalance %.3g in^3 of %.4f pumped",
+      worst, qp[1] * t[#t]))
+    assert.is_true(r:max("delvol") - r:min("delvol") > 1)   -- the gas took and gave oil
+    assert.is_true(worst < 1e-4 * qp[1] * t[#t])
+  end)
+end)
 end)
