@@ -11,7 +11,8 @@
 -- Panels are stacked top to bottom; the x axis is t unless layout.x names another
 -- column (layout.x_label labels it, layout.logx = true makes it logarithmic, as for
 -- Bode plots; its ticks are 1-2-5 per decade with minor ticks between), layout.points =
--- true marks every data point (sparse data such as a study's rows). Axis labels default
+-- true marks every data point (sparse data such as a study's rows); a panel's style =
+-- "lines" | "linespoints" | "points" | "boxes" (a histogram) overrides it. Axis labels default
 -- to "name [unit]"; the x label is on the bottom panel only, the key above each plot. The output type follows the extension of path: .png (pngcairo) or .svg.
 -- opts: width, height (pixels; default 900 x 300 per panel), title (overrides
 -- layout.title), labels (one key label per run), gnuplot (executable; default env
@@ -46,7 +47,10 @@ local OPTION_KEYS = { width = true, height = true, title = true, labels = true,
 local LAYOUT_KEYS = { title = true, panels = true, x = true, x_label = true, logx = true,
   points = true }
 local PANEL_KEYS = { title = true, left = true, right = true, left_label = true,
-  right_label = true }
+  right_label = true, style = true }
+-- A panel's style: how its series are drawn (default: the layout's, lines).
+local STYLES = { lines = "lines", linespoints = "linespoints pt 7 ps 0.8",
+  points = "points pt 7 ps 0.6", boxes = "boxes fs solid 0.5 border" }
 
 local fmt = string.format
 
@@ -114,6 +118,10 @@ local function check_layout(layout)
     check_string(p.title, where .. ".title", true)
     check_string(p.left_label, where .. ".left_label", true)
     check_string(p.right_label, where .. ".right_label", true)
+    if p.style ~= nil and not STYLES[p.style] then
+      misuse("%s.style: expected \"lines\", \"linespoints\", \"points\" or \"boxes\", got %s",
+        where, tostring(p.style))
+    end
     local left = check_names(p.left, where .. ".left")
     local right = check_names(p.right, where .. ".right")
     if #left + #right == 0 then
@@ -351,7 +359,7 @@ local function script(ext, out, datafile, layout, opts, runs, names, width, heig
     add("set mxtics 10")
     add("set grid mxtics lt 1 lc rgb '#ececec' lw 1")
   end
-  local style = layout.points and "linespoints pt 7 ps 0.8" or "lines"
+  local default_style = layout.points and STYLES.linespoints or STYLES.lines
 
   for pi, p in ipairs(layout.panels) do
     local left, right = p.left or {}, p.right or {}
@@ -381,6 +389,7 @@ local function script(ext, out, datafile, layout, opts, runs, names, width, heig
       add("unset y2label")
       add("unset y2tics")
     end
+    local style = p.style and STYLES[p.style] or default_style
     local items = {}
     for ri = 1, #runs do
       local rlabel = multi and (opts.labels and opts.labels[ri] or ("run " .. ri))

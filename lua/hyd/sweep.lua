@@ -35,7 +35,8 @@
 -- failed with its message: an invalid parameter set ("hyd.system: ..."), a solver
 -- failure (run.message's words), an error in a command function. A failure never
 -- stops the sweep. Progress (runs, rate, time left) goes to stderr when it is a
--- terminal; progress = false silences it.
+-- terminal; progress = true also prints it to a file or pipe, a line each ~10 % of
+-- the runs; progress = false silences it.
 --
 -- This file expands the design, builds and validates each parameter set, and
 -- turns core.sweep's results into rows, a chunk of sets at a time (memory stays
@@ -734,6 +735,7 @@ local function run_design(o, what, design, meta)
                   t_end = o.t_end, output_dt = o.output_dt, solver = o.solver,
                   outputs = reductions, workers = workers, units = si and "si" or nil }
   local rows, elapsed, used, note = {}, 0.0, 1, nil
+  local printed = 0   -- tenths of progress lines printed (progress = true, no terminal)
   local start = 1
   repeat
     local sets, map = {}, {}
@@ -759,7 +761,9 @@ local function run_design(o, what, design, meta)
     if o.progress ~= false then
       -- invalid rows of this chunk count as done: C reports the valid ones
       local nchunk = math.min(start + chunk - 1, #ids) - start + 1
-      copts.progress = { before = start - 1 + nchunk - #sets, total = #ids, elapsed = elapsed }
+      -- progress = true asked for: lines (one per ~10 %) when stderr is no terminal
+      copts.progress = { before = start - 1 + nchunk - #sets, total = #ids, elapsed = elapsed,
+        lines = o.progress == true, printed = printed }
     end
     local res, info = core.sweep(sets, copts)
     for k, r in ipairs(res) do
@@ -772,6 +776,7 @@ local function run_design(o, what, design, meta)
       end
     end
     elapsed = elapsed + info.elapsed
+    printed = info.printed or printed
     used = math.max(used, info.workers)
     note = note or info.note
     start = start + chunk
@@ -927,6 +932,9 @@ function M.shard_path(path, shard)
 end
 
 M.Study = Study
+-- st:stats(col [, opts]) and st:plot(path, opts): lua/hyd/study_stats.lua
+local study_stats = require("hyd.study_stats")
+Study.stats, Study.plot = study_stats.stats, study_stats.plot
 
 return setmetatable(M, { __call = function(_, o)
   local st = entry(sweep, o)

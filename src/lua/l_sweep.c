@@ -125,10 +125,13 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
 
 /* Progress covers the whole sweep, which sweep.lua runs in chunks: it passes
  * the runs done before this chunk, the grand total and the time they took. */
+/* on: 1 a terminal (one line rewritten in place), 2 lines (stderr is a file or a
+ * pipe and progress = true was asked for: a line each time another ~10 % is done;
+ * printed, the tenths already reported, carries across chunks). */
 typedef struct {
     size_t before, total;
     double elapsed;
-    int on;
+    int on, printed;
 } progress_ctx;
 
 static void print_progress(void *ctx, size_t done, size_t total, double elapsed)
@@ -138,6 +141,15 @@ static void print_progress(void *ctx, size_t done, size_t total, double elapsed)
     double t = p->elapsed + elapsed, rate = t > 0 ? (double)d / t : 0;
     double left = rate > 0 ? (double)(n - d) / rate : 0;
     (void)total;
+    if (p->on == 2) {
+        int tenth = n > 0 ? (int)(10 * d / n) : 10;
+        if (tenth <= p->printed) return;
+        p->printed = tenth;
+        fprintf(stderr, "hyd.sweep: %zu/%zu runs (%d %%), %.1f runs/s, %d:%02d left\n", d, n,
+                (int)(n > 0 ? 100 * d / n : 100), rate, (int)(left / 60), (int)fmod(left, 60));
+        fflush(stderr);
+        return;
+    }
     fprintf(stderr, "\rhyd.sweep: %zu/%zu runs, %.1f runs/s, %d:%02d left   ", d, n, rate,
             (int)(left / 60), (int)fmod(left, 60));
     if (d >= n) fputc('\n', stderr);
@@ -241,6 +253,10 @@ static int sweep_run(lua_State *L)
         double v = 0;
         int t = lua_gettop(L);
         pc.on = isatty(fileno(stderr));
+        lua_getfield(L, t, "lines");
+        if (!pc.on && lua_toboolean(L, -1)) pc.on = 2;
+        lua_pop(L, 1);
+        if (hydL_opts_num(L, t, "hyd.sweep: progress", "printed", 1, &v)) pc.printed = (int)v;
         if (hydL_opts_num(L, t, "hyd.sweep: progress", "before", 1, &v)) pc.before = (size_t)v;
         if (hydL_opts_num(L, t, "hyd.sweep: progress", "total", 1, &v)) pc.total = (size_t)v;
         hydL_opts_num(L, t, "hyd.sweep: progress", "elapsed", 1, &pc.elapsed);
@@ -398,6 +414,8 @@ static int sweep_run(lua_State *L)
     lua_setfield(L, -2, "workers");
     lua_pushnumber(L, s.elapsed);
     lua_setfield(L, -2, "elapsed");
+    lua_pushinteger(L, pc.printed);   /* the tenths of progress lines printed so far */
+    lua_setfield(L, -2, "printed");
     if (note) {
         lua_pushstring(L, note);
         lua_setfield(L, -2, "note");
