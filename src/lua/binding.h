@@ -16,6 +16,24 @@
 #define HYD_SYSTEM_MT "hyd.System"
 #define HYD_RUN_MT "hyd.Run"
 
+/* t[k] = v for the table on top of the stack (a NULL string sets nothing).
+ * May raise (memory). */
+static inline void hydL_setstr(lua_State *L, const char *k, const char *v)
+{
+    lua_pushstring(L, v);
+    lua_setfield(L, -2, k);
+}
+static inline void hydL_setnum(lua_State *L, const char *k, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, k);
+}
+static inline void hydL_setint(lua_State *L, const char *k, long v)
+{
+    lua_pushinteger(L, (lua_Integer)v);
+    lua_setfield(L, -2, k);
+}
+
 int hydL_signal_open(lua_State *L);   /* l_signal.c; may raise (memory) */
 int hydL_system_open(lua_State *L);   /* l_system.c; may raise (memory) */
 int hydL_run_open(lua_State *L);      /* l_run.c; may raise (memory) */

@@ -15,17 +15,7 @@
 
 static const char *const when_names[] = { "always", "si", "closed_loop" };
 
-static void setstr(lua_State *L, const char *k, const char *v)
-{
-    lua_pushstring(L, v);
-    lua_setfield(L, -2, k);
-}
 
-static void setnum(lua_State *L, const char *k, double v)
-{
-    lua_pushnumber(L, v);
-    lua_setfield(L, -2, k);
-}
 
 int hydL_columns_find(lua_State *L, const char *name, int si, int closed, const char *what)
 {
@@ -51,12 +41,12 @@ int hydL_columns_open(lua_State *L)
         lua_pushstring(L, h->unit);
         lua_setfield(L, -3, h->name);
         lua_createtable(L, 0, 6);
-        setstr(L, "name", h->name);
-        setstr(L, "unit", h->unit);
-        setstr(L, "si_unit", h->si_unit);
-        setnum(L, "si_factor", h->si_factor);
-        setstr(L, "when", when_names[h->when]);
-        setstr(L, "meaning", h->meaning);
+        hydL_setstr(L, "name", h->name);
+        hydL_setstr(L, "unit", h->unit);
+        hydL_setstr(L, "si_unit", h->si_unit);
+        hydL_setnum(L, "si_factor", h->si_factor);
+        hydL_setstr(L, "when", when_names[h->when]);
+        hydL_setstr(L, "meaning", h->meaning);
         lua_rawseti(L, -2, c + 1);
     }
     lua_setfield(L, -4, "column_table");
@@ -66,20 +56,20 @@ int hydL_columns_open(lua_State *L)
     for (c = 0; c < HYD_NSTATE; c++) {
         const hyd_state_info *s = &hyd_states[c];
         lua_createtable(L, 0, 6);
-        setstr(L, "name", s->name);
-        setstr(L, "unit", s->unit);
-        setstr(L, "si_unit", s->si_unit);
-        setnum(L, "si_factor", s->si_factor);
-        setnum(L, "scale", s->scale);
-        setstr(L, "meaning", s->meaning);
+        hydL_setstr(L, "name", s->name);
+        hydL_setstr(L, "unit", s->unit);
+        hydL_setstr(L, "si_unit", s->si_unit);
+        hydL_setnum(L, "si_factor", s->si_factor);
+        hydL_setnum(L, "scale", s->scale);
+        hydL_setstr(L, "meaning", s->meaning);
         lua_rawseti(L, -2, c + 1);
     }
     lua_setfield(L, -2, "states");
     lua_createtable(L, 0, 4);
-    setnum(L, "m_per_in", HYD_M_PER_IN);
-    setnum(L, "n_per_lbf", HYD_N_PER_LBF);
-    setnum(L, "pa_per_psi", HYD_PA_PER_PSI);
-    setnum(L, "m3_per_in3", HYD_M3_PER_IN3);
+    hydL_setnum(L, "m_per_in", HYD_M_PER_IN);
+    hydL_setnum(L, "n_per_lbf", HYD_N_PER_LBF);
+    hydL_setnum(L, "pa_per_psi", HYD_PA_PER_PSI);
+    hydL_setnum(L, "m3_per_in3", HYD_M3_PER_IN3);
     lua_setfield(L, -2, "si_factors");
     return 0;
 }

@@ -34,17 +34,7 @@ int hydL_run_traceback(lua_State *L)
     return 1;
 }
 
-static void setnum(lua_State *L, const char *k, double v)
-{
-    lua_pushnumber(L, v);
-    lua_setfield(L, -2, k);
-}
 
-static void setint(lua_State *L, const char *k, long v)
-{
-    lua_pushinteger(L, (lua_Integer)v);
-    lua_setfield(L, -2, k);
-}
 
 /* The columns the run shows: the rows of the column table (src/model/columns.c)
  * that a run of its kind has, in SI with run->si. This is the one place a run's
@@ -97,17 +87,17 @@ void hydL_run_finish(lua_State *L, run_box *run, double t_end)
     run_columns_init(run);
     lua_createtable(L, 0, 6);
     lua_createtable(L, 0, 10);
-    setint(L, "steps", s->steps);
-    setint(L, "rhs_evals", s->rhs_evals);
-    setint(L, "jac_evals", s->jac_evals);
-    setint(L, "lin_rhs_evals", s->lin_rhs_evals);
-    setint(L, "root_evals", s->root_evals);
-    setint(L, "err_test_fails", s->err_test_fails);
-    setint(L, "conv_fails", s->conv_fails);
-    setint(L, "events", s->events);
-    setint(L, "restarts", s->restarts);
-    setint(L, "samples", s->samples);
-    setint(L, "rows", (long)run->r.nrows);
+    hydL_setint(L, "steps", s->steps);
+    hydL_setint(L, "rhs_evals", s->rhs_evals);
+    hydL_setint(L, "jac_evals", s->jac_evals);
+    hydL_setint(L, "lin_rhs_evals", s->lin_rhs_evals);
+    hydL_setint(L, "root_evals", s->root_evals);
+    hydL_setint(L, "err_test_fails", s->err_test_fails);
+    hydL_setint(L, "conv_fails", s->conv_fails);
+    hydL_setint(L, "events", s->events);
+    hydL_setint(L, "restarts", s->restarts);
+    hydL_setint(L, "samples", s->samples);
+    hydL_setint(L, "rows", (long)run->r.nrows);
     lua_setfield(L, -2, "stats");
     lua_pushstring(L, run->r.status == 0 ? "ok"
                       : run->r.status == HYD_STATUS_INTERRUPTED ? "interrupted" : "failed");
@@ -125,10 +115,10 @@ void hydL_run_finish(lua_State *L, run_box *run, double t_end)
     } else if (run->r.status != 0) {
         hydL_run_push_failure(L, run->r.t_fail, run->r.flag, run->r.cvode_said, run->r.msg);
         lua_setfield(L, -2, "message");
-        setnum(L, "t_fail", run->r.t_fail);
-        setint(L, "flag", run->r.flag);
+        hydL_setnum(L, "t_fail", run->r.t_fail);
+        hydL_setint(L, "flag", run->r.flag);
     }
-    setnum(L, "t_end", t_end);
+    hydL_setnum(L, "t_end", t_end);
     lua_setiuservalue(L, -2, 1);
     run->open = 1;
 }

@@ -171,12 +171,6 @@ static int schema_check(lua_State *L)
     return 1;
 }
 
-static void setstr(lua_State *L, const char *k, const char *v)
-{
-    if (!v) return;
-    lua_pushstring(L, v);
-    lua_setfield(L, -2, k);
-}
 
 /* core.schema() -> { params = { {section, key, ...}, ... }, sections = {...},
  * cross_rules = {...}, derived = { {name, unit, listing, meaning}, ... } }, a
@@ -192,23 +186,23 @@ static int schema_table(lua_State *L)
     for (i = 0; i < hyd_param_nfields; i++) {
         const hyd_param_field *f = &hyd_param_fields[i];
         lua_createtable(L, 0, 16);
-        setstr(L, "section", f->section);
-        setstr(L, "key", f->key);
+        hydL_setstr(L, "section", f->section);
+        hydL_setstr(L, "key", f->key);
         lua_pushfstring(L, "%s.%s", f->section, f->key);
         lua_setfield(L, -2, "path");
-        setstr(L, "cfield", f->cfield);
+        hydL_setstr(L, "cfield", f->cfield);
         lua_pushinteger(L, (lua_Integer)f->off);
         lua_setfield(L, -2, "offset");
-        setstr(L, "unit", f->unit);
-        setstr(L, "si_unit", f->si_unit);
+        hydL_setstr(L, "unit", f->unit);
+        hydL_setstr(L, "si_unit", f->si_unit);
         lua_pushnumber(L, f->si_factor);
         lua_setfield(L, -2, "si_factor");
-        setstr(L, "si_per", f->si_per);
-        setstr(L, "listing", f->listing);
-        setstr(L, "meaning", f->meaning);
-        setstr(L, "rule", hyd_rule_name(f->rule));
-        setstr(L, "rule_text", hyd_param_rule_text(f, buf, sizeof buf));
-        setstr(L, "alt", f->alt);
+        hydL_setstr(L, "si_per", f->si_per);
+        hydL_setstr(L, "listing", f->listing);
+        hydL_setstr(L, "meaning", f->meaning);
+        hydL_setstr(L, "rule", hyd_rule_name(f->rule));
+        hydL_setstr(L, "rule_text", hyd_param_rule_text(f, buf, sizeof buf));
+        hydL_setstr(L, "alt", f->alt);
         lua_pushboolean(L, f->alt != NULL || f->choices != NULL);
         lua_setfield(L, -2, "optional");
         if (f->choices) {
@@ -218,7 +212,7 @@ static int schema_table(lua_State *L)
                 lua_rawseti(L, -2, k + 1);
             }
             lua_setfield(L, -2, "choices");
-            setstr(L, "default", f->choices[0]);
+            hydL_setstr(L, "default", f->choices[0]);
         }
         lua_rawseti(L, -3, (lua_Integer)i + 1);
         if (i == 0 || strcmp(f->section, hyd_param_fields[i - 1].section) != 0) {
@@ -238,10 +232,10 @@ static int schema_table(lua_State *L)
     for (i = 0; i < hyd_derived_nfields; i++) {
         const hyd_derived_field *d = &hyd_derived_fields[i];
         lua_createtable(L, 0, 4);
-        setstr(L, "name", d->name);
-        setstr(L, "unit", d->unit);
-        setstr(L, "listing", d->listing);
-        setstr(L, "meaning", d->meaning);
+        hydL_setstr(L, "name", d->name);
+        hydL_setstr(L, "unit", d->unit);
+        hydL_setstr(L, "listing", d->listing);
+        hydL_setstr(L, "meaning", d->meaning);
         lua_rawseti(L, -2, (lua_Integer)i + 1);
     }
     lua_setfield(L, -2, "derived");
