@@ -121,6 +121,8 @@ install(TARGETS hydlua RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS hyd_core LIBRARY DESTINATION ${HYD_CMOD_INSTALL_DIR}/hyd)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lua/hyd DESTINATION ${HYD_LUA_INSTALL_DIR}
   FILES_MATCHING PATTERN "*.lua")
+# `man hydlua` (tests/spec/manpage_spec.lua keeps it equal to `hydlua --help`)
+install(FILES ${PROJECT_SOURCE_DIR}/doc/hydlua.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # --- benchmarks (bench/rhs.c; the Lua ones run under hydlua) ----------------
 add_subdirectory(bench)
