@@ -83,7 +83,7 @@ foreach(script ${HYD_CASES})
 endforeach()
 
 # Scripts users copy that are no paper case: the same check, one by one.
-foreach(name horizontal_load pump_relief)
+foreach(name horizontal_load pump_relief rotary)
   add_test(NAME case.${name}
     COMMAND ${CMAKE_COMMAND}
       -DHYDLUA=$<TARGET_FILE:hydlua> -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/${name}.lua -DNAME=${name}

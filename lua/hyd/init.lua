@@ -11,7 +11,7 @@ local hyd = {
   controller = require("hyd.controller"),
   params = params,
   -- every column a run can have (src/model/columns.c): column_table says which
-  -- appear when ("always", "si", "closed_loop"), their units and meaning
+  -- appear when ("always", "si", "closed_loop", "rotary"), their units and meaning
   columns = core.columns,
   column_table = core.column_table,
   states = core.states,   -- the continuous states (src/model/states.c)

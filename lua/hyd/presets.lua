@@ -44,6 +44,7 @@ function M.tm101644(opts)
     relief = { crack_pressure = 3000.0, full_flow_pressure = 3200.0 },
     fluid = { bulk_modulus = 100000.0 },
     actuator = {
+      kind = "linear",                                -- the paper's cylinder
       length = 17.0, bore = 2.0, rod = 1.375,
       -- Table I: 2050 lbm of piston and load; the listing: WACTR 500 + WLOAD 2000.
       weight_piston = listing and 500.0 or 50.0, weight_load = 2000.0,
@@ -56,6 +57,9 @@ function M.tm101644(opts)
       end_stop = "listing",
       stop_stiffness = 0.0, stop_damping = 0.0,      -- for end_stop = "compliant"
     },
+    -- a hydraulic motor's fields, for actuator.kind = "rotary" (all 0 for a cylinder)
+    motor = { displacement = 0.0, inertia = 0.0, viscous = 0.0, coulomb = 0.0, stick_torque = 0.0,
+      volume_a = 0.0, volume_b = 0.0, angle_min = 0.0, angle_max = 0.0, theta0 = 0.0 },
     load = { spring_rate = 0.0, spring_x0 = 0.0, damping = 0.0 },   -- none in the paper
     limits = { p_min = 5.0, p_max = 5000.0 },
     constants = { atm = 14.7, g = 386.4, in3_per_gal = 231.0, in3s_per_gpm = 3.85 },

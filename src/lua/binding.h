@@ -47,7 +47,8 @@ int hydL_columns_open(lua_State *L);  /* l_columns.c; may raise (memory) */
 
 /* l_columns.c: the row of the column table named name that a run of that kind
  * (si, closed) shows; raises naming what and the column otherwise. */
-int hydL_columns_find(lua_State *L, const char *name, int si, int closed, const char *what);
+int hydL_columns_find(lua_State *L, const char *name, int si, int closed, int rotary,
+                 const char *what);
 
 /* A new reference to the signal at idx: a hyd.Signal userdata, or a number taken
  * as a constant signal. Raises "bad argument" naming `what` for any other value;
@@ -124,6 +125,10 @@ void hydL_cmd_scale(lua_State *L, cmd_ctx *c, hyd_input *in, double k);
  * as hydL_cmd_read reads a command, converted from N to the core's lbf when si. Returns
  * 1 when there is one. Raises, naming load_force, for anything else. */
 int hydL_load_read(lua_State *L, int idx, int si, cmd_ctx *c, hyd_input *in);
+/* The same for the input called name (load_force, or a motor's load_torque), whose
+ * SI value is si_factor times the core's (0: not an SI system). */
+int hydL_load_read_as(lua_State *L, int idx, const char *name, double si_factor, cmd_ctx *c,
+                 hyd_input *in);
 int hydL_fn_open(lua_State *L);       /* l_command.c: hyd.signal.fn and hyd.Fn, after hydL_signal_open */
 
 /* l_options.c: option tables (all may raise, naming `what` and the field). */

@@ -3,7 +3,7 @@
  *   core.columns        every column a run can have, in the order runs show them
  *   core.units          column name -> unit in the core's inch-lbf units
  *   core.column_table   { name, unit, si_unit, si_factor, when, meaning } per column
- *                       (when: "always", "si" or "closed_loop")
+ *                       (when: "always", "si", "closed_loop" or "rotary")
  *   core.states         { name, unit, si_unit, si_factor, scale, meaning } per state
  *   core.si_factors     the exact factors of src/model/units.h (m_per_in, n_per_lbf,
  *                       pa_per_psi, m3_per_in3), which lua/hyd/units.lua builds on */
@@ -13,18 +13,19 @@
 #include "binding.h"
 #include "../model/units.h"
 
-static const char *const when_names[] = { "always", "si", "closed_loop" };
+static const char *const when_names[] = { "always", "si", "closed_loop", "rotary" };
 
 
 
-int hydL_columns_find(lua_State *L, const char *name, int si, int closed, const char *what)
+int hydL_columns_find(lua_State *L, const char *name, int si, int closed, int rotary,
+                 const char *what)
 {
     int c = hyd_column_find(name);
     if (c < 0)
         return luaL_error(L, "%s: unknown column '%s' (see hyd.columns)", what, name);
-    if (!hyd_column_shown(&hyd_columns[c], si, closed))
+    if (!hyd_column_shown(&hyd_columns[c], si, closed, rotary))
         return luaL_error(L, "%s: column '%s' appears only in %s runs", what, name,
-                          hyd_columns[c].when == HYD_WHEN_SI ? "SI" : "closed-loop");
+                          hyd_column_when_name(&hyd_columns[c]));
     return c;
 }
 

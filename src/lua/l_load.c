@@ -12,9 +12,17 @@
 
 int hydL_load_read(lua_State *L, int idx, int si, cmd_ctx *c, hyd_input *in)
 {
+    return hydL_load_read_as(L, idx, "load_force", si ? HYD_N_PER_LBF : 0, c, in);
+}
+
+/* A rotary actuator's load_torque enters the same slot: the motor is the linear
+ * model with force -> torque (docs/MODEL.md section 10), lbf in, N m in SI. */
+int hydL_load_read_as(lua_State *L, int idx, const char *name, double si_factor, cmd_ctx *c,
+                 hyd_input *in)
+{
     idx = lua_absindex(L, idx);
     if (lua_isnil(L, idx)) return 0;
-    hydL_cmd_read(L, idx, "load_force", c, in);
-    if (si) hydL_cmd_scale(L, c, in, 1.0 / HYD_N_PER_LBF);   /* newtons to lbf */
+    hydL_cmd_read(L, idx, name, c, in);
+    if (si_factor > 0) hydL_cmd_scale(L, c, in, 1.0 / si_factor);   /* SI to lbf (in) */
     return 1;
 }

@@ -46,7 +46,7 @@ static void run_columns_init(run_box *run)
     for (c = 0; c < HYD_NCOLUMN; c++) {
         const hyd_column *h = &hyd_columns[c];
         run_col *rc;
-        if (!hyd_column_shown(h, run->si, run->r.closed)) continue;
+        if (!hyd_column_shown(h, run->si, run->r.closed, run->rotary)) continue;
         rc = &run->col[run->ncol++];
         rc->name = h->name;
         rc->unit = run->si ? h->si_unit : h->unit;
@@ -139,8 +139,7 @@ static int col_index(lua_State *L, const run_box *run, int idx, const char *fn)
     c = hyd_column_find(name);
     if (c >= 0)      /* a column of the table that this kind of run does not have */
         return luaL_error(L, "run:%s: unknown column '%s' (it appears only in %s runs; "
-                          "see run:columns())", fn, name,
-                          hyd_columns[c].when == HYD_WHEN_SI ? "SI" : "closed-loop");
+                          "see run:columns())", fn, name, hyd_column_when_name(&hyd_columns[c]));
     return luaL_error(L, "run:%s: unknown column '%s' (see run:columns())", fn, name);
 }
 

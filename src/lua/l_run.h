@@ -23,6 +23,7 @@ typedef struct run_box {
     double t_end;
     int open;
     int si;              /* set before hydL_run_finish: columns in SI (l_run.c) */
+    int rotary;          /* set before hydL_run_finish: a motor's run (its columns too) */
     int ncol;            /* the columns shown, set by hydL_run_finish */
     run_col col[RUN_MAXCOL];
 } run_box;

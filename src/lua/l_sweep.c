@@ -93,7 +93,8 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
             char what[48];
             const hyd_column *h;
             snprintf(what, sizeof what, "hyd.sweep: outputs[%d]", (int)k + 1);
-            h = &hyd_columns[hydL_columns_find(L, col, si, closed, what)];
+            /* a study may run motors: their columns are allowed (0 for a cylinder's) */
+            h = &hyd_columns[hydL_columns_find(L, col, si, closed, 1, what)];
             d->col = h->src;
             d->scale = si ? h->si_factor : 1.0;
         }

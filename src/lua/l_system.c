@@ -13,6 +13,7 @@
 #include "binding.h"
 #include "l_controller.h"
 #include "l_run.h"
+#include "../model/units.h"
 #include "../sim/simulate.h"
 #include "../sim/linear.h"
 #include "../model/trim.h"
@@ -61,14 +62,15 @@ static int system_new(lua_State *L)
 /* --- simulate ---------------------------------------------------------- */
 
 static const char *const sim_keys[] = { "command", "reference", "controller", "t_end",
-    "output_dt", "solver", "load_force", NULL };
+    "output_dt", "solver", "load_force", "load_torque", NULL };
 /* sys:simulate{ command = sig|number|function|hyd.Fn, t_end = 1, output_dt = 1e-3,
  * solver = { method = "bdf"|"adams", rtol, atol, max_steps, max_events, h0, hmax,
  * max_order } or { method = "rk4", dt = 1e-4, max_steps, max_events } }
  * Closed loop: reference = sig|number|function and controller = hyd.PID or
  * { rate_hz, init, update } instead of command.
  * load_force = sig|number|function|hyd.Fn: an external force on the rod (lbf, N
- * for an SI system), + along +x; its breakpoints are stop times as well.
+ * for an SI system), + along +x; its breakpoints are stop times as well. A rotary
+ * actuator takes load_torque instead (lbf in, N m), + along +theta.
  * Returns a hyd.Run. A solver failure does not raise: the run carries
  * status "failed", the message, and the rows computed before it. */
 static int system_simulate(lua_State *L)
@@ -81,6 +83,7 @@ static int system_simulate(lua_State *L)
     hyd_input in, lin;
     run_box *run;
     int ok, closed, src, ictl, iload;
+    const int rotary = b->m.p.kind == HYD_ACT_ROTARY;
 
     luaL_checktype(L, 2, LUA_TTABLE);
     hydL_opts_check_keys(L, 2, "simulate", sim_keys);
@@ -122,15 +125,25 @@ static int system_simulate(lua_State *L)
     hydL_cmd_read(L, src, closed ? "reference" : "command", &c, &in);
     /* A reference is a position: into the core's inches as x comes out of it. */
     if (cc) hydL_cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
-    lua_getfield(L, 2, "load_force");
+    /* a motor's load is a torque, a cylinder's a force: the other is refused */
+    if (lua_getfield(L, 2, rotary ? "load_force" : "load_torque") != LUA_TNIL)
+        luaL_error(L, rotary ? "simulate: load_force (%s) is for a linear actuator; "
+                   "actuator.kind = \"rotary\" takes load_torque (lbf in, N m in SI)"
+                   : "simulate: load_torque (%s) is for a rotary actuator (actuator.kind = "
+                   "\"rotary\"); a linear one takes load_force", luaL_typename(L, -1));
+    lua_pop(L, 1);
+    lua_getfield(L, 2, rotary ? "load_torque" : "load_force");
     iload = lua_gettop(L);
 
     /* The run exists (closed) before anything is allocated: an error from here on
      * is collected by its __gc. The signal is parked in its user value. */
     run = hydL_run_push(L, c.sig);
     run->si = b->si;
+    run->rotary = rotary;
     memset(&lc, 0, sizeof lc);
-    if (hydL_load_read(L, iload, b->si, &lc, &lin)) {
+    if (hydL_load_read_as(L, iload, rotary ? "load_torque" : "load_force",
+                     b->si ? (rotary ? HYD_N_PER_LBF * HYD_M_PER_IN : HYD_N_PER_LBF) : 0,
+                     &lc, &lin)) {
         run->load = lc.sig;             /* owned by the run from here on */
         o.load = &lin;
     }

@@ -54,6 +54,13 @@ const hyd_column hyd_columns[HYD_NCOLUMN] = {
     { "fspring", HYD_COL_FSPRING, A, "lbf", "N", FORCE, "spring force on the rod, -load.spring_rate (x - load.spring_x0)" },
     { "fdamp", HYD_COL_FDAMP, A, "lbf", "N", FORCE, "damper force on the rod, -load.damping xdot" },
     { "fstop", HYD_COL_FSTOP, A, "lbf", "N", FORCE, "compliant end stop's contact force, + along +x (0 off contact)" },
+    /* A rotary actuator's (actuator.kind = "rotary"): the X and XDOT states are
+     * its angle and speed, the cylinder force eq. (9) its torque D (PA - PB). */
+    { "theta", HYD_COL_THETA, HYD_WHEN_ROTARY, "rad", "rad", 1, "rotary: shaft angle (the X state)" },
+    { "omega", HYD_COL_OMEGA, HYD_WHEN_ROTARY, "rad/s", "rad/s", 1, "rotary: shaft speed (the XDOT state)" },
+    { "rpm", HYD_COL_RPM, HYD_WHEN_ROTARY, "rpm", "rpm", 1, "rotary: shaft speed in rev/min, omega 60/(2 pi)" },
+    { "torque", HYD_COL_TORQUE, HYD_WHEN_ROTARY, "lbf in", "N m", FORCE * LEN,
+      "rotary: hydraulic torque D (pcap - prod), ports A and B" },
     /* The reference enters the core in inches (the binding converts an SI
      * system's metres), like every input. */
     { "ref", HYD_NCOL + HYD_XCOL_REF, HYD_WHEN_CLOSED, "in", "m", LEN,
@@ -71,16 +78,21 @@ int hyd_column_find(const char *name)
     return -1;
 }
 
-int hyd_column_shown(const hyd_column *c, int si, int closed)
+int hyd_column_shown(const hyd_column *c, int si, int closed, int rotary)
 {
     return c->when == HYD_WHEN_ALWAYS || (c->when == HYD_WHEN_SI && si)
-        || (c->when == HYD_WHEN_CLOSED && closed);
+        || (c->when == HYD_WHEN_CLOSED && closed) || (c->when == HYD_WHEN_ROTARY && rotary);
+}
+
+const char *hyd_column_when_name(const hyd_column *c)
+{
+    return c->when == HYD_WHEN_SI ? "SI" : c->when == HYD_WHEN_ROTARY ? "rotary" : "closed-loop";
 }
 
 void hyd_columns_scale(int si, double scale[HYD_NCOL])
 {
     int c;
     for (c = 0; c < HYD_NCOLUMN; c++)
-        if (hyd_columns[c].when == HYD_WHEN_ALWAYS)
+        if (hyd_columns[c].when == HYD_WHEN_ALWAYS || hyd_columns[c].when == HYD_WHEN_ROTARY)
             scale[hyd_columns[c].src] = si ? hyd_columns[c].si_factor : 1.0;
 }

@@ -9,7 +9,8 @@
 #define HYD_COLUMNS_H
 
 /* The stored columns of a result row (hyd_result.data), in the order
- * hyd_model_outputs fills them. */
+ * hyd_model_outputs fills them (a rotary run's theta ... torque too: shown by
+ * rows of when HYD_WHEN_ROTARY instead of an always row). */
 enum {
     HYD_COL_T, HYD_COL_YCMD, HYD_COL_YV, HYD_COL_Y, HYD_COL_X, HYD_COL_XDOT,
     HYD_COL_XDDOT, HYD_COL_XG, HYD_COL_PCAP, HYD_COL_PROD, HYD_COL_PACC,
@@ -19,6 +20,7 @@ enum {
     HYD_COL_FSPRING, HYD_COL_FDAMP, HYD_COL_FSTOP,
     HYD_COL_YVDOT, HYD_COL_PNODE, HYD_COL_QPUMP, HYD_COL_QRELIEF, HYD_COL_QPUMPG,
     HYD_COL_QRELIEFG,
+    HYD_COL_THETA, HYD_COL_OMEGA, HYD_COL_RPM, HYD_COL_TORQUE,
     HYD_NCOL
 };
 
@@ -30,7 +32,8 @@ enum { HYD_XCOL_REF, HYD_XCOL_U, HYD_NXCOL };
 enum hyd_col_when {
     HYD_WHEN_ALWAYS,     /* every run */
     HYD_WHEN_SI,         /* runs of a system built from an SI set */
-    HYD_WHEN_CLOSED      /* closed-loop runs (reference + controller) */
+    HYD_WHEN_CLOSED,     /* closed-loop runs (reference + controller) */
+    HYD_WHEN_ROTARY      /* runs of a rotary actuator (actuator.kind = "rotary") */
 };
 
 typedef struct hyd_column {
@@ -54,8 +57,12 @@ extern const hyd_column hyd_columns[HYD_NCOLUMN];
 int hyd_column_find(const char *name);
 
 /* 1 when column c appears in a run of that kind (si: an SI system's run; closed:
- * a closed loop). */
-int hyd_column_shown(const hyd_column *c, int si, int closed);
+ * a closed loop; rotary: a motor's run). */
+int hyd_column_shown(const hyd_column *c, int si, int closed, int rotary);
+
+/* "SI", "closed-loop" or "rotary": the kind of run a column not always shown
+ * needs, for messages. */
+const char *hyd_column_when_name(const hyd_column *c);
 
 /* The factor each stored column (HYD_COL_*) is shown with in a run of that kind:
  * its SI factor when si, else 1. For the binding's conversions (runs, studies,

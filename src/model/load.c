@@ -33,12 +33,13 @@ double hyd_load_eval(const hyd_params *p, const hyd_derived *d, double x, double
     return ((l->fgrav + l->fext) + l->fspring) + l->fdamp;
 }
 
-double hyd_friction_sliding(const hyd_params *p, double fasf, double xdot)
+double hyd_friction_sliding(const hyd_params *p, const hyd_derived *d, double fasf,
+                            double xdot)
 {
     if (!(p->vstrib > 0)) return fasf;                  /* FASF, the listing's */
     {
         const double r = xdot / p->vstrib;
-        return copysign(p->fcol + (p->fstk - p->fcol) * exp(-r * r), fasf);
+        return copysign(d->fkin + (d->fbrk - d->fkin) * exp(-r * r), fasf);
     }
 }
 

@@ -44,8 +44,10 @@ void hyd_load_balance(const hyd_params *p, const hyd_derived *d, double f, doubl
  * the motion whose direction the sign of fasf holds (the listing's FASF = SIGN(
  * FCOL, -FTOTL), set at each velocity event). With a Stribeck velocity v_s > 0
  * its size falls from the breakaway force to the Coulomb force with speed:
+ * (FSTK, FCOL from d: the actuator's, hyd_derived)
  *   |FCF| = FCOL + (FSTK - FCOL) exp(-(XDOT / v_s)^2),
  * smooth in XDOT, so the stick/slip events (FIA) are the listing's. */
-double hyd_friction_sliding(const hyd_params *p, double fasf, double xdot);
+double hyd_friction_sliding(const hyd_params *p, const hyd_derived *d, double fasf,
+                            double xdot);
 
 #endif

@@ -50,8 +50,15 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
 
     v->qcap = d->acap * xdot;                                     /* eq. (6) */
     v->qrod = d->arod * xdot;
-    v->vcap = d->acap * x;
-    v->vrod = d->arod * (p->cystk - x);
+    if (p->kind == HYD_ACT_ROTARY) {
+        /* A motor's chambers keep their volume whatever the angle: VA, VB in
+         * eqs. (7)-(8) are motor.volume_a, volume_b, not ACAP X, AROD (CYSTK - X). */
+        v->vcap = p->mvola;
+        v->vrod = p->mvolb;
+    } else {
+        v->vcap = d->acap * x;
+        v->vrod = d->arod * (p->cystk - x);
+    }
     v->ql = p->kqact * (pcap - prod);                             /* eq. (1) */
 
     {   /* eq. (18), or the pump's node (supply.c, pump.c) */
@@ -91,7 +98,7 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     }
 
     v->fcyl = pcap * d->acap - prod * d->arod;                    /* eq. (9) */
-    v->fvisc = p->kfv * xdot;
+    v->fvisc = d->kv * xdot;
     /* FTOTL = FCYL - FVISC - FSTAT with FSTAT along the rod, plus the external
      * force, spring and damper (load.c): the listing's line when they are 0 */
     v->ftotl = (v->fcyl - v->fvisc) + hyd_load_eval(p, d, x, xdot, m->fext, &v->load);
@@ -99,7 +106,7 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     v->fstop = mode->contact ? hyd_stop_force(p, mode->contact, x, xdot) : 0.0;
     if (mode->contact) v->ftotl += v->fstop;
     /* FCF = RSW(STUCK, -FTOTL, FASF); FASF with a Stribeck curve (load.c) */
-    v->fcf = mode->stuck ? -v->ftotl : hyd_friction_sliding(p, mode->fasf, xdot);
+    v->fcf = mode->stuck ? -v->ftotl : hyd_friction_sliding(p, d, mode->fasf, xdot);
     v->xddot = (v->ftotl + v->fcf) / d->mtotl;
 
     v->pdcap = (v->qvc - v->qcap - v->ql) * (p->bulk / v->vcap);  /* eq. (7) */
@@ -150,7 +157,7 @@ static void lim_bounds(const hyd_model *m, int k, double *lo, double *hi)
 {
     switch (k) {
     case HYD_LIM_YV: *lo = -1.0; *hi = 1.0; break;
-    case HYD_LIM_X: *lo = m->p.all; *hi = m->p.aul; break;
+    case HYD_LIM_X: *lo = m->d.xmin; *hi = m->d.xmax; break;
     default: *lo = m->p.ll; *hi = m->p.ul; break;
     }
 }
@@ -219,8 +226,8 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     /* FIA = RSW(STUCK, ABS(FTOTL) - FSTK, XDOT); against an inelastic stop only a
      * pull away from it breaks the piston free. */
     if (mode->stuck)
-        g[HYD_ROOT_FIA] = mode->stop ? -mode->stop * v->ftotl - m->p.fstk
-                                     : fabs(v->ftotl) - m->p.fstk;
+        g[HYD_ROOT_FIA] = mode->stop ? -mode->stop * v->ftotl - m->d.fbrk
+                                     : fabs(v->ftotl) - m->d.fbrk;
     else
         g[HYD_ROOT_FIA] = s[HYD_XDOT];
 
@@ -313,9 +320,9 @@ int hyd_model_event(const hyd_model *m, hyd_mode *mode, double *s, double ycmd,
             mode->stuck = 0;
             mode->stop = 0;
         } else {
-            mode->stuck = fabs(v.ftotl) < m->p.fstk;
+            mode->stuck = fabs(v.ftotl) < m->d.fbrk;
         }
-        mode->fasf = mode->stuck ? 0.0 : copysign(m->p.fcol, -v.ftotl);
+        mode->fasf = mode->stuck ? 0.0 : copysign(m->d.fkin, -v.ftotl);
         s[HYD_XDOT] = 0.0;
         changes++;
     }
@@ -383,10 +390,10 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
 
     /* A stuck piston whose net force exceeds the breakaway force is not stuck; on
      * an inelastic stop only a pull away from the stop counts. */
-    if (mode->stuck && (mode->stop ? -mode->stop * v.ftotl : fabs(v.ftotl)) > m->p.fstk) {
+    if (mode->stuck && (mode->stop ? -mode->stop * v.ftotl : fabs(v.ftotl)) > m->d.fbrk) {
         mode->stop = 0;
         mode->stuck = 0;
-        mode->fasf = copysign(m->p.fcol, -v.ftotl);
+        mode->fasf = copysign(m->d.fkin, -v.ftotl);
         changes++;
     }
     if (changes) hyd_model_eval(m, mode, s, ycmd, &v);
@@ -496,4 +503,9 @@ void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
     row[HYD_COL_FSPRING] = v.load.fspring;
     row[HYD_COL_FDAMP] = v.load.fdamp;
     row[HYD_COL_FSTOP] = v.fstop;
+    /* a motor's names for X, XDOT and eq. (9)'s FCYL = D (PA - PB) */
+    row[HYD_COL_THETA] = s[HYD_X];
+    row[HYD_COL_OMEGA] = s[HYD_XDOT];
+    row[HYD_COL_RPM] = s[HYD_XDOT] * (60.0 / (2.0 * 3.14159265358979323846));
+    row[HYD_COL_TORQUE] = v.fcyl;
 }

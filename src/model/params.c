@@ -8,6 +8,11 @@
 
 static const double PI = 3.14159265358979323846;
 
+int hyd_motor_unlimited(const hyd_params *p)
+{
+    return p->mthmin == 0 && p->mthmax == 0;
+}
+
 void hyd_params_initial(const hyd_params *p, hyd_derived *d)
 {
     /* ACAP less a cap-side rod's section (0 for the paper's single-rod cylinder) */
@@ -20,6 +25,26 @@ void hyd_params_initial(const hyd_params *p, hyd_derived *d)
     d->kaccm = (p->poilcg + p->atm) * pow(d->vln20, p->gamm);
     /* X = LIMINT(XDOT, IX, ALL, AUL): an IC outside the limits starts at the bound. */
     d->x0 = p->ix < p->all ? p->all : (p->ix > p->aul ? p->aul : p->ix);
+    d->kv = p->kfv;
+    d->fbrk = p->fstk;
+    d->fkin = p->fcol;
+    d->xmin = p->all;
+    d->xmax = p->aul;
+    if (p->kind == HYD_ACT_ROTARY) {
+        /* A motor (docs/MODEL.md section 10): the torque D (PA - PB) is eq. (9)
+         * with both areas D, the flows D omega eq. (6); the inertia is the mass;
+         * no gravity acts on the shaft; THETA = LIMINT(OMEGA, THETA0, MIN, MAX). */
+        d->acap = d->arod = p->mdisp;
+        d->fstat = 0.0;
+        d->mtotl = p->minert;
+        d->kv = p->mvisc;
+        d->fbrk = p->mstk;
+        d->fkin = p->mcol;
+        d->xmin = hyd_motor_unlimited(p) ? -HUGE_VAL : p->mthmin;
+        d->xmax = hyd_motor_unlimited(p) ? HUGE_VAL : p->mthmax;
+        d->x0 = hyd_motor_unlimited(p) ? p->mth0
+              : p->mth0 < p->mthmin ? p->mthmin : (p->mth0 > p->mthmax ? p->mthmax : p->mth0);
+    }
     /* IPROD/IPCAP: split POILCG so that PCAP*ACAP - PROD*AROD = FSTAT exactly (and
      * the spring's force at x0); a run's load_force at t = 0 is added by INITIAL
      * in hyd_model_initial. */

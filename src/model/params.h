@@ -13,6 +13,12 @@ enum hyd_end_stop {
     HYD_STOP_COMPLIANT = 2  /* a spring and damper beyond the limits (stop.c) */
 };
 
+/* What the valve drives (docs/MODEL.md section 10). */
+enum hyd_actuator_kind {
+    HYD_ACT_LINEAR = 0,     /* the paper's cylinder */
+    HYD_ACT_ROTARY = 1      /* a hydraulic motor: the motor.* fields */
+};
+
 typedef struct hyd_params {
     /* servovalve */
     double servfl;      /* rated flow, gpm (SERVFL) */
@@ -62,6 +68,18 @@ typedef struct hyd_params {
     int end_stop;       /* enum hyd_end_stop */
     double kstop;       /* compliant stop stiffness, lbf/in */
     double cstop;       /* compliant stop damping, lbf s/in */
+    int kind;           /* enum hyd_actuator_kind */
+    /* a rotary actuator (hydraulic motor), kind = HYD_ACT_ROTARY; all 0 for a
+     * linear one. Port A feeds the cap-side state PCAP, port B the rod-side PROD;
+     * the angle is the X state (docs/MODEL.md section 10). */
+    double mdisp;       /* displacement, in^3/rad: torque D (PA - PB), flow D omega */
+    double minert;      /* moving inertia, lbf in s^2 */
+    double mvisc;       /* viscous torque coefficient, lbf in s/rad */
+    double mcol;        /* Coulomb friction torque, lbf in */
+    double mstk;        /* breakaway (sticking) torque, lbf in */
+    double mvola, mvolb;/* port A and port B chamber volumes, in^3 (constant) */
+    double mthmin, mthmax; /* angle limits, rad; both 0 = unlimited */
+    double mth0;        /* initial angle, rad */
     /* load on the rod besides gravity (load.c): spring and damper to ground */
     double kspr;        /* spring rate, lbf/in: force -kspr (x - xspr) */
     double xspr;        /* the spring's free position, in */
@@ -85,7 +103,16 @@ typedef struct hyd_derived {
     double kaccm;       /* isentropic constant P V^gamma, eq. (14) */
     double iprod, ipcap;/* initial chamber pressures balancing the static force */
     double x0;          /* initial position after the X integrator's limits */
+    /* What the equations read for friction and the X integrator's limits: the
+     * actuator's fields, or for a motor its torques and angle limits (+-HUGE_VAL
+     * when unlimited). Copies, so a linear run computes bit for bit the same. */
+    double kv;          /* KFV, or motor.viscous */
+    double fbrk, fkin;  /* FSTK and FCOL, or motor.stick_torque and motor.coulomb */
+    double xmin, xmax;  /* ALL and AUL, or the angle limits */
 } hyd_derived;
+
+/* 1 when a motor has no angle limits (motor.angle_min = motor.angle_max = 0). */
+int hyd_motor_unlimited(const hyd_params *p);
 
 /* Fills d from p: the INITIAL section's arithmetic, nothing checked. */
 void hyd_params_initial(const hyd_params *p, hyd_derived *d);

@@ -21,6 +21,7 @@ static const double PI = 3.14159265358979323846;
 #define AT(member) #member, offsetof(hyd_params, member)
 #define D HYD_STORE_DOUBLE
 
+static const char *const actuator_kinds[] = { "linear", "rotary", NULL };
 static const char *const end_stops[] = { "listing", "inelastic", "compliant", NULL };
 /* enum hyd_supply_kind (supply.h), in its order */
 static const char *const supply_kinds[] = { "accumulator", "ideal", "pump", NULL };
@@ -90,6 +91,9 @@ const hyd_param_field hyd_param_fields[] = {
       "-", "relief pressure passing the whole pump flow (linear from crack)", HYD_RULE_POS, NULL, NULL },
     { "fluid", "bulk_modulus", AT(bulk), D, "psi", "Pa", PSI, NULL,
       "B", "fluid bulk modulus", HYD_RULE_POS, NULL, NULL },
+    { "actuator", "kind", AT(kind), HYD_STORE_INT, "-", "-", 1, NULL,
+      "-", "\"linear\" (the paper's cylinder) or \"rotary\" (a hydraulic motor: the motor.* fields)",
+      HYD_RULE_ENUM, NULL, actuator_kinds },
     { "actuator", "length", AT(cystk), D, "in", "m", IN, NULL,
       "CYSTK", "cylinder length", HYD_RULE_POS, NULL, NULL },
     { "actuator", "bore", AT(cydia), D, "in", "m", IN, NULL,
@@ -133,6 +137,29 @@ const hyd_param_field hyd_param_fields[] = {
       "-", "compliant end stop stiffness (end_stop = \"compliant\")", HYD_RULE_NONNEG, NULL, NULL },
     { "actuator", "stop_damping", AT(cstop), D, "lbf s/in", "N s/m", LBF / IN, NULL,
       "-", "compliant end stop damping (end_stop = \"compliant\")", HYD_RULE_NONNEG, NULL, NULL },
+    /* A rotary actuator (actuator.kind = "rotary"): the linear model with both
+     * areas = D, mass -> inertia, x -> angle, force -> torque, constant volumes
+     * (model.c, params.c; docs/MODEL.md section 10). All 0 for a linear one. */
+    { "motor", "displacement", AT(mdisp), D, "in^3/rad", "m^3/rad", IN3, NULL,
+      "-", "motor displacement D: torque D (PA - PB), flow D omega", HYD_RULE_NONNEG, NULL, NULL },
+    { "motor", "inertia", AT(minert), D, "lbf in s^2", "kg m^2", LBF * IN, NULL,
+      "-", "inertia of the rotor and load", HYD_RULE_NONNEG, NULL, NULL },
+    { "motor", "viscous", AT(mvisc), D, "lbf in s/rad", "N m s/rad", LBF * IN, NULL,
+      "-", "viscous torque coefficient", HYD_RULE_NONNEG, NULL, NULL },
+    { "motor", "coulomb", AT(mcol), D, "lbf in", "N m", LBF * IN, NULL,
+      "-", "Coulomb friction torque", HYD_RULE_NONNEG, NULL, NULL },
+    { "motor", "stick_torque", AT(mstk), D, "lbf in", "N m", LBF * IN, NULL,
+      "-", "sticking (breakaway) torque", HYD_RULE_NONNEG, NULL, NULL },
+    { "motor", "volume_a", AT(mvola), D, "in^3", "m^3", IN3, NULL,
+      "-", "port A chamber volume (fed like the cap side)", HYD_RULE_NONNEG, NULL, NULL },
+    { "motor", "volume_b", AT(mvolb), D, "in^3", "m^3", IN3, NULL,
+      "-", "port B chamber volume (fed like the rod side)", HYD_RULE_NONNEG, NULL, NULL },
+    { "motor", "angle_min", AT(mthmin), D, "rad", "rad", 1, NULL,
+      "-", "lower angle limit; angle_min = angle_max = 0: unlimited", HYD_RULE_ANY, NULL, NULL },
+    { "motor", "angle_max", AT(mthmax), D, "rad", "rad", 1, NULL,
+      "-", "upper angle limit; angle_min = angle_max = 0: unlimited", HYD_RULE_ANY, NULL, NULL },
+    { "motor", "theta0", AT(mth0), D, "rad", "rad", 1, NULL,
+      "-", "initial angle (clamped to the angle limits)", HYD_RULE_ANY, NULL, NULL },
     /* The load besides gravity (src/model/load.c): spring and damper to ground. */
     { "load", "spring_rate", AT(kspr), D, "lbf/in", "N/m", LBF / IN, NULL,
       "-", "spring to ground, force -k (x - spring_x0)", HYD_RULE_NONNEG, NULL, NULL },

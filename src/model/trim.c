@@ -20,8 +20,10 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
     char buf[256];
     int k;
 
-    if (!(x > p->all && x < p->aul)) {
-        snprintf(buf, sizeof buf, "x = %.9g in is outside the stroke (%.9g, %.9g) in", x, p->all, p->aul);
+    if (!(x > d->xmin && x < d->xmax)) {
+        const char *u = p->kind == HYD_ACT_ROTARY ? "rad" : "in";   /* a motor's angle */
+        snprintf(buf, sizeof buf, "x = %.9g %s is outside the stroke (%.9g, %.9g) %s", x, u,
+                 d->xmin, d->xmax, u);
         return fail(err, n, buf);
     }
     if (!(fabs(ycmd) <= 1)) {

@@ -33,6 +33,12 @@ const char *const hyd_param_cross_rules[] = {
     "supply.kind = \"pump\": supply.return_pressure < relief.crack_pressure < relief.full_flow_pressure",
     "actuator.rod < actuator.bore",
     "actuator.rod_cap < actuator.bore",
+    "every motor.* field 0 when actuator.kind = \"linear\"",
+    "motor.displacement, motor.inertia, motor.volume_a, motor.volume_b > 0 when actuator.kind = \"rotary\"",
+    "no linear-only load when actuator.kind = \"rotary\": actuator.rod_cap, actuator.stribeck_velocity, "
+    "load.spring_rate, load.damping 0, actuator.end_stop not \"compliant\"",
+    "motor.coulomb <= motor.stick_torque",
+    "motor.angle_min < motor.angle_max, or both 0 (unlimited)",
     "actuator.stop_stiffness > 0 when actuator.end_stop = \"compliant\"",
     "actuator.stroke_min < actuator.stroke_max < actuator.length",
     "0 <= actuator.x0 <= actuator.length",
@@ -47,6 +53,57 @@ const char *const hyd_param_cross_rules[] = {
     "the initial chamber pressures (INITIAL's IPROD, IPCAP) within [limits.p_min, limits.p_max]",
     NULL
 };
+
+/* The five motor rules of the list above, in its order. */
+static int motor_check(const hyd_params *p, hyd_param_problem *pb)
+{
+    static const struct { const char *name; size_t off; } mf[] = {
+        { "motor.displacement", offsetof(hyd_params, mdisp) },
+        { "motor.inertia", offsetof(hyd_params, minert) },
+        { "motor.volume_a", offsetof(hyd_params, mvola) },
+        { "motor.volume_b", offsetof(hyd_params, mvolb) },
+        { "motor.viscous", offsetof(hyd_params, mvisc) },
+        { "motor.coulomb", offsetof(hyd_params, mcol) },
+        { "motor.stick_torque", offsetof(hyd_params, mstk) },
+        { "motor.angle_min", offsetof(hyd_params, mthmin) },
+        { "motor.angle_max", offsetof(hyd_params, mthmax) },
+        { "motor.theta0", offsetof(hyd_params, mth0) },
+    };
+    static const struct { const char *name; size_t off; } lin[] = {
+        { "actuator.rod_cap", offsetof(hyd_params, rodcap) },
+        { "actuator.stribeck_velocity", offsetof(hyd_params, vstrib) },
+        { "load.spring_rate", offsetof(hyd_params, kspr) },
+        { "load.damping", offsetof(hyd_params, cdamp) },
+    };
+    size_t i;
+#define FIELD(t, k) (*(const double *)((const char *)(p) + (t)[k].off))
+    if (p->kind != HYD_ACT_ROTARY) {
+        /* a motor's field on a cylinder would be silently ignored */
+        for (i = 0; i < sizeof mf / sizeof mf[0]; i++)
+            if (FIELD(mf, i) != 0)
+                return bad(pb, mf[i].name, FIELD(mf, i), "0 with actuator.kind = \"linear\" "
+                           "(a motor field; set actuator.kind = \"rotary\")", NULL, 0, NULL);
+        return 0;
+    }
+    for (i = 0; i < 4; i++)     /* D, J and the volumes of eqs. (6)-(9) */
+        if (!(FIELD(mf, i) > 0))
+            return bad(pb, mf[i].name, FIELD(mf, i), "> 0 with actuator.kind = \"rotary\"",
+                       NULL, 0, NULL);
+    for (i = 0; i < sizeof lin / sizeof lin[0]; i++)
+        if (FIELD(lin, i) != 0)
+            return bad(pb, lin[i].name, FIELD(lin, i), "0 with actuator.kind = \"rotary\" "
+                       "(a linear actuator's field)", NULL, 0, NULL);
+#undef FIELD
+    if (p->end_stop == HYD_STOP_COMPLIANT)
+        return bad(pb, "actuator.end_stop", p->end_stop, "\"listing\" or \"inelastic\" with "
+                   "actuator.kind = \"rotary\" (a compliant stop is linear)", NULL, 0, NULL);
+    if (!(p->mcol <= p->mstk))
+        return bad(pb, "motor.coulomb", p->mcol, "at most", "motor.stick_torque", p->mstk, NULL);
+    if (!hyd_motor_unlimited(p) && !(p->mthmin < p->mthmax))
+        return bad(pb, "motor.angle_min", p->mthmin, "less than", "motor.angle_max", p->mthmax,
+                   " (or both 0: unlimited)");
+    return 0;
+}
 
 /* The rules above in code, in that order (the first, about which fields are
  * given, belongs to whoever reads a table: see l_system.c). */
@@ -94,6 +151,7 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
     /* a cap-side rod as wide as the bore leaves the cap chamber no area */
     if (!(p->rodcap < p->cydia))
         return bad(pb, "actuator.rod_cap", p->rodcap, lt, "actuator.bore", p->cydia, NULL);
+    if (motor_check(p, pb)) return -1;
     /* a compliant stop without stiffness would let the piston through the cylinder */
     if (p->end_stop == HYD_STOP_COMPLIANT && !(p->kstop > 0))
         return bad(pb, "actuator.stop_stiffness", p->kstop, "> 0 with actuator.end_stop = "
@@ -171,6 +229,8 @@ int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
         && p->end_stop != HYD_STOP_COMPLIANT)
         return bad(pb, "actuator.end_stop", p->end_stop, "0 (listing), 1 (inelastic) or 2 (compliant)",
                    NULL, 0, NULL);
+    if (p->kind != HYD_ACT_LINEAR && p->kind != HYD_ACT_ROTARY)
+        return bad(pb, "actuator.kind", p->kind, "0 (linear) or 1 (rotary)", NULL, 0, NULL);
     if (p->supply_kind < HYD_SUPPLY_ACCUMULATOR || p->supply_kind > HYD_SUPPLY_PUMP)
         return bad(pb, "supply.kind", p->supply_kind, "0 (accumulator), 1 (ideal) or 2 (pump)",
                    NULL, 0, NULL);

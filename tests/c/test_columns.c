@@ -19,7 +19,8 @@ static void test_stored_columns_once(void)
         CHECK(h->unit && h->si_unit && h->meaning && h->meaning[0]);
         CHECK(h->si_factor > 0);
         CHECK_INT(c, hyd_column_find(h->name));          /* names are unique */
-        if (h->when == HYD_WHEN_ALWAYS) seen[h->src]++;
+        /* a motor's four replace no always row: they are its own quantities */
+        if (h->when == HYD_WHEN_ALWAYS || h->when == HYD_WHEN_ROTARY) seen[h->src]++;
         /* a closed loop's columns, and only they, come from xdata */
         CHECK((h->when == HYD_WHEN_CLOSED) == (h->src >= HYD_NCOL));
     }
@@ -29,17 +30,24 @@ static void test_stored_columns_once(void)
 
 static void test_column_kinds(void)
 {
-    int c, n_in = 0, n_si = 0, n_cl = 0, n_si_cl = 0;
+    int c, n_in = 0, n_si = 0, n_cl = 0, n_si_cl = 0, n_rot = 0, n_all = 0;
     for (c = 0; c < HYD_NCOLUMN; c++) {
-        n_in += hyd_column_shown(&hyd_columns[c], 0, 0);
-        n_si += hyd_column_shown(&hyd_columns[c], 1, 0);
-        n_cl += hyd_column_shown(&hyd_columns[c], 0, 1);
-        n_si_cl += hyd_column_shown(&hyd_columns[c], 1, 1);
+        n_in += hyd_column_shown(&hyd_columns[c], 0, 0, 0);
+        n_si += hyd_column_shown(&hyd_columns[c], 1, 0, 0);
+        n_cl += hyd_column_shown(&hyd_columns[c], 0, 1, 0);
+        n_si_cl += hyd_column_shown(&hyd_columns[c], 1, 1, 0);
+        n_rot += hyd_column_shown(&hyd_columns[c], 0, 0, 1);
+        n_all += hyd_column_shown(&hyd_columns[c], 1, 1, 1);
     }
     CHECK_INT(34, n_in);
     CHECK_INT(38, n_si);
     CHECK_INT(36, n_cl);
-    CHECK_INT(HYD_NCOLUMN, n_si_cl);
+    CHECK_INT(HYD_NCOLUMN - 4, n_si_cl);
+    CHECK_INT(38, n_rot);                /* theta, omega, rpm, torque */
+    CHECK_INT(HYD_NCOLUMN, n_all);
+    c = hyd_column_find("theta");
+    CHECK_STR("torque", hyd_columns[c + 3].name);
+    CHECK_STR("rotary", hyd_column_when_name(&hyd_columns[c]));
     /* an SI run shows the L/min flows right after the gpm ones */
     c = hyd_column_find("qretg");
     CHECK_STR("qcap_lpm", hyd_columns[c + 1].name);
@@ -60,6 +68,8 @@ static void test_column_factors(void)
     CHECK(si[HYD_COL_XDDOT] == 0.0254);
     CHECK(si[HYD_COL_PACC] == 4.4482216152605 / (0.0254 * 0.0254));
     CHECK(si[HYD_COL_FTOTL] == 4.4482216152605);
+    CHECK(si[HYD_COL_TORQUE] == 4.4482216152605 * 0.0254);    /* lbf in -> N m */
+    CHECK(si[HYD_COL_THETA] == 1.0 && si[HYD_COL_RPM] == 1.0);
     CHECK(si[HYD_COL_DELVOL] == 0.0254 * 0.0254 * 0.0254);
     CHECK(si[HYD_COL_QCAPG] == 1.0 && si[HYD_COL_XG] == 1.0 && si[HYD_COL_T] == 1.0);
     /* 1 in^3/s = 0.98322... L/min */

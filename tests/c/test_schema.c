@@ -95,12 +95,15 @@ static void test_cross_rules(void)
     REFUSED(p.angle = 91.0, "actuator.angle_deg = 91: expected a number in [-90, 90] (deg)");
     REFUSED(p.kspr = -1.0, "load.spring_rate = -1: expected a finite number >= 0 (lbf/in)");
     REFUSED(p.cdamp = -1.0, "load.damping = -1: expected a finite number >= 0 (lbf s/in)");
+    REFUSED(p.kind = 5, "actuator.kind");
+    REFUSED(p.minert = 2.0, "motor.inertia = 2: expected 0 with actuator.kind = \"linear\"");
+    REFUSED((p.kind = HYD_ACT_ROTARY, p.mdisp = 1.0), "motor.inertia = 0: expected > 0");
 #undef REFUSED
     /* each rule in words, for the docs: as many as there are checks above them */
     {
         size_t n = 0;
         while (hyd_param_cross_rules[n]) n++;
-        CHECK(n == 18);
+        CHECK(n == 23);
     }
 }
 

@@ -36,7 +36,7 @@ describe("the column table", function()
       assert.are.equal(c.name, hyd.columns[k])
       assert.are.equal(c.unit, hyd.units[c.name])           -- hyd.units.<column>, as before
       assert.truthy(c.si_factor > 0 and #c.meaning > 0, c.name)
-      assert.truthy(c.when == "always" or c.when == "si" or c.when == "closed_loop")
+      assert.truthy(c.when == "always" or c.when == "si" or c.when == "closed_loop" or c.when == "rotary")
     end
     assert.are.same(hyd.core.si_factors.m_per_in, hyd.units.constants.m_per_in)
     assert.are.same(hyd.core.si_factors.pa_per_psi, hyd.units.constants.pa_per_psi)

@@ -46,7 +46,8 @@ describe("hyd.params.save and load", function()
     for _, row in ipairs(hyd.params.schema) do
       local p = hyd.presets.tm101644()
       if p[row.section][row.key] ~= nil then
-        local i = text:find("\n    " .. row.key .. " = [^\n]*%-%- %[" .. row.unit:gsub("%p", "%%%0") .. "%]")
+        -- after the previous field: a key like kind is in more than one section
+        local i = text:find("\n    " .. row.key .. " = [^\n]*%-%- %[" .. row.unit:gsub("%p", "%%%0") .. "%]", last + 1)
         assert.truthy(i, row.path)
         assert.truthy(text:find(row.meaning, i, true), row.path)
         assert.is_true(i > last, row.path .. " out of order")

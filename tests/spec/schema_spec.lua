@@ -16,6 +16,12 @@ local function base_for(row)
   if row.key == "end_stop" then p.actuator.stop_stiffness = 1e5 end
   -- order 2 needs its wn_hz and zeta (a cross rule)
   if row.path == "valve.order" then p.valve.wn_hz, p.valve.zeta = 60, 0.5 end
+  -- a motor's fields are valid only on a rotary actuator (rotary_spec)
+  if row.section == "motor" or row.path == "actuator.kind" then
+    p.actuator.kind = "rotary"
+    p.motor = { displacement = 1, inertia = 2, viscous = 1, coulomb = 20, stick_torque = 30,
+      volume_a = 5, volume_b = 5, angle_min = -1, angle_max = 1, theta0 = 0.5 }
+  end
   return p
 end
 
@@ -77,7 +83,17 @@ describe("every schema key round-trips through Lua and C", function()
     for _, row in ipairs(S.params) do
       local p = base_for(row)
       local before = hyd.system(p):core_params()
-      if row.choices then
+      if row.path == "actuator.kind" then
+        -- a linear actuator refuses a motor's fields, a rotary one needs them: each
+        -- kind reads back from its own set (base_for's is the rotary one)
+        local lin = hyd.presets.tm101644()
+        lin.actuator.kind = nil                              -- absent: the first choice
+        assert.are.equal("linear", hyd.system(lin):core_params().actuator.kind)
+        lin.actuator.kind = "linear"
+        assert.are.equal("linear", hyd.system(lin):core_params().actuator.kind)
+        assert.are.equal("rotary", before.actuator.kind)
+        n = n + 2
+      elseif row.choices then
         for _, name in ipairs(row.choices) do
           p[row.section][row.key] = name
           local got = hyd.system(p):core_params()
@@ -174,7 +190,7 @@ describe("the cross-field rules", function()
       assert.is_false(ok, b[1])
       assert.are.equal("hyd.system: " .. msg, (tostring(err):gsub("^[^:]*:%d+: ", "")))
     end
-    assert.are.equal(#S.cross_rules, 18)
+    assert.are.equal(#S.cross_rules, 23)
   end)
 end)
 
