@@ -129,7 +129,7 @@ if opts.plot then
   w("")
   w("## Figures")
   w("")
-  for i, c in ipairs(cases) do
+  for _, c in ipairs(cases) do
     w("- Figure %d (%s): [Table I](%s.png), [listing](%s_listing.png)", c.figure, c.what, c.name, c.name)
   end
 end

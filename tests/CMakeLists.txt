@@ -95,3 +95,8 @@ endforeach()
 # --- layering: no object calls up a layer, none of a layer calls another in a
 # cycle (tests/layers.sh reads the symbols of the core's objects with nm) ---------
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh "$<TARGET_OBJECTS:hyd_objs>")
+
+# --- luacheck over lua/, scripts/, bench/ and the specs: 0 warnings (.luacheckrc);
+# skipped (77) where luacheck (Debian lua-check) is not installed ---------------------
+add_test(NAME luacheck COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/luacheck.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(luacheck PROPERTIES SKIP_RETURN_CODE 77)

@@ -148,7 +148,7 @@ function Linear:bode(freqs)
   if type(freqs) ~= "table" or #freqs == 0 then error("bode: expected an array of frequencies in Hz", 2) end
   local w = {}
   for i, f in ipairs(freqs) do
-    if type(f) ~= "number" or not (f > 0) or f == math.huge then
+    if type(f) ~= "number" or not (f > 0) or f == math.huge then -- luacheck: ignore 581 (NaN too)
       error(string.format("bode: frequency %d = %s: expected a finite number > 0 (Hz)", i, tostring(f)), 2)
     end
     if i > 1 and f <= freqs[i - 1] then error("bode: frequencies must increase", 2) end

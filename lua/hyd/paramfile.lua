@@ -39,7 +39,7 @@ end
 -- The message validation gives, or nil (an SI set is checked in the core's units,
 -- as hyd.system does).
 local function problem(p)
-  local ip = p
+  local ip
   if p.units == "si" then
     local ok, conv = pcall(require("hyd.units").params_from_si, p)
     if not ok then return tostring(conv) end

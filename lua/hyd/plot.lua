@@ -525,9 +525,9 @@ local function draw(path, layout, runs, opts)
     return nil, fmt("hyd.plot: `%s` produced no output%s", cmd,
       log ~= "" and (": " .. log) or "")
   end
-  local wok, werr, code = require("hyd.core").write_file(path, read_all(out), "hyd.plot")
+  local wok, werr, errno = require("hyd.core").write_file(path, read_all(out), "hyd.plot")
   if not wok then
-    if code == 2 or code == 20 then   -- ENOENT, ENOTDIR: the directory is missing
+    if errno == 2 or errno == 20 then   -- ENOENT, ENOTDIR: the directory is missing
       return nil, fmt("hyd.plot: cannot write in directory '%s' (%s); create it first",
         dirname(path), werr)
     end

@@ -75,8 +75,8 @@ function M.report(run, name, opts, figure)
   local plot_err
   if opts.plot then
     local png = opts.out .. "/" .. name .. ".png"
-    local ok, err = require("hyd.plot").run(run, png, figure)
-    if ok then wrote[#wrote + 1] = png else plot_err = err end
+    local drawn, perr = require("hyd.plot").run(run, png, figure)
+    if drawn then wrote[#wrote + 1] = png else plot_err = perr end
   end
   lines[#lines + 1] = "  wrote " .. table.concat(wrote, ", ")
   io.write(table.concat(lines, "\n"), "\n")

@@ -83,10 +83,9 @@ end
 
 -- --- parameter paths ------------------------------------------------------------------
 
-local UNIT, PATHS = {}, {}
+local UNIT = {}
 for _, row in ipairs(params.schema) do
   local path = row[1] .. "." .. row[2]
-  PATHS[#PATHS + 1] = path
   UNIT[path] = row[3]
 end
 

@@ -2,7 +2,6 @@
 -- layout, hyd.plot(path, layout, runs) comparing two runs, lin:plot_bode.
 local helpers = require("helpers")
 local hyd = require("hyd")
-local S = hyd.signal
 
 -- PNG IHDR: signature (8) + length (4) + "IHDR" (4), then width, height big-endian.
 local function png_size(p)

@@ -24,9 +24,9 @@ local function fake_run(n, phase)
     cols[name] = c
   end
   local run = {}
-  function run:columns() return { table.unpack(ORDER) } end
-  function run:get(name) return cols[name] end
-  function run:unit(name) return UNITS[name] end
+  function run.columns() return { table.unpack(ORDER) } end
+  function run.get(_, name) return cols[name] end
+  function run.unit(_, name) return UNITS[name] end
   return run
 end
 
@@ -190,9 +190,9 @@ describe("hyd.plot", function()
     it("leaves no temporary files behind", function()
       -- /tmp is shared with other processes: track the names plot asks for instead.
       local made, tmpname = {}, os.tmpname
-      os.tmpname = function() local p = tmpname() made[#made + 1] = p return p end
+      os.tmpname = function() local p = tmpname() made[#made + 1] = p return p end -- luacheck: ignore 122
       local ok, res = pcall(plot.run, fake_run(), dir .. "/a.png", LAYOUT2)
-      os.tmpname = tmpname
+      os.tmpname = tmpname -- luacheck: ignore 122
       assert(ok, res)
       assert(res)
       assert.same({ "a.png" }, listdir(dir))

@@ -171,7 +171,7 @@ describe("an error in a Lua command function", function()
     assert.are.equal("ok", run.status)
     -- a nested simulation inside the callback is independent
     local inner
-    run = sys:simulate { command = function(t)
+    run = sys:simulate { command = function()
       if not inner then inner = sys:simulate { command = case1, t_end = 0.3 } end
       return 0
     end, t_end = 0.1 }
@@ -179,7 +179,7 @@ describe("an error in a Lua command function", function()
     assert.are.equal("ok", inner.status)
     -- closing the system mid-run does not pull the model from under the solver
     local victim = hyd.system(hyd.presets.tm101644())
-    run = victim:simulate { command = function(t) victim:close(); return 0.1 end, t_end = 0.1 }
+    run = victim:simulate { command = function() victim:close(); return 0.1 end, t_end = 0.1 }
     assert.are.equal("ok", run.status)
     assert.has_error(function() victim:simulate { command = 0, t_end = 0.1 } end)
   end)

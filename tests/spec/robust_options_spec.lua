@@ -213,10 +213,10 @@ describe("unknown option keys, everywhere", function()
     local err = exactly("simulate: unknown option 'zzz' (expected one of ", simulate, opts { zzz = 1 })
     assert.is_nil(err:find("did you mean", 1, true))
     assert.is_truthy(err:find("output_dt", 1, true))
-    err = exactly("linearize: unknown option 'qq' (expected one of direction, paper_assumptions, x, ycmd)",
+    exactly("linearize: unknown option 'qq' (expected one of direction, paper_assumptions, x, ycmd)",
       sys.linearize, sys, { x = 8.5, qq = 1 })
     -- two letters two edits from "dt": not a guess worth making
-    err = exactly("solver: unknown option 'zq' (expected one of ", simulate, opts { solver = { zq = 1 } })
+    exactly("solver: unknown option 'zq' (expected one of ", simulate, opts { solver = { zq = 1 } })
   end)
 
   it("core.suggest: one edit distance for options and parameters", function()

@@ -53,7 +53,7 @@ describe("hyd.sweep in closed loop", function()
   end)
 
   it("records a failing Lua controller in its row and completes", function()
-    local bad = { rate_hz = 500, update = function(t, meas)
+    local bad = { rate_hz = 500, update = function(_, meas)
       if meas.x > 3 then error("too far") end
       return 0.3
     end }

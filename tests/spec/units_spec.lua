@@ -139,7 +139,7 @@ local function compare(a, b, names)
     local bad
     for i = 1, #A do
       local d = math.abs(A[i] * f - B[i])
-      if not bad and not (d <= 1e-6 * peak) then bad = i end
+      if not bad and not (d <= 1e-6 * peak) then bad = i end -- luacheck: ignore 581 (NaN too)
       if peak > 0 then worst = math.max(worst, d / peak) end
     end
     assert.is_nil(bad, bad and ("%s at t = %g: %.17g vs %.17g"):format(name, a:get("t")[bad],

@@ -119,7 +119,7 @@ describe("valve.rate_limit", function()
       :simulate{ command = H * S.step(T0), t_end = 0.3, output_dt = 1e-3 }
     assert.are.equal("ok", r.status)
     local plateau = 0
-    for i, v in ipairs(r:get("yvdot")) do
+    for _, v in ipairs(r:get("yvdot")) do
       assert.is_true(math.abs(v) <= R * (1 + 1e-12))
       if v == R then plateau = plateau + 1 end
     end
