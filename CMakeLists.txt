@@ -94,10 +94,18 @@ set_target_properties(hyd_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/hyd)
 
 # The host: lua.c-style interpreter with hyd.core preloaded.
-set(HYD_LUA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/lua/5.4)   # share/lua/5.4
+# Both may be set (relative to the prefix, or absolute: luarocks passes its tree's
+# LUADIR and LIBDIR, hydlua-scm-1.rockspec).
+set(HYD_LUA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/lua/5.4 CACHE PATH
+  "where the hyd/*.lua modules go")   # share/lua/5.4
 # lib/lua/5.4, not ${CMAKE_INSTALL_LIBDIR}: /usr/local/lib/lua/5.4 is on lua5.4's
 # default cpath, a multiarch lib/x86_64-linux-gnu/lua/5.4 under /usr/local is not.
-set(HYD_CMOD_INSTALL_DIR lib/lua/5.4)
+set(HYD_CMOD_INSTALL_DIR lib/lua/5.4 CACHE PATH "where hyd/core.so goes")
+if(IS_ABSOLUTE "${HYD_LUA_INSTALL_DIR}")
+  set(HYD_LUA_INSTALL_ABS "${HYD_LUA_INSTALL_DIR}")
+else()
+  set(HYD_LUA_INSTALL_ABS "${CMAKE_INSTALL_PREFIX}/${HYD_LUA_INSTALL_DIR}")
+endif()
 
 add_executable(hydlua ${PROJECT_SOURCE_DIR}/src/lua/hydlua.c $<TARGET_OBJECTS:hyd_objs>)
 target_include_directories(hydlua PRIVATE ${PROJECT_SOURCE_DIR}/src ${LUA_INCLUDE_DIR})
@@ -106,7 +114,7 @@ target_compile_definitions(hydlua PRIVATE
   HYD_VERSION="${PROJECT_VERSION}"
   HYD_BUILD_DIR="${CMAKE_BINARY_DIR}"
   HYD_SOURCE_LUA_DIR="${PROJECT_SOURCE_DIR}/lua"
-  HYD_INSTALL_LUA_DIR="${CMAKE_INSTALL_PREFIX}/${HYD_LUA_INSTALL_DIR}"
+  HYD_INSTALL_LUA_DIR="${HYD_LUA_INSTALL_ABS}"
   HYD_INSTALL_LUA_REL="${HYD_LUA_INSTALL_DIR}"
   HYD_INSTALL_BIN_REL="${CMAKE_INSTALL_BINDIR}")
 # Export the host's symbols (-Wl,-E) so C modules loaded by hydlua (lfs,
@@ -125,7 +133,10 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/lua/hyd DESTINATION ${HYD_LUA_INSTALL_DI
 install(FILES ${PROJECT_SOURCE_DIR}/doc/hydlua.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # --- benchmarks (bench/rhs.c; the Lua ones run under hydlua) ----------------
-add_subdirectory(bench)
+option(HYD_BENCH "build the benchmarks (bench/)" ON)
+if(HYD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 # --- tests --------------------------------------------------------------------
 include(CTest)
