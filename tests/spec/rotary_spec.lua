@@ -7,7 +7,6 @@
 -- balances the viscous, Coulomb and load torques.
 require "helpers"
 local hyd = require "hyd"
-local S = hyd.signal
 
 local LBF, IN = 4.4482216152605, 0.0254
 
