@@ -40,7 +40,8 @@ function M.tm101644(opts)
     supply = { pressure = 3000.0, return_pressure = 25.0, kind = "accumulator" },
     -- supply.kind = "pump" only: a 12 gpm pump (flow, or displacement x speed),
     -- a 20 in^3 pressure line, relief cracking at 3000 psig, full flow at 3200
-    pump = { flow = 12.0, displacement = 0.0, speed_rpm = 0.0, node_volume = 20.0, accumulator = "none" },
+    pump = { flow = 12.0, displacement = 0.0, speed_rpm = 0.0, node_volume = 20.0, accumulator = "none",
+      compensator_pressure = 0.0, compensator_band = 0.0, compensator_tau = 0.0 },   -- 0: fixed displacement
     relief = { crack_pressure = 3000.0, full_flow_pressure = 3200.0 },
     fluid = { bulk_modulus = 100000.0 },
     actuator = {

@@ -46,6 +46,7 @@ const hyd_column hyd_columns[HYD_NCOLUMN] = {
     { "qrelief", HYD_COL_QRELIEF, A, "in^3/s", "m^3/s", VOL, "relief valve flow, node to return" },
     { "qpumpg", HYD_COL_QPUMPG, A, "gpm", "gpm", 1, "qpump in gal/min" },
     { "qreliefg", HYD_COL_QRELIEFG, A, "gpm", "gpm", 1, "qrelief in gal/min" },
+    { "pdisp", HYD_COL_PDISP, A, "-", "-", 1, "pump displacement, fraction of full (1 without a compensator, 0 without a pump)" },
     { "stuck", HYD_COL_STUCK, A, "-", "-", 1, "1 while the piston is stuck (STUCK)" },
     { "delvol", HYD_COL_DELVOL, A, "in^3", "m^3", VOL, "oil delivered by the accumulator (DELVOL)" },
     { "ftotl", HYD_COL_FTOTL, A, "lbf", "N", FORCE, "net force on the piston without Coulomb friction (FTOTL)" },

@@ -71,12 +71,15 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     v->qret = mode->region > 0 ? v->qrod : mode->region < 0 ? -v->qcap : 0.0;
     v->psrvp = v->pacc - loss(p->kqsup, v->qsup);                 /* eq. (19) */
     if (p->supply_kind == HYD_SUPPLY_PUMP) {   /* node continuity, pump.c */
-        v->qpump = hyd_pump_flow(p);
+        const int at = hyd_model_state_at(m, HYD_PDISP);
+        v->qpump = hyd_pump_flow(p) * (at >= 0 ? s[at] : 1.0);
+        v->pddisp = at >= 0
+            ? (hyd_comp_target(p, mode->comp, v->pacc) - s[at]) / p->comp_tau : 0.0;
         v->qrelief = hyd_relief_flow(p, mode->relief, v->pacc);
         v->pdnode = hyd_node_dpdt(p, v->qpump, v->qrelief, v->qsup, v->pacc,
                                   d->vln20 + s[HYD_DELVOL], &v->qacc);
     } else {
-        v->qpump = v->qrelief = v->pdnode = v->qacc = 0.0;
+        v->qpump = v->qrelief = v->pdnode = v->qacc = v->pddisp = 0.0;
     }
     v->psrvt = p->pret + loss(p->kqret, v->qret);                 /* eq. (22) */
     v->psrva = prod - loss(p->kqrod, v->qrod);                    /* eq. (21) */
@@ -115,7 +118,8 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
 
 int hyd_model_nstate(const hyd_model *m)
 {
-    return HYD_DELVOL + 1 + (m->p.vorder == 2) + (hyd_model_state_at(m, HYD_PNODE) >= 0);
+    return HYD_DELVOL + 1 + (m->p.vorder == 2) + (hyd_model_state_at(m, HYD_PNODE) >= 0)
+         + (hyd_model_state_at(m, HYD_PDISP) >= 0);
 }
 
 int hyd_model_state_at(const hyd_model *m, int k)
@@ -125,6 +129,8 @@ int hyd_model_state_at(const hyd_model *m, int k)
     if (k <= HYD_DELVOL) return k;
     if (k == HYD_YVDOT) return spool ? HYD_DELVOL + 1 : -1;
     if (k == HYD_PNODE) return pump ? HYD_DELVOL + 1 + spool : -1;
+    if (k == HYD_PDISP)
+        return m->p.supply_kind == HYD_SUPPLY_PUMP && m->p.comp_p > 0 ? HYD_DELVOL + 1 + spool + pump : -1;
     return -1;
 }
 
@@ -209,6 +215,8 @@ static int rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
         dydt[HYD_YVDOT] = mode->hold[HYD_LIM_YV] || mode->rate ? 0.0 : v->yacc;
     if (hyd_model_state_at(m, HYD_PNODE) >= 0)
         dydt[hyd_model_state_at(m, HYD_PNODE)] = v->pdnode;
+    if (hyd_model_state_at(m, HYD_PDISP) >= 0)
+        dydt[hyd_model_state_at(m, HYD_PDISP)] = v->pddisp;
     /* no gas: the NaN stays for callers that only read dydt */
     if (gas_status(m, s) != HYD_RHS_OK) {
         dydt[HYD_DELVOL] = NAN;
@@ -254,6 +262,13 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     }
     /* the relief cracks (opens) as PNODE rises through PCRACK, shuts as it falls */
     g[HYD_ROOT_RELIEF] = m->p.supply_kind == HYD_SUPPLY_PUMP ? v->pacc - m->p.relief_crack : 1.0;
+    /* the compensator's target has corners at PC - band and PC */
+    if (hyd_model_state_at(m, HYD_PDISP) >= 0) {
+        g[HYD_ROOT_COMP_LO] = v->pacc - (m->p.comp_p - m->p.comp_band);
+        g[HYD_ROOT_COMP_HI] = v->pacc - m->p.comp_p;
+    } else {
+        g[HYD_ROOT_COMP_LO] = g[HYD_ROOT_COMP_HI] = 1.0;
+    }
 
     g[HYD_ROOT_DB_LO] = s[HYD_YV] + m->p.dband;
     g[HYD_ROOT_DB_HI] = s[HYD_YV] - m->p.dband;
@@ -385,6 +400,14 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
             changes++;
         }
     }
+    if (hyd_model_state_at(m, HYD_PDISP) >= 0) {   /* the compensator's region */
+        const int comp = hyd_comp_region(&m->p, v.pacc);
+        if (comp != mode->comp) {
+            mode->comp = comp;
+            hyd_model_eval(m, mode, s, ycmd, &v);
+            changes++;
+        }
+    }
     region = classify_region(s[HYD_YV], v.ydot, m->p.dband);
     if (region != mode->region) { mode->region = region; changes++; }
 
@@ -450,6 +473,12 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mod
     if (hyd_model_state_at(m, HYD_PNODE) >= 0) s[hyd_model_state_at(m, HYD_PNODE)] = m->p.poilcg;
     mode->rate = 0;
     mode->relief = 0;
+    mode->comp = 0;
+    /* a compensated pump starts at the displacement it asks for at supply.pressure */
+    if (hyd_model_state_at(m, HYD_PDISP) >= 0) {
+        mode->comp = hyd_comp_region(&m->p, m->p.poilcg);
+        s[hyd_model_state_at(m, HYD_PDISP)] = hyd_comp_target(&m->p, mode->comp, m->p.poilcg);
+    }
     mode->stuck = 1;                    /* STUCK = XDOT .EQ. 0.0 */
     mode->stop = 0;
     mode->fasf = 0.0;
@@ -476,6 +505,8 @@ void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
     row[HYD_COL_QRELIEF] = v.qrelief;
     row[HYD_COL_QPUMPG] = v.qpump / c;
     row[HYD_COL_QRELIEFG] = v.qrelief / c;
+    row[HYD_COL_PDISP] = hyd_model_state_at(m, HYD_PDISP) >= 0 ? s[hyd_model_state_at(m, HYD_PDISP)]
+                       : m->p.supply_kind == HYD_SUPPLY_PUMP ? 1.0 : 0.0;
     row[HYD_COL_Y] = v.y;
     row[HYD_COL_X] = s[HYD_X];
     row[HYD_COL_XDOT] = s[HYD_XDOT];

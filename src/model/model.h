@@ -25,6 +25,8 @@ enum {
     HYD_ROOT_RATE_LO,                       /* spool rate at -valve.rate_limit (valve.c) */
     HYD_ROOT_RATE_HI,                       /* spool rate at +valve.rate_limit */
     HYD_ROOT_RELIEF,                        /* pump node at relief.crack_pressure (pump.c) */
+    HYD_ROOT_COMP_LO,                       /* node at compensator_pressure - band */
+    HYD_ROOT_COMP_HI,                       /* node at compensator_pressure */
     HYD_NROOT
 };
 
@@ -38,6 +40,7 @@ typedef struct hyd_mode {
     int contact;          /* compliant stop: -1/+1 in contact with the lower/upper one */
     int rate;             /* spool rate limit (valve.c): -1/+1 limited at -R/+R, 0 free */
     int relief;           /* pump's relief valve (pump.c): 1 open (past crack), 0 shut */
+    int comp;             /* pump's compensator (pump.c): -1 full, 0 regulating, +1 zero */
 } hyd_mode;
 
 /* Everything the DERIVATIVE section computes at one instant. */
@@ -51,6 +54,7 @@ typedef struct hyd_vars {
     double pacc, psrvp, psrvt, psrva, psrvb;
     double qpump, qrelief, pdnode;  /* supply.kind = "pump" (pump.c); 0 otherwise */
     double qacc;                    /* pump with its accumulator: its oil into the node */
+    double pddisp;                  /* compensated pump: dPDISP/dt */
     double dp_a, dp_b;           /* pressure drops across the two active edges */
     double fcyl, fvisc, ftotl, fcf, xddot;
     hyd_load load;               /* gravity, external force, spring, damper (load.c) */

@@ -49,6 +49,9 @@ typedef struct hyd_params {
     double relief_crack;/* relief cracking pressure, psig */
     double relief_full; /* relief pressure at the full pump flow, psig */
     int pump_acc;       /* 1: the accumulator sits on the pump's node (enum: "none", "node") */
+    double comp_p;      /* pressure compensator setting, psig (zero displacement); 0 = none */
+    double comp_band;   /* psi below comp_p where the displacement is full */
+    double comp_tau;    /* displacement response time constant, s */
     /* actuator */
     double cystk;       /* cylinder length, in (CYSTK) */
     double cydia;       /* bore, in (CYDIA) */

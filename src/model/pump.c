@@ -27,6 +27,19 @@ double hyd_relief_flow(const hyd_params *p, int open, double pnode)
     return hyd_pump_flow(p) * (pnode - p->relief_crack) / (p->relief_full - p->relief_crack);
 }
 
+double hyd_comp_target(const hyd_params *p, int region, double pnode)
+{
+    if (region < 0) return 1.0;
+    if (region > 0) return 0.0;
+    return (p->comp_p - pnode) / p->comp_band;
+}
+
+int hyd_comp_region(const hyd_params *p, double pnode)
+{
+    if (pnode < p->comp_p - p->comp_band) return -1;
+    return pnode > p->comp_p ? 1 : 0;
+}
+
 double hyd_node_dpdt(const hyd_params *p, double qpump, double qrelief, double qsup,
                      double pnode, double voln2, double *qacc)
 {

@@ -23,4 +23,13 @@ double hyd_relief_flow(const hyd_params *p, int open, double pnode);
 double hyd_node_dpdt(const hyd_params *p, double qpump, double qrelief, double qsup,
                      double pnode, double voln2, double *qacc);
 
+/* Pressure compensator (pump.compensator_pressure PC > 0): the displacement
+ * fraction the compensator asks for at node pressure pnode in its region
+ * (-1 full below PC - band, 0 regulating, +1 zero above PC):
+ * 1, (PC - PNODE)/band, 0. The displacement follows it in first order,
+ * dPDISP/dt = (target - PDISP)/tau, and the pump delivers PDISP x QP. */
+double hyd_comp_target(const hyd_params *p, int region, double pnode);
+/* The region for pnode (the refresh) and its two switching functions. */
+int hyd_comp_region(const hyd_params *p, double pnode);
+
 #endif

@@ -17,6 +17,7 @@ const hyd_state_info hyd_states[HYD_NSTATE] = {
     /* 1/TAU of the paper's 25 Hz valve is 157 /s: full opening in tens of ms */
     { "yvdot", "1/s", "1/s", 1, 100.0, "spool velocity, fraction of full opening per s (valve.order = 2 only)" },
     { "pnode", "psig", "Pa", HYD_PA_PER_PSI, 1000.0, "pump's pressure-line node, gauge (supply.kind = \"pump\" only)" },
+    { "pdisp", "-", "-", 1, 1.0, "pressure-compensated pump's displacement, fraction of full" },
 };
 
 int hyd_state_find(const char *name)

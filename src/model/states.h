@@ -19,6 +19,7 @@ enum {
      * many of the table a system's state vector holds. */
     HYD_YVDOT,   /* valve.order = 2: spool velocity, 1/s */
     HYD_PNODE,   /* supply.kind = "pump": pressure-line node pressure, psig */
+    HYD_PDISP,   /* pressure-compensated pump: displacement fraction */
     HYD_NSTATE
 };
 

@@ -1,5 +1,6 @@
 /* trim.c: static equilibrium at a given position and command. */
 #include "trim.h"
+#include "pump.h"
 #include "supply.h"
 
 #include <math.h>
@@ -68,6 +69,25 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
     /* a pump at rest with the valve shut: all its flow through the open relief,
      * at relief.full_flow_pressure (pump.c) */
     mode->relief = p->supply_kind == HYD_SUPPLY_PUMP;
+    mode->comp = 0;
+    if (hyd_model_state_at(m, HYD_PDISP) >= 0 && p->comp_p < p->relief_crack) {
+        /* a compensator below crack holds the shut valve at PC, displacement 0 */
+        mode->relief = 0;
+        s[hyd_model_state_at(m, HYD_PDISP)] = 0.0;
+        if (p->pump_acc)
+            s[HYD_DELVOL] = pow(d->kaccm / (p->comp_p + p->atm), 1.0 / p->gamm) - d->vln20;
+        else
+            s[hyd_model_state_at(m, HYD_PNODE)] = p->comp_p;
+    } else if (hyd_model_state_at(m, HYD_PDISP) >= 0) {
+        /* the relief holds it at full flow: an equilibrium only at full displacement */
+        if (hyd_comp_region(p, p->relief_full) >= 0)
+            return fail(err, n, "the pump's compensator regulates at relief.full_flow_pressure: "
+                        "trim solves no relief/compensator balance (compensator_pressure - "
+                        "compensator_band must lie above full_flow_pressure, or "
+                        "compensator_pressure below crack_pressure)");
+        mode->comp = -1;
+        s[hyd_model_state_at(m, HYD_PDISP)] = 1.0;
+    }
     if (mode->relief && p->pump_acc)   /* the gas at that pressure, eq. (14) */
         s[HYD_DELVOL] = pow(d->kaccm / (p->relief_full + p->atm), 1.0 / p->gamm) - d->vln20;
     else if (mode->relief)

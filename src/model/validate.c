@@ -31,6 +31,7 @@ const char *const hyd_param_cross_rules[] = {
     "valve.order = 2: valve.wn_hz > 0 and valve.zeta > 0",
     "supply.kind = \"pump\": pump.flow > 0, or pump.displacement > 0 and pump.speed_rpm > 0",
     "supply.kind = \"pump\": supply.return_pressure < relief.crack_pressure < relief.full_flow_pressure",
+    "pump.compensator_pressure > 0 (with a pump): pump.compensator_band > 0 and pump.compensator_tau > 0",
     "actuator.rod < actuator.bore",
     "actuator.rod_cap < actuator.bore",
     "every motor.* field 0 when actuator.kind = \"linear\"",
@@ -146,6 +147,13 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
     if (p->supply_kind == HYD_SUPPLY_PUMP && !(p->relief_full > p->relief_crack))
         return bad(pb, "relief.full_flow_pressure", p->relief_full, "greater than",
                    "relief.crack_pressure", p->relief_crack, NULL);
+    /* A compensator needs its band and time constant (pump.c divides by both). */
+    if (p->supply_kind == HYD_SUPPLY_PUMP && p->comp_p > 0 && !(p->comp_band > 0))
+        return bad(pb, "pump.compensator_band", p->comp_band,
+                   "> 0 with pump.compensator_pressure > 0", NULL, 0, NULL);
+    if (p->supply_kind == HYD_SUPPLY_PUMP && p->comp_p > 0 && !(p->comp_tau > 0))
+        return bad(pb, "pump.compensator_tau", p->comp_tau,
+                   "> 0 with pump.compensator_pressure > 0", NULL, 0, NULL);
     if (!(p->roddia < p->cydia))
         return bad(pb, "actuator.rod", p->roddia, lt, "actuator.bore", p->cydia, NULL);
     /* a cap-side rod as wide as the bore leaves the cap chamber no area */

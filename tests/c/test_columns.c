@@ -39,11 +39,11 @@ static void test_column_kinds(void)
         n_rot += hyd_column_shown(&hyd_columns[c], 0, 0, 1);
         n_all += hyd_column_shown(&hyd_columns[c], 1, 1, 1);
     }
-    CHECK_INT(34, n_in);
-    CHECK_INT(38, n_si);
-    CHECK_INT(36, n_cl);
+    CHECK_INT(35, n_in);
+    CHECK_INT(39, n_si);
+    CHECK_INT(37, n_cl);
     CHECK_INT(HYD_NCOLUMN - 4, n_si_cl);
-    CHECK_INT(38, n_rot);                /* theta, omega, rpm, torque */
+    CHECK_INT(39, n_rot);                /* theta, omega, rpm, torque */
     CHECK_INT(HYD_NCOLUMN, n_all);
     c = hyd_column_find("theta");
     CHECK_STR("torque", hyd_columns[c + 3].name);
@@ -80,7 +80,7 @@ static void test_column_factors(void)
 static void test_states(void)
 {
     int i;
-    static const char *const names[HYD_NSTATE] = { "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode" };
+    static const char *const names[HYD_NSTATE] = { "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode", "pdisp" };
     for (i = 0; i < HYD_NSTATE; i++) {
         CHECK_STR(names[i], hyd_states[i].name);
         CHECK_INT(i, hyd_state_find(names[i]));

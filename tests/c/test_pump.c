@@ -64,8 +64,37 @@ static void test_layout(void)
     CHECK(strstr(err, "relief.full_flow_pressure") != NULL);
 }
 
+static void test_compensator(void)
+{
+    hyd_params p = table1();
+    hyd_model m;
+    hyd_mode mode;
+    double s[HYD_NSTATE], f[HYD_NSTATE];
+    char err[256];
+    p.supply_kind = HYD_SUPPLY_PUMP;
+    p.comp_p = 2900; p.comp_band = 200; p.comp_tau = 0.01;
+    CHECK_INT(-1, hyd_comp_region(&p, 2699));
+    CHECK_INT(0, hyd_comp_region(&p, 2800));
+    CHECK_INT(1, hyd_comp_region(&p, 2901));
+    CHECK(hyd_comp_target(&p, -1, 2000) == 1.0 && hyd_comp_target(&p, 1, 3000) == 0.0);
+    CHECK_NEAR(0.5, hyd_comp_target(&p, 0, 2800), 1e-15);
+    p.poilcg = 2800;                     /* starts in the band, at its target 0.5 */
+    CHECK_INT(0, hyd_model_init(&m, &p, err, sizeof err));
+    CHECK_INT(8, hyd_model_nstate(&m));
+    CHECK_INT(7, hyd_model_state_at(&m, HYD_PDISP));
+    hyd_model_initial(&m, 0.0, s, &mode);
+    CHECK_NEAR(0.5, s[7], 1e-15);
+    hyd_model_rhs(&m, &mode, s, 0.0, f);
+    CHECK_NEAR(0.0, f[7], 1e-12);                              /* at its target */
+    CHECK_NEAR(0.5 * 12.0 * 3.85 * 1e5 / 20.0, f[6], 1e-6);   /* half the pump */
+    p.comp_tau = 0;
+    CHECK_INT(-1, hyd_model_init(&m, &p, err, sizeof err));
+    CHECK(strstr(err, "pump.compensator_tau") != NULL);
+}
+
 int main(void)
 {
+    test_compensator();
     test_flows();
     test_layout();
     return check_summary();

@@ -103,7 +103,7 @@ static void test_cross_rules(void)
     {
         size_t n = 0;
         while (hyd_param_cross_rules[n]) n++;
-        CHECK(n == 23);
+        CHECK(n == 24);
     }
 }
 

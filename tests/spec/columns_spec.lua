@@ -61,8 +61,8 @@ describe("the column table", function()
       local path = helpers.tmpdir() .. "/run.csv"
       r:write_csv(path)
       assert.are.equal(table.concat(head, ","), helpers.read(path):match("^[^\n]*"))
-      -- how many: 34, 38 in SI, 36 closed loop, 40 both
-      assert.are.equal(34 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
+      -- how many: 35, 39 in SI, 37 closed loop, 41 both
+      assert.are.equal(35 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
     end)
   end
 
@@ -116,14 +116,14 @@ describe("the state table", function()
       names[k] = s.name
       assert.truthy(s.scale > 0 and s.si_factor > 0 and #s.meaning > 0, s.name)
     end
-    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode" }, names)
+    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode", "pdisp" }, names)
     local sys = hyd.system(hyd.presets.tm101644())
     local atol = {}
     for _, s in ipairs(hyd.states) do atol[s.name] = 1e-6 * s.scale end
     assert.are.equal("ok", sys:simulate{ command = 0.1, t_end = 0.01, solver = { atol = atol } }.status)
     local ok, err = pcall(sys.simulate, sys, { command = 0.1, t_end = 0.01, solver = { atol = { ycmd = 1 } } })
     assert.is_false(ok)
-    assert.truthy(tostring(err):find("yv, x, xdot, pcap, prod, delvol, yvdot, pnode", 1, true), tostring(err))
+    assert.truthy(tostring(err):find("yv, x, xdot, pcap, prod, delvol, yvdot, pnode, pdisp", 1, true), tostring(err))
     -- a system has the table's first hyd_model_nstate states: the paper's six, and
     -- yvdot with a second-order spool (valve_spec), pnode with a pump (pump_spec)
     local six = { table.unpack(names, 1, 6) }

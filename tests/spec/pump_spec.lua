@@ -188,3 +188,58 @@ describe("pump.accumulator = \"node\"", function()
   end)
 end)
 end)
+
+describe("pump.compensator_pressure", function()
+  -- Displacement PDISP follows the compensator's target in first order:
+  --   tau dPDISP/dt = target(P) - PDISP, target = 1 below PC - band, (PC - P)/band
+  --   in the band, 0 above PC; the pump delivers PDISP QP.
+  -- Valve shut and no relief flow, in the band, the node (V/B) dP/dt = PDISP QP
+  -- with x = PC - P gives x'' + x'/tau + QP B/(V band tau) x = 0: the
+  -- linearisation's pole pair, and the rest point P = PC, PDISP = 0.
+  local function compensated(edit)
+    return pump_preset(function(q)
+      q.pump.compensator_pressure, q.pump.compensator_band, q.pump.compensator_tau = 2900, 200, 0.01
+      if edit then edit(q) end
+    end)
+  end
+
+  it("linearises at rest (P = PC, PDISP = 0) to the pole pair of node and displacement", function()
+    local p = compensated()
+    local sys = hyd.system(p)
+    local tr = sys:trim{ x = 8.0 }
+    assert.are.equal(2900, tr.pnode)
+    assert.are.equal(0, tr.pdisp)
+    local lin = sys:linearize{ x = 8.0 }
+    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "pnode", "pdisp" }, lin.states)
+    local tau, band = 0.01, 200
+    local k = p.pump.flow * p.constants.in3s_per_gpm * p.fluid.bulk_modulus / p.pump.node_volume
+    local re, im = -1 / (2 * tau), math.sqrt(k / (band * tau) - 1 / (4 * tau ^ 2))
+    local found, got = 0, nil
+    for _, pl in ipairs(lin.poles) do
+      if math.abs(pl.re - re) < 1e-6 * im and math.abs(math.abs(pl.im) - im) < 1e-6 * im then
+        found, got = found + 1, pl
+      end
+    end
+    print(string.format("pump_spec: compensator pole pair %.6f +- %.6f i (derived %.6f +- %.6f i)",
+      got and got.re or 0 / 0, got and math.abs(got.im) or 0 / 0, re, im))
+    assert.are.equal(2, found)
+  end)
+
+  it("with the accumulator on the node, the shut valve settles at the compensator pressure", function()
+    local p = compensated(function(q) q.pump.accumulator, q.supply.pressure = "node", 2500 end)
+    local r = hyd.system(p):simulate{ command = 0, t_end = 40, output_dt = 0.05 }
+    assert.are.equal("ok", r.status)
+    local pn = r:get("pnode")
+    print(string.format("pump_spec: compensated pump ends at %.7f psig (setting 2900), pdisp %.3g",
+      pn[#pn], r:get("pdisp")[#pn]))
+    assert.is.near(2900, pn[#pn], 1e-3)
+    assert.are.equal(0, r:max("qrelief"))                  -- never reached crack
+    assert.is_true(r:get("pdisp")[#pn] < 1e-9)
+    assert.are.equal(1, r:get("pdisp")[1])                 -- full below PC - band
+  end)
+
+  it("is refused by name without its band or time constant", function()
+    refused(compensated(function(q) q.pump.compensator_band = 0 end), "pump.compensator_band = 0")
+    refused(compensated(function(q) q.pump.compensator_tau = 0 end), "pump.compensator_tau = 0")
+  end)
+end)

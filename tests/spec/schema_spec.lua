@@ -190,7 +190,7 @@ describe("the cross-field rules", function()
       assert.is_false(ok, b[1])
       assert.are.equal("hyd.system: " .. msg, (tostring(err):gsub("^[^:]*:%d+: ", "")))
     end
-    assert.are.equal(#S.cross_rules, 23)
+    assert.are.equal(#S.cross_rules, 24)
   end)
 end)
 
