@@ -20,6 +20,14 @@ helpers.root = os.getenv("HYD_ROOT") or lfs.currentdir()
 helpers.HYDLUA = os.getenv("HYDLUA") or (helpers.root .. "/build/hydlua")
 
 -- Absolute path of a file of the source tree.
+-- f(...) raises an error whose text contains fragment (plain); returns it.
+function helpers.raises(fragment, f, ...)
+  local ok, err = pcall(f, ...)
+  assert.is_false(ok, "expected an error containing " .. fragment)
+  assert.truthy(tostring(err):find(fragment, 1, true), tostring(err))
+  return err
+end
+
 function helpers.path(rel)
   return helpers.root .. "/" .. rel
 end

@@ -17,11 +17,8 @@ local function pump_preset(edit)
   return p
 end
 
-local function refused(p, text)
-  local ok, err = pcall(hyd.system, p)
-  assert.is_false(ok)
-  assert.truthy(tostring(err):find(text, 1, true), tostring(err))
-end
+-- hyd.system(p) refuses p with a message containing text
+local function refused(p, text) require("helpers").raises(text, hyd.system, p) end
 
 describe("supply.kind = \"pump\"", function()
   it("valve shut: rises at QP B / V, cracks at tc, settles at crack + Q gradient", function()

@@ -76,10 +76,7 @@ describe("supply.kind", function()
   end)
 
   it("is refused by name when it is not a kind", function()
-    local p = preset("idael")
-    local ok, err = pcall(hyd.system, p)
-    assert.is_false(ok)
-    assert.matches('supply.kind = "idael": expected "accumulator"', err, 1, true)
+    require("helpers").raises('supply.kind = "idael": expected "accumulator"', hyd.system, preset("idael"))
   end)
 
   it("ideal still counts the oil it delivers: DELVOL = ACAP (X - X0) before the stop", function()

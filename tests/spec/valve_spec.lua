@@ -21,11 +21,8 @@ local function second_order(edit)
   return p
 end
 
-local function refused(p, text)
-  local ok, err = pcall(hyd.system, p)
-  assert.is_false(ok)
-  assert.truthy(tostring(err):find(text, 1, true), tostring(err))
-end
+-- hyd.system(p) refuses p with a message containing text
+local function refused(p, text) require("helpers").raises(text, hyd.system, p) end
 
 describe("valve.order = 2", function()
   local wn = 2 * math.pi * WN_HZ
