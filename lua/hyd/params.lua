@@ -116,7 +116,11 @@ function check(p)
   end
   for _, s in ipairs(order) do
     local sec = p[s]
-    if sec == nil then fail("missing parameter section " .. s) end
+    if sec == nil then
+      -- Sets written before a component existed lack its section: say how to fill it.
+      fail("missing parameter section " .. s .. " (hyd.merge(hyd.presets.tm101644(), p)"
+        .. " fills every section missing from p with the preset's values)")
+    end
     for k in pairs(sec) do
       if not sections[s][k] then
         fail("unknown parameter " .. s .. "." .. tostring(k) .. M.suggest_path(s .. "." .. tostring(k)))

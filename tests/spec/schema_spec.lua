@@ -238,3 +238,17 @@ describe("docs/MODEL.md's parameter table", function()
     assert.are.same(want, names)
   end)
 end)
+
+describe("a set written before a component existed", function()
+  local hyd = require("hyd")
+  it("is refused naming the section and how to fill it; hyd.merge with the preset builds", function()
+    local old = hyd.presets.tm101644()
+    old.pump, old.relief = nil, nil
+    local ok, msg = pcall(hyd.system, old)
+    assert.is_false(ok)
+    assert.matches("missing parameter section pump", msg, 1, true)
+    assert.matches("hyd.merge(hyd.presets.tm101644(), p)", msg, 1, true)
+    local run = hyd.system(hyd.merge(hyd.presets.tm101644(), old)):simulate{ command = 0.1, t_end = 0.05 }
+    assert.are.equal("ok", run.status)
+  end)
+end)
