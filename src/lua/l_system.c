@@ -122,16 +122,17 @@ static int system_simulate(lua_State *L)
             luaL_error(L, "simulate: command is required (a signal, number or function)");
     }
 
-    hydL_cmd_read(L, src, closed ? "reference" : "command", &c, &in);
-    /* A reference is a position: into the core's inches as x comes out of it. */
-    if (cc) hydL_cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
-    /* a motor's load is a torque, a cylinder's a force: the other is refused */
+    /* a motor's load is a torque, a cylinder's a force: the other is refused (before
+     * the command's signal is taken: from there until the run owns it nothing raises) */
     if (lua_getfield(L, 2, rotary ? "load_force" : "load_torque") != LUA_TNIL)
         luaL_error(L, rotary ? "simulate: load_force (%s) is for a linear actuator; "
                    "actuator.kind = \"rotary\" takes load_torque (lbf in, N m in SI)"
                    : "simulate: load_torque (%s) is for a rotary actuator (actuator.kind = "
                    "\"rotary\"); a linear one takes load_force", luaL_typename(L, -1));
     lua_pop(L, 1);
+    hydL_cmd_read(L, src, closed ? "reference" : "command", &c, &in);
+    /* A reference is a position: into the core's inches as x comes out of it. */
+    if (cc) hydL_cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
     lua_getfield(L, 2, rotary ? "load_torque" : "load_force");
     iload = lua_gettop(L);
 

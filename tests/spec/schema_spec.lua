@@ -240,7 +240,6 @@ describe("docs/MODEL.md's parameter table", function()
 end)
 
 describe("a set written before a component existed", function()
-  local hyd = require("hyd")
   it("is refused naming the section and how to fill it; hyd.merge with the preset builds", function()
     local old = hyd.presets.tm101644()
     old.pump, old.relief = nil, nil
