@@ -41,7 +41,9 @@ if(NOT EXISTS ${HYD_REF_LAPACK})
     "linearize will try the system's liblapack.so.3")
 endif()
 find_package(Threads REQUIRED)   # src/sim/sweep.c's worker pool
-foreach(t cvode nvecserial sunmatrixdense sunlinsoldense)
+# CVODES, not CVODE: the same API plus forward sensitivities (src/sim/sens.c).
+# The two libraries define the same symbols, so only CVODES is linked.
+foreach(t cvodes nvecserial sunmatrixdense sunlinsoldense)
   if(NOT TARGET SUNDIALS::${t})
     message(FATAL_ERROR "SUNDIALS config does not provide SUNDIALS::${t}")
   endif()
@@ -73,7 +75,7 @@ target_include_directories(hyd_objs PUBLIC ${PROJECT_SOURCE_DIR}/src)
 set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
   INCLUDE_DIRECTORIES "${LUA_INCLUDE_DIR}")
 set(HYD_LINK_LIBS
-  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
   SUNDIALS::sunlinsoldense Threads::Threads ${CMAKE_DL_LIBS} m)
 target_link_libraries(hyd_objs PUBLIC ${HYD_LINK_LIBS})
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/lapack.c PROPERTIES
