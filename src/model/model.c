@@ -75,7 +75,7 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
         v->qpump = hyd_pump_flow(p) * (at >= 0 ? s[at] : 1.0);
         v->pddisp = at >= 0
             ? (hyd_comp_target(p, mode->comp, v->pacc) - s[at]) / p->comp_tau : 0.0;
-        v->qrelief = hyd_relief_flow(p, mode->relief, v->pacc);
+        v->qrelief = hyd_relief_flow(p, d, mode->relief, v->pacc);
         v->pdnode = hyd_node_dpdt(p, v->qpump, v->qrelief, v->qsup, v->pacc,
                                   d->vln20 + s[HYD_DELVOL], &v->qacc);
     } else {

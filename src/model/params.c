@@ -2,6 +2,7 @@
 #include "params.h"
 
 #include "load.h"
+#include "pump.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -44,6 +45,15 @@ void hyd_params_initial(const hyd_params *p, hyd_derived *d)
         d->xmax = hyd_motor_unlimited(p) ? HUGE_VAL : p->mthmax;
         d->x0 = hyd_motor_unlimited(p) ? p->mth0
               : p->mth0 < p->mthmin ? p->mthmin : (p->mth0 > p->mthmax ? p->mthmax : p->mth0);
+    }
+    /* The relief by its full-flow pressure or by its gradient (pump.c) */
+    if (p->relief_grad > 0) {
+        d->relief_gain = 1.0 / p->relief_grad;
+        d->relief_pf = p->relief_crack + hyd_pump_flow(p) * p->relief_grad;
+    } else {
+        d->relief_gain = p->relief_full > p->relief_crack
+                       ? hyd_pump_flow(p) / (p->relief_full - p->relief_crack) : 0.0;
+        d->relief_pf = p->relief_full;
     }
     /* IPROD/IPCAP: split POILCG so that PCAP*ACAP - PROD*AROD = FSTAT exactly (and
      * the spring's force at x0); a run's load_force at t = 0 is added by INITIAL

@@ -47,7 +47,9 @@ typedef struct hyd_params {
     double pump_rpm;    /* shaft speed, rev/min */
     double node_vol;    /* pressure-line node volume, in^3 */
     double relief_crack;/* relief cracking pressure, psig */
-    double relief_full; /* relief pressure at the full pump flow, psig */
+    double relief_full; /* relief pressure at the full pump flow, psig; 0 when given
+                           by relief_grad */
+    double relief_grad; /* relief gradient, psi per in^3/s; 0 when given by relief_full */
     int pump_acc;       /* 1: the accumulator sits on the pump's node (enum: "none", "node") */
     double comp_p;      /* pressure compensator setting, psig (zero displacement); 0 = none */
     double comp_band;   /* psi below comp_p where the displacement is full */
@@ -112,6 +114,11 @@ typedef struct hyd_derived {
     double kv;          /* KFV, or motor.viscous */
     double fbrk, fkin;  /* FSTK and FCOL, or motor.stick_torque and motor.coulomb */
     double xmin, xmax;  /* ALL and AUL, or the angle limits */
+    /* The relief's line QR = relief_gain (PNODE - PCRACK) (pump.c), from
+     * relief.full_flow_pressure (gain QP / (PF - PC)) or relief.gradient (gain
+     * 1 / gradient), and the pressure where it passes the whole pump flow QP. */
+    double relief_gain; /* in^3/s per psi */
+    double relief_pf;   /* psig: PF, or PC + QP gradient */
 } hyd_derived;
 
 /* 1 when a motor has no angle limits (motor.angle_min = motor.angle_max = 0). */

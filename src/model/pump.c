@@ -5,7 +5,9 @@
  * QSUP the flow the valve draws (the listing's QSUP, interpretation 3). With the
  * valve shut (QSUP = 0) the node settles where QR = QP, at
  * PNODE = PCRACK + QP (PFULL - PCRACK)/QP = relief.full_flow_pressure, i.e. crack +
- * Q x gradient with the gradient (PFULL - PCRACK)/QP in psi per in^3/s.
+ * Q x gradient with the gradient (PFULL - PCRACK)/QP in psi per in^3/s; or the
+ * relief is given by that gradient G (relief.gradient): QR = (PNODE - PCRACK)/G,
+ * settling at PCRACK + QP G (hyd_params_initial computes the gain once).
  * With the accumulator on the node (pump.accumulator = "node") the gas and the
  * node share one pressure, PNODE = KACCM/VOLN2^GAMM - ATM (eq. 18), and the
  * continuity becomes (V/B + VOLN2/(GAMM (P + ATM))) dP/dt = QP - QR - QSUP, the
@@ -21,10 +23,10 @@ double hyd_pump_flow(const hyd_params *p)
     return p->pump_disp * p->pump_rpm / 60.0;
 }
 
-double hyd_relief_flow(const hyd_params *p, int open, double pnode)
+double hyd_relief_flow(const hyd_params *p, const hyd_derived *d, int open, double pnode)
 {
     if (!open) return 0.0;
-    return hyd_pump_flow(p) * (pnode - p->relief_crack) / (p->relief_full - p->relief_crack);
+    return d->relief_gain * (pnode - p->relief_crack);
 }
 
 double hyd_comp_target(const hyd_params *p, int region, double pnode)

@@ -11,9 +11,10 @@
 double hyd_pump_flow(const hyd_params *p);
 
 /* The relief valve's flow to return, in^3/s, at node pressure pnode with the
- * valve open (open = 1, past crack: QR = QP (PNODE - PCRACK) / (PFULL - PCRACK),
- * so it passes the whole pump flow at relief.full_flow_pressure) or shut. */
-double hyd_relief_flow(const hyd_params *p, int open, double pnode);
+ * valve open (open = 1, past crack: QR = d->relief_gain (PNODE - PCRACK), the
+ * gain QP / (PFULL - PCRACK) or 1 / relief.gradient, so it passes the whole pump
+ * flow at d->relief_pf) or shut. */
+double hyd_relief_flow(const hyd_params *p, const hyd_derived *d, int open, double pnode);
 
 /* dPNODE/dt, psi/s, for the flows in and out of the node (in^3/s):
  * (QP - QR - QSUP) / C with the node's capacitance C = V/B, plus, with the

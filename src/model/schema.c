@@ -95,7 +95,11 @@ const hyd_param_field hyd_param_fields[] = {
     { "relief", "crack_pressure", AT(relief_crack), D, "psig", "Pa (gauge)", PSI, NULL,
       "-", "relief valve cracking pressure", HYD_RULE_POS, NULL, NULL },
     { "relief", "full_flow_pressure", AT(relief_full), D, "psig", "Pa (gauge)", PSI, NULL,
-      "-", "relief pressure passing the whole pump flow (linear from crack)", HYD_RULE_POS, NULL, NULL },
+      "-", "relief pressure passing the whole pump flow (linear from crack; give this or gradient)",
+      HYD_RULE_POS, "gradient", NULL },
+    { "relief", "gradient", AT(relief_grad), D, "psi/(in^3/s)", "Pa s/m^3", PSI / IN3, NULL,
+      "-", "relief pressure rise per flow past crack, QR = (P - crack)/gradient "
+      "(give this or full_flow_pressure)", HYD_RULE_POS, "full_flow_pressure", NULL },
     { "fluid", "bulk_modulus", AT(bulk), D, "psi", "Pa", PSI, NULL,
       "B", "fluid bulk modulus", HYD_RULE_POS, NULL, NULL },
     { "actuator", "kind", AT(kind), HYD_STORE_INT, "-", "-", 1, NULL,

@@ -80,7 +80,7 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
             s[hyd_model_state_at(m, HYD_PNODE)] = p->comp_p;
     } else if (hyd_model_state_at(m, HYD_PDISP) >= 0) {
         /* the relief holds it at full flow: an equilibrium only at full displacement */
-        if (hyd_comp_region(p, p->relief_full) >= 0)
+        if (hyd_comp_region(p, d->relief_pf) >= 0)
             return fail(err, n, "the pump's compensator regulates at relief.full_flow_pressure: "
                         "trim solves no relief/compensator balance (compensator_pressure - "
                         "compensator_band must lie above full_flow_pressure, or "
@@ -89,9 +89,9 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
         s[hyd_model_state_at(m, HYD_PDISP)] = 1.0;
     }
     if (mode->relief && p->pump_acc)   /* the gas at that pressure, eq. (14) */
-        s[HYD_DELVOL] = pow(d->kaccm / (p->relief_full + p->atm), 1.0 / p->gamm) - d->vln20;
+        s[HYD_DELVOL] = pow(d->kaccm / (d->relief_pf + p->atm), 1.0 / p->gamm) - d->vln20;
     else if (mode->relief)
-        s[hyd_model_state_at(m, HYD_PNODE)] = p->relief_full;
+        s[hyd_model_state_at(m, HYD_PNODE)] = d->relief_pf;
     mode->stuck = 0;
     mode->stop = 0;
     mode->contact = 0;

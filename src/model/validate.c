@@ -30,7 +30,8 @@ const char *const hyd_param_cross_rules[] = {
     "exactly one of valve.tau and valve.bandwidth_hz",
     "valve.order = 2: valve.wn_hz > 0 and valve.zeta > 0",
     "supply.kind = \"pump\": pump.flow > 0, or pump.displacement > 0 and pump.speed_rpm > 0",
-    "supply.kind = \"pump\": supply.return_pressure < relief.crack_pressure < relief.full_flow_pressure",
+    "supply.kind = \"pump\": supply.return_pressure < relief.crack_pressure < relief.full_flow_pressure "
+    "(exactly one of relief.full_flow_pressure and relief.gradient)",
     "pump.compensator_pressure > 0 (with a pump): pump.compensator_band > 0 and pump.compensator_tau > 0",
     "actuator.rod < actuator.bore",
     "actuator.rod_cap < actuator.bore",
@@ -144,7 +145,7 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
     if (p->supply_kind == HYD_SUPPLY_PUMP && !(p->relief_crack > p->pret))
         return bad(pb, "relief.crack_pressure", p->relief_crack, "greater than",
                    "supply.return_pressure", p->pret, NULL);
-    if (p->supply_kind == HYD_SUPPLY_PUMP && !(p->relief_full > p->relief_crack))
+    if (p->supply_kind == HYD_SUPPLY_PUMP && !(p->relief_grad > 0) && !(p->relief_full > p->relief_crack))
         return bad(pb, "relief.full_flow_pressure", p->relief_full, "greater than",
                    "relief.crack_pressure", p->relief_crack, NULL);
     /* A compensator needs its band and time constant (pump.c divides by both). */
@@ -215,6 +216,13 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
     return 0;
 }
 
+/* Whether f's alternative holds a value of its own (a member of its own, nonzero). */
+static int alt_given(const hyd_params *p, const hyd_param_field *f)
+{
+    const hyd_param_field *g = hyd_param_find(f->section, f->alt);
+    return g && g->off != f->off && *(const double *)((const char *)p + g->off) != 0;
+}
+
 int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
 {
     hyd_derived d;
@@ -225,6 +233,8 @@ int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
         /* the stored value: a bandwidth is checked as the tau it became */
         if (f->store != HYD_STORE_DOUBLE) continue;
         v = *(const double *)((const char *)p + f->off);
+        /* an alternative left out (relief.gradient beside full_flow_pressure) stays 0 */
+        if (f->alt && v == 0 && alt_given(p, f)) continue;
         if (!hyd_rule_ok(f->rule, v)) {
             bad(pb, NULL, v, "", NULL, 0, NULL);
             pb->field = f;

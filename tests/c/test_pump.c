@@ -12,13 +12,22 @@
 static void test_flows(void)
 {
     hyd_params p = table1();
+    hyd_derived d;
     double qacc = -1;
     CHECK_NEAR(12.0 * 3.85, hyd_pump_flow(&p), 1e-12);      /* gpm x CNVRT */
     p.pump_flow = 0; p.pump_disp = 0.5; p.pump_rpm = 1386;
     CHECK_NEAR(0.5 * 1386 / 60.0, hyd_pump_flow(&p), 1e-12);
-    CHECK(hyd_relief_flow(&p, 0, 3100) == 0.0);               /* shut */
-    CHECK_NEAR(hyd_pump_flow(&p) * 0.5, hyd_relief_flow(&p, 1, 3100), 1e-12);
-    CHECK_NEAR(hyd_pump_flow(&p), hyd_relief_flow(&p, 1, 3200), 1e-12);   /* full flow */
+    hyd_params_initial(&p, &d);
+    CHECK(hyd_relief_flow(&p, &d, 0, 3100) == 0.0);           /* shut */
+    CHECK_NEAR(hyd_pump_flow(&p) * 0.5, hyd_relief_flow(&p, &d, 1, 3100), 1e-12);
+    CHECK_NEAR(hyd_pump_flow(&p), hyd_relief_flow(&p, &d, 1, 3200), 1e-12);   /* full flow */
+    CHECK_NEAR(3200.0, d.relief_pf, 1e-12);
+    /* by its gradient G: QR = (P - PC)/G, full flow at PC + QP G */
+    p.relief_full = 0; p.relief_grad = 10.0;
+    hyd_params_initial(&p, &d);
+    CHECK_NEAR(100.0 / 10.0, hyd_relief_flow(&p, &d, 1, 3100), 1e-12);
+    CHECK_NEAR(3000.0 + hyd_pump_flow(&p) * 10.0, d.relief_pf, 1e-9);
+    p.relief_full = 3200; p.relief_grad = 0;
     /* node alone: (QP - QR - QSUP) B / V, no accumulator flow */
     CHECK_NEAR((10.0 - 3.0 - 2.0) * 1e5 / 20.0, hyd_node_dpdt(&p, 10, 3, 2, 3000, 500, &qacc), 1e-9);
     CHECK(qacc == 0.0);

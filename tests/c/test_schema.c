@@ -23,7 +23,8 @@ static void test_rows(void)
         CHECK(f->unit && f->si_unit && f->listing && f->meaning && f->cfield);
         CHECK(f->si_factor > 0);
         CHECK(f->si_per == NULL || hyd_param_find_path(f->si_per) != NULL);
-        if (f->alt) CHECK(hyd_param_find(f->section, f->alt)->off == f->off);
+        /* alternatives name each other; they share a member (tau) or have one each */
+        if (f->alt) CHECK(strcmp(hyd_param_find(f->section, f->alt)->alt, f->key) == 0);
         if (f->rule == HYD_RULE_ENUM) CHECK(f->choices && f->choices[0] && f->store == HYD_STORE_INT);
     }
     CHECK(hyd_param_find("valve", "bandwith_hz") == NULL);

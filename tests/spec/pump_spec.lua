@@ -21,14 +21,23 @@ end
 local function refused(p, text) require("helpers").raises(text, hyd.system, p) end
 
 describe("supply.kind = \"pump\"", function()
-  it("valve shut: rises at QP B / V, cracks at tc, settles at crack + Q gradient", function()
-    local p = pump_preset(function(q) q.supply.pressure = 2800 end)
+  -- The relief by its full-flow pressure PF (gradient (PF - PC)/QP) or by its
+  -- gradient G itself (relief.gradient, psi per in^3/s): crack + QP G either way.
+  for _, form in ipairs { "full_flow_pressure", "gradient" } do
+  it("valve shut: rises at QP B / V, cracks at tc, settles at crack + Q gradient (relief." .. form .. ")", function()
+    local G = 5.0                                   -- psi per in^3/s: 231 psi over 46.2 in^3/s
+    local p = pump_preset(function(q)
+      q.supply.pressure = 2800
+      if form == "gradient" then q.relief.full_flow_pressure, q.relief.gradient = nil, G end
+    end)
     local sys = hyd.system(p)
     local B, V = p.fluid.bulk_modulus, p.pump.node_volume
     local QP = p.pump.flow * p.constants.in3s_per_gpm
-    local PC, PF = p.relief.crack_pressure, p.relief.full_flow_pressure
+    local PC = p.relief.crack_pressure
+    local grad = form == "gradient" and G or (p.relief.full_flow_pressure - PC) / QP
+    local final = PC + QP * grad                     -- crack + Q gradient
     local tc = (PC - 2800) * V / (B * QP)
-    local tau = V * (PF - PC) / (B * QP)
+    local tau = V * grad / B                         -- V (PF - PC) / (B QP)
     local r = sys:simulate{ command = 0, t_end = 30 * tau, output_dt = tc / 50, solver = { rtol = 1e-9 } }
     assert.are.equal("ok", r.status)
     assert.are.equal(1, r.stats.events)          -- the relief cracking, nothing else
@@ -40,19 +49,21 @@ describe("supply.kind = \"pump\"", function()
         worst_rise = math.max(worst_rise, math.abs(pn[i] - (2800 + QP * B * t[i] / V)))
         assert.are.equal(0, qr[i])
       elseif t[i] > tc * (1 + 1e-9) then
-        local want = PF - (PF - PC) * math.exp(-(t[i] - tc) / tau)
+        local want = final - (final - PC) * math.exp(-(t[i] - tc) / tau)
         worst_exp = math.max(worst_exp, math.abs(pn[i] - want))
       end
     end
-    local final = PC + QP * ((PF - PC) / QP)
-    print(string.format("pump_spec: crack at %.6g s, tau %.6g s; end %.6f psig vs crack + Q grad %.6f"
-      .. " (rel %.2g); rise off by %.2g psi, approach by %.2g psi", tc, tau, pn[#pn], final,
+    print(string.format("pump_spec (%s): crack at %.6g s, tau %.6g s; end %.6f psig vs crack + Q grad %.6f"
+      .. " (rel %.2g); rise off by %.2g psi, approach by %.2g psi", form, tc, tau, pn[#pn], final,
       math.abs(pn[#pn] - final) / final, worst_rise, worst_exp))
     assert.is_true(math.abs(pn[#pn] - final) <= 0.01 * final)
     assert.is_true(math.abs(pn[#pn] - final) <= 1e-3)   -- and far closer than the 1 %
     assert.is_true(worst_rise < 1e-3)
     assert.is_true(worst_exp < 1e-3)
+    -- trim puts the shut valve's node there too
+    assert.is.near(final, sys:trim{ x = 8.0 }.pnode, 1e-9 * final)
   end)
+  end
 
   it("displacement x speed gives the same pump as its flow", function()
     local p = pump_preset(function(q)
@@ -112,6 +123,17 @@ describe("supply.kind = \"pump\"", function()
       "relief.crack_pressure = 20: expected greater than supply.return_pressure = 25")
     refused(pump_preset(function(q) q.pump.flow = 0 end), "pump.displacement = 0")
     refused(pump_preset(function(q) q.pump.flow, q.pump.displacement = 0, 1 end), "pump.speed_rpm = 0")
+    -- the gradient: positive, and in place of full_flow_pressure, not beside it
+    refused(pump_preset(function(q) q.relief.full_flow_pressure, q.relief.gradient = nil, 0 end),
+      "relief.gradient = 0: expected a finite number > 0")
+    refused(pump_preset(function(q) q.relief.full_flow_pressure, q.relief.gradient = nil, -2 end),
+      "relief.gradient = -2: expected a finite number > 0")
+    refused(pump_preset(function(q) q.relief.gradient = 5 end),
+      "relief.gradient = 5, relief.full_flow_pressure = 3200.0: expected exactly one of them")
+    refused(pump_preset(function(q) q.relief.full_flow_pressure = nil end),
+      "relief.gradient = nil, relief.full_flow_pressure = nil: expected exactly one of them")
+    -- hyd.merge gives one and drops the other
+    assert.is_nil(hyd.merge(pump_preset(), { relief = { gradient = 5 } }).relief.full_flow_pressure)
     -- the same full-flow value is fine for the other supplies, which do not use it
     local p = hyd.presets.tm101644(); p.relief.full_flow_pressure = 2900
     assert.is_truthy(hyd.system(p))

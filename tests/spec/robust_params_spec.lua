@@ -18,7 +18,10 @@ local rng = helpers.rng
 -- The preset that holds a field: tau only exists in the listing variant.
 local function base_for(section, key)
   if section == "valve" and key == "tau" then return hyd.presets.tm101644 { variant = "listing" } end
-  return hyd.presets.tm101644()
+  local p = hyd.presets.tm101644()
+  -- the relief by its gradient, in place of its full-flow pressure
+  if section == "relief" and key == "gradient" then p.relief.full_flow_pressure, p.relief.gradient = nil, 5 end
+  return p
 end
 
 -- How a value is shown in messages (hyd.params shows strings quoted).

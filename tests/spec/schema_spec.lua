@@ -14,6 +14,8 @@ local function base_for(row)
   local p = hyd.presets.tm101644()
   -- every end_stop choice valid: "compliant" needs a stiffness
   if row.key == "end_stop" then p.actuator.stop_stiffness = 1e5 end
+  -- the relief by its gradient in place of its full-flow pressure (alternatives)
+  if row.path == "relief.gradient" then p.relief.full_flow_pressure, p.relief.gradient = nil, 5 end
   -- order 2 needs its wn_hz and zeta (a cross rule)
   if row.path == "valve.order" then p.valve.wn_hz, p.valve.zeta = 60, 0.5 end
   -- a motor's fields are valid only on a rotary actuator (rotary_spec)
