@@ -133,6 +133,17 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/lua/hyd DESTINATION ${HYD_LUA_INSTALL_DI
   FILES_MATCHING PATTERN "*.lua")
 # `man hydlua` (tests/spec/manpage_spec.lua keeps it equal to `hydlua --help`)
 install(FILES ${PROJECT_SOURCE_DIR}/doc/hydlua.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# lua-language-server definitions of hyd (types/: README, "Editor support"), for
+# an editor's workspace.library; the rockspec puts them in the rock's directory.
+set(HYD_LUALS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/hydlua/luals CACHE PATH
+  "where the LuaLS definition files (types/*.lua) go")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/types/ DESTINATION ${HYD_LUALS_INSTALL_DIR}
+  FILES_MATCHING PATTERN "*.lua")
+# `cmake --build build --target luals` regenerates types/hyd_tables.lua from the C
+# tables (tools/luals.lua; tests/spec/luals_spec.lua fails while it is stale).
+add_custom_target(luals
+  COMMAND hydlua ${PROJECT_SOURCE_DIR}/tools/luals.lua ${PROJECT_SOURCE_DIR}/types/hyd_tables.lua
+  VERBATIM)
 
 # --- benchmarks (bench/rhs.c; the Lua ones run under hydlua) ----------------
 option(HYD_BENCH "build the benchmarks (bench/)" ON)

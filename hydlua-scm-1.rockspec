@@ -1,6 +1,7 @@
 -- hydlua-scm-1.rockspec: `luarocks make` builds hyd with CMake (the cmake build
 -- type) and installs hyd.core, the Lua modules and the hydlua host into the rock
--- tree. Debian 12's packages provide the C dependencies (setup.sh lists them).
+-- tree, and the LuaLS definitions (types/) into the rock's directory. Debian 12's
+-- packages provide the C dependencies (setup.sh lists them).
 -- .ci/run's luarocks stage (tests/luarocks.sh) installs it into a temporary tree
 -- and requires "hyd" from there.
 rockspec_format = "3.0"
@@ -28,6 +29,7 @@ build = {
     HYD_LUA_INSTALL_DIR = "$(LUADIR)",
     HYD_CMOD_INSTALL_DIR = "$(LIBDIR)",
     CMAKE_INSTALL_BINDIR = "$(BINDIR)",
+    HYD_LUALS_INSTALL_DIR = "$(PREFIX)/luals",   -- `luarocks show --rock-dir hydlua`/luals
     BUILD_TESTING = "OFF",
     HYD_BENCH = "OFF",
   },

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tests/luarocks.sh [SOURCE_DIR]: `luarocks make` of hydlua-scm-1.rockspec into a
 # temporary tree, then `lua5.4 -e 'require "hyd"'` with that tree's paths only (and
-# its hydlua), checking hyd.core and hyd come from the tree. Run by .ci/run; exits 77
+# its hydlua), checking hyd.core and hyd come from the tree, and that the LuaLS
+# definitions are in the rock's directory. Run by .ci/run; exits 77
 # when luarocks (Debian luarocks) is not installed.
 set -euo pipefail
 cd "${1:-$(dirname "$0")/..}"
@@ -25,3 +26,8 @@ assert(run.status == "ok")
 print("luarocks.sh: hyd " .. hyd.version .. " from " .. arg[1])'
 (cd / && lua5.4 -e "arg = { '$tree' }" -e "$check")
 (cd / && "$tree/bin/hydlua" -e 'local hyd = require "hyd"; assert(hyd.version)')
+# the LuaLS definitions in the rock's directory (README, "Editor support")
+rockdir=$(luarocks --lua-version 5.4 show --tree "$tree" --rock-dir hydlua)
+for f in hyd.lua hyd_tables.lua; do
+  [ -f "$rockdir/luals/$f" ] || { echo "luarocks.sh: $rockdir/luals/$f not installed" >&2; exit 1; }
+done
