@@ -149,14 +149,14 @@ local function option_classes(sys, run, lin, st)
         units = { "\"si\"|\"in-lbf\"", "\"si\": the set in SI units" },
       } },
     { "hyd.SweepOptions", "hyd.sweep{...}", function(o) return hyd.sweep(o) end, with(study_keys, {
-        vary = { "table<string, number[]>|{ [1]: hyd.ParamPath, [2]: number[] }[]",
+        vary = { "table<hyd.ParamPath, number[]>|(hyd.ParamPath|number[])[][]",
           "{ [path] = values } (paths sorted) or { { path, values }, ... }: the full factorial" },
         zip = { "boolean", "pair equal-length lists instead of the factorial" },
       }) },
     { "hyd.MonteCarloOptions", "hyd.montecarlo{...}", function(o) return hyd.montecarlo(o) end, with(study_keys, {
         samples = { "integer", "number of samples", true },
         seed = { "integer", "generator seed (default 1)" },
-        draw = { "table<string, hyd.Dist>", "[path] = hyd.dist.uniform(lo, hi), .normal, .lognormal, .choice" },
+        draw = { "table<hyd.ParamPath, hyd.Dist>", "[path] = hyd.dist.uniform(lo, hi), .normal, .lognormal, .choice" },
       }) },
     { "hyd.WriteCsvOptions", "run:write_csv(path, names, {...})",
       function(o) return run:write_csv(os.tmpname(), nil, o) end, {

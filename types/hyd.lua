@@ -8,7 +8,7 @@
 -- Not code: LuaLS reads it (README, "Editor support").
 
 ---A command, reference or load input: a signal, a constant, a Lua function of t or a hyd.Fn.
----@alias hyd.Input hyd.Signal|number|fun(t: number): number|hyd.Fn
+---@alias hyd.Input hyd.Signal|number|hyd.Fn|(fun(t: number): number)
 
 ---The module: the C core (hyd.core) with the pure-Lua half (lua/hyd/).
 ---@class hyd
@@ -883,7 +883,7 @@ function Study:unit(name) end
 function Study:get(name) end
 
 ---A sub-study: the rows where f(row) is true, or that match { col = value }.
----@param f fun(row: table): boolean|table<string, any>
+---@param f (fun(row: table): boolean)|table<string, any>
 ---@return hyd.Study
 function Study:where(f) end
 

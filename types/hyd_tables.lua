@@ -400,7 +400,7 @@
 ---@field shard? integer[] { K, N }: run only rows i with (i - 1) % N == K - 1
 ---@field solver? hyd.SolverOptions integrator and tolerances
 ---@field t_end? number end time, s (default 1)
----@field vary? table<string, number[]>|{ [1]: hyd.ParamPath, [2]: number[] }[] { [path] = values } (paths sorted) or { { path, values }, ... }: the full factorial
+---@field vary? table<hyd.ParamPath, number[]>|(hyd.ParamPath|number[])[][] { [path] = values } (paths sorted) or { { path, values }, ... }: the full factorial
 ---@field workers? integer worker threads (default: the CPUs online)
 ---@field zip? boolean pair equal-length lists instead of the factorial
 
@@ -409,7 +409,7 @@
 ---@field chunk? integer parameter sets handed to the C core at a time
 ---@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
 ---@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
----@field draw? table<string, hyd.Dist> [path] = hyd.dist.uniform(lo, hi), .normal, .lognormal, .choice
+---@field draw? table<hyd.ParamPath, hyd.Dist> [path] = hyd.dist.uniform(lo, hi), .normal, .lognormal, .choice
 ---@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field outputs? table<string, string> name = reduction spec: "max:xg", "ptp:xg:0.8:1", "final:x", "at:0.5:x", "stat:steps", ...
