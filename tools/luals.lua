@@ -9,7 +9,7 @@
 --   * the keys of every option table from the checker that refuses unknown keys
 --     (src/lua/l_options.c, lua/hyd/options.lua): each is called with one unknown
 --     key and its "expected one of ..." list is read back.
--- Only the option keys' types and one-line meanings are written here (OPTIONS); a
+-- Only the option keys' types and one-line meanings are written here; a
 -- key the checker takes that has none, or one it no longer takes, stops the
 -- generator naming it. tests/spec/luals_spec.lua checks that the checked-in file
 -- is what this produces.
@@ -265,27 +265,32 @@ local function options(sys, run, lin, st)
   end
   for _, c in ipairs(option_classes(sys, run, lin, st)) do
     local name, what, f, docs = c[1], c[2], c[3], c[4]
-    local keys = probe(name, f)
-    local taken = {}
     put("")
-    put("---The options of %s (keys from its checker).", what)
-    put("---@class (exact) %s", name)
-    for _, k in ipairs(keys) do
-      local d = docs[k]
-      if not d then
-        error(string.format("tools/luals.lua: %s takes the option %s, which OPTIONS does not describe: "
-          .. "add its type and meaning to %s's table", what, k, name), 0)
-      end
-      taken[k] = true
-      put("---@field %s%s %s %s", k, d[3] and "" or "?", d[1], d[2])
+    for _, line in ipairs(M.option_class(name, what, probe(name, f), docs)) do put(line) end
+  end
+end
+
+-- The lines of option class name (the options of what) with the checker's keys
+-- and their docs; raises for a key without docs, or docs of a key not taken.
+function M.option_class(name, what, keys, docs)
+  local lines, taken = { ("---The options of %s (keys from its checker)."):format(what),
+    "---@class (exact) " .. name }, {}
+  for _, k in ipairs(keys) do
+    local d = docs[k]
+    if not d then
+      error(string.format("tools/luals.lua: %s takes the option %s, which it does not describe: "
+        .. "add its type and meaning to %s's table", what, k, name), 0)
     end
-    for k in pairs(docs) do
-      if not taken[k] then
-        error(string.format("tools/luals.lua: %s no longer takes the option %s: remove it from %s's table",
-          what, k, name), 0)
-      end
+    taken[k] = true
+    lines[#lines + 1] = ("---@field %s%s %s %s"):format(k, d[3] and "" or "?", d[1], d[2])
+  end
+  for k in pairs(docs) do
+    if not taken[k] then
+      error(string.format("tools/luals.lua: %s no longer takes the option %s: remove it from %s's table",
+        what, k, name), 0)
     end
   end
+  return lines
 end
 
 -- The generated file's text.

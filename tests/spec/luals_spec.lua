@@ -288,6 +288,22 @@ describe("LuaLS definitions (types/)", function()
       "types/hyd_tables.lua is stale: run ./build/hydlua tools/luals.lua and commit it")
   end)
 
+  it("is Lua that loads (LuaLS reads it; luacheck checks it)", function()
+    assert(load(hand, "=types/hyd.lua"))
+    assert(load(tables, "=types/hyd_tables.lua"))
+  end)
+
+  it("the generator stops at an option key it cannot describe, or one no checker takes", function()
+    local gen = dofile(helpers.path("tools/luals.lua"))
+    local docs = { t_end = { "number", "end time" } }
+    assert.are.same({ "---The options of f{...} (keys from its checker).", "---@class (exact) hyd.F",
+      "---@field t_end? number end time" }, gen.option_class("hyd.F", "f{...}", { "t_end" }, docs))
+    helpers.raises("f{...} takes the option t_ed, which it does not describe",
+      gen.option_class, "hyd.F", "f{...}", { "t_end", "t_ed" }, docs)
+    docs.old = { "number", "gone" }
+    helpers.raises("f{...} no longer takes the option old", gen.option_class, "hyd.F", "f{...}", { "t_end" }, docs)
+  end)
+
   it("the generated file holds every parameter, column and option key", function()
     for _, f in ipairs(hyd.params.schema) do
       assert.truthy(tables:find("---@class hyd.Params." .. f.section .. "\n", 1, true), f.section)
