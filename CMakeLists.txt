@@ -41,6 +41,11 @@ if(NOT EXISTS ${HYD_REF_LAPACK})
     "linearize will try the system's liblapack.so.3")
 endif()
 find_package(Threads REQUIRED)   # src/sim/sweep.c's worker pool
+# Levenberg-Marquardt (src/sim/lsq.c, hyd.fit) and NLopt (src/sim/optim.c,
+# hyd.optimize): Debian's libcminpack-dev and libnlopt-dev, found by pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 # CVODES, not CVODE: the same API plus forward sensitivities (src/sim/sens.c).
 # The two libraries define the same symbols, so only CVODES is linked.
 foreach(t cvodes nvecserial sunmatrixdense sunlinsoldense)
@@ -76,7 +81,8 @@ set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
   INCLUDE_DIRECTORIES "${LUA_INCLUDE_DIR}")
 set(HYD_LINK_LIBS
   SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-  SUNDIALS::sunlinsoldense Threads::Threads ${CMAKE_DL_LIBS} m)
+  SUNDIALS::sunlinsoldense Threads::Threads ${CMAKE_DL_LIBS} m
+  PkgConfig::CMINPACK PkgConfig::NLOPT)
 target_link_libraries(hyd_objs PUBLIC ${HYD_LINK_LIBS})
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/lapack.c PROPERTIES
   COMPILE_DEFINITIONS "HYD_REF_BLAS=\"${HYD_REF_BLAS}\";HYD_REF_LAPACK=\"${HYD_REF_LAPACK}\"")

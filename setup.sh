@@ -8,8 +8,10 @@ cd "$(dirname "$0")"
 # liblapack3/libblas3: the reference LAPACK and BLAS, loaded on first use (src/sim/lapack.c)
 # lua-check: luacheck, run by ctest over the Lua sources (tests/luacheck.sh);
 # luarocks: .ci/run's `luarocks make` of hydlua-scm-1.rockspec (tests/luarocks.sh)
+# libcminpack-dev, libnlopt-dev: hyd.fit's Levenberg-Marquardt, hyd.optimize's NLopt
 PKGS=(liblua5.4-dev lua5.4 libsundials-dev liblapack3 libblas3 lua-busted gnuplot-nox
-      cmake gcc libc6-dev make pkg-config lua-check luarocks)
+      cmake gcc libc6-dev make pkg-config lua-check luarocks
+      libcminpack-dev libnlopt-dev)
 
 die() { echo "setup.sh: $*" >&2; exit 1; }
 

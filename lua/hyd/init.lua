@@ -88,7 +88,7 @@ end
 
 -- Loaded on first use, so a script pays only for what it uses: hyd.plot,
 -- hyd.figures, hyd.scenario, hyd.linear, and hyd.sweep (with hyd.montecarlo and
--- hyd.dist from the same module).
+-- hyd.dist from the same module), hyd.optimize and hyd.fit.
 local LAZY = { plot = "hyd.plot", figures = "hyd.figures", scenario = "hyd.scenario",
   linear = "hyd.linear", sweep = "hyd.sweep", meta = "hyd.meta" }
 setmetatable(hyd, { __index = function(t, k)
@@ -98,6 +98,12 @@ setmetatable(hyd, { __index = function(t, k)
     return m
   elseif k == "montecarlo" or k == "dist" then
     return t.sweep[k]
+  elseif k == "optimize" or k == "fit" then   -- lua/hyd/optimize.lua, lua/hyd/fit.lua
+    local f = require("hyd." .. k)[k]
+    rawset(t, k, f)
+    return f
+  elseif k == "paths" then
+    return require("hyd.paths")
   end
 end })
 

@@ -89,21 +89,14 @@ for _, row in ipairs(params.schema) do
   UNIT[path] = row[3]
 end
 
-local function check_path(path, what)
-  if type(path) ~= "string" then bad("%s: parameter path must be a string, got %s", what, type(path)) end
-  if UNIT[path] then return path end
-  bad("%s: unknown parameter %s (expected section.key from hyd.params.schema%s)", what, show(path),
-    params.suggest_path(path))
-end
+local hyd_paths = require("hyd.paths")
 
--- Sets p[section][key]; valve.tau and valve.bandwidth_hz replace each other
--- (a set gives exactly one of them).
-local function set_path(p, path, v)
-  local s, k = path:match("^([^.]+)%.(.+)$")
-  if type(p[s]) ~= "table" then p[s] = {} end
-  p[s][k] = v
-  local row = params.field(s, k)
-  if row and row.alt then p[s][row.alt] = nil end
+-- A parameter path (section.key of the schema) or a controller path
+-- (controller.kp: an option of hyd.controller.pid, hyd.paths).
+local function check_path(path, what)
+  local kind, msg = hyd_paths.kind(path, what)
+  if not kind then bad("%s", msg) end
+  return path
 end
 
 -- { key = value } (sorted by key) or { { key, value }, ... } (in that order) as
@@ -706,10 +699,18 @@ local function run_design(o, what, design, meta)
   local out_names, out_specs = named_list(o.outputs or {}, what .. ": outputs")
   local reductions, columns, units = {}, { "i" }, { i = "-", status = "-", message = "-" }
   local taken = {}
+  local msg = hyd_paths.check_controller(design.names, o.controller, what)
+  if msg then bad("%s", msg) end
+  local vary_ctl = false
   for _, name in ipairs(design.names) do
     columns[#columns + 1] = name
     local sec, key = name:match("^([^.]+)%.(.+)$")
-    units[name] = si and U().param_unit(sec, key, "si") or UNIT[name]
+    if sec == "controller" then
+      units[name] = hyd_paths.controller_unit(name, si)
+      vary_ctl = true
+    else
+      units[name] = si and U().param_unit(sec, key, "si") or UNIT[name]
+    end
     taken[name] = true
   end
   local kind = { si = si, closed = o.controller ~= nil }
@@ -737,26 +738,33 @@ local function run_design(o, what, design, meta)
   local printed = 0   -- tenths of progress lines printed (progress = true, no terminal)
   local start = 1
   repeat
-    local sets, map = {}, {}
+    local sets, map, ctls = {}, {}, vary_ctl and {} or nil
     for idx = start, math.min(start + chunk - 1, #ids) do
       local i = ids[idx]
       local vals = design.value(i)
       local row = { i = i }
-      local p = params.copy(base)
-      for j, name in ipairs(design.names) do
-        row[name] = vals[j]
-        set_path(p, name, vals[j])
+      for j, name in ipairs(design.names) do row[name] = vals[j] end
+      local p = hyd_paths.params(base, design.names, vals)
+      local ok, valid, err = pcall(core_set, p, si)
+      if not ok then valid, err = nil, tostring(valid) end
+      local ctl
+      if valid and vary_ctl then
+        -- the row's own PID: the C constructor refuses a bad gain, failing the row
+        local built, c = pcall(hyd_paths.controller, o.controller, design.names, vals)
+        if built then ctl = c else valid, err = nil, tostring(c) end
+      elseif not valid then
+        err = "hyd.system: " .. tostring(err)
       end
-      local ok, valid, msg = pcall(core_set, p, si)
-      if not ok then valid, msg = nil, tostring(valid) end
       if valid then
         sets[#sets + 1] = valid
         map[#map + 1] = row
+        if ctls then ctls[#ctls + 1] = ctl end
       else
-        row.status, row.message = "failed", "hyd.system: " .. tostring(msg)
+        row.status, row.message = "failed", err
       end
       rows[#rows + 1] = row
     end
+    copts.controllers = ctls
     if o.progress ~= false then
       -- invalid rows of this chunk count as done: C reports the valid ones
       local nchunk = math.min(start + chunk - 1, #ids) - start + 1

@@ -41,6 +41,8 @@ int hydL_controller_open(lua_State *L);   /* l_controller.c; may raise (memory) 
 int hydL_fs_open(lua_State *L);       /* l_fs.c; may raise (memory) */
 int hydL_linear_open(lua_State *L);   /* l_linear.c; may raise (memory) */
 int hydL_sweep_open(lua_State *L);    /* l_sweep.c; may raise (memory) */
+int hydL_optim_open(lua_State *L);    /* l_optim.c; may raise (memory) */
+int hydL_lsq_open(lua_State *L);      /* l_lsq.c; may raise (memory) */
 int hydL_options_open(lua_State *L);  /* l_options.c; may raise (memory) */
 int hydL_numtext_open(lua_State *L);  /* l_numtext.c; may raise (memory) */
 int hydL_columns_open(lua_State *L);  /* l_columns.c; may raise (memory) */

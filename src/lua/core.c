@@ -23,6 +23,8 @@ HYD_EXPORT int luaopen_hyd_core(lua_State *L)
     hydL_fs_open(L);
     hydL_linear_open(L);
     hydL_sweep_open(L);
+    hydL_optim_open(L);
+    hydL_lsq_open(L);
     hydL_options_open(L);
     hydL_numtext_open(L);
     lua_pushstring(L, HYD_VERSION);

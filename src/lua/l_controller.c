@@ -21,6 +21,9 @@
 
 static const char *const pid_keys[] = { "kp", "ki", "kd", "rate_hz", "out_min", "out_max",
     "anti_windup", "d_filter_hz", NULL };
+/* Their units, L the parameter set's length (in, or m for an SI set): study
+ * columns varying them show these (controller.h gives the gains' meaning). */
+static const char *const pid_units[] = { "1/L", "1/(L s)", "s/L", "Hz", "-", "-", "-", "Hz" };
 static const char *const luactl_keys[] = { "rate_hz", "init", "update", NULL };
 
 
@@ -320,11 +323,26 @@ static const luaL_Reg pid_meta[] = {
 
 int hydL_controller_open(lua_State *L)
 {
+    int i;
     /* core.pid{...}: hyd.controller.pid */
     luaL_newmetatable(L, HYD_PID_MT);
     luaL_setfuncs(L, pid_meta, 0);
     lua_pop(L, 1);
     lua_pushcfunction(L, pid_new);
     lua_setfield(L, -2, "pid");
+    /* core.pid_keys: the options of hyd.controller.pid, which studies name as
+     * "controller.<key>" paths (lua/hyd/paths.lua) */
+    lua_createtable(L, (int)(sizeof pid_keys / sizeof *pid_keys) - 1, 0);
+    for (i = 0; pid_keys[i]; i++) {
+        lua_pushstring(L, pid_keys[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "pid_keys");
+    lua_createtable(L, 0, (int)(sizeof pid_units / sizeof *pid_units));
+    for (i = 0; pid_keys[i]; i++) {
+        lua_pushstring(L, pid_units[i]);
+        lua_setfield(L, -2, pid_keys[i]);
+    }
+    lua_setfield(L, -2, "pid_units");
     return 0;
 }

@@ -23,7 +23,18 @@
  * the load force's. An error anywhere before the end leaves the release to __gc. */
 typedef struct {
     hyd_signal *sig, *load;
+    hyd_sweep_job *jobs;     /* their kept series (keep = {...}) */
+    size_t njobs;
 } sweep_guard;
+
+static void free_series(sweep_guard *g)
+{
+    size_t k;
+    for (k = 0; g->jobs && k < g->njobs; k++) {
+        free(g->jobs[k].series);
+        g->jobs[k].series = NULL;
+    }
+}
 
 static int guard_gc(lua_State *L)
 {
@@ -31,6 +42,7 @@ static int guard_gc(lua_State *L)
     hyd_signal_release(g->sig);
     hyd_signal_release(g->load);
     g->sig = g->load = NULL;
+    free_series(g);
     return 0;
 }
 
@@ -38,7 +50,7 @@ static int guard_gc(lua_State *L)
 
 static const char *const sweep_keys[] = { "command", "reference", "controller", "t_end",
     "output_dt", "solver",
-    "outputs", "workers", "progress", "units", "load_force", NULL };
+    "outputs", "workers", "progress", "units", "load_force", "keep", "controllers", NULL };
 /* --- reductions --------------------------------------------------------------- */
 
 static const char *const op_names[] = { "max", "min", "absmax", "ptp", "mean", "rms",
@@ -120,6 +132,67 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
     return red;
 }
 
+/* keep = { "t", "x", ... }: columns kept whole (hyd.fit's trajectories), in the
+ * units the run shows them in. The reductions' userdata stays on the stack. */
+static hyd_reduction *read_keep(lua_State *L, int t, int si, int closed, size_t *n)
+{
+    hyd_reduction *keep;
+    size_t k, nk;
+    int ty = lua_getfield(L, t, "keep");
+    if (ty == LUA_TNIL) { lua_pop(L, 1); *n = 0; return NULL; }
+    if (ty != LUA_TTABLE)
+        luaL_error(L, "hyd.sweep: keep must be an array of column names, got %s",
+                   luaL_typename(L, -1));
+    nk = (size_t)luaL_len(L, -1);
+    keep = lua_newuserdatauv(L, (nk ? nk : 1) * sizeof *keep, 0);
+    lua_insert(L, -2);
+    for (k = 0; k < nk; k++) {
+        const hyd_column *h;
+        const char *col;
+        lua_rawgeti(L, -1, (lua_Integer)k + 1);
+        col = lua_tostring(L, -1);
+        if (!col) luaL_error(L, "hyd.sweep: keep[%d] must be a column name", (int)k + 1);
+        h = &hyd_columns[hydL_columns_find(L, col, si, closed, 1, "hyd.sweep: keep")];
+        memset(&keep[k], 0, sizeof keep[k]);
+        keep[k].col = h->src;
+        keep[k].scale = si ? h->si_factor : 1.0;
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    *n = nk;
+    return keep;
+}
+
+/* controllers = { pid1, pid2, ... }: each set's own hyd.PID (a study varying
+ * "controller.kp"), in place of the study's controller, which must be a hyd.PID
+ * too (cc: its context, whose unit scales each run shares). The contexts live
+ * in a userdata left on the stack. */
+static void read_controllers(lua_State *L, int idx, const ctl_ctx *cc, hyd_sweep_job *jobs,
+                             size_t njobs)
+{
+    typedef struct { ctl_ctx c; hyd_controller ctl; } own_ctl;
+    own_ctl *own;
+    size_t k;
+    if (!cc || !cc->is_pid)
+        luaL_error(L, "hyd.sweep: controllers (one hyd.PID per set) need controller = "
+                   "hyd.controller.pid{...}");
+    if (!lua_istable(L, idx) || (size_t)luaL_len(L, idx) != njobs)
+        luaL_error(L, "hyd.sweep: controllers must be an array of one hyd.PID per set (%d)",
+                   (int)njobs);
+    own = lua_newuserdatauv(L, (njobs ? njobs : 1) * sizeof *own, 0);
+    for (k = 0; k < njobs; k++) {
+        memset(&own[k], 0, sizeof own[k]);
+        lua_rawgeti(L, idx, (lua_Integer)k + 1);
+        hydL_ctl_read(L, lua_gettop(L), &own[k].c, &own[k].ctl);
+        if (!own[k].c.is_pid)
+            luaL_error(L, "hyd.sweep: controllers[%d] must be a hyd.PID", (int)k + 1);
+        memcpy(own[k].c.scale, cc->scale, sizeof own[k].c.scale);
+        own[k].c.L = L;
+        jobs[k].ctl = &own[k].ctl;
+        lua_pop(L, 1);
+    }
+}
+
 /* --- commands ------------------------------------------------------------------ */
 
 /* --- progress -------------------------------------------------------------------- */
@@ -171,13 +244,26 @@ static int read_one(lua_State *L)
 }
 
 static void push_job(lua_State *L, const hyd_sweep_job *j, const hyd_reduction *red,
-                     size_t nred)
+                     size_t nred, size_t nkeep)
 {
     size_t k;
     lua_createtable(L, (int)nred, 4);
     if (j->status == 0) {
         lua_pushliteral(L, "ok");
         lua_setfield(L, -2, "status");
+        if (j->series) {   /* series = { column 1 = { ... }, ... } as keep names them */
+            size_t c, i;
+            lua_createtable(L, (int)nkeep, 0);
+            for (c = 0; c < nkeep; c++) {
+                lua_createtable(L, (int)j->nrows, 0);
+                for (i = 0; i < j->nrows; i++) {
+                    lua_pushnumber(L, j->series[i * nkeep + c]);
+                    lua_rawseti(L, -2, (lua_Integer)i + 1);
+                }
+                lua_rawseti(L, -2, (lua_Integer)c + 1);
+            }
+            lua_setfield(L, -2, "series");
+        }
         for (k = 0; k < nred; k++) {
             if (red[k].op == HYD_RED_STAT)   /* counts, as in run.stats */
                 lua_pushinteger(L, (lua_Integer)j->values[k]);
@@ -213,16 +299,16 @@ static int sweep_run(lua_State *L)
     hyd_sim_opts o;
     hyd_sweep s;
     hyd_sweep_job *jobs;
-    hyd_reduction *red;
+    hyd_reduction *red, *keep;
     double *values, w = 0;
-    size_t njobs, nred, k;
+    size_t njobs, nred, nkeep, k;
     cmd_ctx c, lc;
     hyd_input in, lin;
     sweep_guard *g;
     progress_ctx pc;
     const char *note = NULL;
     static const char *const unit_names[] = { "in-lbf", "si" };
-    int workers = 1, ictl, si, closed;
+    int workers = 1, ictl, ictls = 0, si, closed;
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
 
@@ -243,6 +329,7 @@ static int sweep_run(lua_State *L)
     closed = lua_getfield(L, 2, "controller") != LUA_TNIL;
     lua_pop(L, 1);
     red = read_outputs(L, 2, &o, si, closed, &nred);
+    keep = read_keep(L, 2, si, closed, &nkeep);
     if (hydL_opts_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
         if (w != floor(w) || w < 1 || w > 1024)
             luaL_error(L, "hyd.sweep: workers must be an integer in [1, 1024], got %f",
@@ -294,9 +381,13 @@ static int sweep_run(lua_State *L)
         lua_pop(L, 1);
     }
     /* the controller (ictl) and cc stay on the stack, anchored, until we return */
+    if (lua_getfield(L, 2, "controllers") != LUA_TNIL) ictls = lua_gettop(L);
+    else lua_pop(L, 1);
 
     g = lua_newuserdatauv(L, sizeof *g, 0);
     g->sig = g->load = NULL;
+    g->jobs = NULL;
+    g->njobs = 0;
     luaL_setmetatable(L, SWEEP_GUARD_MT);
     {
         const char *what = cc ? "reference" : "command";
@@ -350,12 +441,17 @@ static int sweep_run(lua_State *L)
         }
         if (j->skip) j->status = -1;
     }
+    g->jobs = jobs;      /* from here the guard frees the kept series */
+    g->njobs = njobs;
+    if (ictls) read_controllers(L, ictls, cc, jobs, njobs);
 
     memset(&s, 0, sizeof s);
     s.cmd = &in;
     s.opts = &o;
     s.red = red;
     s.nred = nred;
+    s.keep = keep;
+    s.nkeep = nkeep;
     s.jobs = jobs;
     s.njobs = njobs;
     s.workers = workers;
@@ -407,7 +503,7 @@ static int sweep_run(lua_State *L)
 
     lua_createtable(L, (int)njobs, 0);
     for (k = 0; k < njobs; k++) {
-        push_job(L, &jobs[k], red, nred);
+        push_job(L, &jobs[k], red, nred, s.nkeep);
         lua_rawseti(L, -2, (lua_Integer)k + 1);
     }
     lua_createtable(L, 0, 3);
@@ -417,6 +513,7 @@ static int sweep_run(lua_State *L)
     lua_setfield(L, -2, "elapsed");
     lua_pushinteger(L, pc.printed);   /* the tenths of progress lines printed so far */
     lua_setfield(L, -2, "printed");
+    free_series(g);
     if (note) {
         lua_pushstring(L, note);
         lua_setfield(L, -2, "note");

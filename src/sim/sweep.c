@@ -127,11 +127,30 @@ static void job_interrupted(hyd_sweep_job *j)
     snprintf(j->msg, sizeof j->msg, "interrupted before it ran");
 }
 
+/* The kept columns of a finished run into j->series; -1 when out of memory. */
+static int keep_series(const hyd_sweep *s, const hyd_result *r, hyd_sweep_job *j)
+{
+    size_t i, k;
+    j->series = malloc((r->nrows ? r->nrows : 1) * s->nkeep * sizeof *j->series);
+    if (!j->series) return -1;
+    for (i = 0; i < r->nrows; i++)
+        for (k = 0; k < s->nkeep; k++)
+            j->series[i * s->nkeep + k] = sample(r, i, &s->keep[k]);
+    return 0;
+}
+
 void hyd_sweep_job_run(const hyd_sweep *s, hyd_sweep_job *j)
 {
     hyd_result r;
+    hyd_sim_opts own;
+    const hyd_sim_opts *o = s->opts;
     if (hyd_interrupted()) { job_interrupted(j); return; }
-    hyd_simulate(&j->m, s->cmd, s->opts, &r);
+    if (j->ctl) {       /* this run's own controller */
+        own = *s->opts;
+        own.ctl = j->ctl;
+        o = &own;
+    }
+    hyd_simulate(&j->m, s->cmd, o, &r);
     j->status = r.status;
     j->flag = r.flag;
     j->cvode_said = r.cvode_said;
@@ -141,6 +160,12 @@ void hyd_sweep_job_run(const hyd_sweep *s, hyd_sweep_job *j)
     memcpy(j->msg, r.msg, sizeof j->msg < sizeof r.msg ? sizeof j->msg : sizeof r.msg);
     j->msg[sizeof j->msg - 1] = '\0';
     if (r.status == 0) hyd_reduce(&r, s->red, s->nred, j->values);
+    if (r.status == 0 && s->nkeep > 0 && keep_series(s, &r, j) != 0) {
+        j->status = -1;
+        j->skip = 1;    /* a final message: the run itself went well */
+        snprintf(j->msg, sizeof j->msg, "out of memory (keeping %zu columns of %zu rows)",
+                 s->nkeep, r.nrows);
+    }
     hyd_result_free(&r);
 }
 

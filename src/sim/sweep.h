@@ -61,6 +61,12 @@ typedef struct hyd_sweep_job {
     hyd_stats stats;
     size_t nrows;
     double *values;   /* nred values, filled when status == 0 (NaN: no sample) */
+    /* This run's controller in place of opts->ctl (a study varying controller
+     * gains gives each run its own), or NULL. */
+    const hyd_controller *ctl;
+    /* With hyd_sweep.nkeep: nrows x nkeep samples of the kept columns, row-major,
+     * malloc'd by the run (status 0 only); the caller frees it. */
+    double *series;
     char msg[512];
 } hyd_sweep_job;
 
@@ -69,6 +75,10 @@ typedef struct hyd_sweep {
     const hyd_sim_opts *opts;     /* shared by all runs */
     const hyd_reduction *red;
     size_t nred;
+    /* Columns kept whole, sample by sample (col and scale of each; op unused), for
+     * a caller that needs trajectories (hyd.fit's residuals); 0 for none. */
+    const hyd_reduction *keep;
+    size_t nkeep;
     hyd_sweep_job *jobs;
     size_t njobs;
     int workers;                  /* threads; 1 = the calling thread only */
