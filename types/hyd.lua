@@ -725,13 +725,12 @@ function hyd.plot.run(run, path, layout, opts) end
 ---@return string? message
 function hyd.plot.runs(path, layout, runs, opts) end
 
----The gnuplot script and data hyd.plot.runs would draw.
+---The gnuplot script hyd.plot.runs would run (its output OUT, its data DATA).
 ---@param path string
 ---@param layout hyd.PlotLayout
 ---@param runs table[]
 ---@param opts? hyd.PlotOptions
 ---@return string script
----@return table data
 function hyd.plot.script(path, layout, runs, opts) end
 
 ---Plot layouts.
@@ -804,10 +803,9 @@ function hyd.sweep.shard_path(path, shard) end
 ---@return hyd.Study
 function hyd.sweep.merge(paths, out) end
 
----Reads a study's CSV back.
+---Reads a study's CSV back (raises when it cannot).
 ---@param path string
----@return hyd.Study|nil
----@return string? message
+---@return hyd.Study
 function hyd.sweep.read_csv(path) end
 
 ---The counter-based generator: a uniform [0, 1) of (seed, sample, variable, k).
