@@ -49,8 +49,9 @@ local RUN = {
   load_force = { "hyd.Input", "external force on the rod, lbf (N in SI), + along +x" },
   load_torque = { "hyd.Input", "rotary actuator: external torque, lbf in (N m in SI), + along +theta" },
 }
+local RUN_PARAMS = { "hyd.Params", "the parameter set varied (default hyd.presets.tm101644())" }
 local STUDY = {
-  params = { "hyd.Params", "the parameter set varied (default hyd.presets.tm101644())" },
+  params = RUN_PARAMS,
   outputs = { "table<string, string>", "name = reduction spec: \"max:xg\", \"ptp:xg:0.8:1\", \"final:x\", \"at:0.5:x\", \"stat:steps\", ..." },
   workers = { "integer", "worker threads (default: the CPUs online)" },
   progress = { "boolean", "progress lines on stderr (default: when it is a terminal)" },
@@ -158,6 +159,21 @@ local function option_classes(sys, run, lin, st)
         seed = { "integer", "generator seed (default 1)" },
         draw = { "table<hyd.ParamPath, hyd.Dist>", "[path] = hyd.dist.uniform(lo, hi), .normal, .lognormal, .choice" },
       }) },
+    { "hyd.OptimizeOptions", "hyd.optimize{...}", function(o) return hyd.optimize(o) end, {
+        f = { "function", "the objective: f(x) -> number, or in the study form f(run, x)", true },
+        x0 = { "number[]", "the start point", true },
+        lo = { "number[]", "lower bounds" }, hi = { "number[]", "upper bounds" },
+        method = { "\"neldermead\"|\"bobyqa\"|\"cobyla\"", "NLopt's algorithm (default \"neldermead\")" },
+        constraints = { "function[]", "cobyla: g(x) (or g(run, x)), feasible where g <= 0" },
+        max_evals = { "integer", "evaluation budget (default 1000)" },
+        xtol = { "number", "relative tolerance on x (default 1e-6)" },
+        ftol = { "number", "relative tolerance on f" }, ftol_abs = { "number", "absolute tolerance on f" },
+        step = { "number[]", "initial steps" },
+        constraint_tol = { "number", "constraint tolerance (default 0)" },
+        paths = { "string[]", "study form: what x is (\"valve.bandwidth_hz\", \"controller.kp\", ...)" },
+        params = RUN_PARAMS, command = RUN.command, reference = RUN.reference, controller = RUN.controller,
+        load_force = RUN.load_force, t_end = RUN.t_end, output_dt = RUN.output_dt, solver = RUN.solver,
+      } },
     { "hyd.WriteCsvOptions", "run:write_csv(path, names, {...})",
       function(o) return run:write_csv(os.tmpname(), nil, o) end, {
         meta = { "boolean", "also write <name>.meta.lua (hyd.meta.load, hyd.meta.reproduce)" },

@@ -921,6 +921,72 @@ function Study:plot(path, opts) end
 ---@field p table<number, number> percentiles (type 7)
 local ColumnStats = {}
 
+-- --- hyd.optimize, hyd.paths ---------------------------------------------------------------
+
+---Derivative-free minimisation over NLopt (Nelder-Mead, BOBYQA, COBYLA); with paths,
+---the study form: each evaluation runs the system with x put in and calls f(run, x).
+---@param o hyd.OptimizeOptions
+---@return hyd.OptimizeResult
+function hyd.optimize(o) end
+
+---hyd.optimize's result.
+---@class hyd.OptimizeResult
+---@field x number[] the best point
+---@field f number f at x
+---@field evals integer evaluations
+---@field status "ok"|"max_evals"|"failed"
+---@field message string
+---@field code integer NLopt's result code
+---@field params hyd.Params|nil study form: the set at x
+---@field controller hyd.PID|nil study form: the PID at x
+---@field run hyd.Run|nil study form: the run at x
+local OptimizeResult = {}
+
+---The names a study varies: "section.key" parameters and "controller.key" PID options.
+---@class hyd.paths
+---@field pid_keys string[] the PID's option names (hyd.core.pid_keys)
+hyd.paths = {}
+
+---"controller" or "param", or nil and the message for an unknown path.
+---@param path string
+---@param what string the caller, for messages
+---@return "controller"|"param"|nil
+---@return string? message
+function hyd.paths.kind(path, what) end
+
+---The unit of a controller path's values (per in, or per m for an SI set).
+---@param path string
+---@param si? boolean
+---@return string
+function hyd.paths.controller_unit(path, si) end
+
+---nil, or the message when controller paths are named without a hyd.controller.pid.
+---@param names string[]
+---@param controller any
+---@param what string
+---@return string|nil
+function hyd.paths.check_controller(names, controller, what) end
+
+---Sets p[section][key] = v (valve.tau and valve.bandwidth_hz replace each other).
+---@param p hyd.Params
+---@param path string
+---@param v any
+function hyd.paths.set_param(p, path, v) end
+
+---The PID with the values of the controller paths among names put in.
+---@param base hyd.PID
+---@param names string[]
+---@param values number[]
+---@return hyd.PID
+function hyd.paths.controller(base, names, values) end
+
+---A copy of the set with the values of the parameter paths among names.
+---@param base hyd.Params
+---@param names string[]
+---@param values number[]
+---@return hyd.Params
+function hyd.paths.params(base, names, values) end
+
 -- --- hyd.meta --------------------------------------------------------------------------
 
 ---Run metadata: what a run was made from, beside its CSV.
@@ -986,6 +1052,7 @@ function hyd.meta.describe_options(opts) end
 ---@field units table<string, string> each column's unit
 ---@field si_factors table<string, number>
 ---@field stat_names string[] the run statistics a study may reduce (stat:name)
+---@field pid_keys string[] hyd.controller.pid's option names
 ---@field signal hyd.core.signal the C signal constructors
 ---@field System hyd.System the method table
 ---@field Run hyd.Run the method table
@@ -1025,6 +1092,17 @@ function hyd.core.pid(o) end
 ---@param opts table
 ---@return table
 function hyd.core.sweep(sets, opts) end
+
+---Bounded Levenberg-Marquardt (cminpack lmder): f("residuals", p) returns m numbers,
+---f("jacobian", p) n columns of m, f("progress", p, iter, ssr) reports (hyd.fit's engine).
+---@param o { f: function, x0: number[], lo?: number[], hi?: number[], m: integer, ftol?: number, xtol?: number, gtol?: number, max_evals?: integer }
+---@return { x: number[], residuals: number[], jacobian: number[][], cov: number[][], ssr: number, rank: integer, nfev: integer, njev: integer, iterations: integer, status: "ok"|"max_evals"|"failed", message: string, info: integer }
+function hyd.core.lsq(o) end
+
+---NLopt's minimisation (hyd.optimize's engine, without the study form).
+---@param o hyd.OptimizeOptions
+---@return hyd.OptimizeResult
+function hyd.core.optimize(o) end
 
 ---Eigenvalues of a square matrix (LAPACK, loaded on first use).
 ---@param A number[][]

@@ -423,6 +423,30 @@
 ---@field t_end? number end time, s (default 1)
 ---@field workers? integer worker threads (default: the CPUs online)
 
+---The options of hyd.optimize{...} (keys from its checker).
+---@class (exact) hyd.OptimizeOptions
+---@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field constraint_tol? number constraint tolerance (default 0)
+---@field constraints? function[] cobyla: g(x) (or g(run, x)), feasible where g <= 0
+---@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
+---@field f function the objective: f(x) -> number, or in the study form f(run, x)
+---@field ftol? number relative tolerance on f
+---@field ftol_abs? number absolute tolerance on f
+---@field hi? number[] upper bounds
+---@field lo? number[] lower bounds
+---@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
+---@field max_evals? integer evaluation budget (default 1000)
+---@field method? "neldermead"|"bobyqa"|"cobyla" NLopt's algorithm (default "neldermead")
+---@field output_dt? number sample interval, s (default t_end / 1000)
+---@field params? hyd.Params the parameter set varied (default hyd.presets.tm101644())
+---@field paths? string[] study form: what x is ("valve.bandwidth_hz", "controller.kp", ...)
+---@field reference? hyd.Input closed loop: the position reference (with controller)
+---@field solver? hyd.SolverOptions integrator and tolerances
+---@field step? number[] initial steps
+---@field t_end? number end time, s (default 1)
+---@field x0 number[] the start point
+---@field xtol? number relative tolerance on x (default 1e-6)
+
 ---The options of run:write_csv(path, names, {...}) (keys from its checker).
 ---@class (exact) hyd.WriteCsvOptions
 ---@field meta? boolean also write <name>.meta.lua (hyd.meta.load, hyd.meta.reproduce)

@@ -117,6 +117,13 @@ local function make_samples()
     ["hyd.Study"] = { st, st_fn },
     ["hyd.ColumnStats"] = { st:stats("a") },
     ["hyd.Dist"] = { hyd.dist.uniform(0, 1) },
+    ["hyd.OptimizeResult"] = { hyd.optimize{ f = function(x) return (x[1] - 1) ^ 2 end, x0 = { 0 }, lo = { -5 }, hi = { 5 },
+        max_evals = 20 },
+      hyd.optimize{ paths = { "valve.bandwidth_hz" }, x0 = { 25 }, lo = { 10 }, hi = { 50 }, max_evals = 2,
+        command = 0.1, t_end = 0.01, f = function(r) return r:max("x") end },
+      hyd.optimize{ paths = { "controller.kp" }, x0 = { 1 }, lo = { 0.1 }, hi = { 10 }, max_evals = 2,
+        reference = 0.6, controller = hyd.controller.pid{ kp = 1 }, t_end = 0.01,
+        f = function(r) return r:max("x") end } },
     ["hyd.ParamField"] = hyd.params.schema,
     ["hyd.ColumnInfo"] = hyd.column_table,
     ["hyd.StateInfo"] = hyd.states,
@@ -129,20 +136,26 @@ local OPERATORS = { add = true, sub = true, mul = true, div = true, mod = true, 
   concat = true, len = true, call = true, idiv = true, band = true, bor = true, bxor = true,
   shl = true, shr = true, bnot = true }
 
--- The modules hyd loads on first use: the table its __index reads (lua/hyd/init.lua).
+-- The names hyd loads on first use (lua/hyd/init.lua's __index): the keys of its
+-- table LAZY, and every lua/hyd/<name>.lua that hyd.<name> gives (hyd.optimize).
 local function lazy_names()
+  local names = {}
   local index = getmetatable(hyd).__index
   for i = 1, math.huge do
     local name, value = debug.getupvalue(index, i)
     if not name then break end
     if name == "LAZY" then
-      local names = {}
       for k in pairs(value) do names[#names + 1] = k end
-      table.sort(names)
-      return names
     end
   end
-  error("hyd's __index has no upvalue LAZY (lua/hyd/init.lua changed): tell luals_spec where the lazy modules are")
+  assert(#names > 0, "hyd's __index has no upvalue LAZY (lua/hyd/init.lua changed): "
+    .. "tell luals_spec where the lazy modules are")
+  for file in require("lfs").dir(helpers.path("lua/hyd")) do
+    local name = file:match("^([%w_]+)%.lua$")
+    if name and name ~= "init" then names[#names + 1] = name end
+  end
+  table.sort(names)
+  return names
 end
 
 -- The problems of the definitions `hand` (types/hyd.lua) and `tables`
@@ -229,8 +242,14 @@ local function check(hand, tables)
       end
     end
   end
-  for _, name in ipairs(lazy_names()) do local _ = hyd[name] end
   walk(hyd, "hyd")
+  for _, name in ipairs(lazy_names()) do   -- hyd.paths is not kept in hyd (rawset)
+    local v = hyd[name]
+    if type(v) == "table" then walk(v, "hyd." .. name)
+    elseif type(v) == "function" and not annotated[v] then
+      bad("hyd.%s has no annotation in types/hyd.lua", name)
+    end
+  end
 
   -- every method and operator of the objects' metatables has one
   for name, objs in pairs(S) do
