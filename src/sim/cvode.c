@@ -2,7 +2,9 @@
  * segment runs between restarts; a segment ends at a stop time (a command
  * breakpoint or a controller sample, from drive.c), at a root of a switching
  * function (an event), or at t_end. Outputs come from CVODE's interpolant. */
+#include "dense.h"
 #include "drive.h"
+#include "nvec.h"
 
 #include <pthread.h>
 #include <stdlib.h>
@@ -10,19 +12,17 @@
 
 #include <cvodes/cvodes.h>
 #include <cvodes/cvodes_ls.h>
-#include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
 {
-    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), NULL);
+    return hyd_drive_eval(ud, t, HYD_NVEC_DATA(y), HYD_NVEC_DATA(ydot), NULL);
 }
 
 static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 {
-    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), NULL, g);
+    return hyd_drive_eval(ud, t, HYD_NVEC_DATA(y), NULL, g);
 }
 
 /* CVODE's own words for a failure, kept for the message of the run. */
@@ -89,7 +89,7 @@ static N_Vector pool_clone(N_Vector w)
             return p->full[i];
         }
     pool_miss();
-    return N_VClone_Serial(w);
+    return hyd_nvec_clone(w);
 }
 
 static N_Vector pool_clone_empty(N_Vector w)
@@ -97,7 +97,7 @@ static N_Vector pool_clone_empty(N_Vector w)
     vpool *p = pool_here();
     if (!p || p->empty_busy) {
         pool_miss();
-        return N_VCloneEmpty_Serial(w);
+        return hyd_nvec_clone_empty(w);
     }
     p->empty_busy = 1;
     return p->empty;
@@ -108,13 +108,13 @@ static void pool_give_back(N_Vector v)
     vpool *p = pool_here();
     int i;
     if (p && v == p->empty) {
-        N_VSetArrayPointer(NULL, v);
+        HYD_NVEC_DATA(v) = NULL;
         p->empty_busy = 0;
         return;
     }
     for (i = 0; p && i < POOL_FULL; i++)
         if (v == p->full[i]) { p->busy[i] = 0; return; }
-    N_VDestroy_Serial(v);
+    hyd_nvec_destroy(v);
 }
 
 static void pool_ops(N_Vector v)
@@ -128,8 +128,10 @@ static SUNMatrix pool_mat_clone(SUNMatrix A)
 {
     vpool *p = pool_here();
     if (!p || !p->mat || p->mat_busy) {
+        SUNMatrix B = SUNMatClone_Dense(A);
         pool_miss();
-        return SUNMatClone_Dense(A);
+        if (B) hyd_dense_matrix_ops(B);
+        return B;
     }
     p->mat_busy = 1;
     return p->mat;
@@ -148,6 +150,7 @@ static int pool_matrix(vpool *p, SUNMatrix A)
     if (pool_here() != p) return 0;              /* no pool on this thread */
     p->mat = hyd_sim_fault() ? NULL : SUNMatClone_Dense(A);
     if (!p->mat) return -1;
+    hyd_dense_matrix_ops(p->mat);
     p->mat->ops->clone = A->ops->clone = pool_mat_clone;
     p->mat->ops->destroy = A->ops->destroy = pool_mat_give_back;
     return 0;
@@ -163,11 +166,11 @@ static int pool_begin(vpool *p, N_Vector y, N_Vector atol, void **prev)
     *prev = pool_here();
     if (!pool_key_ok) return 0;
     for (i = 0; i < POOL_FULL; i++) {
-        p->full[i] = hyd_sim_fault() ? NULL : N_VClone_Serial(y);
+        p->full[i] = hyd_sim_fault() ? NULL : hyd_nvec_clone(y);
         if (!p->full[i]) return -1;
         pool_ops(p->full[i]);
     }
-    p->empty = hyd_sim_fault() ? NULL : N_VCloneEmpty_Serial(y);
+    p->empty = hyd_sim_fault() ? NULL : hyd_nvec_clone_empty(y);
     if (!p->empty) return -1;
     pool_ops(p->empty);
     if (pthread_setspecific(pool_key, p) != 0) return -1;
@@ -182,11 +185,11 @@ static void pool_end(vpool *p, void *prev)
     if (pool_key_ok && pool_here() == p) pthread_setspecific(pool_key, prev);
     for (i = 0; i < POOL_FULL; i++)
         if (p->full[i]) {
-            p->full[i]->ops->nvdestroy = N_VDestroy_Serial;
+            p->full[i]->ops->nvdestroy = hyd_nvec_destroy;
             N_VDestroy(p->full[i]);
         }
     if (p->empty) {
-        p->empty->ops->nvdestroy = N_VDestroy_Serial;
+        p->empty->ops->nvdestroy = hyd_nvec_destroy;
         N_VDestroy(p->empty);
     }
     if (p->mat) {
@@ -268,15 +271,15 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     if (!reserve) { flag = CV_MEM_FAIL; goto oom; }
     free(reserve);
     if (SUNContext_Create(NULL, &ctx) != 0) { flag = CV_MEM_FAIL; goto oom; }
-    NEW(y, N_VNew_Serial(n, ctx), "N_VNew_Serial");
-    NEW(tmp, N_VNew_Serial(n, ctx), "N_VNew_Serial");
-    NEW(atol, N_VNew_Serial(n, ctx), "N_VNew_Serial");
-    oom_what = "N_VClone_Serial";
+    NEW(y, hyd_nvec_new(n, ctx), "N_VNew");
+    NEW(tmp, hyd_nvec_new(n, ctx), "N_VNew");
+    NEW(atol, hyd_nvec_new(n, ctx), "N_VNew");
+    oom_what = "N_VClone";
     if (pool_begin(&pool, y, atol, &pool_prev)) { flag = CV_MEM_FAIL; goto oom; }
-    for (i = 0; i < n; i++) NV_Ith_S(atol, i) = o->atol[hyd_model_state_of(m, i)];
+    for (i = 0; i < n; i++) HYD_NVEC_DATA(atol)[i] = o->atol[hyd_model_state_of(m, i)];
 
     /* the initial state, the controller's first sample and the row at t = 0 */
-    DRIVE(hyd_drive_begin(&d, m, cmd, o, r, N_VGetArrayPointer(y)));
+    DRIVE(hyd_drive_begin(&d, m, cmd, o, r, HYD_NVEC_DATA(y)));
 
     NEW(mem, CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx), "CVodeCreate");
     CVodeSetErrHandlerFn(mem, f_err, r);
@@ -284,9 +287,10 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     ALLOC(CVodeSVtolerances(mem, o->rtol, atol), CV_MEM_FAIL, "CVodeSVtolerances");
     CHECK(CVodeSetUserData(mem, &d) == 0, "CVodeSetUserData");
     NEW(A, SUNDenseMatrix(n, n, ctx), "SUNDenseMatrix");
+    hyd_dense_matrix_ops(A);
     oom_what = "SUNMatClone_Dense";
     if (pool_matrix(&pool, A)) { flag = CV_MEM_FAIL; goto oom; }
-    NEW(LS, SUNLinSol_Dense(y, A, ctx), "SUNLinSol_Dense");
+    NEW(LS, hyd_dense_solver(n, ctx), "the dense linear solver");
     ALLOC(CVodeSetLinearSolver(mem, LS, A), CVLS_MEM_FAIL, "CVodeSetLinearSolver");
     with_ls = 1;
     ALLOC(CVodeRootInit(mem, HYD_NROOT, f_roots), CV_MEM_FAIL, "CVodeRootInit");
@@ -323,7 +327,7 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
                 if (tk > tret + eps || ((at_root || at_stop) && tk > tret - eps)) break;
                 if (tk > tret) tk = tret;
                 CHECK(CVodeGetDky(mem, tk, 0, tmp) == 0, "CVodeGetDky");
-                DRIVE(hyd_drive_push(&d, tk, N_VGetArrayPointer(tmp)));
+                DRIVE(hyd_drive_push(&d, tk, HYD_NVEC_DATA(tmp)));
                 k++;
             }
             CVodeGetNumSteps(mem, &nst);
@@ -336,10 +340,10 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
         t = at_root ? tret : tstop;
         if (at_root) CHECK(CVodeGetRootInfo(mem, rootdir) == 0, "CVodeGetRootInfo");
         /* the event or the breakpoint's refresh, and the controller's sample */
-        DRIVE(hyd_drive_restart(&d, t, N_VGetArrayPointer(y), at_root ? rootdir : NULL));
+        DRIVE(hyd_drive_restart(&d, t, HYD_NVEC_DATA(y), at_root ? rootdir : NULL));
         /* the sample at the restart time, after the event */
         while (k < nsamp && hyd_sim_sample_time(o, k, nsamp) <= t + eps) {
-            DRIVE(hyd_drive_push(&d, hyd_sim_sample_time(o, k, nsamp), N_VGetArrayPointer(y)));
+            DRIVE(hyd_drive_push(&d, hyd_sim_sample_time(o, k, nsamp), HYD_NVEC_DATA(y)));
             k++;
         }
         if (t >= o->t_end - eps) break;

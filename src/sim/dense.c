@@ -1,0 +1,211 @@
+/* dense.c: the dense direct linear solver and matrix operations of dense.h.
+ *
+ * The factorisation is the column-oriented Gaussian elimination SUNDIALS'
+ * SUNLinSol_Dense uses (SUNDlsMat_denseGETRF/GETRS): the first row of largest
+ * |a(i,k)| is the pivot, the multipliers are a(i,k) * (1 / a(k,k)) (a product
+ * by the reciprocal, not a division: the two round differently), a column whose
+ * a(k,j) is zero is left untouched, and the triangular solves run in the same
+ * order. The regression fixture holds x to 1e-9 in, but a different rounding of
+ * one Newton correction can move a step size and, through it, an event time: so
+ * the same operations in the same order, which gives the same bits (tests/c/
+ * test_dense.c compares against SUNLinSol_Dense). */
+#include "dense.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <sunmatrix/sunmatrix_dense.h>
+
+long hyd_lu_factor(realtype **a, sunindextype n, sunindextype *piv)
+{
+    sunindextype i, j, k;
+    for (k = 0; k < n; k++) {
+        realtype *ck = a[k], r;
+        sunindextype l = k;
+        for (i = k + 1; i < n; i++)
+            if (fabs(ck[i]) > fabs(ck[l])) l = i;
+        piv[k] = l;
+        if (ck[l] == 0.0) return (long)k + 1;
+        if (l != k)
+            for (j = 0; j < n; j++) {
+                realtype t = a[j][l];
+                a[j][l] = a[j][k];
+                a[j][k] = t;
+            }
+        r = 1.0 / ck[k];
+        for (i = k + 1; i < n; i++) ck[i] *= r;
+        for (j = k + 1; j < n; j++) {
+            realtype *cj = a[j], akj = cj[k];
+            if (akj != 0.0)
+                for (i = k + 1; i < n; i++) cj[i] -= akj * ck[i];
+        }
+    }
+    return 0;
+}
+
+/* b and the columns do not overlap (restrict): b[k] stays in a register. */
+void hyd_lu_solve(realtype **a, sunindextype n, const sunindextype *piv, realtype *restrict b)
+{
+    sunindextype i, k;
+    for (k = 0; k < n; k++)
+        if (piv[k] != k) {
+            realtype t = b[k];
+            b[k] = b[piv[k]];
+            b[piv[k]] = t;
+        }
+    for (k = 0; k + 1 < n; k++) {   /* L y = P b, L unit lower */
+        const realtype *restrict ck = a[k];
+        const realtype bk = b[k];
+        for (i = k + 1; i < n; i++) b[i] -= ck[i] * bk;
+    }
+    for (k = n - 1; k > 0; k--) {   /* U x = y */
+        const realtype *restrict ck = a[k];
+        const realtype bk = b[k] /= ck[k];
+        for (i = 0; i < k; i++) b[i] -= ck[i] * bk;
+    }
+    if (n > 0) b[0] /= a[0][0];
+}
+
+/* --- the SUNLinearSolver ------------------------------------------------------ */
+
+typedef struct lu_solver {
+    struct _generic_SUNLinearSolver s;
+    struct _generic_SUNLinearSolver_Ops ops;
+    sunindextype n;
+    long last_flag;
+    sunindextype piv[];
+} lu_solver;
+
+#define LU(S) ((lu_solver *)(S))
+
+static SUNLinearSolver_Type ls_type(SUNLinearSolver S)
+{
+    (void)S;
+    return SUNLINEARSOLVER_DIRECT;
+}
+
+static SUNLinearSolver_ID ls_id(SUNLinearSolver S)
+{
+    (void)S;
+    return SUNLINEARSOLVER_CUSTOM;
+}
+
+static int ls_initialize(SUNLinearSolver S)
+{
+    LU(S)->last_flag = SUNLS_SUCCESS;
+    return SUNLS_SUCCESS;
+}
+
+/* A is CVODE's M = I - gamma J, factored in place (CVODE copies J afresh). */
+static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+{
+    if (!A || SUNMatGetID(A) != SUNMATRIX_DENSE || SM_ROWS_D(A) != LU(S)->n
+        || SM_COLUMNS_D(A) != LU(S)->n) {
+        LU(S)->last_flag = SUNLS_ILL_INPUT;
+        return SUNLS_ILL_INPUT;
+    }
+    LU(S)->last_flag = hyd_lu_factor(SM_COLS_D(A), LU(S)->n, LU(S)->piv);
+    return LU(S)->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+}
+
+static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol)
+{
+    realtype *xd = x->ops->nvgetarraypointer(x);
+    const realtype *bd = b->ops->nvgetarraypointer(b);
+    (void)tol;
+    if (xd != bd) memcpy(xd, bd, (size_t)LU(S)->n * sizeof *xd);
+    hyd_lu_solve(SM_COLS_D(A), LU(S)->n, LU(S)->piv, xd);
+    LU(S)->last_flag = SUNLS_SUCCESS;
+    return SUNLS_SUCCESS;
+}
+
+static sunindextype ls_lastflag(SUNLinearSolver S) { return LU(S)->last_flag; }
+
+static int ls_space(SUNLinearSolver S, long *lrw, long *liw)
+{
+    *lrw = 0;
+    *liw = 2 + (long)LU(S)->n;
+    return SUNLS_SUCCESS;
+}
+
+static int ls_free(SUNLinearSolver S)
+{
+    free(S);
+    return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver hyd_dense_solver(sunindextype n, SUNContext ctx)
+{
+    lu_solver *s;
+    if (n < 1 || !ctx) return NULL;
+    s = calloc(1, sizeof *s + (size_t)n * sizeof s->piv[0]);
+    if (!s) return NULL;
+    s->ops.gettype = ls_type;
+    s->ops.getid = ls_id;
+    s->ops.initialize = ls_initialize;
+    s->ops.setup = ls_setup;
+    s->ops.solve = ls_solve;
+    s->ops.lastflag = ls_lastflag;
+    s->ops.space = ls_space;
+    s->ops.free = ls_free;
+    s->s.ops = &s->ops;
+    s->s.content = &s->n;
+    s->s.sunctx = ctx;
+    s->n = n;
+    return &s->s;
+}
+
+/* --- the matrix operations CVODE's Newton set-up calls ------------------------ */
+
+static int same_shape(SUNMatrix A, SUNMatrix B)
+{
+    return SUNMatGetID(B) == SUNMATRIX_DENSE && SM_ROWS_D(A) == SM_ROWS_D(B)
+        && SM_COLUMNS_D(A) == SM_COLUMNS_D(B);
+}
+
+static int mat_zero(SUNMatrix A)
+{
+    memset(SM_DATA_D(A), 0, (size_t)SM_LDATA_D(A) * sizeof(realtype));
+    return SUNMAT_SUCCESS;
+}
+
+static int mat_copy(SUNMatrix A, SUNMatrix B)   /* B = A */
+{
+    if (!same_shape(A, B)) return SUNMAT_ILL_INPUT;
+    memcpy(SM_DATA_D(B), SM_DATA_D(A), (size_t)SM_LDATA_D(A) * sizeof(realtype));
+    return SUNMAT_SUCCESS;
+}
+
+static int mat_scaleaddi(realtype c, SUNMatrix A)   /* A = c A + I */
+{
+    sunindextype i, j, m = SM_ROWS_D(A), n = SM_COLUMNS_D(A);
+    for (j = 0; j < n; j++) {
+        realtype *col = SM_COLUMN_D(A, j);
+        for (i = 0; i < m; i++) col[i] *= c;
+        if (j < m) col[j] += 1.0;
+    }
+    return SUNMAT_SUCCESS;
+}
+
+static int mat_matvec(SUNMatrix A, N_Vector x, N_Vector y)   /* y = A x */
+{
+    sunindextype i, j, m = SM_ROWS_D(A), n = SM_COLUMNS_D(A);
+    const realtype *xd = x->ops->nvgetarraypointer(x);
+    realtype *yd = y->ops->nvgetarraypointer(y);
+    if (!xd || !yd || xd == yd) return SUNMAT_ILL_INPUT;
+    for (i = 0; i < m; i++) yd[i] = 0.0;
+    for (j = 0; j < n; j++) {
+        const realtype *col = SM_COLUMN_D(A, j);
+        for (i = 0; i < m; i++) yd[i] += col[i] * xd[j];
+    }
+    return SUNMAT_SUCCESS;
+}
+
+void hyd_dense_matrix_ops(SUNMatrix A)
+{
+    A->ops->zero = mat_zero;
+    A->ops->copy = mat_copy;
+    A->ops->scaleaddi = mat_scaleaddi;
+    A->ops->matvec = mat_matvec;
+}
