@@ -46,6 +46,11 @@ int hydL_lsq_open(lua_State *L);      /* l_lsq.c; may raise (memory) */
 int hydL_options_open(lua_State *L);  /* l_options.c; may raise (memory) */
 int hydL_numtext_open(lua_State *L);  /* l_numtext.c; may raise (memory) */
 int hydL_columns_open(lua_State *L);  /* l_columns.c; may raise (memory) */
+int hydL_sens_open(lua_State *L);     /* l_sens.c (sys:sensitivity), after hydL_system_open */
+
+/* l_system.c: the model of the open hyd.System at idx, and in *si whether its
+ * runs are SI; raises otherwise. */
+const struct hyd_model *hydL_system_model(lua_State *L, int idx, int *si);
 
 /* l_columns.c: the row of the column table named name that a run of that kind
  * (si, closed) shows; raises naming what and the column otherwise. */

@@ -17,6 +17,7 @@ HYD_EXPORT int luaopen_hyd_core(lua_State *L)
     hydL_fn_open(L);
     hydL_schema_open(L);
     hydL_system_open(L);
+    hydL_sens_open(L);
     hydL_controller_open(L);
     hydL_run_open(L);
     hydL_columns_open(L);

@@ -130,12 +130,23 @@ static run_box *run_check(lua_State *L, int idx)
     return run;
 }
 
+/* Column c of the run: the model's (col), then a sensitivity run's (scol). */
+static const run_col *col_at(const run_box *run, int c)
+{
+    return c < run->ncol ? &run->col[c] : &run->scol[c - run->ncol];
+}
+
+static int col_count(const run_box *run)
+{
+    return run->ncol + run->nscol;
+}
+
 static int col_index(lua_State *L, const run_box *run, int idx, const char *fn)
 {
     const char *name = luaL_checkstring(L, idx);
     int c;
-    for (c = 0; c < run->ncol; c++)
-        if (strcmp(name, run->col[c].name) == 0) return c;
+    for (c = 0; c < col_count(run); c++)
+        if (strcmp(name, col_at(run, c)->name) == 0) return c;
     c = hyd_column_find(name);
     if (c >= 0)      /* a column of the table that this kind of run does not have */
         return luaL_error(L, "run:%s: unknown column '%s' (it appears only in %s runs; "
@@ -146,9 +157,10 @@ static int col_index(lua_State *L, const run_box *run, int idx, const char *fn)
 /* Column col (an index into run->col) of row: the stored value times its scale. */
 static double cell(const run_box *run, size_t row, int col)
 {
-    const run_col *c = &run->col[col];
+    const run_col *c = col_at(run, col);
     double v = c->src < HYD_NCOL ? run->r.data[row * HYD_NCOL + c->src]
-                                 : run->r.xdata[row * HYD_NXCOL + (c->src - HYD_NCOL)];
+             : c->src < RUN_SENS_SRC ? run->r.xdata[row * HYD_NXCOL + (c->src - HYD_NCOL)]
+             : run->sens.data[row * (size_t)run->sens.width + (size_t)(c->src - RUN_SENS_SRC)];
     return v * c->scale;
 }
 
@@ -156,9 +168,9 @@ static int run_columns(lua_State *L)
 {
     int c;
     run_box *run = run_check(L, 1);
-    lua_createtable(L, run->ncol, 0);
-    for (c = 0; c < run->ncol; c++) {
-        lua_pushstring(L, run->col[c].name);
+    lua_createtable(L, col_count(run), 0);
+    for (c = 0; c < col_count(run); c++) {
+        lua_pushstring(L, col_at(run, c)->name);
         lua_rawseti(L, -2, c + 1);
     }
     return 1;
@@ -167,7 +179,7 @@ static int run_columns(lua_State *L)
 static int run_unit(lua_State *L)
 {
     run_box *run = run_check(L, 1);
-    lua_pushstring(L, run->col[col_index(L, run, 2, "unit")].unit);
+    lua_pushstring(L, col_at(run, col_index(L, run, 2, "unit"))->unit);
     return 1;
 }
 
@@ -245,18 +257,20 @@ static int run_write_csv(lua_State *L)
 {
     run_box *run = run_check(L, 1);
     const char *path = hydL_fs_check_path(L, 2, "run:write_csv");
-    int cols[RUN_MAXCOL * 4], ncols = 0, err;
+    const int maxcols = 4 * col_count(run);
+    /* a userdata, not a C array: a sensitivity run has as many columns as it asked for */
+    int *cols = lua_newuserdatauv(L, sizeof(int) * (size_t)maxcols, 0), ncols = 0, err;
     size_t i;
     hyd_wfile w;
     char msg[512];
     if (lua_isnoneornil(L, 3)) {
-        for (ncols = 0; ncols < run->ncol; ncols++) cols[ncols] = ncols;
+        for (ncols = 0; ncols < col_count(run); ncols++) cols[ncols] = ncols;
     } else {
         lua_Integer k, n;
         luaL_checktype(L, 3, LUA_TTABLE);
         n = luaL_len(L, 3);
-        if (n < 1 || n > (lua_Integer)(sizeof cols / sizeof cols[0]))
-            return luaL_error(L, "run:write_csv: names must list 1 to %d columns", RUN_MAXCOL * 4);
+        if (n < 1 || n > (lua_Integer)maxcols)
+            return luaL_error(L, "run:write_csv: names must list 1 to %d columns", maxcols);
         for (k = 1; k <= n; k++) {
             lua_rawgeti(L, 3, k);
             cols[ncols++] = col_index(L, run, -1, "write_csv");
@@ -267,7 +281,7 @@ static int run_write_csv(lua_State *L)
     err = hyd_wfile_open(&w, path, msg, sizeof msg);
     if (err) return hydL_fs_push_written(L, err, msg);
     for (i = 0; i < (size_t)ncols; i++)
-        fprintf(w.f, "%s%s [%s]", i ? "," : "", run->col[cols[i]].name, run->col[cols[i]].unit);
+        fprintf(w.f, "%s%s [%s]", i ? "," : "", col_at(run, cols[i])->name, col_at(run, cols[i])->unit);
     fputc('\n', w.f);
     for (i = 0; i < run->r.nrows; i++) {
         int k;
@@ -292,6 +306,12 @@ static int run_close(lua_State *L)
     run->sig = NULL;
     hyd_signal_release(run->load);
     run->load = NULL;
+    hyd_sens_result_free(&run->sens);
+    free(run->scol);
+    free(run->snames);
+    run->scol = NULL;
+    run->snames = NULL;
+    run->nscol = 0;
     run->open = 0;
     return 0;
 }

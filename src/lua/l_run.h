@@ -3,6 +3,7 @@
 #define HYD_L_RUN_H
 
 #include <lua.h>
+#include "../sim/sens.h"
 #include "../sim/simulate.h"
 
 /* One column as the run shows it: a column of the result (src < HYD_NCOL: the
@@ -15,6 +16,8 @@ typedef struct run_col {
 
 /* Everything a run can show: the rows of the column table (columns.h). */
 #define RUN_MAXCOL HYD_NCOLUMN
+/* A sensitivity column's src: RUN_SENS_SRC + its index in sens.data's rows. */
+#define RUN_SENS_SRC (HYD_NCOL + HYD_NXCOL)
 
 typedef struct run_box {
     hyd_result r;
@@ -26,6 +29,13 @@ typedef struct run_box {
     int rotary;          /* set before hydL_run_finish: a motor's run (its columns too) */
     int ncol;            /* the columns shown, set by hydL_run_finish */
     run_col col[RUN_MAXCOL];
+    /* sys:sensitivity (l_sens.c): nscol columns d(column)/d(parameter) shown
+     * after the col ones, their values in sens (owned), their names and units
+     * in snames (malloc'd); all freed by close */
+    hyd_sens_result sens;
+    run_col *scol;
+    int nscol;
+    char *snames;
 } run_box;
 
 /* Pushes a new, closed run that owns sig (may be NULL). May raise (memory). */

@@ -31,6 +31,13 @@ static system_box *system_check(lua_State *L, int idx)
     return b;
 }
 
+const hyd_model *hydL_system_model(lua_State *L, int idx, int *si)
+{
+    system_box *b = system_check(L, idx);
+    *si = b->si;
+    return &b->m;
+}
+
 /* core.system(params [, "in-lbf" | "si"]): params already validated by
  * lua/hyd/params.lua, in the core's inch-lbf units (hyd.system converts an SI set
  * first). The table is kept in the user value so sys:params() can give it back. */

@@ -205,6 +205,11 @@ static int drive_input(hyd_drive *d, double t, double *u)
     return drive_signal(d, t, u);
 }
 
+int hyd_drive_input(hyd_drive *d, double t, double *u)
+{
+    return drive_input(d, t, u);
+}
+
 static double next_sample(const hyd_drive *d)
 {
     return d->o->ctl ? hyd_ctl_sample_time(d->o->ctl->rate_hz, d->kc) : HUGE_VAL;

@@ -64,6 +64,11 @@ double hyd_drive_hmax(const hyd_drive *d);
  * gas left, a shorter step may not; -1 the command failed (fatal). */
 int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g);
 
+/* The valve command u at t in the current segment, as hyd_drive_eval sees it
+ * (and the load force into d->m's fext): for a loop that evaluates the model
+ * itself (sens.c's perturbed models). 0, or -1 (the input failed). */
+int hyd_drive_input(hyd_drive *d, double t, double *u);
+
 /* A loop failed at t (its last accepted time): where the cause is the model's
  * (no gas left), the run's message says so, the same words for every method. */
 void hyd_drive_failure(hyd_drive *d, double t);
@@ -99,5 +104,6 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
                   hyd_result *r);
 int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
                 hyd_result *r);
+/* sens.c's loop (sens.h) is a third sibling: CVODES with forward sensitivities. */
 
 #endif

@@ -1,0 +1,500 @@
+/* sens.c: the CVODES loop with forward sensitivities behind hyd_sensitivity
+ * (sens.h; docs/MODEL.md section 12). A sibling of cvode.c: the same segments,
+ * restarts and samples through drive.h, plus the sensitivities s_j = dy/dp_j:
+ * their right-hand side J s_j + df/dp_j is a central difference of the model's
+ * right-hand side along (s_j, e_j), with the model rebuilt for the perturbed
+ * parameter (hyd_params_initial: every derived quantity follows it), and at
+ * each event the jump conditions for a moving switching time and a state reset. */
+#include "sens.h"
+#include "drive.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvodes/cvodes.h>
+#include <cvodes/cvodes_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+/* Relative step of every central difference: near (3 eps)^(1/3), where the
+ * truncation error h^2 f'''/6 and the rounding error eps f/h balance. */
+#define DELTA 1e-5
+/* Room for what one evaluation gives: a row of outputs, the roots, the states. */
+#define OUTN (HYD_NCOL + HYD_NROOT + HYD_NSTATE)
+
+typedef struct sens {
+    hyd_drive d;              /* first: the RHS's user data is the drive's */
+    const hyd_sens_opts *so;
+    hyd_sens_result *sr;
+    int n;                    /* the system's states */
+    hyd_model mt;             /* scratch: the model at a perturbed parameter */
+} sens;
+
+/* Where one map is evaluated: mode, state, command, time, roots crossed. */
+typedef struct at {
+    const hyd_mode *mode;
+    const double *y;
+    double u, t;
+    const int *dir;
+} at;
+
+enum { MAP_RHS, MAP_ROOTS, MAP_EVENT, MAP_REFRESH, MAP_OUTPUTS, MAP_INITIAL };
+
+static int mode_eq(const hyd_mode *a, const hyd_mode *b)
+{
+    int k;
+    for (k = 0; k < HYD_NLIM; k++)
+        if (a->hold[k] != b->hold[k]) return 0;
+    /* FASF by its sign: its size is the parameter FCOL (the mode stores it) */
+    return a->stuck == b->stuck && a->stop == b->stop
+        && (a->fasf > 0) == (b->fasf > 0) && (a->fasf < 0) == (b->fasf < 0)
+        && a->region == b->region && a->contact == b->contact && a->rate == b->rate
+        && a->relief == b->relief && a->comp == b->comp;
+}
+
+/* The model with parameter j at value + e (j < 0 or e = 0: the run's own model,
+ * its load force included), derived quantities recomputed. */
+static const hyd_model *model_at(sens *c, int j, double e)
+{
+    if (j < 0 || e == 0) return c->d.m;
+    c->mt = *c->d.m;
+    hyd_param_store(&c->mt.p, c->so->par[j], c->sr->value[j] + e);
+    hyd_params_initial(&c->mt.p, &c->mt.d);
+    return &c->mt;
+}
+
+/* Map `kind` at (y + e v, p + e e_j) into out, the mode after it into mo. */
+static int map_eval(sens *c, int kind, const at *a, const double *v, int j, double e,
+                    double *out, hyd_mode *mo)
+{
+    const hyd_model *m = model_at(c, j, e);
+    double yb[HYD_NSTATE] = { 0 };
+    hyd_mode md = *a->mode;
+    int i, st = 0;
+    for (i = 0; a->y && i < c->n; i++) yb[i] = a->y[i] + (v ? e * v[i] : 0.0);
+    /* the mode holds FASF = +-FCOL (set at the last velocity event): it follows
+     * a perturbed FCOL (motor.coulomb), as the event would have set it */
+    if (md.fasf != 0) md.fasf = copysign(m->d.fkin, md.fasf);
+    c->sr->sens_rhs_evals++;
+    switch (kind) {
+    case MAP_RHS: st = hyd_model_rhs(m, &md, yb, a->u, out); break;
+    case MAP_ROOTS: st = hyd_model_roots(m, &md, yb, a->u, out); break;
+    case MAP_EVENT: hyd_model_event(m, &md, yb, a->u, a->dir); memcpy(out, yb, sizeof yb); break;
+    case MAP_REFRESH: hyd_model_refresh(m, &md, yb, a->u); memcpy(out, yb, sizeof yb); break;
+    case MAP_OUTPUTS: hyd_model_outputs(m, &md, a->t, yb, a->u, out); break;
+    default: hyd_model_initial(m, a->u, out, &md); break;
+    }
+    if (mo) *mo = md;
+    return st;
+}
+
+/* The step along (v, e_j) (v NULL: the parameter alone; j < 0: the state
+ * alone) that moves every state and the parameter by at most DELTA of its scale. */
+static double step_for(const sens *c, const double *y, const double *v, int j)
+{
+    double r = j >= 0 ? 1.0 / c->sr->pbar[j] : 0.0;
+    int i;
+    for (i = 0; v && i < c->n; i++) {
+        double s = fmax(fabs(y[i]), hyd_states[hyd_model_state_of(c->d.m, i)].scale);
+        r = fmax(r, fabs(v[i]) / s);
+    }
+    return r > 0 && isfinite(r) ? DELTA / r : 0.0;
+}
+
+/* The directional derivative of map `kind` along (v, e_j) into out[0..nout):
+ * central; when a mode is given and one side's mode differs from it (the
+ * perturbation crossed a decision of the event), one-sided against nominal.
+ * Returns the model's status, or 2 when neither side keeps the mode. */
+static int ddir(sens *c, int kind, const at *a, const double *v, int j, int nout,
+                const double *nominal, const hyd_mode *mnom, double *out)
+{
+    double op[OUTN], om[OUTN];
+    double h = step_for(c, a->y, v, j);
+    hyd_mode mp, mm;
+    int i, st, okp, okm;
+    if (h == 0) {
+        for (i = 0; i < nout; i++) out[i] = 0.0;
+        return 0;
+    }
+    if ((st = map_eval(c, kind, a, v, j, h, op, &mp)) != 0) return st;
+    if ((st = map_eval(c, kind, a, v, j, -h, om, &mm)) != 0) return st;
+    okp = !mnom || mode_eq(&mp, mnom);
+    okm = !mnom || mode_eq(&mm, mnom);
+    if (!okp && !okm) return 2;
+    for (i = 0; i < nout; i++)
+        out[i] = okp && okm ? (op[i] - om[i]) / (2 * h)
+               : okp ? (op[i] - nominal[i]) / h : (nominal[i] - om[i]) / h;
+    return 0;
+}
+
+/* --- CVODES callbacks ----------------------------------------------------- */
+
+static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
+{
+    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), NULL);
+}
+
+static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
+{
+    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), NULL, g);
+}
+
+/* ds_j/dt = J s_j + df/dp_j, one central difference along (s_j, e_j). */
+static int f_sens(int ns, realtype t, N_Vector y, N_Vector ydot, N_Vector *yS,
+                  N_Vector *ySdot, void *ud, N_Vector tmp1, N_Vector tmp2)
+{
+    sens *c = ud;
+    at a;
+    int j, st;
+    (void)ydot; (void)tmp1; (void)tmp2;
+    a.mode = &c->d.mode;
+    a.y = N_VGetArrayPointer(y);
+    a.t = t;
+    a.dir = NULL;
+    if (hyd_drive_input(&c->d, t, &a.u)) return -1;
+    for (j = 0; j < ns; j++) {
+        st = ddir(c, MAP_RHS, &a, N_VGetArrayPointer(yS[j]), j, c->n, NULL, NULL,
+                  N_VGetArrayPointer(ySdot[j]));
+        if (st) return st < 0 ? -1 : 1;     /* no gas at the perturbed state: retry */
+    }
+    return 0;
+}
+
+static void f_err(int code, const char *module, const char *function, char *msg, void *ud)
+{
+    (void)module;
+    if (code < 0) {
+        hyd_sim_setmsg(ud, "%s: %s", function, msg);
+        ((hyd_result *)ud)->cvode_said = 1;
+    }
+}
+
+/* --- initial values, samples, jumps ---------------------------------------- */
+
+/* s_j(0) = dy0/dp_j: INITIAL (x0, the chamber pressures balancing the load, a
+ * pump's displacement) at p_j +- h. */
+static void sens_initial(sens *c, const double *y0, double u0, N_Vector *yS)
+{
+    at a;
+    int j;
+    a.mode = &c->d.mode;
+    a.y = y0;
+    a.u = u0;
+    a.t = 0.0;
+    a.dir = NULL;
+    for (j = 0; j < c->so->np; j++)
+        if (ddir(c, MAP_INITIAL, &a, NULL, j, c->n, y0, &c->d.mode, N_VGetArrayPointer(yS[j])))
+            c->sr->nondiff++;                /* keeps 0: INITIAL switches mode there */
+}
+
+/* The sensitivities of the row just pushed (state y, sensitivities s): a state's
+ * column is its s, any other column a central difference of the outputs. */
+static void sens_row(sens *c, const double *y, N_Vector *s)
+{
+    const hyd_sens_opts *so = c->so;
+    hyd_result *r = c->d.r;
+    const size_t row = r->nrows - 1;
+    const double *rr = r->data + row * HYD_NCOL;
+    double *dst = c->sr->data + row * (size_t)c->sr->width, out[OUTN];
+    at a;
+    int j, q;
+    a.mode = &c->d.mode;
+    a.y = y;
+    a.u = rr[HYD_COL_YCMD];
+    a.t = rr[HYD_COL_T];
+    a.dir = NULL;
+    for (j = 0; j < so->np; j++) {
+        const double *sj = N_VGetArrayPointer(s[j]);
+        int fd = 0, st = 0;
+        for (q = 0; q < so->ncol; q++) {
+            int col = so->col[q];
+            int k = col == HYD_COL_YV ? HYD_YV : col == HYD_COL_X || col == HYD_COL_THETA ? HYD_X
+                  : col == HYD_COL_XDOT || col == HYD_COL_OMEGA ? HYD_XDOT
+                  : col == HYD_COL_PCAP ? HYD_PCAP : col == HYD_COL_PROD ? HYD_PROD
+                  : col == HYD_COL_DELVOL ? HYD_DELVOL : -1;
+            if (k < 0 && !fd) {
+                st = ddir(c, MAP_OUTPUTS, &a, sj, j, HYD_NCOL, NULL, NULL, out);
+                fd = 1;
+            }
+            dst[q * so->np + j] = k >= 0 ? sj[k] : st ? NAN : out[col];
+        }
+    }
+    c->sr->nrows = r->nrows;
+}
+
+/* dg_k/dt along the trajectory before the event, at (t, y = a->y), f = dy/dt:
+ * g's explicit dependence on time (the command, the load force: a stuck
+ * piston breaks free under a rising load with nothing moving) included. */
+static int root_rate(sens *c, const at *a, const double *f, int k, double *rate)
+{
+    double gp[OUTN], gm[OUTN], u, dt = step_for(c, a->y, f, -1);
+    at b = *a;
+    if (!(dt > 0) || dt > DELTA * c->d.o->t_end) dt = DELTA * c->d.o->t_end;
+    b.t = a->t + dt;
+    if (hyd_drive_input(&c->d, b.t, &b.u) || map_eval(c, MAP_ROOTS, &b, f, -1, dt, gp, NULL))
+        return -1;
+    b.t = a->t - dt;
+    if (hyd_drive_input(&c->d, b.t, &b.u) || map_eval(c, MAP_ROOTS, &b, f, -1, -dt, gm, NULL))
+        return -1;
+    *rate = (gp[k] - gm[k]) / (2 * dt);
+    return hyd_drive_input(&c->d, a->t, &u);   /* the input at t again (the load's fext) */
+}
+
+/* The jump of the sensitivities at a restart at t: ym, modem before, the
+ * driver's y+ (y) and mode after. A root (dir) moves with the parameters:
+ * dtau/dp = -(g_y s + g_p)/(dg/dt) for the first root crossed (dg/dt = g_y f- + g_t), and
+ *   s+ = D(event)[s- + f- dtau/dp, e_j] - f+ dtau/dp,
+ * the event's map differentiated along the switching surface (which also
+ * carries a reset's dependence on the parameter: a bound, a zeroed velocity).
+ * A stop time (dir NULL) does not move: s+ = D(refresh)[s-, e_j]. */
+static int sens_jump(sens *c, double t, const double *ym, const hyd_mode *modem,
+                     const double *y, const int *dir, N_Vector *yS)
+{
+    const int n = c->n;
+    double fm[HYD_NSTATE], fp[HYD_NSTATE], g[OUTN], v[HYD_NSTATE], w[OUTN], gdot = 0;
+    at a;
+    int j, i, k = 0;
+    a.mode = modem;
+    a.y = ym;
+    a.t = t;
+    a.dir = dir;
+    if (hyd_drive_input(&c->d, t, &a.u)) return -1;
+    c->sr->jumps++;
+    if (dir) {
+        while (k < HYD_NROOT && !dir[k]) k++;
+        if (hyd_model_rhs(c->d.m, modem, ym, a.u, fm) || hyd_model_rhs(c->d.m, &c->d.mode, y, a.u, fp)
+            || root_rate(c, &a, fm, k, &gdot))
+            return 0;                         /* no gas there: the run fails on */
+    }
+    for (j = 0; j < c->so->np; j++) {
+        double *s = N_VGetArrayPointer(yS[j]), dtau = 0.0;
+        if (dir) {
+            if (ddir(c, MAP_ROOTS, &a, s, j, HYD_NROOT, NULL, NULL, g)) return 0;
+            /* a root crossed with dg/dt = 0 (tangent) has no switching-time derivative */
+            if (fabs(gdot) > 0 && isfinite(g[k] / gdot)) dtau = -g[k] / gdot;
+            else c->sr->nondiff++;
+        }
+        for (i = 0; i < n; i++) v[i] = s[i] + (dir ? fm[i] * dtau : 0.0);
+        if (ddir(c, dir ? MAP_EVENT : MAP_REFRESH, &a, v, j, n, y, &c->d.mode, w)) {
+            c->sr->nondiff++;                 /* the map's mode changes either way */
+            memcpy(w, v, sizeof(double) * n);
+        }
+        for (i = 0; i < n; i++) s[i] = w[i] - (dir ? fp[i] * dtau : 0.0);
+    }
+    return 0;
+}
+
+/* --- the run --------------------------------------------------------------- */
+
+static void add_stats(void *mem, hyd_stats *s)
+{
+    long v;
+    if (CVodeGetNumSteps(mem, &v) == 0) s->steps += v;
+    if (CVodeGetNumRhsEvals(mem, &v) == 0) s->rhs_evals += v;
+    if (CVodeGetNumGEvals(mem, &v) == 0) s->root_evals += v;
+    if (CVodeGetNumErrTestFails(mem, &v) == 0) s->err_test_fails += v;
+    if (CVodeGetNumNonlinSolvConvFails(mem, &v) == 0) s->conv_fails += v;
+    if (CVodeGetNumJacEvals(mem, &v) == 0) s->jac_evals += v;
+    if (CVodeGetNumLinRhsEvals(mem, &v) == 0) s->lin_rhs_evals += v;
+}
+
+int hyd_sens_param_check(const hyd_model *m, const hyd_param_field *f, char *err, size_t n)
+{
+    double v;
+    int side, k;
+    if (f->store == HYD_STORE_INT || f->rule == HYD_RULE_ENUM || f->rule == HYD_RULE_ORDER) {
+        snprintf(err, n, "not a continuous parameter (%s)", f->meaning);
+        return -1;
+    }
+    v = hyd_param_load(&m->p, f);
+    /* the schema says where 0 is a switch, not a value ("0 = none") */
+    if (v == 0 && (strstr(f->meaning, "0 = ") || strstr(f->meaning, "= 0:"))) {
+        snprintf(err, n, "is 0, which switches it off (%s): the model is not smooth in it "
+                 "there; give it a value first", f->meaning);
+        return -1;
+    }
+    for (side = -1; side <= 1; side += 2) {
+        hyd_model t = *m;
+        hyd_param_store(&t.p, f, v + side * DELTA * (v != 0 ? fabs(v) : 1.0));
+        hyd_params_initial(&t.p, &t.d);
+        for (k = 0; k < HYD_NSTATE; k++)
+            if (hyd_model_state_at(&t, k) != hyd_model_state_at(m, k)) {
+                snprintf(err, n, "changes the system's states when it moves (%s)", f->meaning);
+                return -1;
+            }
+    }
+    return 0;
+}
+
+void hyd_sens_result_free(hyd_sens_result *sr)
+{
+    free(sr->data);
+    sr->data = NULL;
+    sr->nrows = 0;
+}
+
+int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
+                    const hyd_sens_opts *so, hyd_result *r, hyd_sens_result *sr)
+{
+    SUNContext ctx = NULL;
+    N_Vector y = NULL, tmp = NULL, atol = NULL, *yS = NULL, *ySk = NULL;
+    SUNMatrix A = NULL;
+    SUNLinearSolver LS = NULL;
+    void *mem = NULL;
+    sens *c = NULL;
+    double t = 0.0, u0 = 0.0, ym[HYD_NSTATE];
+    const double eps = 1e-12 * o->t_end;
+    const size_t nsamp = hyd_sim_sample_count(o);
+    size_t k = 0;
+    int rootdir[HYD_NROOT], flag = 0, i, j, began = 0;
+    const int n = hyd_model_nstate(m), np = so->np;
+    hyd_mode modem;
+
+    memset(r, 0, sizeof *r);
+    memset(sr, 0, sizeof *sr);
+#define CHECK(cond, what) do {                                   \
+        if (!(cond)) {                                           \
+            flag = -1;                                           \
+            if (!r->msg[0]) hyd_sim_setmsg(r, "%s failed", what); \
+            goto fail;                                           \
+        }                                                        \
+    } while (0)
+#define DRIVE(call) do { if ((call) != 0) { flag = -1; goto fail; } } while (0)
+    sr->width = so->ncol * np;
+    for (j = 0; j < np; j++) {
+        sr->value[j] = hyd_param_load(&m->p, so->par[j]);
+        sr->pbar[j] = sr->value[j] != 0 ? fabs(sr->value[j]) : 1.0;
+    }
+    c = calloc(1, sizeof *c);
+    sr->data = calloc(nsamp ? nsamp : 1, sizeof(double) * (size_t)sr->width);
+    if (!c || !sr->data) {
+        hyd_sim_setmsg(r, "out of memory (the sensitivities' %zu rows)", nsamp);
+        CHECK(0, "calloc");
+    }
+    c->so = so;
+    c->sr = sr;
+    c->n = n;
+    CHECK(SUNContext_Create(NULL, &ctx) == 0, "SUNContext_Create");
+    y = N_VNew_Serial(n, ctx);
+    tmp = N_VNew_Serial(n, ctx);
+    atol = N_VNew_Serial(n, ctx);
+    CHECK(y && tmp && atol, "N_VNew_Serial");
+    for (i = 0; i < n; i++) NV_Ith_S(atol, i) = o->atol[hyd_model_state_of(m, i)];
+    yS = N_VCloneVectorArray(np, y);
+    ySk = N_VCloneVectorArray(np, y);
+    CHECK(yS && ySk, "N_VCloneVectorArray");
+
+    began = 1;
+    DRIVE(hyd_drive_begin(&c->d, m, cmd, o, r, N_VGetArrayPointer(y)));
+    DRIVE(hyd_drive_input(&c->d, 0.0, &u0));
+    sens_initial(c, N_VGetArrayPointer(y), u0, yS);
+    sens_row(c, N_VGetArrayPointer(y), yS);
+
+    mem = CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx);
+    CHECK(mem, "CVodeCreate");
+    CVodeSetErrHandlerFn(mem, f_err, r);
+    CHECK(CVodeInit(mem, f_rhs, 0.0, y) == 0, "CVodeInit");
+    CHECK(CVodeSVtolerances(mem, o->rtol, atol) == 0, "CVodeSVtolerances");
+    CHECK(CVodeSetUserData(mem, c) == 0, "CVodeSetUserData");
+    A = SUNDenseMatrix(n, n, ctx);
+    CHECK(A, "SUNDenseMatrix");
+    LS = SUNLinSol_Dense(y, A, ctx);
+    CHECK(LS, "SUNLinSol_Dense");
+    CHECK(CVodeSetLinearSolver(mem, LS, A) == 0, "CVodeSetLinearSolver");
+    CHECK(CVodeRootInit(mem, HYD_NROOT, f_roots) == 0, "CVodeRootInit");
+    CVodeSetNoInactiveRootWarn(mem);
+    CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
+    if (hyd_drive_hmax(&c->d) > 0)
+        CHECK(CVodeSetMaxStep(mem, hyd_drive_hmax(&c->d)) == 0, "CVodeSetMaxStep");
+    if (o->max_order > 0) CHECK(CVodeSetMaxOrd(mem, o->max_order) == 0, "CVodeSetMaxOrd");
+    /* the sensitivities' own RHS; tolerances atol/pbar; in the error test too */
+    CHECK(CVodeSensInit(mem, np, CV_STAGGERED, f_sens, yS) == 0, "CVodeSensInit");
+    CHECK(CVodeSetSensParams(mem, NULL, sr->pbar, NULL) == 0, "CVodeSetSensParams");
+    CHECK(CVodeSensEEtolerances(mem) == 0, "CVodeSensEEtolerances");
+    CHECK(CVodeSetSensErrCon(mem, SUNTRUE) == 0, "CVodeSetSensErrCon");
+    k = 1;
+
+    while (k < nsamp || t < o->t_end - eps) {
+        double tstop = hyd_drive_tstop(&c->d), tret = t;
+        int at_stop, at_root;
+        if (o->h0 > 0) CVodeSetInitStep(mem, o->h0);
+        CHECK(CVodeSetStopTime(mem, tstop) == 0, "CVodeSetStopTime");
+        for (;;) {
+            long nst;
+            flag = CVode(mem, tstop, y, &tret, CV_ONE_STEP);
+            if (flag < 0) {
+                r->t_fail = tret;
+                if (c->d.failed) hyd_sim_setmsg(r, "the command failed at t = %.9g s", tret);
+                hyd_drive_failure(&c->d, tret);
+                goto fail;
+            }
+            at_root = flag == CV_ROOT_RETURN;
+            at_stop = !at_root && tret >= tstop - eps;
+            while (k < nsamp) {     /* samples inside the step, as cvode.c */
+                double tk = hyd_sim_sample_time(o, k, nsamp);
+                if (tk > tret + eps || ((at_root || at_stop) && tk > tret - eps)) break;
+                if (tk > tret) tk = tret;
+                CHECK(CVodeGetDky(mem, tk, 0, tmp) == 0, "CVodeGetDky");
+                CHECK(CVodeGetSensDky(mem, tk, 0, ySk) == 0, "CVodeGetSensDky");
+                DRIVE(hyd_drive_push(&c->d, tk, N_VGetArrayPointer(tmp)));
+                sens_row(c, N_VGetArrayPointer(tmp), ySk);
+                k++;
+            }
+            CVodeGetNumSteps(mem, &nst);
+            if (hyd_drive_poll(&c->d, tret, r->stats.steps + nst)) {
+                flag = CV_TOO_MUCH_WORK;
+                goto fail;
+            }
+            if (at_root || at_stop) break;
+        }
+        t = at_root ? tret : tstop;
+        if (at_root) CHECK(CVodeGetRootInfo(mem, rootdir) == 0, "CVodeGetRootInfo");
+        CHECK(CVodeGetSens(mem, &tret, yS) == 0, "CVodeGetSens");
+        memcpy(ym, N_VGetArrayPointer(y), sizeof(double) * n);
+        modem = c->d.mode;
+        DRIVE(hyd_drive_restart(&c->d, t, N_VGetArrayPointer(y), at_root ? rootdir : NULL));
+        DRIVE(sens_jump(c, t, ym, &modem, N_VGetArrayPointer(y), at_root ? rootdir : NULL, yS));
+        while (k < nsamp && hyd_sim_sample_time(o, k, nsamp) <= t + eps) {
+            DRIVE(hyd_drive_push(&c->d, hyd_sim_sample_time(o, k, nsamp), N_VGetArrayPointer(y)));
+            sens_row(c, N_VGetArrayPointer(y), yS);
+            k++;
+        }
+        if (t >= o->t_end - eps) break;
+        add_stats(mem, &r->stats);
+        r->stats.restarts++;
+        CHECK(CVodeReInit(mem, t, y) == 0, "CVodeReInit");
+        CHECK(CVodeSensReInit(mem, CV_STAGGERED, yS) == 0, "CVodeSensReInit");
+    }
+    add_stats(mem, &r->stats);
+    flag = 0;
+    goto done;
+
+fail:
+    if (mem) add_stats(mem, &r->stats);
+    r->status = -1;
+    r->flag = flag;
+    if (!r->msg[0]) hyd_sim_setmsg(r, "CVode failed with flag %d", flag);
+done:
+#undef CHECK
+#undef DRIVE
+    if (began) hyd_drive_end(&c->d);
+    if (r->interrupted) {           /* as hyd_simulate: the poll stopped it */
+        r->status = HYD_STATUS_INTERRUPTED;
+        r->flag = 0;
+    }
+    CVodeFree(&mem);
+    SUNLinSolFree(LS);
+    SUNMatDestroy(A);
+    if (ySk) N_VDestroyVectorArray(ySk, np);
+    if (yS) N_VDestroyVectorArray(yS, np);
+    N_VDestroy(atol);
+    N_VDestroy(tmp);
+    N_VDestroy(y);
+    SUNContext_Free(&ctx);
+    free(c);
+    return r->status;
+}
