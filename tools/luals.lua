@@ -72,6 +72,13 @@ local function option_classes(sys, run, lin, st)
   study_keys.load_torque = nil
   return {
     { "hyd.SimulateOptions", "sys:simulate{...}", function(o) return sys:simulate(o) end, RUN },
+    { "hyd.SensitivityOptions", "sys:sensitivity{...}", function(o) return sys:sensitivity(o) end,
+      with(RUN, {
+        params = { "hyd.ParamPath[]", "the parameters, by path (\"fluid.bulk_modulus\", ...)", true },
+        columns = { "hyd.Column[]", "the columns differentiated (default: the system's states)" },
+        reference = { "nil", "refused: a closed loop has no sensitivities yet" },
+        controller = { "nil", "refused: a closed loop has no sensitivities yet" },
+      }) },
     { "hyd.SolverOptions", "the solver table of sys:simulate and hyd.sweep",
       function(o) return sys:simulate{ command = 0, t_end = 0.01, solver = o } end, {
         method = { "\"bdf\"|\"adams\"|\"rk4\"", "integrator (default \"bdf\"; \"rk4\": fixed-step classical RK4)" },

@@ -264,6 +264,12 @@ local System = {}
 ---@return hyd.Run
 function System:simulate(opts) end
 
+---A run of simulate's options plus forward sensitivities (CVODES): the columns
+---`d(<col>)/d(<section.key>)` and `run.sensitivity` (docs/MODEL.md section 12).
+---@param opts hyd.SensitivityOptions
+---@return hyd.Run
+function System:sensitivity(opts) end
+
 ---The parameters as the core holds them (inch-lbf).
 ---@return hyd.Params
 function System:params() end

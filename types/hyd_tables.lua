@@ -296,6 +296,19 @@
 ---@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
 ---@field load_torque? hyd.Input rotary actuator: external torque, lbf in (N m in SI), + along +theta
 
+---The options of sys:sensitivity{...} (keys from its checker).
+---@class (exact) hyd.SensitivityOptions
+---@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field params hyd.ParamPath[] the parameters, by path ("fluid.bulk_modulus", ...)
+---@field columns? hyd.Column[] the columns differentiated (default: the system's states)
+---@field t_end? number end time, s (default 1)
+---@field output_dt? number sample interval, s (default t_end / 1000)
+---@field solver? hyd.SolverOptions integrator and tolerances
+---@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
+---@field load_torque? hyd.Input rotary actuator: external torque, lbf in (N m in SI), + along +theta
+---@field reference? nil refused: a closed loop has no sensitivities yet
+---@field controller? nil refused: a closed loop has no sensitivities yet
+
 ---The options of the solver table of sys:simulate and hyd.sweep (keys from its checker).
 ---@class (exact) hyd.SolverOptions
 ---@field method? "bdf"|"adams"|"rk4" integrator (default "bdf"; "rk4": fixed-step classical RK4)
