@@ -79,6 +79,17 @@ local function option_classes(sys, run, lin, st)
         reference = { "nil", "refused: a closed loop has no sensitivities yet" },
         controller = { "nil", "refused: a closed loop has no sensitivities yet" },
       }) },
+    { "hyd.JacobianOptions", "hyd.sensitivity.jacobian{...}",
+      function(o) return hyd.sensitivity.jacobian(o) end, {
+        params = { "hyd.Params", "the parameter set (default hyd.presets.tm101644())" },
+        paths = { "hyd.ParamPath[]", "the parameters differentiated", true },
+        x = { "number[]", "their values, put into params (default: params' own)" },
+        command = RUN.command, load_force = RUN.load_force, load_torque = RUN.load_torque,
+        t_end = { "number", "end time, s (default: the last of times)" },
+        output_dt = RUN.output_dt, solver = RUN.solver,
+        times = { "number[]", "sample times, s (exact on the output_dt grid)", true },
+        columns = { "hyd.Column[]", "the columns sampled", true },
+      } },
     { "hyd.SolverOptions", "the solver table of sys:simulate and hyd.sweep",
       function(o) return sys:simulate{ command = 0, t_end = 0.01, solver = o } end, {
         method = { "\"bdf\"|\"adams\"|\"rk4\"", "integrator (default \"bdf\"; \"rk4\": fixed-step classical RK4)" },

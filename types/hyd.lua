@@ -993,6 +993,19 @@ function hyd.paths.controller(base, names, values) end
 ---@return hyd.Params
 function hyd.paths.params(base, names, values) end
 
+-- --- hyd.sensitivity -------------------------------------------------------------------
+
+---The sensitivity Jacobian for estimation (lua/hyd/sensitivity.lua, over sys:sensitivity).
+---@class hyd.sensitivity
+hyd.sensitivity = {}
+
+---One sys:sensitivity run of params with x put in at paths, sampled at times for columns:
+---{ run, status, message, rows = { { column =, t = }, ... } (column-major), y[k],
+---jac[k][j] = d y[k] / d x[j], cols[j][k] } (y, jac, cols only when the run is "ok").
+---@param o hyd.JacobianOptions
+---@return table
+function hyd.sensitivity.jacobian(o) end
+
 -- --- hyd.meta --------------------------------------------------------------------------
 
 ---Run metadata: what a run was made from, beside its CSV.

@@ -309,6 +309,20 @@
 ---@field reference? nil refused: a closed loop has no sensitivities yet
 ---@field controller? nil refused: a closed loop has no sensitivities yet
 
+---The options of hyd.sensitivity.jacobian{...} (keys from its checker).
+---@class (exact) hyd.JacobianOptions
+---@field params? hyd.Params the parameter set (default hyd.presets.tm101644())
+---@field paths hyd.ParamPath[] the parameters differentiated
+---@field x? number[] their values, put into params (default: params' own)
+---@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
+---@field load_torque? hyd.Input rotary actuator: external torque, lbf in (N m in SI), + along +theta
+---@field t_end? number end time, s (default: the last of times)
+---@field output_dt? number sample interval, s (default t_end / 1000)
+---@field solver? hyd.SolverOptions integrator and tolerances
+---@field times number[] sample times, s (exact on the output_dt grid)
+---@field columns hyd.Column[] the columns sampled
+
 ---The options of the solver table of sys:simulate and hyd.sweep (keys from its checker).
 ---@class (exact) hyd.SolverOptions
 ---@field method? "bdf"|"adams"|"rk4" integrator (default "bdf"; "rk4": fixed-step classical RK4)

@@ -231,3 +231,55 @@ describe("sys:sensitivity", function()
     helpers.raises("command is required", sys.sensitivity, sys, { t_end = 0.3, params = { "fluid.bulk_modulus" } })
   end)
 end)
+
+describe("hyd.sensitivity.jacobian (for hyd.fit)", function()
+  local case = cases[1]
+  local names = { "fluid.bulk_modulus", "actuator.coulomb" }
+  local times = { 0.3, 0.5, 0.8 }
+
+  it("gives the run's values and sensitivities at the times, column-major", function()
+    local x = { 1.2e5, 40 }
+    local J = hyd.sensitivity.jacobian{ params = base, paths = names, x = x, command = case.command,
+      t_end = 1, output_dt = DT, solver = SOLVER, times = times, columns = { "x", "pcap" } }
+    assert.are.equal("ok", J.status)
+    assert.are.equal(6, #J.y)
+    assert.are.same({ column = "pcap", t = 0.3 }, J.rows[4])
+    -- the values are those of the system with x put in, run by sys:sensitivity
+    local p = hyd.merge(base, { fluid = { bulk_modulus = 1.2e5 }, actuator = { coulomb = 40 } })
+    local run = hyd.system(p):sensitivity{ command = case.command, t_end = 1, output_dt = DT,
+      solver = SOLVER, params = names, columns = { "x", "pcap" } }
+    for k, row in ipairs(J.rows) do
+      assert.are.equal(run:at(row.t, row.column), J.y[k])
+      for j, name in ipairs(names) do
+        assert.are.equal(run:at(row.t, "d(" .. row.column .. ")/d(" .. name .. ")"), J.jac[k][j])
+        assert.are.equal(J.jac[k][j], J.cols[j][k])
+      end
+    end
+    -- and they are derivatives: a small step in x moves y by jac * dx
+    local dx = 1e-3 * x[1]
+    local J2 = hyd.sensitivity.jacobian{ params = base, paths = names, x = { x[1] + dx, x[2] },
+      command = case.command, t_end = 1, output_dt = DT, solver = SOLVER, times = times, columns = { "x", "pcap" } }
+    for k = 1, #J.y do
+      local pred = J.y[k] + J.jac[k][1] * dx
+      assert(math.abs(J2.y[k] - pred) <= 1e-2 * math.abs(J2.y[k] - J.y[k]) + 1e-9 * math.abs(J.y[k]),
+        ("row %d: %.12g vs predicted %.12g"):format(k, J2.y[k], pred))
+    end
+  end)
+
+  it("refuses bad input by name", function()
+    local o = { params = base, paths = names, command = case.command, times = times, columns = { "x" } }
+    local function with(k, v)
+      local t = {}
+      for key, val in pairs(o) do t[key] = val end
+      t[k] = v
+      return t
+    end
+    local J = hyd.sensitivity.jacobian
+    helpers.raises("unknown option 'time'", J, with("time", 1))
+    helpers.raises("x must list one value per path (2)", J, with("x", { 1 }))
+    helpers.raises("unknown parameter \"fluid.bulk\"", J, with("paths", { "fluid.bulk" }))
+    helpers.raises("controller.kp is a controller gain", J, with("paths", { "controller.kp" }))
+    helpers.raises("times reach 0.8 s, past t_end = 0.5 s", J, with("t_end", 0.5))
+    helpers.raises("columns must be a non-empty list", J, with("columns", {}))
+  end)
+end)
