@@ -1,0 +1,312 @@
+/* session.c: the stepping session (session.h): one CVODE instance driven step
+ * by step, the inputs held by callbacks that drive.c reads as it reads a Lua
+ * function command (hyd_input.fn), so the mode, the events, the restarts and
+ * the failure messages are drive.c's, as in hyd_simulate. A sibling of
+ * cvode.c: both only call drive.c. A step whose inputs (or model) are those of
+ * the step before continues the integration (its stop time only ends it
+ * there); a change restarts it at the step's start, as a breakpoint does in
+ * hyd_simulate. */
+#include "session.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "drive.h"
+
+struct hyd_session {
+    hyd_model m;
+    hyd_sim_opts o;        /* the caller's, with the horizon below */
+    hyd_input cmd, load;   /* callbacks giving the held values ustep, fstep */
+    double u, f;           /* the inputs set for the next step */
+    double ustep, fstep;   /* the inputs of the segment under way */
+    long max_events;       /* per step (o.max_events is moved on each step) */
+    hyd_result r;          /* message and counters; drive.c's row at t0 */
+    hyd_drive d;
+    int begun;             /* d set up: hyd_drive_end owed */
+    int dirty;             /* restart at the next step's start */
+    int failed;
+    double t;
+    int n;
+    SUNContext ctx;
+    N_Vector y, atol;
+    SUNMatrix A;
+    SUNLinearSolver LS;
+    void *mem;
+};
+
+static int held_command(void *ctx, double t, double *v)
+{
+    (void)t;
+    *v = ((hyd_session *)ctx)->ustep;
+    return 0;
+}
+
+static int held_load(void *ctx, double t, double *v)
+{
+    (void)t;
+    *v = ((hyd_session *)ctx)->fstep;
+    return 0;
+}
+
+static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
+{
+    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), NULL);
+}
+
+static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
+{
+    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), NULL, g);
+}
+
+/* CVODE's own words for a failure (as cvode.c keeps them). */
+static void f_err(int code, const char *module, const char *function, char *msg, void *ud)
+{
+    (void)module;
+    if (code < 0) {
+        hyd_sim_setmsg(ud, "%s: %s", function, msg);
+        ((hyd_result *)ud)->cvode_said = 1;
+    }
+}
+
+/* CVODE's counters restart at each CVodeReInit: folded into the totals first. */
+static void fold_stats(hyd_session *s)
+{
+    long v;
+    hyd_stats *st = &s->r.stats;
+    if (CVodeGetNumSteps(s->mem, &v) == 0) st->steps += v;
+    if (CVodeGetNumRhsEvals(s->mem, &v) == 0) st->rhs_evals += v;
+    if (CVodeGetNumGEvals(s->mem, &v) == 0) st->root_evals += v;
+    if (CVodeGetNumJacEvals(s->mem, &v) == 0) st->jac_evals += v;
+}
+
+/* The time tolerance of drive.c (1e-12 t_end in a run) for a session with no
+ * end: 1e-12 of the time reached. The horizon t_end is DBL_MAX, so that the
+ * driver's step budget and interrupt checks (t < t_end) always apply. */
+static void set_eps(hyd_session *s, double t)
+{
+    s->d.eps = 1e-12 * fmax(1.0, fabs(t));
+}
+
+static int fail(hyd_session *s, double t, const char *fmt, const char *what)
+{
+    s->failed = 1;
+    s->r.status = -1;
+    s->r.t_fail = t;
+    if (!s->r.msg[0] || fmt) hyd_sim_setmsg(&s->r, fmt ? fmt : "%s failed", what);
+    return -1;
+}
+
+/* drive.c's start: the INITIAL state with the held inputs, the row at t0. */
+static int begin(hyd_session *s, double t0)
+{
+    double *y = N_VGetArrayPointer(s->y);
+    s->ustep = s->u;
+    s->fstep = s->f;
+    s->begun = 1;
+    if (hyd_drive_begin(&s->d, &s->m, &s->cmd, &s->o, &s->r, y) != 0)
+        return fail(s, t0, NULL, "the start");
+    set_eps(s, t0);
+    s->t = t0;
+    s->dirty = 0;
+    return 0;
+}
+
+hyd_session *hyd_session_new(const hyd_model *m, const hyd_sim_opts *o, double t0,
+                             double u0, double f0, char *err, size_t n)
+{
+    hyd_session *s = calloc(1, sizeof *s);
+    const char *what = "";
+    int i;
+    if (!s) {
+        snprintf(err, n, "out of memory (the session)");
+        return NULL;
+    }
+    s->m = *m;
+    s->o = *o;
+    s->o.t_end = s->o.output_dt = DBL_MAX;
+    s->o.ctl = NULL;
+    s->o.load = &s->load;
+    s->max_events = o->max_events;
+    s->cmd.fn = held_command;
+    s->cmd.ctx = s;
+    s->cmd.max_step = DBL_MAX;
+    s->load.fn = held_load;
+    s->load.ctx = s;
+    s->load.max_step = DBL_MAX;
+    s->u = u0;
+    s->f = f0;
+    s->n = hyd_model_nstate(m);
+
+#define NEW(var, call) do { what = #call; if (!((var) = (call))) goto oom; } while (0)
+#define OK(call) do { what = #call; if ((call) < 0) goto bad; } while (0)
+    if (SUNContext_Create(NULL, &s->ctx) != 0) { what = "SUNContext_Create"; goto oom; }
+    NEW(s->y, N_VNew_Serial(s->n, s->ctx));
+    NEW(s->atol, N_VNew_Serial(s->n, s->ctx));
+    for (i = 0; i < s->n; i++) NV_Ith_S(s->atol, i) = o->atol[hyd_model_state_of(m, i)];
+    if (begin(s, t0)) goto bad;
+    NEW(s->mem, CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, s->ctx));
+    CVodeSetErrHandlerFn(s->mem, f_err, &s->r);
+    OK(CVodeInit(s->mem, f_rhs, t0, s->y));
+    OK(CVodeSVtolerances(s->mem, o->rtol, s->atol));
+    OK(CVodeSetUserData(s->mem, &s->d));
+    NEW(s->A, SUNDenseMatrix(s->n, s->n, s->ctx));
+    NEW(s->LS, SUNLinSol_Dense(s->y, s->A, s->ctx));
+    OK(CVodeSetLinearSolver(s->mem, s->LS, s->A));
+    OK(CVodeRootInit(s->mem, HYD_NROOT, f_roots));
+    CVodeSetNoInactiveRootWarn(s->mem);
+    if (o->hmax > 0) OK(CVodeSetMaxStep(s->mem, o->hmax));
+    if (o->max_order > 0) OK(CVodeSetMaxOrd(s->mem, o->max_order));
+    if (o->h0 > 0) OK(CVodeSetInitStep(s->mem, o->h0));
+    return s;
+#undef NEW
+#undef OK
+oom:
+    snprintf(err, n, "out of memory (%s)", what);
+    hyd_session_free(s);
+    return NULL;
+bad:
+    snprintf(err, n, "%s", s->r.msg[0] ? s->r.msg : what);
+    hyd_session_free(s);
+    return NULL;
+}
+
+void hyd_session_free(hyd_session *s)
+{
+    if (!s) return;
+    if (s->begun) hyd_drive_end(&s->d);
+    hyd_result_free(&s->r);
+    CVodeFree(&s->mem);
+    SUNLinSolFree(s->LS);
+    SUNMatDestroy(s->A);
+    N_VDestroy(s->atol);
+    N_VDestroy(s->y);
+    SUNContext_Free(&s->ctx);
+    free(s);
+}
+
+void hyd_session_set_command(hyd_session *s, double u)
+{
+    if (u != s->u) s->dirty = 1;
+    s->u = u;
+}
+
+void hyd_session_set_load(hyd_session *s, double f)
+{
+    if (f != s->f) s->dirty = 1;
+    s->f = f;
+}
+
+double hyd_session_command(const hyd_session *s) { return s->u; }
+double hyd_session_load(const hyd_session *s) { return s->f; }
+
+int hyd_session_set_model(hyd_session *s, const hyd_model *m)
+{
+    double fext = s->d.mload.fext;
+    if (hyd_model_nstate(m) != s->n) {
+        hyd_sim_setmsg(&s->r, "the new parameters give %d states, the session has %d "
+                       "(a change of valve.order or supply.kind needs a new session)",
+                       hyd_model_nstate(m), s->n);
+        return -1;
+    }
+    s->m = *m;
+    s->d.mload = *m;            /* the copy drive.c evaluates (its fext: the load) */
+    s->d.mload.fext = fext;
+    s->dirty = 1;
+    return 0;
+}
+
+/* A restart at the session's time with the inputs now set: the mode made
+ * consistent with them (drive.c's refresh at a stop time), CVODE restarted. */
+static int restart(hyd_session *s)
+{
+    s->ustep = s->u;
+    s->fstep = s->f;
+    if (hyd_drive_restart(&s->d, s->t, N_VGetArrayPointer(s->y), NULL) != 0)
+        return fail(s, s->t, NULL, "the restart");
+    fold_stats(s);
+    s->r.stats.restarts++;
+    if (CVodeReInit(s->mem, s->t, s->y) < 0) return fail(s, s->t, NULL, "CVodeReInit");
+    s->dirty = 0;
+    return 0;
+}
+
+int hyd_session_advance(hyd_session *s, double tout)
+{
+    double eps = 1e-12 * fmax(1.0, fabs(tout));
+    long steps = 0;
+    if (s->failed) return -1;
+    if (!(tout >= s->t - eps)) {
+        hyd_sim_setmsg(&s->r, "cannot step back from t = %.17g s to %.17g s", s->t, tout);
+        return -1;
+    }
+    if (tout <= s->t + eps) return 0;          /* nothing to integrate */
+    set_eps(s, tout);
+    if (s->dirty && restart(s)) return -1;
+    /* the event budget is per step: a long co-simulation meets many */
+    s->o.max_events = s->r.stats.events + s->max_events;
+    if (CVodeSetStopTime(s->mem, tout) < 0) return fail(s, s->t, NULL, "CVodeSetStopTime");
+    for (;;) {
+        double tret = s->t;
+        int flag = CVode(s->mem, tout, s->y, &tret, CV_ONE_STEP);
+        if (flag < 0) {
+            hyd_drive_failure(&s->d, tret);
+            if (!s->r.msg[0]) hyd_sim_setmsg(&s->r, "CVode failed with flag %d", flag);
+            s->r.flag = flag;
+            return fail(s, s->t, NULL, "CVode");
+        }
+        if (hyd_drive_poll(&s->d, tret, ++steps)) return fail(s, s->t, NULL, "the step");
+        if (flag == CV_ROOT_RETURN) {
+            int dir[HYD_NROOT];
+            if (CVodeGetRootInfo(s->mem, dir) < 0) return fail(s, tret, NULL, "CVodeGetRootInfo");
+            s->t = tret;
+            if (hyd_drive_restart(&s->d, tret, N_VGetArrayPointer(s->y), dir) != 0)
+                return fail(s, tret, NULL, "the event");
+            fold_stats(s);
+            s->r.stats.restarts++;
+            if (CVodeReInit(s->mem, tret, s->y) < 0) return fail(s, tret, NULL, "CVodeReInit");
+            if (tret >= tout - eps) break;
+            if (CVodeSetStopTime(s->mem, tout) < 0) return fail(s, tret, NULL, "CVodeSetStopTime");
+            continue;
+        }
+        s->t = tret;
+        if (tret >= tout - eps) break;
+    }
+    s->t = tout;
+    return 0;
+}
+
+int hyd_session_reset(hyd_session *s, double t0)
+{
+    if (s->begun) hyd_drive_end(&s->d);
+    s->begun = 0;
+    hyd_result_free(&s->r);
+    memset(&s->r, 0, sizeof s->r);
+    s->failed = 0;
+    s->o.max_events = s->max_events;
+    if (begin(s, t0)) return -1;
+    if (CVodeReInit(s->mem, t0, s->y) < 0) return fail(s, t0, NULL, "CVodeReInit");
+    return 0;
+}
+
+double hyd_session_time(const hyd_session *s) { return s->t; }
+
+void hyd_session_outputs(hyd_session *s, double row[HYD_NCOL])
+{
+    hyd_model m = s->d.mload;
+    m.fext = s->f;
+    hyd_model_outputs(&m, &s->d.mode, s->t, N_VGetArrayPointer(s->y), s->u, row);
+}
+
+const char *hyd_session_message(const hyd_session *s) { return s->r.msg; }
+
+const hyd_stats *hyd_session_stats(const hyd_session *s) { return &s->r.stats; }
