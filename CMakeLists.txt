@@ -59,6 +59,10 @@ file(GLOB HYD_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/model/*.
 file(GLOB HYD_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.c)
 file(GLOB HYD_LUA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/lua/*.c)
 list(FILTER HYD_LUA_SOURCES EXCLUDE REGEX "/hydlua\\.c$")
+# src/fmu: an FMU's description, modelDescription.xml and the zip (for the
+# exporter, hyd.fmu.export); its fmi2.c is the FMU's binary alone (below).
+file(GLOB HYD_FMU_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/fmu/*.c)
+list(FILTER HYD_FMU_SOURCES EXCLUDE REGEX "/fmi2\\.c$")
 
 # The source revision (core.revision, run metadata): `git describe` at every build.
 set(HYD_REVISION_C ${CMAKE_BINARY_DIR}/generated/revision.c)
@@ -68,7 +72,8 @@ add_custom_target(hyd_revision
   BYPRODUCTS ${HYD_REVISION_C} VERBATIM)
 
 add_library(hyd_objs OBJECT
-  ${HYD_MODEL_SOURCES} ${HYD_SIM_SOURCES} ${HYD_LUA_SOURCES} ${HYD_REVISION_C})
+  ${HYD_MODEL_SOURCES} ${HYD_SIM_SOURCES} ${HYD_FMU_SOURCES} ${HYD_LUA_SOURCES}
+  ${HYD_REVISION_C})
 add_dependencies(hyd_objs hyd_revision)
 # Hidden by default: core.so exports luaopen_hyd_core alone (HYD_EXPORT in
 # src/lua/binding.h), so no core name can capture a same-named function of a C
@@ -100,6 +105,28 @@ target_link_libraries(hyd_core PRIVATE ${HYD_LINK_LIBS})
 set_target_properties(hyd_core PROPERTIES
   PREFIX "" OUTPUT_NAME core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/hyd)
+
+# The FMU's binary, build/fmu/hydfmu.so, which hyd.fmu.export copies into every
+# FMU as binaries/linux64/<name>.so: the FMI 2.0 co-simulation functions
+# (src/fmu/fmi2.c) over the model and the stepping session, pulled from
+# hyd_static's PIC objects (no Lua object is used), and SUNDIALS linked
+# statically (Debian's libsundials_*.a are position-independent), so the FMU
+# needs nothing installed beside it but libc and libm. Only the fmi2* functions
+# are exported: our objects are hidden and --exclude-libs hides SUNDIALS', so an
+# importer with its own SUNDIALS (OpenModelica's) never binds to ours.
+set(HYD_FMU_SUNDIALS)
+foreach(lib ${HYD_LINK_LIBS})   # the static twin of each SUNDIALS library the project links
+  if(lib MATCHES "^SUNDIALS::(.+)$")
+    list(APPEND HYD_FMU_SUNDIALS SUNDIALS::${CMAKE_MATCH_1}_static)
+  endif()
+endforeach()
+add_library(hyd_fmu MODULE ${PROJECT_SOURCE_DIR}/src/fmu/fmi2.c)
+add_dependencies(hyd_fmu hyd_static)
+target_include_directories(hyd_fmu PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hyd_fmu PRIVATE $<TARGET_FILE:hyd_static> ${HYD_FMU_SUNDIALS} m
+  -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+set_target_properties(hyd_fmu PROPERTIES PREFIX "" OUTPUT_NAME hydfmu
+  C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu)
 
 # The host: lua.c-style interpreter with hyd.core preloaded.
 # Both may be set (relative to the prefix, or absolute: luarocks passes its tree's

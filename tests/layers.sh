@@ -2,7 +2,7 @@
 # tests/layers.sh OBJECT...: checks the call graph of the core's object files
 # (each src/<layer>/<file>.c.o) from their symbols: an object depends on the one
 # that defines a symbol it uses. Fails when a lower layer uses a higher one
-# (model -> sim -> lua, DESIGN.md) or when the objects of one layer call each
+# (model -> sim -> fmu -> lua, DESIGN.md) or when the objects of one layer call each
 # other in a cycle (e.g. simulate.c <-> rk4.c, issue 11). Run by ctest.
 set -euo pipefail
 objs=()
@@ -16,7 +16,7 @@ syms=$(for o in "${objs[@]}"; do
 done)
 # "from to" for each call between two objects; upward calls are reported
 edges=$(awk '
-  function rank(l) { return l == "model" ? 0 : l == "sim" ? 1 : l == "lua" ? 2 : 9 }
+  function rank(l) { return l == "model" ? 0 : l == "sim" ? 1 : l == "fmu" ? 2 : l == "lua" ? 3 : 9 }
   $2 == "D" { def[$3] = $1; next }
   { use[NR] = $1 " " $3 }
   END {
