@@ -128,6 +128,16 @@ target_link_libraries(hyd_fmu PRIVATE $<TARGET_FILE:hyd_static> ${HYD_FMU_SUNDIA
 set_target_properties(hyd_fmu PROPERTIES PREFIX "" OUTPUT_NAME hydfmu
   C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu)
 
+# hyd.fmu.export copies the build tree's binary while it exists, else the installed one.
+set(HYD_FMU_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/hydlua CACHE PATH "where hydfmu.so goes")
+if(IS_ABSOLUTE "${HYD_FMU_INSTALL_DIR}")
+  set(HYD_FMU_INSTALL_ABS "${HYD_FMU_INSTALL_DIR}")
+else()
+  set(HYD_FMU_INSTALL_ABS "${CMAKE_INSTALL_PREFIX}/${HYD_FMU_INSTALL_DIR}")
+endif()
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/lua/l_fmu.c PROPERTIES COMPILE_DEFINITIONS
+  "HYD_FMU_BINARY_BUILD=\"${CMAKE_BINARY_DIR}/fmu/hydfmu.so\";HYD_FMU_BINARY_INSTALL=\"${HYD_FMU_INSTALL_ABS}/hydfmu.so\";HYD_VERSION=\"${PROJECT_VERSION}\"")
+
 # The host: lua.c-style interpreter with hyd.core preloaded.
 # Both may be set (relative to the prefix, or absolute: luarocks passes its tree's
 # LUADIR and LIBDIR, hydlua-scm-1.rockspec).
@@ -158,10 +168,14 @@ target_compile_definitions(hydlua PRIVATE
 # is exported is the Lua API and luaopen_hyd_core (tests/symbols.cmake checks).
 set_target_properties(hydlua PROPERTIES
   ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# hyd.fmu.export needs the FMU's binary wherever hyd.core is built
+add_dependencies(hydlua hyd_fmu)
+add_dependencies(hyd_core hyd_fmu)
 
 # --- install ------------------------------------------------------------------
 install(TARGETS hydlua RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS hyd_core LIBRARY DESTINATION ${HYD_CMOD_INSTALL_DIR}/hyd)
+install(TARGETS hyd_fmu LIBRARY DESTINATION ${HYD_FMU_INSTALL_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lua/hyd DESTINATION ${HYD_LUA_INSTALL_DIR}
   FILES_MATCHING PATTERN "*.lua")
 # `man hydlua` (tests/spec/manpage_spec.lua keeps it equal to `hydlua --help`)

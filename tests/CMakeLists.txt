@@ -100,3 +100,18 @@ add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh "$<TARGET_OBJ
 # skipped (77) where luacheck (Debian lua-check) is not installed ---------------------
 add_test(NAME luacheck COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/luacheck.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(luacheck PROPERTIES SKIP_RETURN_CODE 77)
+
+# --- the FMU (issue 19): hydlua exports it with sys:simulate's reference runs
+# (tests/fmu/make_fmu.lua, the fixture fmu.export), then tests/fmu/test_fmu.c loads
+# it as an importer does: unzip, modelDescription.xml through libxml2, dlopen --------
+find_package(LibXml2 REQUIRED)        # Debian libxml2-dev
+find_program(HYD_UNZIP unzip REQUIRED)   # Debian unzip
+add_executable(test_fmu ${CMAKE_CURRENT_SOURCE_DIR}/fmu/test_fmu.c)
+target_include_directories(test_fmu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/c ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_fmu PRIVATE LibXml2::LibXml2 ${CMAKE_DL_LIBS} m)
+set_target_properties(test_fmu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME fmu.export
+  COMMAND hydlua ${CMAKE_CURRENT_SOURCE_DIR}/fmu/make_fmu.lua ${CMAKE_BINARY_DIR}/tests/fmu)
+set_tests_properties(fmu.export PROPERTIES FIXTURES_SETUP fmu)
+add_test(NAME c.test_fmu COMMAND test_fmu ${CMAKE_BINARY_DIR}/tests/fmu)
+set_tests_properties(c.test_fmu PROPERTIES FIXTURES_REQUIRED fmu)

@@ -222,6 +222,15 @@ local function option_classes(sys, run, lin, st)
     { "hyd.StatsOptions", "study:stats(col, {...})", function(o) return st:stats("a", o) end, {
         percentiles = { "number[]", "percentiles in p (default 5, 25, 50, 75, 95)" },
       } },
+    { "hyd.FmuExportOptions", "hyd.fmu.export(p, path, {...})",
+      function(o) return hyd.fmu.export(hyd.presets.tm101644(), os.tmpname(), o) end, {
+        name = { "string", "modelIdentifier and the binary's name (default \"TM101644Actuator\")" },
+        inputs = { "string[]", "of \"ycmd\", \"load_force\" (default both)" },
+        outputs = { "(hyd.Column|string)[]", "columns (default every one of a run but t and ycmd)" },
+        parameters = { "hyd.ParamPath[]", "tunable parameters (default every numeric field)" },
+        tolerance = { "number", "CVODE's relative tolerance unless the importer's (default 1e-6)" },
+        binary = { "string", "the FMU's binary (default the build's or installed hydfmu.so)" },
+      } },
     { "hyd.StudyPlotOptions", "study:plot(path, {...})", function(o) return st:plot("x.png", o) end, {
         hist = { "string", "histogram of this column" }, bins = { "integer", "histogram bins (default 20)" },
         x = { "string", "scatter: the x column" }, y = { "string", "scatter: the y column" },

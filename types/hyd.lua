@@ -18,6 +18,7 @@
 ---@field column_table hyd.ColumnInfo[] each column's unit, SI unit and factor, when it appears, meaning
 ---@field states hyd.StateInfo[] the continuous states (src/model/states.c)
 ---@field dist hyd.dist distributions for hyd.montecarlo (hyd.sweep.dist)
+---@field fmu hyd.fmu FMI 2.0 co-simulation export
 local hyd = {}
 
 ---A validated system: every field checked (type, range, unknown keys, cross rules).
@@ -1176,5 +1177,58 @@ function hyd.core.option_error(t, allowed, what, noun) end
 ---@param candidates string[]|table<string, boolean>
 ---@return string|nil
 function hyd.core.suggest(name, candidates) end
+
+---hyd.fmu.export's C half: an in-lbf set hyd.system validated, the names, CVODE's rtol.
+---@param params hyd.Params
+---@param path string
+---@param name string
+---@param inputs string[]
+---@param outputs string[]
+---@param parameters string[]
+---@param rtol number
+---@param binary? string the FMU's binary (default hyd.core.fmu_binary())
+---@return true|nil
+---@return string guid_or_message
+---@return integer? nvars_or_errno
+function hyd.core.fmu_export(params, path, name, inputs, outputs, parameters, rtol, binary) end
+
+---The FMU's binary hyd.fmu.export copies: the build tree's while it exists, else the installed one.
+---@return string
+function hyd.core.fmu_binary() end
+
+-- --- hyd.fmu -------------------------------------------------------------------------
+
+---FMI 2.0 co-simulation export (src/lua/l_fmu.c, src/fmu/; README "FMU export").
+---@class hyd.fmu
+---@field default_name string the modelIdentifier when opts.name is not given
+---@field default_inputs string[] { "ycmd", "load_force" }
+---@field usage string the command line's usage line (hydlua --fmu)
+hyd.fmu = {}
+
+---Writes p's system as an FMU (a zip: modelDescription.xml, binaries/linux64/<name>.so,
+---resources/hydfmu.txt) through the one atomic writer.
+---@param p hyd.Params
+---@param path string
+---@param opts? hyd.FmuExportOptions
+---@return true|nil
+---@return string guid_or_message the FMU's GUID, or "path: reason"
+---@return integer? nvars_or_errno
+function hyd.fmu.export(p, path, opts) end
+
+---Every column an open-loop run of p's system shows but t and ycmd.
+---@param p hyd.Params
+---@return string[]
+function hyd.fmu.default_outputs(p) end
+
+---Every numeric field of the schema (not a kind, nor valve.order), of two alternatives the one p gives.
+---@param p hyd.Params
+---@return hyd.ParamPath[]
+function hyd.fmu.default_parameters(p) end
+
+---The command line `hydlua --fmu out.fmu [--params file] [--name id] [--outputs a,b]
+---[--parameters a,b] [--tolerance rtol]`.
+---@param args string[]
+---@return true
+function hyd.fmu.main(args) end
 
 return hyd

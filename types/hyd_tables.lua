@@ -514,6 +514,15 @@
 ---@class (exact) hyd.StatsOptions
 ---@field percentiles? number[] percentiles in p (default 5, 25, 50, 75, 95)
 
+---The options of hyd.fmu.export(p, path, {...}) (keys from its checker).
+---@class (exact) hyd.FmuExportOptions
+---@field name? string modelIdentifier and the binary's name (default "TM101644Actuator")
+---@field inputs? string[] of "ycmd", "load_force" (default both)
+---@field outputs? (hyd.Column|string)[] columns (default every one of a run but t and ycmd)
+---@field parameters? hyd.ParamPath[] tunable parameters (default every numeric field)
+---@field tolerance? number CVODE's relative tolerance unless the importer's (default 1e-6)
+---@field binary? string the FMU's binary (default the build's or installed hydfmu.so)
+
 ---The options of study:plot(path, {...}) (keys from its checker).
 ---@class (exact) hyd.StudyPlotOptions
 ---@field bins? integer histogram bins (default 20)

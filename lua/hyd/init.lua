@@ -88,9 +88,10 @@ end
 
 -- Loaded on first use, so a script pays only for what it uses: hyd.plot,
 -- hyd.figures, hyd.scenario, hyd.linear, and hyd.sweep (with hyd.montecarlo and
--- hyd.dist from the same module), hyd.optimize and hyd.fit, hyd.sensitivity.
+-- hyd.dist from the same module), hyd.optimize and hyd.fit, hyd.sensitivity, hyd.fmu.
 local LAZY = { plot = "hyd.plot", figures = "hyd.figures", scenario = "hyd.scenario",
-  linear = "hyd.linear", sweep = "hyd.sweep", meta = "hyd.meta", sensitivity = "hyd.sensitivity" }
+  linear = "hyd.linear", sweep = "hyd.sweep", meta = "hyd.meta", sensitivity = "hyd.sensitivity",
+  fmu = "hyd.fmu" }
 setmetatable(hyd, { __index = function(t, k)
   if LAZY[k] then
     local m = require(LAZY[k])

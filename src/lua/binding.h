@@ -46,6 +46,7 @@ int hydL_lsq_open(lua_State *L);      /* l_lsq.c; may raise (memory) */
 int hydL_options_open(lua_State *L);  /* l_options.c; may raise (memory) */
 int hydL_numtext_open(lua_State *L);  /* l_numtext.c; may raise (memory) */
 int hydL_columns_open(lua_State *L);  /* l_columns.c; may raise (memory) */
+int hydL_fmu_open(lua_State *L);      /* l_fmu.c: core.fmu_export, fmu_binary; may raise (memory) */
 int hydL_sens_open(lua_State *L);     /* l_sens.c (sys:sensitivity), after hydL_system_open */
 
 /* l_system.c: the model of the open hyd.System at idx, and in *si whether its

@@ -28,6 +28,7 @@ HYD_EXPORT int luaopen_hyd_core(lua_State *L)
     hydL_lsq_open(L);
     hydL_options_open(L);
     hydL_numtext_open(L);
+    hydL_fmu_open(L);
     lua_pushstring(L, HYD_VERSION);
     lua_setfield(L, -2, "version");
     lua_pushstring(L, hyd_source_revision);

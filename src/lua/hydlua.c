@@ -158,6 +158,7 @@ static void print_help(FILE *f)
     "  -W        turn warnings on\n"
     "  --version show version information and exit\n"
     "  --help    show this help and exit\n"
+    "  --fmu out write an FMI 2.0 FMU of the system to 'out' (hydlua --fmu --help)\n"
     "  --        stop handling options\n"
     "  -         stop handling options and execute stdin\n",
     PROGNAME);
@@ -322,6 +323,7 @@ static int handle_script(lua_State *L, char **argv)
 #define has_E 16
 #define has_help 32
 #define has_version 64
+#define has_fmu 128
 
 /* Scans the options; *first is the script's index (argc if none), or the bad
  * option's index when has_error is returned. */
@@ -340,6 +342,7 @@ static int collectargs(char **argv, int *first)
     case '-':
       if (strcmp(argv[i], "--help") == 0) return args | has_help;
       if (strcmp(argv[i], "--version") == 0) return args | has_version;
+      if (strcmp(argv[i], "--fmu") == 0) return args | has_fmu;   /* the rest is hyd.fmu's */
       if (argv[i][2] != '\0') return has_error;
       *first = i + 1;
       return args;
@@ -571,6 +574,11 @@ static int pmain(lua_State *L)
   lua_gc(L, LUA_GCGEN, 0, 0);
   if (!(args & has_E) && handle_luainit(L) != LUA_OK) return 0;
   if (!runargs(L, argv, optlim)) return 0;
+  if (args & has_fmu) {   /* hydlua --fmu out.fmu [...]: arg[1..] go to hyd.fmu.main */
+    if (dostring(L, "require('hyd.fmu').main(arg)", "=(--fmu)") != LUA_OK) return 0;
+    lua_pushboolean(L, 1);
+    return 1;
+  }
   if (script < argc && handle_script(L, argv + script) != LUA_OK) return 0;
   if (args & has_i) {
     doREPL(L);
