@@ -26,6 +26,8 @@ assert(run.status == "ok")
 print("luarocks.sh: hyd " .. hyd.version .. " from " .. arg[1])'
 (cd / && lua5.4 -e "arg = { '$tree' }" -e "$check")
 (cd / && "$tree/bin/hydlua" -e 'local hyd = require "hyd"; assert(hyd.version)')
+# the FMU's binary installed beside the rock, and hyd.fmu.export finding it there
+(cd / && "$tree/bin/hydlua" --fmu "$tree/a.fmu" >/dev/null && unzip -l "$tree/a.fmu" | grep -q 'binaries/linux64/')
 # the LuaLS definitions in the rock's directory (README, "Editor support")
 rockdir=$(luarocks --lua-version 5.4 show --tree "$tree" --rock-dir hydlua)
 for f in hyd.lua hyd_tables.lua; do
