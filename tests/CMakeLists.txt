@@ -83,7 +83,9 @@ foreach(script ${HYD_CASES})
 endforeach()
 
 # Scripts users copy that are no paper case: the same check, one by one.
-foreach(name horizontal_load pump_relief rotary)
+# identify and tune_pid fail (non-zero exit) unless their fit/tuning shows what
+# issue 16 asks: every true value inside its 95 % interval; overshoot <= 2 %, lower ISE.
+foreach(name horizontal_load pump_relief rotary identify tune_pid)
   add_test(NAME case.${name}
     COMMAND ${CMAKE_COMMAND}
       -DHYDLUA=$<TARGET_FILE:hydlua> -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/${name}.lua -DNAME=${name}

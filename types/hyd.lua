@@ -804,6 +804,13 @@ function hyd.sweep.args(argv, usage) end
 ---@return string
 function hyd.sweep.shard_path(path, shard) end
 
+---The set core.sweep runs for p (an SI set converted), or nil and hyd.system's message.
+---@param p hyd.Params
+---@param si boolean
+---@return hyd.Params|nil
+---@return string? message
+function hyd.sweep.core_set(p, si) end
+
 ---Joins shard files into the unsharded study (written to out when given).
 ---@param paths string[]
 ---@param out? string
@@ -928,7 +935,7 @@ function Study:plot(path, opts) end
 ---@field p table<number, number> percentiles (type 7)
 local ColumnStats = {}
 
--- --- hyd.optimize, hyd.paths ---------------------------------------------------------------
+-- --- hyd.optimize, hyd.fit, hyd.paths -----------------------------------------------------------
 
 ---Derivative-free minimisation over NLopt (Nelder-Mead, BOBYQA, COBYLA); with paths,
 ---the study form: each evaluation runs the system with x put in and calls f(run, x).
@@ -948,6 +955,14 @@ function hyd.optimize(o) end
 ---@field controller hyd.PID|nil study form: the PID at x
 ---@field run hyd.Run|nil study form: the run at x
 local OptimizeResult = {}
+
+---Parameter estimation by Levenberg-Marquardt (cminpack) from a run or a CSV; the
+---result: names, estimates, se, interval (95 %), cov, correlation, rms (per channel),
+---sigma, ssr, m, dof, rank, t_quantile, iterations, evals, jacobian_evals, status,
+---message, params, controller, run (README: Estimation).
+---@param o hyd.FitOptions
+---@return table
+function hyd.fit(o) end
 
 ---The names a study varies: "section.key" parameters and "controller.key" PID options.
 ---@class hyd.paths
@@ -1123,6 +1138,10 @@ function hyd.core.lsq(o) end
 ---@param o hyd.OptimizeOptions
 ---@return hyd.OptimizeResult
 function hyd.core.optimize(o) end
+
+---Whether stderr is a terminal (hyd.fit's progress lines).
+---@return boolean
+function hyd.core.stderr_is_tty() end
 
 ---Eigenvalues of a square matrix (LAPACK, loaded on first use).
 ---@param A number[][]

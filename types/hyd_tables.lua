@@ -474,6 +474,28 @@
 ---@field x0 number[] the start point
 ---@field xtol? number relative tolerance on x (default 1e-6)
 
+---The options of hyd.fit{...} (keys from its checker).
+---@class (exact) hyd.FitOptions
+---@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
+---@field data hyd.Run|string the measurements: a run, or a CSV path with a time column t
+---@field estimate table<hyd.ParamPath|string, number[]> [path] = { lo, hi }: the estimated parameters or gains
+---@field fd_step? number relative step of the central differences (default 1e-4)
+---@field ftol? number lmder's ftol (default 1e-10)
+---@field jacobian? "fd" the Jacobian: central finite differences
+---@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
+---@field match table<string, number> [column] = weight (1/sigma of its noise)
+---@field max_evals? integer residual evaluations (default 200)
+---@field output_dt? number sample interval, s (default t_end / 1000)
+---@field params? hyd.Params the start (nominal) set (default hyd.presets.tm101644())
+---@field progress? boolean a line per iteration on stderr (default: when it is a terminal)
+---@field reference? hyd.Input closed loop: the position reference (with controller)
+---@field solver? hyd.SolverOptions integrator and tolerances
+---@field t_end? number end time, s (default 1)
+---@field t_window? number[] { t0, t1 }: the data samples used (default all)
+---@field workers? integer threads for the Jacobian's runs (default: CPUs online)
+---@field xtol? number lmder's xtol (default 1e-10)
+
 ---The options of run:write_csv(path, names, {...}) (keys from its checker).
 ---@class (exact) hyd.WriteCsvOptions
 ---@field meta? boolean also write <name>.meta.lua (hyd.meta.load, hyd.meta.reproduce)

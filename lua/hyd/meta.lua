@@ -73,7 +73,10 @@ function M.record(run, sys, opts)
   if type(opts) ~= "table" then return end
   local d, ok = M.describe_options(opts)
   -- the set, not the system: a run must not keep its system alive
-  M.runs[run] = { params = M.systems[sys], simulate = d, reproducible = ok }
+  M.runs[run] = { params = M.systems[sys], simulate = d, reproducible = ok,
+    -- the inputs themselves, for hyd.fit{ data = run } without a command
+    inputs = { command = opts.command, reference = opts.reference, controller = opts.controller,
+      load_force = opts.load_force, t_end = opts.t_end, output_dt = opts.output_dt, solver = opts.solver } }
 end
 
 -- The sidecar's path: case2.csv -> case2.meta.lua.

@@ -665,6 +665,8 @@ local function core_set(p, si)
   return ip
 end
 
+M.core_set = core_set   -- for hyd.fit, which runs its sets through core.sweep too
+
 -- The part of hyd.sweep and hyd.montecarlo after the design: names (columns of the
 -- varied values), n (rows in all), value(i) (the values of row i).
 local function run_design(o, what, design, meta)

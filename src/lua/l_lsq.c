@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -229,9 +230,18 @@ static int lsq_run(lua_State *L)
     return 1;
 }
 
+/* core.stderr_is_tty(): whether progress lines would reach a terminal. */
+static int lsq_stderr_is_tty(lua_State *L)
+{
+    lua_pushboolean(L, isatty(fileno(stderr)));
+    return 1;
+}
+
 int hydL_lsq_open(lua_State *L)
 {
     lua_pushcfunction(L, lsq_run);
     lua_setfield(L, -2, "lsq");
+    lua_pushcfunction(L, lsq_stderr_is_tty);
+    lua_setfield(L, -2, "stderr_is_tty");
     return 0;
 }
