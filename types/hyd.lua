@@ -804,6 +804,12 @@ function hyd.sweep.args(argv, usage) end
 ---@return string
 function hyd.sweep.shard_path(path, shard) end
 
+---RFC 4180 records of a CSV text: arrays of fields, a quoted field as { quoted = text }.
+---@param s string
+---@param path string for messages
+---@return (string|{ quoted: string })[][]
+function hyd.sweep.parse_csv(s, path) end
+
 ---The set core.sweep runs for p (an SI set converted), or nil and hyd.system's message.
 ---@param p hyd.Params
 ---@param si boolean

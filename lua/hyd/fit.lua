@@ -56,15 +56,6 @@ local function finite(v) return type(v) == "number" and v == v and v ~= math.hug
 
 -- --- data -------------------------------------------------------------------------------
 
-local function split(line)
-  local out = {}
-  for field in (line .. ","):gmatch("([^,]*),") do
-    field = field:match("^%s*(.-)%s*$")
-    out[#out + 1] = field:match('^"(.*)"$') or field
-  end
-  return out
-end
-
 -- A CSV with a header line (fields "name [unit]" or "name"), as run:write_csv
 -- writes it: { name = column array }, or raises naming the file.
 local function read_csv(path)
@@ -73,27 +64,28 @@ local function read_csv(path)
   local text = f:read("a")
   f:close()
   if not text then error(fmt("hyd.fit: data %s: unreadable", path), 0) end
-  text = text:gsub("^\239\187\191", "")
-  local names, cols, lineno = nil, {}, 0
-  for line in text:gmatch("([^\n]*)\n?") do
-    lineno = lineno + 1
-    line = line:gsub("\r$", "")
-    if line:match("%S") and not line:match("^%s*#") then
-      local fields = split(line)
+  -- RFC 4180 records, parsed by the study reader's parser (hyd.sweep)
+  local recs = require("hyd.sweep").parse_csv(text:gsub("^\239\187\191", ""), path)
+  local names, cols, row = nil, {}, 0
+  for lineno, rec in ipairs(recs) do
+    local blank = #rec == 1 and type(rec[1]) == "string" and not rec[1]:match("%S")
+    if not blank and not (type(rec[1]) == "string" and rec[1]:match("^%s*#")) then
       if not names then
         names = {}
-        for i, h in ipairs(fields) do
+        for i, h in ipairs(rec) do
+          h = type(h) == "table" and h.quoted or h:match("^%s*(.-)%s*$")
           names[i] = h:match("^(.-)%s*%[") or h
           cols[names[i]] = {}
         end
       else
-        if #fields ~= #names then
-          error(fmt("hyd.fit: data %s: line %d has %d fields, the header %d", path, lineno, #fields, #names), 0)
+        if #rec ~= #names then
+          error(fmt("hyd.fit: data %s: line %d has %d fields, the header %d", path, lineno, #rec, #names), 0)
         end
-        for i, v in ipairs(fields) do
-          local x = tonumber(v)
+        row = row + 1
+        for i, v in ipairs(rec) do
+          local x = tonumber(type(v) == "table" and v.quoted or v)
           if not x then error(fmt("hyd.fit: data %s: line %d: %s is not a number", path, lineno, show(v)), 0) end
-          table.insert(cols[names[i]], x)
+          cols[names[i]][row] = x
         end
       end
     end

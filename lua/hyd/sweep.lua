@@ -486,6 +486,8 @@ local function parse_csv(s, path)
   return records
 end
 
+M.parse_csv = parse_csv   -- hyd.fit reads its data files with it
+
 local function field_value(v)
   if type(v) == "table" then return v.quoted end
   if v == "" then return nil end

@@ -34,6 +34,17 @@ static inline void hydL_setint(lua_State *L, const char *k, long v)
     lua_setfield(L, -2, k);
 }
 
+/* Pushes x[0..n) as a new array of numbers. May raise (memory). */
+static inline void hydL_push_vec(lua_State *L, const double *x, int n)
+{
+    int i;
+    lua_createtable(L, n, 0);
+    for (i = 0; i < n; i++) {
+        lua_pushnumber(L, x[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+}
+
 int hydL_signal_open(lua_State *L);   /* l_signal.c; may raise (memory) */
 int hydL_system_open(lua_State *L);   /* l_system.c; may raise (memory) */
 int hydL_run_open(lua_State *L);      /* l_run.c; may raise (memory) */

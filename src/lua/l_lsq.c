@@ -26,16 +26,6 @@ typedef struct {
     int err;                 /* registry ref of the first failure's message */
 } lsq_ctx;
 
-static void push_vec(lua_State *L, const double *x, int n)
-{
-    int i;
-    lua_createtable(L, n, 0);
-    for (i = 0; i < n; i++) {
-        lua_pushnumber(L, x[i]);
-        lua_rawseti(L, -2, i + 1);
-    }
-}
-
 /* Copies the array at the top (m finite numbers) into out; on a bad array pushes
  * a message and returns -1. */
 static int take_vec(lua_State *L, double *out, int m, const char *what)
@@ -74,7 +64,7 @@ static int lsq_call(lua_State *L)
     static const char *const names[] = { "progress", "residuals", "jacobian" };
     lua_pushvalue(L, 7);
     lua_pushstring(L, names[call]);
-    push_vec(L, p, c->n);
+    hydL_push_vec(L, p, c->n);
     lua_pushinteger(L, iter);
     if (call == HYD_LSQ_PROGRESS) {
         double ssr = 0;
@@ -199,13 +189,13 @@ static int lsq_run(lua_State *L)
         return luaL_error(L, "%s", lua_tostring(L, -1));
     }
     lua_createtable(L, 0, 12);
-    push_vec(L, x, n);
+    hydL_push_vec(L, x, n);
     lua_setfield(L, -2, "x");
-    push_vec(L, fvec, m);
+    hydL_push_vec(L, fvec, m);
     lua_setfield(L, -2, "residuals");
     lua_createtable(L, n, 0);
     for (j = 0; j < n; j++) {
-        push_vec(L, fjac + (size_t)j * m, m);
+        hydL_push_vec(L, fjac + (size_t)j * m, m);
         lua_rawseti(L, -2, j + 1);
     }
     lua_setfield(L, -2, "jacobian");

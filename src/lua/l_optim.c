@@ -70,16 +70,6 @@ static const char *num(lua_State *L, double v)
     return lua_tostring(L, -1);
 }
 
-static void push_vec(lua_State *L, const double *x, int n)
-{
-    int i;
-    lua_createtable(L, n, 0);
-    for (i = 0; i < n; i++) {
-        lua_pushnumber(L, x[i]);
-        lua_rawseti(L, -2, i + 1);
-    }
-}
-
 /* Calls the function at stack slot fn (or cons[k]) with a fresh copy of x, through
  * a protected call with a traceback. On failure keeps the message and returns -1. */
 static int call_lua(opt_ctx *c, int k, const double *x, double *value)
@@ -90,7 +80,7 @@ static int call_lua(opt_ctx *c, int k, const double *x, double *value)
     base = lua_gettop(L);
     if (k < 0) lua_pushvalue(L, c->f);
     else lua_rawgeti(L, c->cons, k + 1);
-    push_vec(L, x, c->n);
+    hydL_push_vec(L, x, c->n);
     if (lua_pcall(L, 1, 1, base) == LUA_OK) {
         *value = (double)lua_tonumberx(L, -1, &isnum);
         if (isnum) { lua_pop(L, 2); return 0; }
@@ -211,7 +201,7 @@ static int optimize(lua_State *L)
                           lua_tostring(L, -1));
     }
     lua_createtable(L, 0, 6);
-    push_vec(L, x0, n);
+    hydL_push_vec(L, x0, n);
     lua_setfield(L, -2, "x");
     hydL_setnum(L, "f", r.f);
     hydL_setint(L, "evals", r.evals);
