@@ -325,15 +325,16 @@
 
 ---The options of the solver table of sys:simulate and hyd.sweep (keys from its checker).
 ---@class (exact) hyd.SolverOptions
----@field method? "bdf"|"adams"|"rk4" integrator (default "bdf"; "rk4": fixed-step classical RK4)
----@field rtol? number relative tolerance (CVODE; default 1e-6)
----@field atol? number|hyd.Atol absolute tolerance, one number or per state (CVODE)
+---@field method? "bdf"|"adams"|"rk4"|"erk" integrator (default "bdf"; "rk4": fixed-step classical RK4; "erk": adaptive embedded Runge-Kutta)
+---@field rtol? number relative tolerance (CVODE, erk; default 1e-6)
+---@field atol? number|hyd.Atol absolute tolerance, one number or per state (CVODE, erk)
 ---@field max_steps? integer step budget
 ---@field max_events? integer event (root) budget
----@field h0? number first step, s (CVODE)
----@field hmax? number largest step, s (CVODE)
+---@field h0? number first step after each restart, s (CVODE, erk)
+---@field hmax? number largest step, s (CVODE, erk)
 ---@field max_order? integer largest order (CVODE: 5 BDF, 12 Adams)
 ---@field dt? number rk4: the fixed step, s (default 1e-4)
+---@field pair? "bs3"|"dp5" erk: Bogacki-Shampine 3(2) (default) or Dormand-Prince 5(4)
 
 ---The options of sys:trim{...} (keys from its checker).
 ---@class (exact) hyd.TrimOptions

@@ -16,7 +16,7 @@
 #include "suggest.h"
 
 static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
-    "max_events", "h0", "hmax", "max_order", "dt", NULL };
+    "max_events", "h0", "hmax", "max_order", "dt", "pair", NULL };
 /* CVODE's options, which the fixed-step RK4 has no use for. */
 static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
 /* solver.atol's keys: the state names of the table of states (states.c),
@@ -205,6 +205,31 @@ int hydL_opts_count(lua_State *L, int t, const char *what, const char *key, doub
     return 1;
 }
 
+/* An optional string field of table t that must be one of names (NULL-terminated,
+ * a C table's): its index into *out; else an error listing them. */
+static void opts_choice(lua_State *L, int t, const char *what, const char *key,
+                        const char *const *names, int *out)
+{
+    luaL_Buffer b;
+    int i, n;
+    const char *v;
+    if (lua_getfield(L, t, key) == LUA_TNIL) { lua_pop(L, 1); return; }
+    v = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+    for (i = 0; names[i]; i++)
+        if (v && strcmp(v, names[i]) == 0) { *out = i; lua_pop(L, 1); return; }
+    n = i;
+    luaL_buffinit(L, &b);
+    for (i = 0; i < n; i++) {
+        lua_pushfstring(L, "%s\"%s\"", i == 0 ? "" : i + 1 == n ? " or " : ", ", names[i]);
+        luaL_addvalue(&b);
+    }
+    luaL_pushresult(&b);
+    {
+        const char *list = lua_tostring(L, -1), *got = luaL_tolstring(L, -2, NULL);
+        luaL_error(L, "%s: %s must be %s, got %s", what, key, list, got);
+    }
+}
+
 static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts *o)
 {
     char what[64], atol_what[80];
@@ -213,16 +238,18 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
     snprintf(what, sizeof what, "%s: solver", run_what);
     snprintf(atol_what, sizeof atol_what, "%s: solver.atol", run_what);
     hydL_opts_check_keys(L, t, what, solver_keys);
-    lua_getfield(L, t, "method");
-    if (!lua_isnil(L, -1)) {
-        const char *m = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
-        if (strcmp(m, "bdf") == 0) o->method = HYD_METHOD_BDF;
-        else if (strcmp(m, "adams") == 0) o->method = HYD_METHOD_ADAMS;
-        else if (strcmp(m, "rk4") == 0) o->method = HYD_METHOD_RK4;
-        else luaL_error(L, "%s: method must be \"bdf\", \"adams\" or \"rk4\", got %s", what,
-                        luaL_tolstring(L, -1, NULL));
+    opts_choice(L, t, what, "method", hyd_method_names, &o->method);
+    if (o->method == HYD_METHOD_ERK) {
+        opts_choice(L, t, what, "pair", hyd_erk_pair_names, &o->pair);
+        if (lua_getfield(L, t, "max_order") != LUA_TNIL)
+            luaL_error(L, "%s: max_order is not used by method \"erk\" (its pair sets the "
+                       "order: pair = \"bs3\" or \"dp5\")", what);
+        lua_pop(L, 1);
+    } else if (lua_getfield(L, t, "pair") != LUA_TNIL) {
+        luaL_error(L, "%s: pair is used only by method \"erk\"", what);
+    } else {
+        lua_pop(L, 1);
     }
-    lua_pop(L, 1);
     if (o->method == HYD_METHOD_RK4) {
         int i;
         for (i = 0; cvode_only[i]; i++) {
@@ -243,7 +270,7 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
         if (o->max_steps < (long)(o->t_end / o->dt) + 1000)
             o->max_steps = (long)(o->t_end / o->dt) + 1000;
     } else if (lua_getfield(L, t, "dt") != LUA_TNIL) {
-        luaL_error(L, "%s: dt is used only by method \"rk4\" (CVODE chooses its steps)", what);
+        luaL_error(L, "%s: dt is used only by method \"rk4\" (the others choose their steps)", what);
     } else {
         lua_pop(L, 1);
     }

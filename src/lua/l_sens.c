@@ -192,9 +192,10 @@ static int system_sensitivity(lua_State *L)
     luaL_checktype(L, 2, LUA_TTABLE);
     hydL_opts_check_keys(L, 2, "sensitivity", sens_keys);
     hydL_opts_read_run(L, 2, "sensitivity", &o);
-    if (o.method == HYD_METHOD_RK4)
-        luaL_error(L, "sensitivity: solver.method = \"rk4\": expected \"bdf\" or \"adams\" "
-                   "(CVODES integrates the sensitivities with the states)");
+    if (o.method == HYD_METHOD_RK4 || o.method == HYD_METHOD_ERK)
+        luaL_error(L, "sensitivity: solver.method = \"%s\": expected \"bdf\" or \"adams\" "
+                   "(CVODES integrates the sensitivities with the states)",
+                   hyd_method_names[o.method]);
     if (lua_getfield(L, 2, "controller") != LUA_TNIL || lua_getfield(L, 2, "reference") != LUA_TNIL)
         luaL_error(L, "sensitivity: a closed loop (reference, controller) has no sensitivities "
                    "yet: the controller's samples would need their own jump conditions");

@@ -72,7 +72,8 @@ static const char *const sim_keys[] = { "command", "reference", "controller", "t
     "output_dt", "solver", "load_force", "load_torque", NULL };
 /* sys:simulate{ command = sig|number|function|hyd.Fn, t_end = 1, output_dt = 1e-3,
  * solver = { method = "bdf"|"adams", rtol, atol, max_steps, max_events, h0, hmax,
- * max_order } or { method = "rk4", dt = 1e-4, max_steps, max_events } }
+ * max_order }, { method = "rk4", dt = 1e-4, max_steps, max_events } or
+ * { method = "erk", pair = "bs3"|"dp5", rtol, atol, max_steps, max_events, h0, hmax } }
  * Closed loop: reference = sig|number|function and controller = hyd.PID or
  * { rate_hz, init, update } instead of command.
  * load_force = sig|number|function|hyd.Fn: an external force on the rod (lbf, N

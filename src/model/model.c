@@ -281,6 +281,27 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     }
 }
 
+void hyd_model_root_dirs(const hyd_model *m, const hyd_mode *mode, int *dir)
+{
+    int k;
+    for (k = 0; k < HYD_NROOT; k++) dir[k] = 0;
+    if (mode->stuck) dir[HYD_ROOT_FIA] = 1;            /* |FTOTL| rising past FSTK */
+    for (k = 0; k < HYD_NLIM; k++) {
+        int *dl = &dir[HYD_ROOT_LIM + 2 * k], *dh = dl + 1;
+        if (compliant_x(m, k)) continue;               /* contact both ways */
+        if (inelastic_x(m, k) || mode->hold[k] == 0) {
+            /* reaching a bound: x - lo (hi - x) falling. Rising back through it
+             * is a return from a dip past the bound that no event caught (a
+             * restart left the state exactly at it, and the step's local error,
+             * or a rounding, took it an inch-fraction beyond): no mode changes. */
+            *dl = *dh = -1;
+        } else {                                       /* held: the push turning inward */
+            *dl = 1;
+            *dh = -1;
+        }
+    }
+}
+
 int hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
                   double ycmd, double *dydt)
 {

@@ -108,6 +108,14 @@ int hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
 int hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
                     double ycmd, double *g);
 
+/* The direction in which a crossing of each switching function is an event in
+ * this mode: +1 rising only, -1 falling only, 0 both (CVODE's rootdir). A free
+ * limited state meets its bound as x - lo (hi - x) falls; a held one is released
+ * as its derivative turns inward; a stuck piston breaks free as FIA rises. The
+ * solvers ignore the other crossings, so a numerical dip past a bound and back
+ * (a restart that left the state exactly at it) is no event. */
+void hyd_model_root_dirs(const hyd_model *m, const hyd_mode *mode, int *dir);
+
 /* Both of the above from one evaluation (a fixed-step method needs both at
  * every step's end), with their status. */
 int hyd_model_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *s,

@@ -141,8 +141,16 @@ static int input_value(const hyd_drive *d, const hyd_input *in, double bnext, do
 /* The command (open loop) or the reference (closed loop) at t. */
 static int drive_signal(hyd_drive *d, double t, double *v)
 {
+    if (d->in_const) { *v = d->in_value; return 0; }
     if (input_value(d, d->cmd, d->bnext, t, v) == 0) return 0;
     return drive_fail(d, 1, t, input_name(d));
+}
+
+/* A new segment from d->ts: a piecewise-constant signal input has one value in it. */
+static void drive_segment(hyd_drive *d)
+{
+    d->in_const = d->cmd->sig && hyd_signal_piecewise_constant(d->cmd->sig);
+    if (d->in_const) d->in_value = hyd_signal_eval_seg(d->cmd->sig, d->ts, d->ts);
 }
 
 /* The load force at t into the run's model (nothing without one). */
@@ -254,6 +262,7 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     memset(d, 0, sizeof *d);
     d->m = m; d->cmd = cmd; d->o = o; d->r = r;
     d->eps = 1e-12 * o->t_end;
+    drive_segment(d);
     r->closed = o->ctl != NULL;
     if (result_begin(r, o)) return -1;
     d->bnext = next_break(cmd, d->eps);
@@ -280,6 +289,7 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     }
     hyd_model_initial(d->m, u0, y, &d->mode);   /* balances the load at t = 0 */
     if (o->ctl && drive_sample(d, 0.0, y)) return -1;
+    hyd_model_root_dirs(d->m, &d->mode, d->rootdir);
     return hyd_drive_push(d, 0.0, y);
 }
 
@@ -339,9 +349,11 @@ int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
     const hyd_sim_opts *o = d->o;
     double u;
     d->ts = t;
+    drive_segment(d);
     if (drive_input(d, t, &u)) return -1;
     if (dir) {
         hyd_model_event(d->m, &d->mode, y, u, dir);
+        if (o->on_event) o->on_event(o->event_ctx, t, dir, &d->mode, y);
         if (++d->r->stats.events > o->max_events) {
             d->r->t_fail = t;
             hyd_sim_setmsg(d->r, "more than max_events = %ld events (the mode chatters)",
@@ -356,6 +368,7 @@ int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
         while (d->lnext <= t + d->eps) d->lnext = next_break(o->load, d->lnext);
     }
     if (o->ctl && next_sample(d) <= t + d->eps && drive_sample(d, t, y)) return -1;
+    hyd_model_root_dirs(d->m, &d->mode, d->rootdir);
     return 0;
 }
 

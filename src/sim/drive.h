@@ -21,11 +21,17 @@ typedef struct hyd_drive {
     double bnext;          /* the next breakpoint after the segment's start, or
                             * HUGE_VAL: found one at a time (hyd_signal_next_breakpoint) */
     double lnext;          /* the same for the load force (o->load) */
+    int in_const;          /* 1: the command/reference is a piecewise-constant
+                            * signal, its value in this segment in_value (the
+                            * model's every evaluation would walk its tree) */
+    double in_value;
     hyd_model mload;       /* with o->load: the run's copy of the model, whose fext
                             * the load force sets before each evaluation (d->m) */
     long kc;               /* next controller sample */
     double u;              /* closed loop: the output held since the last sample */
     void *cstate;          /* closed loop: the controller's per-run state */
+    int rootdir[HYD_NROOT];   /* the directions of events in the current mode
+                               * (hyd_model_root_dirs), set at each restart */
     int failed;            /* 1 the command/reference failed, 2 the controller */
     int no_gas;            /* a model evaluation since the last step found no gas */
     int gas_hits;          /* steps that met the end of the gas since gas_t */
@@ -98,12 +104,14 @@ int hyd_sim_fault(void);
  * SUNDIALS uses those unchecked). */
 extern long hyd_cvode_pool_peak, hyd_cvode_pool_misses;
 
-/* The two loops behind hyd_simulate: they fill r (initialised by the caller)
+/* The loops behind hyd_simulate: they fill r (initialised by the caller)
  * and return r->status. */
 int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
                   hyd_result *r);
 int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
                 hyd_result *r);
-/* sens.c's loop (sens.h) is a third sibling: CVODES with forward sensitivities. */
+int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
+                hyd_result *r);
+/* sens.c's loop (sens.h) is a fourth sibling: CVODES with forward sensitivities. */
 
 #endif

@@ -6,9 +6,8 @@
  * rootfinder), the event is applied there and the integration restarts. Outputs
  * come from the same interpolant. Plain C: no SUNDIALS. A sibling of cvode.c:
  * both only call drive.c. */
-#include "drive.h"
+#include "explicit.h"
 
-#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -23,13 +22,6 @@ static int rhs(rk *k, double t, const double *y, double *f)
 {
     if (hyd_drive_eval(&k->d, t, y, f, NULL)) return -1;
     k->r->stats.rhs_evals++;
-    return 0;
-}
-
-static int roots(rk *k, double t, const double *y, double *g)
-{
-    if (hyd_drive_eval(&k->d, t, y, NULL, g)) return -1;
-    k->r->stats.root_evals++;
     return 0;
 }
 
@@ -48,9 +40,16 @@ typedef struct step {
     const double *y0, *f0, *y1, *f1;
 } step;
 
-/* Cubic Hermite interpolant at t: 4th-order accurate like the step itself. */
-static void interp(const step *s, double t, double *y)
+/* Cubic Hermite interpolant at t: 4th-order accurate like the step itself
+ * (a hyd_dense's at, ctx a step). As a sum of y0 and y1 it can move a frozen
+ * state (x stuck at its stop) by an ulp: a switching function exactly 0 at a
+ * restart then takes a side, and an event BDF does not have follows (the
+ * listing runs, and Table I case 1 at dt = 1e-4 with hyd_model_root_dirs).
+ * erk.c's difference form and root directions avoid that; RK4 keeps both as
+ * they were, because the regression fixture records its runs so (issue 17). */
+static void interp(const void *ctx, double t, double *y)
 {
+    const step *s = ctx;
     const double th = (t - s->t0) / s->h, a = 1.0 - th;
     const double h00 = (1.0 + 2.0 * th) * a * a, h10 = th * a * a * s->h;
     const double h01 = th * th * (3.0 - 2.0 * th), h11 = -th * th * a * s->h;
@@ -58,66 +57,6 @@ static void interp(const step *s, double t, double *y)
     if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * N); return; }
     for (i = 0; i < N; i++)
         y[i] = h00 * s->y0[i] + h10 * s->f0[i] + h01 * s->y1[i] + h11 * s->f1[i];
-}
-
-/* A root function starting exactly at zero has no side yet: it is not crossed. */
-static int crossed(double ga, double gb)
-{
-    return (ga < 0 && gb >= 0) || (ga > 0 && gb <= 0);
-}
-
-static int any_crossed(const double *ga, const double *gb)
-{
-    int i;
-    for (i = 0; i < HYD_NROOT; i++)
-        if (crossed(ga[i], gb[i])) return 1;
-    return 0;
-}
-
-/* Locates the first root in (t0, t0 + h] given g at both ends (CVODE's cvRootfind:
- * regula falsi on the component crossing first, the Illinois weight against
- * stalling, safeguards near the ends). Returns the time just past the root in
- * *troot with the state there in yr and each component's crossing in dir. */
-static int locate(rk *k, const step *s, const double *g0, const double *g1,
-                  double *troot, double *yr, int *dir)
-{
-    double ga[HYD_NROOT], gb[HYD_NROOT], gm[HYD_NROOT];
-    double ta = s->t0, tb = s->t0 + s->h, alpha = 1.0;
-    const double ttol = 100.0 * DBL_EPSILON * (fabs(s->t0) + s->h);
-    int side = 0, sideprev = -1, it, i;
-
-    memcpy(ga, g0, sizeof ga);
-    memcpy(gb, g1, sizeof gb);
-    for (it = 0; it < 200 && tb - ta > ttol; it++) {
-        double tm, maxfrac = -1.0;
-        int imax = 0;
-        for (i = 0; i < HYD_NROOT; i++)
-            if (crossed(ga[i], gb[i])) {
-                double frac = fabs(gb[i] / (gb[i] - ga[i]));
-                if (frac > maxfrac) { maxfrac = frac; imax = i; }
-            }
-        if (sideprev == side) alpha = side == 2 ? 2.0 * alpha : 0.5 * alpha;
-        else alpha = 1.0;
-        tm = tb - (tb - ta) * gb[imax] / (gb[imax] - alpha * ga[imax]);
-        if (!(tm - ta >= 0.5 * ttol)) {        /* also catches NaN */
-            double fi = (tb - ta) / ttol;
-            tm = ta + (fi > 5.0 ? 0.1 : 0.5 / fi) * (tb - ta);
-        }
-        if (tb - tm < 0.5 * ttol) {
-            double fi = (tb - ta) / ttol;
-            tm = tb - (fi > 5.0 ? 0.1 : 0.5 / fi) * (tb - ta);
-        }
-        interp(s, tm, yr);
-        if (roots(k, tm, yr, gm)) return -1;
-        sideprev = side;
-        if (any_crossed(ga, gm)) { tb = tm; memcpy(gb, gm, sizeof gb); side = 1; }
-        else { ta = tm; memcpy(ga, gm, sizeof ga); side = 2; }
-    }
-    for (i = 0; i < HYD_NROOT; i++)
-        dir[i] = crossed(ga[i], gb[i]) ? (gb[i] > ga[i] ? 1 : -1) : 0;
-    *troot = tb;
-    interp(s, tb, yr);
-    return 0;
 }
 
 static int finite_state(const double *y)
@@ -133,10 +72,10 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
 {
     rk k;
     double y[N], f0[N], y1[N], f1[N], ys[N], ka[N], kb[N], kc[N];
-    double g0[HYD_NROOT], g1[HYD_NROOT], gs[HYD_NROOT];
+    double g0[HYD_NROOT], g1[HYD_NROOT];
     const double dt = o->dt, eps = 1e-12 * o->t_end;
     double t = 0.0, hmax;
-    size_t nsamp = hyd_sim_sample_count(o), ks = 0;
+    size_t ks = 0;
     int dir[HYD_NROOT], restart = 1, i;
 
     memset(&k, 0, sizeof k);
@@ -156,8 +95,9 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     while (t < o->t_end - eps) {
         const double tstop = hyd_drive_tstop(&k.d);
         double t1, h, tend, troot = 0.0;
-        int at_root = 0, at_stop;
+        int at_root = 0, at_stop, st;
         step s;
+        hyd_dense ds;
 
         if (restart) {
             if (rhs_roots(&k, t, y, f0, g0)) goto fail;
@@ -189,32 +129,19 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         if (rhs_roots(&k, t1, y1, f1, g1)) goto fail;
 
         s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1;
-        /* A function at zero where the segment starts (e.g. XDOT = 0 just after
-         * breakaway) takes its side from a point just inside the step. */
-        for (i = 0; i < HYD_NROOT && g0[i] != 0.0; i++) {}
-        if (i < HYD_NROOT) {
-            double tz = t + 1e-6 * h;
-            interp(&s, tz, ys);
-            if (roots(&k, tz, ys, gs)) goto fail;
-            for (i = 0; i < HYD_NROOT; i++)
-                if (g0[i] == 0.0) g0[i] = gs[i];
-        }
-        if (any_crossed(g0, g1)) {
-            if (locate(&k, &s, g0, g1, &troot, ys, dir)) goto fail;
+        ds.t0 = t; ds.h = h; ds.at = interp; ds.ctx = &s;
+        ds.dir = NULL;   /* both directions, as the fixture has it: see interp */
+        st = hyd_explicit_cross(&k.d, &ds, g0, g1);
+        if (st < 0) goto fail;
+        if (st) {
+            if (hyd_explicit_locate(&k.d, &ds, g0, g1, &troot, ys, dir)) goto fail;
             at_root = 1;
         }
         tend = at_root ? troot : t1;
 
         /* Samples inside the step from the interpolant; one at a restart waits
          * until the event (or the breakpoint's refresh) has been applied. */
-        while (ks < nsamp) {
-            double tk = hyd_sim_sample_time(o, ks, nsamp);
-            if (tk > tend + eps || ((at_root || at_stop) && tk > tend - eps)) break;
-            if (tk >= t1 - eps) memcpy(kc, y1, sizeof kc);
-            else interp(&s, tk, kc);
-            if (hyd_drive_push(&k.d, tk, kc)) goto fail;
-            ks++;
-        }
+        if (hyd_explicit_samples(&k.d, &ds, t1, y1, tend, at_root || at_stop, &ks)) goto fail;
 
         if (at_root || at_stop) {
             t = at_root ? troot : tstop;
@@ -228,23 +155,12 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
             memcpy(f0, f1, sizeof f0);
             memcpy(g0, g1, sizeof g0);
         }
-        if (restart) {
-            while (ks < nsamp && hyd_sim_sample_time(o, ks, nsamp) <= t + eps) {
-                if (hyd_drive_push(&k.d, hyd_sim_sample_time(o, ks, nsamp), y)) goto fail;
-                ks++;
-            }
-            if (t < o->t_end - eps) r->stats.restarts++;
-        }
+        if (restart && hyd_explicit_restarted(&k.d, t, y, &ks)) goto fail;
         if (hyd_drive_poll(&k.d, t, r->stats.steps)) goto fail;
     }
     hyd_drive_end(&k.d);
     return 0;
 
 fail:
-    hyd_drive_failure(&k.d, t);
-    hyd_drive_end(&k.d);
-    r->status = -1;
-    r->flag = -1;
-    if (!r->msg[0]) hyd_sim_setmsg(r, "rk4 failed at t = %.9g s", t);
-    return -1;
+    return hyd_explicit_fail(&k.d, t, "rk4");
 }

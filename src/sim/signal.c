@@ -248,6 +248,7 @@ hyd_signal *hyd_signal_rate_limit(hyd_signal *a, double rate)
 
 size_t hyd_signal_depth(const hyd_signal *s) { return s->depth; }
 int hyd_signal_piecewise_linear(const hyd_signal *s) { return s->deg <= D_LINEAR; }
+int hyd_signal_piecewise_constant(const hyd_signal *s) { return s->deg == D_CONST; }
 int hyd_signal_periodic(const hyd_signal *s) { return s->periodic; }
 
 hyd_signal *hyd_signal_retain(hyd_signal *s)

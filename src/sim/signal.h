@@ -84,6 +84,10 @@ hyd_signal *hyd_signal_rate_limit(hyd_signal *a, double rate);
 /* 1 if s is piecewise linear between its breakpoints (no sine, chirp, or product
  * of two non-constant pieces): what rate_limit accepts. */
 int hyd_signal_piecewise_linear(const hyd_signal *s);
+/* 1 if s is constant between its breakpoints (steps, pulses, square waves and
+ * sums or products of them): hyd_signal_eval_seg(s, t, ts) then depends on the
+ * segment start ts alone. */
+int hyd_signal_piecewise_constant(const hyd_signal *s);
 
 /* Evaluation, breakpoints, printing and release recurse over the tree, so its
  * depth is bounded: a constructor whose result would be deeper than this

@@ -1,11 +1,13 @@
 /* simulate.c: the public face of the solver driver (simulate.h): defaults,
  * tolerances, the result's lifetime, and hyd_simulate, which hands the run to
- * the CVODE loop (cvode.c) or the RK4 loop (rk4.c). The discrete side both
- * share is drive.c. */
+ * the CVODE loop (cvode.c), the RK4 loop (rk4.c) or the embedded Runge-Kutta
+ * loop (erk.c). The discrete side they share is drive.c. */
 #include "drive.h"
 
 #include <stdlib.h>
 #include <string.h>
+
+const char *const hyd_method_names[HYD_NMETHOD + 1] = { "bdf", "adams", "rk4", "erk", NULL };
 
 void hyd_sim_atol_for(double rtol, double *atol)
 {
@@ -30,6 +32,7 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
 {
     memset(r, 0, sizeof *r);
     if (o->method == HYD_METHOD_RK4) hyd_rk4_run(m, cmd, o, r);
+    else if (o->method == HYD_METHOD_ERK) hyd_erk_run(m, cmd, o, r);
     else hyd_cvode_run(m, cmd, o, r);
     if (r->interrupted) {   /* the loop's poll (drive.c) stopped it: not a failure */
         r->status = HYD_STATUS_INTERRUPTED;

@@ -1,9 +1,10 @@
 /* simulate.h: the solver driver's public interface. Integrates a hyd_model with
- * CVODE (BDF/Adams) or fixed-step RK4 between events, command breakpoints and
+ * CVODE (BDF/Adams), fixed-step RK4 or an adaptive embedded Runge-Kutta pair
+ * (erk) between events, command breakpoints and
  * (closed loop) the controller's sample instants, samples the outputs at a fixed
  * interval from the method's interpolant, and reports statistics. Knows
  * SUNDIALS, not Lua; never prints: failures come back as a status and a message.
- * Implemented by simulate.c (dispatch), cvode.c and rk4.c (the loops) and
+ * Implemented by simulate.c (dispatch), cvode.c, rk4.c and erk.c (the loops) and
  * drive.c (what the loops share, drive.h: internal to src/sim). */
 #ifndef HYD_SIMULATE_H
 #define HYD_SIMULATE_H
@@ -30,7 +31,16 @@ typedef struct hyd_input {
     double max_step;           /* fn: largest step, s; 0 = the output interval */
 } hyd_input;
 
-enum hyd_method { HYD_METHOD_BDF = 0, HYD_METHOD_ADAMS = 1, HYD_METHOD_RK4 = 2 };
+enum hyd_method { HYD_METHOD_BDF = 0, HYD_METHOD_ADAMS = 1, HYD_METHOD_RK4 = 2,
+                  HYD_METHOD_ERK = 3, HYD_NMETHOD };
+/* solver.method's names, indexed by enum hyd_method, NULL-terminated (simulate.c). */
+extern const char *const hyd_method_names[HYD_NMETHOD + 1];
+
+/* method "erk"'s embedded pairs (erk.c): Bogacki-Shampine 3(2), the default,
+ * and Dormand-Prince 5(4); solver.pair's names, indexed by the enum,
+ * NULL-terminated. */
+enum hyd_erk_pair { HYD_ERK_BS3 = 0, HYD_ERK_DP5 = 1, HYD_NERK_PAIR };
+extern const char *const hyd_erk_pair_names[HYD_NERK_PAIR + 1];
 
 typedef struct hyd_sim_opts {
     double t_end;          /* s, > 0 */
@@ -40,10 +50,11 @@ typedef struct hyd_sim_opts {
     double atol[HYD_NSTATE];
     long max_steps;        /* over the whole run */
     long max_events;       /* guards against chattering between modes */
-    double h0;             /* initial step at each restart; 0 = CVODE's choice */
+    double h0;             /* initial step at each restart; 0 = the method's choice */
     double hmax;           /* 0 = unlimited */
     int max_order;         /* 0 = the method's maximum */
     double dt;             /* RK4's step, s, in (0, t_end]; unused by CVODE */
+    int pair;              /* method "erk": enum hyd_erk_pair */
     /* Closed loop: NULL for open loop. The input is then the reference; the valve
      * command is the controller's output, held between its sample instants, which
      * are stop times like the breakpoints. Read-only: the per-run state of the
@@ -52,6 +63,12 @@ typedef struct hyd_sim_opts {
     /* The external load force on the rod, lbf, + along +x (load.c): a signal or
      * a callback like the command, its breakpoints stop times too; NULL: none. */
     const hyd_input *load;
+    /* Called at each event, after the mode and state were updated (dir: the roots
+     * crossed, as hyd_model_event takes them), e.g. to log the event sequence;
+     * NULL: none. It must not fail or keep the pointers. */
+    void (*on_event)(void *ctx, double t, const int *dir, const hyd_mode *mode,
+                     const double *y);
+    void *event_ctx;
 } hyd_sim_opts;
 
 typedef struct hyd_stats {

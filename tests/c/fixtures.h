@@ -1,7 +1,8 @@
 /* fixtures.h: what the C tests and benchmarks share: the paper's Table I parameter
  * set (lua/hyd/presets.lua's default: the listing's CONSTANT lines with Kq_act = 0,
- * 2050 lb moving weight as 50 piston + 2000 load, and a 25 Hz valve), and a signal
- * as the solver's command input. */
+ * 2050 lb moving weight as 50 piston + 2000 load, and a 25 Hz valve) and the
+ * listing's, a signal as the solver's command input, and the three cases'
+ * commands. */
 #ifndef HYD_TEST_FIXTURES_H
 #define HYD_TEST_FIXTURES_H
 
@@ -33,6 +34,15 @@ static inline hyd_params table1(void)
     return p;
 }
 
+/* The listing's CONSTANT lines as printed: Table I but for the three values
+ * they disagree in (KQACT = 0.01, WACTR = 500 lb, TAU = 0.006 s). */
+static inline hyd_params listing(void)
+{
+    hyd_params p = table1();
+    p.kqact = 0.01; p.wactr = 500.0; p.tau = 0.006;
+    return p;
+}
+
 /* A signal as the solver's input (the driver finds its breakpoints itself). */
 static inline hyd_input sig_input(const hyd_signal *s)
 {
@@ -55,5 +65,21 @@ static inline hyd_signal *case1(void)
     hyd_signal_release(d);
     return r;
 }
+
+/* Cases 2 and 3 (ramps): amp * (ramp(a) - ramp(b) - ramp(c) + ramp(d)), new
+ * references. */
+static inline hyd_signal *ramps(double amp, double a, double b, double c, double d)
+{
+    hyd_signal *k = hyd_signal_const(amp), *ra = hyd_signal_ramp(a), *rb = hyd_signal_ramp(b),
+               *rc = hyd_signal_ramp(c), *rd = hyd_signal_ramp(d);
+    hyd_signal *s1 = hyd_signal_sub(ra, rb), *s2 = hyd_signal_sub(s1, rc),
+               *s3 = hyd_signal_add(s2, rd), *r = hyd_signal_mul(k, s3);
+    hyd_signal_release(k); hyd_signal_release(ra); hyd_signal_release(rb);
+    hyd_signal_release(rc); hyd_signal_release(rd); hyd_signal_release(s1);
+    hyd_signal_release(s2); hyd_signal_release(s3);
+    return r;
+}
+static inline hyd_signal *case2(void) { return ramps(1.5, 0.2, 0.4, 0.6, 0.8); }
+static inline hyd_signal *case3(void) { return ramps(0.6, 0.1, 0.6, 0.7, 1.2); }
 
 #endif

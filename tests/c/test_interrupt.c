@@ -81,6 +81,7 @@ int main(void)
     check_method(&m, &in, HYD_METHOD_BDF);
     check_method(&m, &in, HYD_METHOD_ADAMS);
     check_method(&m, &in, HYD_METHOD_RK4);
+    check_method(&m, &in, HYD_METHOD_ERK);
 
     /* A sweep on 2 workers whose runs all raise the flag: the two running stop
      * interrupted, the other six never start. */

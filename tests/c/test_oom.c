@@ -90,6 +90,8 @@ static void test_runs(void)
     o.method = HYD_METHOD_RK4;
     o.dt = 1e-3;
     fail_each("rk4", &m, &in, &o, 1);   /* rows only: RK4 allocates nothing else */
+    o.method = HYD_METHOD_ERK;
+    fail_each("erk", &m, &in, &o, 1);   /* and erk neither */
 
     /* the vectors CVODE clones come from the run's pool, which never runs dry
      * (past it SUNDIALS clones unchecked): Adams at order 12 needs the most */

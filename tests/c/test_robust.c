@@ -184,5 +184,6 @@ int main(void)
     test_failures(HYD_METHOD_BDF);
     test_failures(HYD_METHOD_ADAMS);
     test_failures(HYD_METHOD_RK4);
+    test_failures(HYD_METHOD_ERK);
     return check_summary();
 }

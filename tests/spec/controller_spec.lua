@@ -136,7 +136,7 @@ describe("sys:simulate closed loop", function()
     raises("unknown column 'ref'", open.get, open, "ref")
   end)
 
-  for _, method in ipairs { "bdf", "adams", "rk4" } do
+  for _, method in ipairs { "bdf", "adams", "rk4", "erk" } do
     it("updates exactly at k / rate_hz and holds the output between samples (" .. method .. ")", function()
       local times = {}
       local ctl = { rate_hz = 200,
@@ -188,7 +188,7 @@ end)
 describe("the PID position loop (scripts/position_servo.lua's)", function()
   local dband = params.valve.deadband
 
-  for _, method in ipairs { "bdf", "adams", "rk4" } do
+  for _, method in ipairs { "bdf", "adams", "rk4", "erk" } do
     it("settles within 1 % and ends below the stick-slip bound (" .. method .. ")", function()
       local r = sys:simulate{ reference = lift, controller = C.pid(GAINS), t_end = 6, output_dt = 1e-3,
                               solver = { method = method } }

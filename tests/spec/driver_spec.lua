@@ -28,7 +28,7 @@ describe("a pathological signal fails fast, naming itself", function()
 
   it("a square wave at 1e8 Hz: more breakpoints than max_steps, at once (was 23.9 s, 1.57 GB)", function()
     local s = S.square{ amp = 0.01, freq_hz = 1e8 }
-    for _, method in ipairs({ "bdf", "adams", "rk4" }) do
+    for _, method in ipairs({ "bdf", "adams", "rk4", "erk" }) do
       local t0 = clock()
       local run = sys:simulate{ command = s, t_end = 1, solver = { method = method } }
       assert.is_true(clock() - t0 < 2)
@@ -80,7 +80,7 @@ describe("a Lua function command", function()
   it("sees a 50 ms pulse as S.pulse does: its steps are capped at output_dt", function()
     assert.are.equal("ok", pulse.status)
     assert.is_true(final(pulse, "x") > 1.3)       -- the pulse moved the piston (from 0.5)
-    for _, method in ipairs({ "bdf", "adams", "rk4" }) do
+    for _, method in ipairs({ "bdf", "adams", "rk4", "erk" }) do
       local run = sys:simulate{ command = f, t_end = 0.6,
                                 solver = { method = method, dt = method == "rk4" and 1e-3 or nil } }
       assert.are.equal("ok", run.status)

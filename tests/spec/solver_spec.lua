@@ -119,7 +119,7 @@ describe("solver options", function()
     assert.is_false(ok)
     ok, err = pcall(sim{ method = "euler" })
     assert.is_false(ok)
-    assert.matches('method must be "bdf", "adams" or "rk4", got euler', err, 1, true)
+    assert.matches('method must be "bdf", "adams", "rk4" or "erk", got euler', err, 1, true)
   end)
 
   it("reports max_steps as a failed run, not an error", function()

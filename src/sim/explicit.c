@@ -1,0 +1,134 @@
+/* explicit.c: the per-step work of the explicit loops rk4.c and erk.c
+ * (explicit.h): sign changes of the switching functions over a step and their
+ * location on the step's interpolant (root evaluations count in the run's
+ * root_evals), the step's output samples, and a failed run's message. */
+#include "explicit.h"
+
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+static int roots(hyd_drive *d, double t, const double *y, double *g)
+{
+    if (hyd_drive_eval(d, t, y, NULL, g)) return -1;
+    d->r->stats.root_evals++;
+    return 0;
+}
+
+/* In the direction an event needs (dir: +1 rising, -1 falling, 0 both). */
+static int crossed(double ga, double gb, int dir)
+{
+    return (dir >= 0 && ga < 0 && gb >= 0) || (dir <= 0 && ga > 0 && gb <= 0);
+}
+
+int hyd_explicit_any(const hyd_dense *s, const double *ga, const double *gb)
+{
+    int i;
+    for (i = 0; i < HYD_NROOT; i++)
+        if (crossed(ga[i], gb[i], s->dir ? s->dir[i] : 0)) return 1;
+    return 0;
+}
+
+/* A function exactly at zero where the step starts (e.g. XDOT = 0 just after
+ * a reversal) takes its side from the interpolant 1e-6 h inside the step:
+ * g0's zeros are replaced there. */
+static int sides(hyd_drive *d, const hyd_dense *s, double *g0)
+{
+    double y[HYD_NSTATE], gs[HYD_NROOT], tz = s->t0 + 1e-6 * s->h;
+    int i;
+    memset(y, 0, sizeof y);
+    s->at(s->ctx, tz, y);
+    if (roots(d, tz, y, gs)) return -1;
+    for (i = 0; i < HYD_NROOT; i++)
+        if (g0[i] == 0.0) g0[i] = gs[i];
+    return 0;
+}
+
+int hyd_explicit_cross(hyd_drive *d, const hyd_dense *s, double *g0, const double *g1)
+{
+    int i, zero = 0;
+    for (i = 0; i < HYD_NROOT; i++) zero |= g0[i] == 0.0;
+    if (zero && sides(d, s, g0)) return -1;
+    return hyd_explicit_any(s, g0, g1);
+}
+
+int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, const double *g1,
+                     double *troot, double *yr, int *dir)
+{
+    double ga[HYD_NROOT], gb[HYD_NROOT], gm[HYD_NROOT];
+    double ta = s->t0, tb = s->t0 + s->h, alpha = 1.0;
+    const double ttol = 100.0 * DBL_EPSILON * (fabs(s->t0) + s->h);
+    int side = 0, sideprev = -1, it, i;
+
+    memcpy(ga, g0, sizeof ga);
+    memcpy(gb, g1, sizeof gb);
+    for (it = 0; it < 200 && tb - ta > ttol; it++) {
+        double tm, maxfrac = -1.0;
+        int imax = 0;
+        for (i = 0; i < HYD_NROOT; i++)
+            if (crossed(ga[i], gb[i], s->dir ? s->dir[i] : 0)) {
+                double frac = fabs(gb[i] / (gb[i] - ga[i]));
+                if (frac > maxfrac) { maxfrac = frac; imax = i; }
+            }
+        if (sideprev == side) alpha = side == 2 ? 2.0 * alpha : 0.5 * alpha;
+        else alpha = 1.0;
+        tm = tb - (tb - ta) * gb[imax] / (gb[imax] - alpha * ga[imax]);
+        if (!(tm - ta >= 0.5 * ttol)) {        /* also catches NaN */
+            double fi = (tb - ta) / ttol;
+            tm = ta + (fi > 5.0 ? 0.1 : 0.5 / fi) * (tb - ta);
+        }
+        if (tb - tm < 0.5 * ttol) {
+            double fi = (tb - ta) / ttol;
+            tm = tb - (fi > 5.0 ? 0.1 : 0.5 / fi) * (tb - ta);
+        }
+        s->at(s->ctx, tm, yr);
+        if (roots(d, tm, yr, gm)) return -1;
+        sideprev = side;
+        if (hyd_explicit_any(s, ga, gm)) { tb = tm; memcpy(gb, gm, sizeof gb); side = 1; }
+        else { ta = tm; memcpy(ga, gm, sizeof ga); side = 2; }
+    }
+    for (i = 0; i < HYD_NROOT; i++)
+        dir[i] = crossed(ga[i], gb[i], s->dir ? s->dir[i] : 0) ? (gb[i] > ga[i] ? 1 : -1) : 0;
+    *troot = tb;
+    s->at(s->ctx, tb, yr);
+    return 0;
+}
+
+int hyd_explicit_samples(hyd_drive *d, const hyd_dense *s, double t1, const double *y1,
+                         double tend, int at_restart, size_t *ks)
+{
+    const hyd_sim_opts *o = d->o;
+    const size_t nsamp = hyd_sim_sample_count(o);
+    while (*ks < nsamp) {
+        double tk = hyd_sim_sample_time(o, *ks, nsamp), yk[HYD_NSTATE];
+        if (tk > tend + d->eps || (at_restart && tk > tend - d->eps)) break;
+        if (tk >= t1 - d->eps) memcpy(yk, y1, sizeof yk);
+        else s->at(s->ctx, tk, yk);
+        if (hyd_drive_push(d, tk, yk)) return -1;
+        (*ks)++;
+    }
+    return 0;
+}
+
+int hyd_explicit_restarted(hyd_drive *d, double t, const double *y, size_t *ks)
+{
+    const hyd_sim_opts *o = d->o;
+    const size_t nsamp = hyd_sim_sample_count(o);
+    while (*ks < nsamp && hyd_sim_sample_time(o, *ks, nsamp) <= t + d->eps) {
+        if (hyd_drive_push(d, hyd_sim_sample_time(o, *ks, nsamp), y)) return -1;
+        (*ks)++;
+    }
+    if (t < o->t_end - d->eps) d->r->stats.restarts++;
+    return 0;
+}
+
+int hyd_explicit_fail(hyd_drive *d, double t, const char *name)
+{
+    hyd_result *r = d->r;
+    hyd_drive_failure(d, t);
+    hyd_drive_end(d);
+    r->status = -1;
+    r->flag = -1;
+    if (!r->msg[0]) hyd_sim_setmsg(r, "%s failed at t = %.9g s", name, t);
+    return -1;
+}
