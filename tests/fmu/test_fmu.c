@@ -382,6 +382,32 @@ int main(int argc, char **argv)
     CHECK(worst(&rc, &ref, "changed vs case 1") > 1e4);   /* the change shows */
     fmi.FreeInstance(b);
 
+    /* a tunable parameter set between steps: the run is case 1's up to there, bit for
+     * bit, and its own after; a set hyd.system would refuse is fmi2Error at the next
+     * step, naming the field */
+    b = instantiate("t");
+    CHECK(start(b) && fmi.ExitInitializationMode(b) == fmi2OK);
+    outputs(b, &r3, 0);
+    for (k = 0; k < NSTEP; k++) {
+        if (k == NSTEP / 2) CHECK(fmi.SetReal(b, &vp, 1, &value) == fmi2OK);
+        CHECK(step(b, k, case1(k)));
+        outputs(b, &r3, k + 1);
+    }
+    CHECK(memcmp(&r1, &r3, sizeof r1.v[0] * (NSTEP / 2 + 1)) == 0);
+    CHECK(fabs(r3.v[NSTEP][1] - r1.v[NSTEP][1]) > 1e-3);   /* x moved on its own way */
+    {
+        fmi2ValueReference vrod = vr_of("actuator.rod"), vbore = vr_of("actuator.bore");
+        double bore;
+        CHECK(fmi.GetReal(b, &vbore, 1, &bore) == fmi2OK);
+        bore *= 1.5;   /* a rod wider than the bore */
+        nerrors = 0;
+        CHECK(fmi.SetReal(b, &vrod, 1, &bore) == fmi2OK);
+        CHECK(fmi.DoStep(b, NSTEP * DT, 0.0, fmi2True) == fmi2Error);   /* checked at the next step */
+        CHECK(nerrors == 1 && strstr(last_log, "actuator.rod") != NULL);
+        printf("refused mid-run: %s\n", last_log);
+    }
+    fmi.FreeInstance(b);
+
     /* fmi2Reset: the first run again, bit for bit */
     CHECK(fmi.Reset(a) == fmi2OK);
     CHECK(start(a));
