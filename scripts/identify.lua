@@ -70,8 +70,9 @@ local fit = hyd.fit{ params = nominal, command = command, data = data_csv, match
 local out, inside = {}, true
 out[1] = fmt("identify: %d samples of %s from %s (noise sigma x %.3g in, pcap/prod %.3g psi, seed %d)",
   #t, table.concat(channels, ", "), data_csv, sigma.x, sigma.pcap, seed)
-out[2] = fmt("  %s, %d iterations, %d runs for residuals, %d Jacobians (central differences, %d runs each)",
-  fit.message, fit.iterations, fit.evals, fit.jacobian_evals, 2 * #fit.names)
+out[2] = fmt("  %s, %d iterations, %d runs for residuals, %d Jacobians (%s)", fit.message, fit.iterations,
+  fit.evals, fit.jacobian_evals, fit.jacobian == "sensitivity" and "CVODES sensitivities, one run each"
+    or fmt("central differences, %d runs each", 2 * #fit.names))
 out[3] = fmt("  %-20s %12s %12s %12s %11s   %-27s %s", "parameter", "true", "start", "estimate", "std error",
   "95 % interval", "")
 local rows = { "parameter,true,start,estimate,se,lo95,hi95,inside" }

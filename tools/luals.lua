@@ -203,7 +203,7 @@ local function option_classes(sys, run, lin, st)
         ftol = { "number", "lmder's ftol (default 1e-10)" }, xtol = { "number", "lmder's xtol (default 1e-10)" },
         progress = { "boolean", "a line per iteration on stderr (default: when it is a terminal)" },
         workers = { "integer", "threads for the Jacobian's runs (default: CPUs online)" },
-        jacobian = { "\"fd\"", "the Jacobian: central finite differences" },
+        jacobian = { "\"sensitivity\"|\"fd\"", "the Jacobian: CVODES sensitivities or central differences (default: the first that applies)" },
         params = { "hyd.Params", "the start (nominal) set (default hyd.presets.tm101644())" },
         command = RUN.command, reference = RUN.reference, controller = RUN.controller,
         load_force = RUN.load_force, t_end = RUN.t_end, output_dt = RUN.output_dt, solver = RUN.solver,

@@ -964,7 +964,8 @@ local OptimizeResult = {}
 
 ---Parameter estimation by Levenberg-Marquardt (cminpack) from a run or a CSV; the
 ---result: names, estimates, se, interval (95 %), cov, correlation, rms (per channel),
----sigma, ssr, m, dof, rank, t_quantile, iterations, evals, jacobian_evals, status,
+---sigma, ssr, m, dof, rank, t_quantile, iterations, evals, jacobian_evals, jacobian,
+---jacobian_note, jacobian_matrix, status,
 ---message, params, controller, run (README: Estimation).
 ---@param o hyd.FitOptions
 ---@return table

@@ -483,7 +483,7 @@
 ---@field estimate table<hyd.ParamPath|string, number[]> [path] = { lo, hi }: the estimated parameters or gains
 ---@field fd_step? number relative step of the central differences (default 1e-4)
 ---@field ftol? number lmder's ftol (default 1e-10)
----@field jacobian? "fd" the Jacobian: central finite differences
+---@field jacobian? "sensitivity"|"fd" the Jacobian: CVODES sensitivities or central differences (default: the first that applies)
 ---@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
 ---@field match table<string, number> [column] = weight (1/sigma of its noise)
 ---@field max_evals? integer residual evaluations (default 200)

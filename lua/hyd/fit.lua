@@ -22,15 +22,20 @@
 --
 -- Bounds: each estimate stays inside its { lo, hi } by the transform of
 -- src/sim/lsq.h (p = lo + (hi - lo)(1 + sin u)/2, as MINUIT), the start must lie
--- strictly inside. Jacobian: central finite differences (relative step fd_step,
--- default 1e-4, one-sided within a bound's reach), all 2n runs of one Jacobian at
--- once on the sweep's thread pool (core.sweep with keep).
+-- strictly inside. Jacobian (jacobian = "sensitivity" | "fd"; default: the first
+-- where it applies): CVODES's forward sensitivities (hyd.sensitivity.jacobian, one
+-- run: open loop, BDF/Adams, the paths it accepts), or central finite differences
+-- (relative step fd_step, default 1e-4, one-sided within a bound's reach), all 2n
+-- runs of one Jacobian at once on the sweep's thread pool (core.sweep with keep).
+-- The two agree to ~1e-5 of a column's norm (fit_spec); jacobian_note says why a
+-- default fit fell back to differences.
 --
 -- Result: names (the estimated paths, in order), estimates[path], se[path] (the
 -- standard errors), interval[path] = { lo, hi } (95 %: estimate -+ t(0.975, m - n)
 -- se), cov and correlation (matrices in names' order; |correlation| near 1: the
 -- data cannot separate the two), rms[channel] (unweighted residual RMS, channel
 -- units), sigma (sqrt(s^2)), ssr, m, dof, rank, iterations, evals, jacobian_evals,
+-- jacobian (the kind used), jacobian_matrix (its weighted columns at the estimate),
 -- status ("ok" | "max_evals" | "failed"), message, params (the fitted set), run (its
 -- run). Progress: a line per iteration on stderr when it is a terminal (progress =
 -- true: always; false: never).
@@ -334,11 +339,26 @@ local function fit(o)
   if not finite(h_rel) or h_rel <= 0 or h_rel >= 0.1 then
     error("hyd.fit: fd_step = " .. show(o.fd_step) .. ": expected a relative step in (0, 0.1)", 0)
   end
-  local jac_kind = o.jacobian or "fd"
-  if jac_kind ~= "fd" then
-    error(fmt("hyd.fit: jacobian = %s: expected \"fd\" (central finite differences on the thread pool)",
+  -- The Jacobian: CVODES's forward sensitivities (hyd.sensitivity, one run) where
+  -- they apply, central differences on the thread pool otherwise.
+  local jac_kind = o.jacobian
+  if jac_kind ~= nil and jac_kind ~= "fd" and jac_kind ~= "sensitivity" then
+    error(fmt("hyd.fit: jacobian = %s: expected \"sensitivity\" (CVODES) or \"fd\" (central differences)",
       show(jac_kind)), 0)
   end
+  local has_sens, sens = pcall(require, "hyd.sensitivity")
+  local why_not   -- why sensitivities cannot serve this fit
+  if not has_sens then why_not = "hyd.sensitivity is not available"
+  elseif inputs.controller ~= nil then why_not = "sensitivities are open loop, this fit is a closed loop"
+  elseif type(inputs.solver) == "table" and inputs.solver.method == "rk4" then
+    why_not = "sensitivities need solver.method bdf or adams, not rk4"
+  end
+  if jac_kind == "sensitivity" and why_not then
+    error("hyd.fit: jacobian = \"sensitivity\": " .. why_not .. " (jacobian = \"fd\" works)", 0)
+  end
+  local auto = jac_kind == nil
+  jac_kind = jac_kind or (why_not and "fd" or "sensitivity")
+  local note = auto and why_not and ("finite differences: " .. why_not) or nil
 
   -- Central differences, each step kept inside the bounds (one-sided at a bound).
   local function jacobian(x)
@@ -362,12 +382,47 @@ local function fit(o)
     return cols
   end
 
+  -- The sensitivity Jacobian: d(model)/d(p) at the data's times, weighted as the
+  -- residuals (rows in the same order: every time of channels[1], then ...).
+  local function sens_jacobian(x)
+    local J = sens.jacobian{ params = base, paths = names, x = x, command = inputs.command,
+      load_force = inputs.load_force, t_end = t_end, output_dt = output_dt, solver = inputs.solver,
+      times = ts, columns = channels }
+    if J.status ~= "ok" then
+      error(fmt("hyd.fit: the sensitivity run at %s failed: %s", describe(x), tostring(J.message)), 0)
+    end
+    local cols = {}
+    for j = 1, #names do
+      local src, col, k = J.cols[j], {}, 0
+      for _, c in ipairs(channels) do
+        local w = weight[c]
+        for _ = 1, #ts do
+          k = k + 1
+          col[k] = w * src[k]
+        end
+      end
+      cols[j] = col
+    end
+    return cols
+  end
+  -- chosen automatically, sensitivities that refuse a path (an enum, a "0 = off"
+  -- field at 0: hyd.sensitivity's rules) hand over to finite differences
+  local function any_jacobian(x)
+    if jac_kind == "fd" then return jacobian(x) end
+    if not auto then return sens_jacobian(x) end
+    local ok, cols = pcall(sens_jacobian, x)
+    if ok then return cols end
+    if tostring(cols):find("^hyd%.fit: the sensitivity run") then error(cols, 0) end
+    jac_kind, note = "fd", "finite differences: " .. tostring(cols)
+    return jacobian(x)
+  end
+
   local progress = o.progress
   if progress == nil then progress = core.stderr_is_tty() end
   local res = core.lsq{ m = m, x0 = x0, lo = lo, hi = hi, max_evals = o.max_evals, ftol = o.ftol,
     xtol = o.xtol, f = function(call, x, iter, ssr)
       if call == "residuals" then return residuals(model({ x })[1]) end
-      if call == "jacobian" then return jacobian(x) end
+      if call == "jacobian" then return any_jacobian(x) end
       if progress then
         io.stderr:write(fmt("hyd.fit: iteration %d, rms %.6g, %s\n", iter, math.sqrt(ssr / m), describe(x)))
         io.stderr:flush()
@@ -381,7 +436,8 @@ local function fit(o)
   local out = { names = names, estimates = {}, se = {}, interval = {}, cov = res.cov, correlation = {},
     x = res.x, ssr = res.ssr, m = m, dof = dof, rank = res.rank, sigma = dof > 0 and math.sqrt(res.ssr / dof) or 0 / 0,
     iterations = res.iterations, evals = res.nfev, jacobian_evals = res.njev, status = res.status,
-    message = res.message, jacobian = jac_kind, channels = channels, rms = {}, t_quantile = tq }
+    message = res.message, jacobian = jac_kind, jacobian_note = note, channels = channels, rms = {},
+    t_quantile = tq, jacobian_matrix = res.jacobian }
   for j, path in ipairs(names) do
     local se = math.sqrt(res.cov[j][j])
     out.estimates[path], out.se[path] = res.x[j], se

@@ -1,5 +1,6 @@
--- fit_spec.lua: hyd.fit (Levenberg-Marquardt by cminpack, finite-difference
--- Jacobian on the sweep's thread pool): noise-free data are fitted back to 1e-6
+-- fit_spec.lua: hyd.fit (Levenberg-Marquardt by cminpack; the Jacobian from CVODES's
+-- sensitivities or central differences on the sweep's thread pool, which agree):
+-- noise-free data are fitted back to 1e-6
 -- relative, from a run (with its own inputs) and from its CSV alike; only the
 -- weights' ratios matter; a controller gain is estimated like a parameter; the
 -- statistics are those of the Jacobian at the estimate; bad input is refused by
@@ -107,7 +108,33 @@ describe("hyd.fit", function()
       controller = hyd.controller.pid{ kp = 0.5, ki = 0.5, kd = 0.001, rate_hz = 500 },
       match = { x = 1 }, estimate = { ["controller.kp"] = { 0.1, 1.0 } } }
     assert.is.near(0.35, f.estimates["controller.kp"], 1e-6 * 0.35)
+    assert.are.equal("fd", f.jacobian)        -- sensitivities are open loop
+    assert.matches("^finite differences: sensitivities are open loop", f.jacobian_note)
     assert.are.equal(f.estimates["controller.kp"], f.controller.kp)
+  end)
+
+  it("uses CVODES's sensitivity Jacobian where it applies: it agrees with central differences", function()
+    local o = { params = hyd.presets.tm101644(), data = data, match = match, estimate = bounds, progress = false }
+    o.jacobian = "fd"
+    local fd = hyd.fit(o)
+    o.jacobian = nil                       -- the default: sensitivities in open loop
+    local sens = hyd.fit(o)
+    assert.are.equal("fd", fd.jacobian)
+    assert.are.equal("sensitivity", sens.jacobian)
+    assert.is_nil(sens.jacobian_note)
+    for path, v in pairs(truth) do
+      assert.is.near(v, sens.estimates[path], 1e-6 * v)
+      assert.is.near(fd.se[path], sens.se[path], 0.1 * fd.se[path])
+    end
+    -- the two Jacobians at the estimate, column by column (measured: 1.1e-5, 4.7e-7, 1.0e-5)
+    for j = 1, #fd.names do
+      local a, b, num, den = fd.jacobian_matrix[j], sens.jacobian_matrix[j], 0, 0
+      for i = 1, #a do
+        num = num + (a[i] - b[i]) ^ 2
+        den = den + a[i] ^ 2
+      end
+      assert.is_true(math.sqrt(num / den) < 1e-4, fd.names[j] .. ": " .. math.sqrt(num / den))
+    end
   end)
 
   it("refuses bad input by name", function()
@@ -145,6 +172,10 @@ describe("hyd.fit", function()
     local no_cmd = o { data = "x.csv" }
     no_cmd.command = nil
     helpers.raises("command is required", hyd.fit, no_cmd)
+    helpers.raises("jacobian = \"exact\": expected \"sensitivity\" (CVODES) or \"fd\"", hyd.fit,
+      o { jacobian = "exact" })
+    helpers.raises("jacobian = \"sensitivity\": sensitivities need solver.method bdf or adams, not rk4", hyd.fit,
+      o { jacobian = "sensitivity", solver = { method = "rk4", dt = 1e-4 } })
   end)
 
   it("stops with the failing run's message", function()
