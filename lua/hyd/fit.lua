@@ -350,8 +350,9 @@ local function fit(o)
   local why_not   -- why sensitivities cannot serve this fit
   if not has_sens then why_not = "hyd.sensitivity is not available"
   elseif inputs.controller ~= nil then why_not = "sensitivities are open loop, this fit is a closed loop"
-  elseif type(inputs.solver) == "table" and inputs.solver.method == "rk4" then
-    why_not = "sensitivities need solver.method bdf or adams, not rk4"
+  elseif type(inputs.solver) == "table" and inputs.solver.method ~= nil and inputs.solver.method ~= "bdf"
+      and inputs.solver.method ~= "adams" then
+    why_not = "sensitivities need solver.method bdf or adams, not " .. tostring(inputs.solver.method)
   end
   if jac_kind == "sensitivity" and why_not then
     error("hyd.fit: jacobian = \"sensitivity\": " .. why_not .. " (jacobian = \"fd\" works)", 0)
