@@ -308,7 +308,7 @@ static int sweep_run(lua_State *L)
     progress_ctx pc;
     const char *note = NULL;
     static const char *const unit_names[] = { "in-lbf", "si" };
-    int workers = 1, ictl, ictls = 0, si, closed;
+    int workers = 1, ictl, ictls = 0, si, closed, gi;
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
 
@@ -384,7 +384,8 @@ static int sweep_run(lua_State *L)
     if (lua_getfield(L, 2, "controllers") != LUA_TNIL) ictls = lua_gettop(L);
     else lua_pop(L, 1);
 
-    g = lua_newuserdatauv(L, sizeof *g, 0);
+    g = lua_newuserdatauv(L, sizeof *g, 1);   /* its user value: jobs, kept alive for __gc */
+    gi = lua_gettop(L);
     g->sig = g->load = NULL;
     g->jobs = NULL;
     g->njobs = 0;
@@ -441,7 +442,12 @@ static int sweep_run(lua_State *L)
         }
         if (j->skip) j->status = -1;
     }
-    g->jobs = jobs;      /* from here the guard frees the kept series */
+    /* from here the guard frees the kept series: jobs must outlive it (both
+     * garbage in one cycle, Lua could free jobs before the guard's __gc ran:
+     * a use after free, seen as a crash in guard_gc under hyd.fit's sweeps) */
+    lua_pushvalue(L, -2);
+    lua_setiuservalue(L, gi, 1);
+    g->jobs = jobs;
     g->njobs = njobs;
     if (ictls) read_controllers(L, ictls, cc, jobs, njobs);
 
