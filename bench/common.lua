@@ -41,9 +41,12 @@ function M.maxdx(run, ref)
   return m
 end
 
--- solver table of a method at a setting (rtol for CVODE, dt for rk4).
+-- solver table of a method at a setting (rtol for CVODE and erk, dt for rk4);
+-- "erk_bs3" / "erk_dp5" name erk with its pair.
 function M.solver(method, v)
   if method == "rk4" then return { method = "rk4", dt = v } end
+  local pair = method:match("^erk_(%w+)$")
+  if pair then return { method = "erk", pair = pair, rtol = v } end
   return { method = method, rtol = v }
 end
 
