@@ -1,6 +1,6 @@
 # hydlua: one build for the C module hyd.core, the hydlua host and the tests.
 cmake_minimum_required(VERSION 3.20)   # FindLua knows 5.4 from 3.18; ctest --test-dir from 3.20
-project(hydlua VERSION 0.1.0 LANGUAGES C)
+project(hydlua VERSION 0.1.0 LANGUAGES C CXX)   # C++: src/model/numtext_digits.cc only
 
 include(GNUInstallDirs)
 
@@ -13,7 +13,11 @@ set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
-add_compile_options(-Wall -Wextra -pedantic -Wshadow -Wmissing-prototypes)
+set(CMAKE_CXX_STANDARD 11)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -pedantic -Wshadow $<$<COMPILE_LANGUAGE:C>:-Wmissing-prototypes>)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(HYD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -23,7 +27,11 @@ endif()
 # --- dependencies ---------------------------------------------------------
 # Debian's SUNDIALS config exports SUNDIALS::<lib>_shared/_static and makes
 # SUNDIALS::<lib> INTERFACE aliases of the _shared ones; we use the aliases.
-find_package(SUNDIALS REQUIRED)
+# SUNDIALS 6.x (the code uses 6.4's API). Debian's is compiled without
+# optimisation; -DSUNDIALS_DIR=<prefix>/lib/cmake/sundials (or SUNDIALS_ROOT)
+# builds against another installation (README, "Speed").
+find_package(SUNDIALS 6.0...<7.0 REQUIRED)
+message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: ${SUNDIALS_DIR}")
 find_package(Lua 5.4 REQUIRED)
 # LAPACK is not linked: src/sim/lapack.c loads it on first use (dlopen), the
 # reference BLAS + LAPACK of Debian's libblas3/liblapack3 first, so no process
@@ -46,6 +54,18 @@ find_package(Threads REQUIRED)   # src/sim/sweep.c's worker pool
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+# The number formatter's digits (src/model/numtext_digits.cc): Debian's
+# libdouble-conversion, linked statically (its .a is PIC) with the one C++ runtime
+# piece it needs (libsupc++'s static-local guard) and a static libgcc, so neither
+# hydlua nor hyd/core.so maps libstdc++ or libgcc_s: each would cost every process
+# at start-up (libstdc++ about 2 ms here). The targets link with the C driver.
+find_library(HYD_DOUBLE_CONVERSION NAMES libdouble-conversion.a double-conversion REQUIRED)
+execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libsupc++.a
+  OUTPUT_VARIABLE HYD_SUPCXX OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT IS_ABSOLUTE "${HYD_SUPCXX}" OR NOT EXISTS "${HYD_SUPCXX}")
+  set(HYD_SUPCXX stdc++)   # no libsupc++.a: the shared C++ runtime then
+endif()
+set(HYD_NUMTEXT_LIBS ${HYD_DOUBLE_CONVERSION} ${HYD_SUPCXX} -static-libgcc)
 # CVODES, not CVODE: the same API plus forward sensitivities (src/sim/sens.c).
 # The two libraries define the same symbols, so only CVODES is linked.
 foreach(t cvodes nvecserial sunmatrixdense sunlinsoldense)
@@ -55,7 +75,8 @@ foreach(t cvodes nvecserial sunmatrixdense sunlinsoldense)
 endforeach()
 
 # --- the core: model + sim + binding, compiled once -------------------------
-file(GLOB HYD_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/model/*.c)
+file(GLOB HYD_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/model/*.c
+  ${PROJECT_SOURCE_DIR}/src/model/*.cc)
 file(GLOB HYD_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.c)
 file(GLOB HYD_LUA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/lua/*.c)
 list(FILTER HYD_LUA_SOURCES EXCLUDE REGEX "/hydlua\\.c$")
@@ -79,16 +100,22 @@ add_dependencies(hyd_objs hyd_revision)
 # src/lua/binding.h), so no core name can capture a same-named function of a C
 # module loaded later, and hydlua (-Wl,-E below) re-exports none of them.
 set_target_properties(hyd_objs PROPERTIES POSITION_INDEPENDENT_CODE ON
-  C_VISIBILITY_PRESET hidden)
+  C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# ... and nothing of the static archives behind the number formatter either
+# (tests/symbols.cmake): neither core.so nor hydlua (-Wl,-E) re-exports them.
+set(HYD_HIDE_ARCHIVES "LINKER:--exclude-libs,libdouble-conversion.a:libsupc++.a:libgcc_eh.a:libgcc.a")
 target_include_directories(hyd_objs PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Only the binding sees lua.h: a model or sim file including it fails to build.
 set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
   INCLUDE_DIRECTORIES "${LUA_INCLUDE_DIR}")
 set(HYD_LINK_LIBS
   SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-  SUNDIALS::sunlinsoldense Threads::Threads ${CMAKE_DL_LIBS} m
+  SUNDIALS::sunlinsoldense ${HYD_NUMTEXT_LIBS}
+  Threads::Threads ${CMAKE_DL_LIBS} m
   PkgConfig::CMINPACK PkgConfig::NLOPT)
 target_link_libraries(hyd_objs PUBLIC ${HYD_LINK_LIBS})
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/model/numtext_digits.cc PROPERTIES
+  COMPILE_OPTIONS "-fno-exceptions;-fno-rtti")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/lapack.c PROPERTIES
   COMPILE_DEFINITIONS "HYD_REF_BLAS=\"${HYD_REF_BLAS}\";HYD_REF_LAPACK=\"${HYD_REF_LAPACK}\"")
 
@@ -102,7 +129,8 @@ target_link_libraries(hyd_static PUBLIC ${HYD_LINK_LIBS})
 # interpreter that loads it (lua5.4 or hydlua) provides the Lua API.
 add_library(hyd_core MODULE $<TARGET_OBJECTS:hyd_objs>)
 target_link_libraries(hyd_core PRIVATE ${HYD_LINK_LIBS})
-set_target_properties(hyd_core PROPERTIES
+target_link_options(hyd_core PRIVATE ${HYD_HIDE_ARCHIVES})
+set_target_properties(hyd_core PROPERTIES LINKER_LANGUAGE C
   PREFIX "" OUTPUT_NAME core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/hyd)
 
@@ -123,9 +151,9 @@ endforeach()
 add_library(hyd_fmu MODULE ${PROJECT_SOURCE_DIR}/src/fmu/fmi2.c)
 add_dependencies(hyd_fmu hyd_static)
 target_include_directories(hyd_fmu PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hyd_fmu PRIVATE $<TARGET_FILE:hyd_static> ${HYD_FMU_SUNDIALS} m
-  -Wl,--exclude-libs,ALL -Wl,--no-undefined)
-set_target_properties(hyd_fmu PROPERTIES PREFIX "" OUTPUT_NAME hydfmu
+target_link_libraries(hyd_fmu PRIVATE $<TARGET_FILE:hyd_static> ${HYD_FMU_SUNDIALS}
+  ${HYD_NUMTEXT_LIBS} m -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+set_target_properties(hyd_fmu PROPERTIES LINKER_LANGUAGE C PREFIX "" OUTPUT_NAME hydfmu
   C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu)
 
 # hyd.fmu.export copies the build tree's binary while it exists, else the installed one.
@@ -166,7 +194,8 @@ target_compile_definitions(hydlua PRIVATE
 # system.core used by busted) resolve the Lua API as they do under lua5.4, also
 # when liblua is linked statically. The hyd objects are hidden (above), so what
 # is exported is the Lua API and luaopen_hyd_core (tests/symbols.cmake checks).
-set_target_properties(hydlua PROPERTIES
+target_link_options(hydlua PRIVATE ${HYD_HIDE_ARCHIVES})
+set_target_properties(hydlua PROPERTIES LINKER_LANGUAGE C
   ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # hyd.fmu.export needs the FMU's binary wherever hyd.core is built
 add_dependencies(hydlua hyd_fmu)

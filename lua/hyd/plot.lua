@@ -308,7 +308,7 @@ local function log_tics(range)
     for _, m in ipairs({ 1, 2, 5 }) do
       local v = m * 10.0 ^ d
       if v >= lo * (1 - 1e-9) / 2 and v <= hi * 2 * (1 + 1e-9) then
-        out[#out + 1] = fmt("'%s' %s", fmt("%g", v), fmt("%.17g", v))
+        out[#out + 1] = fmt("'%s' %s", fmt("%g", v), num(v, "hyd.plot", "tics", #out + 1))
       end
     end
   end

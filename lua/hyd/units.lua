@@ -213,7 +213,7 @@ function M.si_message(msg, p)
   local row = s and row_of(s, k)
   local extra = ""
   if type(v) == "number" and row then
-    extra = string.format("; in SI: %s.%s = %.15g %s", s, k, v, row.si_unit)
+    extra = string.format("; in SI: %s.%s = %s %s", s, k, core.fmt(v), row.si_unit)
   end
   return "units = \"si\" (checked in the core's inch-lbf units" .. extra .. "): " .. msg
 end

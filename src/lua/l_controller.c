@@ -8,6 +8,7 @@
 #include <lauxlib.h>
 #include <lua.h>
 
+#include "../model/numtext.h"
 #include "binding.h"
 #include "l_controller.h"
 #include "l_run.h"
@@ -117,14 +118,19 @@ static int pid_tostring(lua_State *L)
 {
     const pid_box *b = luaL_checkudata(L, 1, HYD_PID_MT);
     const hyd_pid_cfg *c = &b->c;
-    char buf[320];
+    char v[6][HYD_NUMTEXT_SIZE], fh[HYD_NUMTEXT_SIZE];
     if (!b->open) { lua_pushliteral(L, "hyd.PID (closed)"); return 1; }
-    snprintf(buf, sizeof buf, "hyd.PID{ kp = %.15g, ki = %.15g, kd = %.15g, rate_hz = %.15g, "
-             "out_min = %.15g, out_max = %.15g, anti_windup = %s", c->kp, c->ki, c->kd,
-             c->rate_hz, c->out_min, c->out_max, c->anti_windup ? "true" : "false");
-    lua_pushstring(L, buf);
-    if (c->d_filter_hz > 0) lua_pushfstring(L, ", d_filter_hz = %f }", (lua_Number)c->d_filter_hz);
-    else lua_pushliteral(L, " }");
+    hyd_numtext(v[0], c->kp); hyd_numtext(v[1], c->ki); hyd_numtext(v[2], c->kd);
+    hyd_numtext(v[3], c->rate_hz); hyd_numtext(v[4], c->out_min); hyd_numtext(v[5], c->out_max);
+    lua_pushfstring(L, "hyd.PID{ kp = %s, ki = %s, kd = %s, rate_hz = %s, out_min = %s, "
+                    "out_max = %s, anti_windup = %s", v[0], v[1], v[2], v[3], v[4], v[5],
+                    c->anti_windup ? "true" : "false");
+    if (c->d_filter_hz > 0) {
+        hyd_numtext(fh, c->d_filter_hz);
+        lua_pushfstring(L, ", d_filter_hz = %s }", fh);
+    } else {
+        lua_pushliteral(L, " }");
+    }
     lua_concat(L, 2);
     return 1;
 }

@@ -1,6 +1,9 @@
-/* test_numtext.c: the one number formatter (src/model/numtext.c): shortest of
- * %.15g..%.17g that reads back exactly, for known values and for random doubles
- * of every magnitude (each reads back, and one digit fewer would not). */
+/* test_numtext.c: the one number formatter (src/model/numtext.c, digits from
+ * libdouble-conversion): the shortest decimal that reads back exactly, laid out
+ * as %g, for known values and for random doubles of every magnitude (each reads
+ * back, and one digit fewer would not); against the formatter it replaced (the
+ * first of %.15g..%.17g that reads back): never longer, the same text whenever
+ * that one was already shortest. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +23,46 @@ static int digits(const char *s)
     n++;
   }
   return n;
+}
+
+/* The formatter before libdouble-conversion, for comparison. */
+static int old_text(char *buf, size_t size, double v)
+{
+  int prec;
+  for (prec = 15; prec < 17; prec++) {
+    int n = snprintf(buf, size, "%.*g", prec, v);
+    if (strtod(buf, NULL) == v) return n;
+  }
+  return snprintf(buf, size, "%.17g", v);
+}
+
+/* Random doubles near v's magnitude: the new text against the old one. */
+static void compare_old(void)
+{
+  unsigned long long x = 0x853c49e6748fea9bULL;
+  int i, longer = 0, changed_shortest = 0, shorter = 0;
+  for (i = 0; i < 300000; i++) {
+    char a[HYD_NUMTEXT_SIZE], b[400];
+    double v;
+    x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+    /* a mantissa of full precision, exponents -30..30 (where runs live), some
+     * with short decimal forms (k / 1000) */
+    v = (double)(x >> 11) / 9007199254740992.0 * pow(10.0, (double)((int)(x % 61) - 30));
+    if (i % 4 == 0) v = (double)((long long)(x % 2000001) - 1000000) / 1000.0;
+    if (i % 2) v = -v;
+    hyd_numtext(a, v);
+    old_text(b, sizeof b, v);
+    if (strlen(a) > strlen(b)) longer++;
+    else if (strlen(a) < strlen(b)) shorter++;
+    else if (strcmp(a, b) != 0) changed_shortest++;
+  }
+  CHECK_INT(0, longer);
+  CHECK_INT(0, changed_shortest);
+  /* 16 digits where %.16g's correctly rounded ones did not read back, but others
+   * do: a few in ten thousand */
+  CHECK(shorter < 300000 / 100);
+  fprintf(stderr, "  against %%.15g..%%.17g: %d of 300000 shorter, none longer or changed\n",
+          shorter);
 }
 
 int main(void)
@@ -72,6 +115,25 @@ int main(void)
   }
   CHECK_INT(0, bad_trip);
   CHECK_INT(0, not_shortest);
+  compare_old();
+  /* the layouts of %g: exponent below 1e-4 and from 1e15 (1e16, 1e17 for 16, 17
+   * digits), two exponent digits at least */
+  hyd_numtext(buf, 1.5e-5);
+  CHECK_STR("1.5e-05", buf);
+  hyd_numtext(buf, 0.00015);
+  CHECK_STR("0.00015", buf);
+  hyd_numtext(buf, -2.5e15);
+  CHECK_STR("-2.5e+15", buf);
+  hyd_numtext(buf, 1234567890123456.8);   /* 17 digits: fixed up to 1e17 */
+  CHECK_STR("1234567890123456.8", buf);
+  hyd_numtext(buf, 4503599627370497.0);
+  CHECK_STR("4503599627370497", buf);
+  hyd_numtext(buf, 123.456);
+  CHECK_STR("123.456", buf);
+  hyd_numtext(buf, 2.2250738585072014e-308);
+  CHECK_STR("2.2250738585072014e-308", buf);
+  hyd_numtext(buf, 5e-324);
+  CHECK_STR("5e-324", buf);   /* %.15g said 4.94065645841247e-324 */
 
   /* The integral fast path prints what %.15g prints, up to the edge at 1e15. */
   {
