@@ -283,15 +283,22 @@ static int run_write_csv(lua_State *L)
     for (i = 0; i < (size_t)ncols; i++)
         fprintf(w.f, "%s%s [%s]", i ? "," : "", col_at(run, cols[i])->name, col_at(run, cols[i])->unit);
     fputc('\n', w.f);
-    for (i = 0; i < run->r.nrows; i++) {
-        int k;
-        for (k = 0; k < ncols; k++) {
-            char num[HYD_NUMTEXT_SIZE];
-            hyd_numtext(num, cell(run, i, cols[k]));
-            if (k) fputc(',', w.f);
-            fputs(num, w.f);
+    {   /* numbers formatted straight into a block, written by the block: one
+         * stdio call per 4 KB instead of two per number */
+        char block[4096];
+        size_t used = 0;
+        for (i = 0; i < run->r.nrows; i++) {
+            int k;
+            for (k = 0; k < ncols; k++) {
+                if (used > sizeof block - HYD_NUMTEXT_SIZE - 2) {
+                    fwrite(block, 1, used, w.f);
+                    used = 0;
+                }
+                used += (size_t)hyd_numtext(block + used, cell(run, i, cols[k]));
+                block[used++] = k + 1 < ncols ? ',' : '\n';
+            }
         }
-        fputc('\n', w.f);
+        fwrite(block, 1, used, w.f);
     }
     err = hyd_wfile_commit(&w, path, msg, sizeof msg);
     return hydL_fs_push_written(L, err, msg);
