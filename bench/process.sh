@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# bench/process.sh: `hydlua scripts/case2.lua` end to end, process start to exit,
-# with and without the figure: median, min and max over N runs (default 20) in a
-# scratch directory. Measures, never asserts.   bench/process.sh [build] [N]
+# bench/process.sh: process start to exit: `lua5.4 -e ''` against `hydlua -e ''`
+# (start-up alone), then `hydlua scripts/case2.lua` end to end, with and without
+# the figure: median, min and max over N runs (default 20) in a scratch directory
+# under $TMPDIR (the CSV is fsync'd: TMPDIR=/dev/shm leaves the disk out).
+# Measures, never asserts.   bench/process.sh [build] [N]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -16,10 +18,10 @@ measure() {
   local label=$1; shift
   local times=() i t0 t1
   for ((i = 0; i < n; i++)); do
-    t0=$(date +%s%N)
-    "$hydlua" "$root/scripts/case2.lua" "$@" > /dev/null
-    t1=$(date +%s%N)
-    times+=($(( (t1 - t0) / 1000 )))
+    t0=${EPOCHREALTIME/[.,]/}   # microseconds, without forking date(1)
+    "$@" > /dev/null
+    t1=${EPOCHREALTIME/[.,]/}
+    times+=($(( t1 - t0 )))
   done
   printf '%s\n' "${times[@]}" | sort -n | awk -v label="$label" -v n="$n" '
     { v[NR] = $1 }
@@ -28,5 +30,7 @@ measure() {
                  label, med / 1000, v[1] / 1000, v[n] / 1000, n }'
 }
 
-measure "case2, no figure" --no-plot
-measure "case2, with figure"
+if command -v lua5.4 >/dev/null; then measure "lua5.4 -e ''" lua5.4 -e ''; fi
+measure "hydlua -e ''" "$hydlua" -e ''
+measure "case2, no figure" "$hydlua" "$root/scripts/case2.lua" --no-plot
+measure "case2, with figure" "$hydlua" "$root/scripts/case2.lua"
