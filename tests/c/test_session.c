@@ -18,6 +18,7 @@ static const int cols[] = { HYD_COL_YV, HYD_COL_X, HYD_COL_XDOT, HYD_COL_PCAP, H
                             HYD_COL_PACC };
 /* ... and the state whose absolute tolerance each is held to (pacc: a pressure) */
 static const int scale_of[] = { HYD_YV, HYD_X, HYD_XDOT, HYD_PCAP, HYD_PROD, HYD_PCAP };
+static const char *const col_names[] = { "yv", "x", "xdot", "pcap", "prod", "pacc" };
 
 /* Steps s from 0 to 1 s, the command of sig at each step's start; rows out. */
 static int step_case(hyd_session *s, const hyd_signal *sig, double *out)
@@ -81,7 +82,7 @@ int main(void)
             double d = max_diff(a, rt.data, cols[i]);
             double tol = 500 * ot.atol[scale_of[i]];
             printf("rtol %g: %s max |session - simulate| %.3g (tol %.3g)\n", ot.rtol,
-                   hyd_states[scale_of[i]].name, d, tol);
+                   col_names[i], d, tol);
             CHECK(d <= tol);
             if (k) CHECK(d < d6[i] / 100);
             else d6[i] = d;
