@@ -137,6 +137,40 @@ describe("hyd.fit", function()
     end
   end)
 
+  it("fits an SI set in SI: bounds, data and weights in SI units", function()
+    local si = hyd.presets.tm101644{ units = "si" }
+    local b0 = si.fluid.bulk_modulus
+    local rig = hyd.presets.tm101644{ units = "si" }
+    rig.fluid.bulk_modulus = 1.4 * b0
+    local run = hyd.system(rig):simulate{ command = cmd, t_end = 0.4, output_dt = 2e-3, solver = solver }
+    local f = hyd.fit{ params = si, data = run, match = { x = 1 / 5e-5, pcap = 1 / 5e4 }, progress = false,
+      estimate = { ["fluid.bulk_modulus"] = { 0.5 * b0, 3 * b0 } } }
+    assert.is.near(1.4 * b0, f.estimates["fluid.bulk_modulus"], 1e-6 * 1.4 * b0)
+    assert.are.equal("m", f.run:unit("x"))
+  end)
+
+  it("prints a progress line per iteration when asked (a terminal by default)", function()
+    local r = helpers.hydlua({ "-e", [[
+      local hyd = require("hyd")
+      local S = hyd.signal
+      local cmd = 0.3 * (S.step(0.1) - S.step(0.4))
+      local p = hyd.presets.tm101644()
+      p.fluid.bulk_modulus = 1.2e5
+      local data = hyd.system(p):simulate{ command = cmd, t_end = 0.5, output_dt = 5e-3 }
+      local f = hyd.fit{ data = data, match = { x = 1 }, estimate = { ["fluid.bulk_modulus"] = { 5e4, 3e5 } },
+        progress = true, max_evals = 4 }
+      print(f.iterations)
+      hyd.fit{ data = data, match = { x = 1 }, estimate = { ["fluid.bulk_modulus"] = { 5e4, 3e5 } }, max_evals = 2 }
+    ]] })
+    assert.are.equal(0, r.code, r.stderr)
+    local n = 0
+    for line in r.stderr:gmatch("[^\n]+") do
+      n = n + 1
+      assert.matches("^hyd%.fit: iteration " .. n .. ", rms [%d.e+-]+, fluid%.bulk_modulus = [%d.e+-]+$", line)
+    end
+    assert.are.equal(tonumber(r.stdout), n)   -- and none from the second fit: stderr is no terminal
+  end)
+
   it("refuses bad input by name", function()
     local function o(over)
       local t = { params = hyd.presets.tm101644(), command = cmd, data = data, match = { x = 1 },
