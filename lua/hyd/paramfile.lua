@@ -63,10 +63,14 @@ function M.param_lines(p, ind, L)
   for _, k in ipairs(META) do
     if p[k] ~= nil then L[#L + 1] = fmt("%s%s = %s,", ind, k, value_text(p[k])) end
   end
-  local section
+  local section, sub   -- the section and sub-table (piping.supply = { ... }) open
   for _, row in ipairs(params.schema) do
-    local sec = p[row.section]
-    local v = sec and sec[row.key]
+    local v = params.get(p, row.section, row.key)
+    local s, leaf = row.key:match("^([^.]+)%.(.+)$")
+    if sub and (row.section ~= section or s ~= sub) then
+      L[#L + 1] = ind .. "  },"
+      sub = nil
+    end
     if row.section ~= section then
       if section then L[#L + 1] = ind .. "}," end
       section = row.section
@@ -74,10 +78,15 @@ function M.param_lines(p, ind, L)
     end
     if v ~= nil then
       local listing = row.listing ~= "-" and (", " .. row.listing) or ""
-      L[#L + 1] = fmt("%s  %s = %s,  -- [%s]%s: %s", ind, row.key, value_text(v),
-        si and row.si_unit or row.unit, listing, row.meaning)
+      if s and s ~= sub then
+        sub = s
+        L[#L + 1] = fmt("%s  %s = {", ind, s)
+      end
+      L[#L + 1] = fmt("%s  %s%s = %s,  -- [%s]%s: %s", ind, sub and "  " or "", leaf or row.key,
+        value_text(v), si and row.si_unit or row.unit, listing, row.meaning)
     end
   end
+  if sub then L[#L + 1] = ind .. "  }," end
   if section then L[#L + 1] = ind .. "}," end
   return L
 end

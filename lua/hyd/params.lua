@@ -64,6 +64,47 @@ for _, row in ipairs(M.schema) do
   table.insert(KEYS[row.section], row.key)
 end
 
+-- A dotted key "sub.leaf" is the field leaf of the sub-table section.sub (a
+-- segmented line, piping.supply = { length, diameter, segments }), which a set
+-- gives whole or leaves out: SUBS[section][sub][leaf] = row.
+local SUBS = {}
+for _, row in ipairs(M.schema) do
+  local sub, leaf = row.key:match("^([^.]+)%.(.+)$")
+  if sub then
+    SUBS[row.section] = SUBS[row.section] or {}
+    SUBS[row.section][sub] = SUBS[row.section][sub] or {}
+    SUBS[row.section][sub][leaf] = row
+  end
+end
+M.subtables = SUBS
+
+-- The value of field section.key in set p (nil when absent), a dotted key read
+-- from its sub-table.
+function M.get(p, section, key)
+  local t = type(p) == "table" and p[section]
+  if type(t) ~= "table" then return nil end
+  local sub, leaf = key:match("^([^.]+)%.(.+)$")
+  if sub then
+    t = t[sub]
+    if type(t) ~= "table" then return nil end
+    key = leaf
+  end
+  return t[key]
+end
+
+-- Sets field section.key of p to v, making the section (and sub-table) tables
+-- it needs.
+function M.set(p, section, key, v)
+  if type(p[section]) ~= "table" then p[section] = {} end
+  local t = p[section]
+  local sub, leaf = key:match("^([^.]+)%.(.+)$")
+  if sub then
+    if type(t[sub]) ~= "table" then t[sub] = {} end
+    t, key = t[sub], leaf
+  end
+  t[key] = v
+end
+
 -- "; did you mean X?" for an unknown "section.key": a key of its section within the
 -- small edit distance of the key alone (so actuator.force suggests nothing, while
 -- actuator.broe suggests actuator.bore), else the same key in another section, else a
@@ -121,8 +162,27 @@ function check(p)
       fail("missing parameter section " .. s .. " (hyd.merge(hyd.presets.tm101644(), p)"
         .. " fills every section missing from p with the preset's values)")
     end
-    for k in pairs(sec) do
-      if not sections[s][k] then
+    for k, v in pairs(sec) do
+      local sub = SUBS[s] and SUBS[s][k]
+      if sub then
+        if type(v) ~= "table" then
+          local names = {}
+          for leaf in pairs(sub) do names[#names + 1] = leaf end
+          table.sort(names)
+          fail(string.format("%s.%s = %s: expected a table { %s } (or none)", s, k, show(v),
+            table.concat(names, ", ")))
+        end
+        for leaf in pairs(v) do
+          if not sub[leaf] then
+            local path = s .. "." .. k .. "." .. tostring(leaf)
+            fail("unknown parameter " .. path .. M.suggest_path(path))
+          end
+        end
+      elseif type(k) == "string" and k:find(".", 1, true) and sections[s][k] then
+        local sb, leaf = k:match("^([^.]+)%.(.+)$")
+        fail(string.format("unknown parameter %s[%q]: a sub-table's field is given as %s.%s = { %s = ... }",
+          s, k, s, sb, leaf))
+      elseif not sections[s][k] then
         fail("unknown parameter " .. s .. "." .. tostring(k) .. M.suggest_path(s .. "." .. tostring(k)))
       end
     end

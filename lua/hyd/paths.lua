@@ -59,8 +59,7 @@ end
 --- (a set gives exactly one of them), as hyd.merge does.
 function M.set_param(p, path, v)
   local s, k = path:match("^([^.]+)%.(.+)$")
-  if type(p[s]) ~= "table" then p[s] = {} end
-  p[s][k] = v
+  params.set(p, s, k, v)     -- a dotted key in its sub-table (piping.supply.length)
   local row = params.field(s, k)
   if row and row.alt then p[s][row.alt] = nil end
 end

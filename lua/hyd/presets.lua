@@ -43,7 +43,9 @@ function M.tm101644(opts)
     pump = { flow = 12.0, displacement = 0.0, speed_rpm = 0.0, node_volume = 20.0, accumulator = "none",
       compensator_pressure = 0.0, compensator_band = 0.0, compensator_tau = 0.0 },   -- 0: fixed displacement
     relief = { crack_pressure = 3000.0, full_flow_pressure = 3200.0 },
-    fluid = { bulk_modulus = 100000.0 },
+    -- a MIL-H-5606-like oil near 40 degC: 849.6 kg/m^3, 14.0 cSt (docs/MODEL.md 13); the
+    -- density and viscosity serve only lines given as segments (piping.supply = { ... })
+    fluid = { bulk_modulus = 100000.0, density = 7.95e-5, viscosity = 0.0217 },
     actuator = {
       kind = "linear",                                -- the paper's cylinder
       length = 17.0, bore = 2.0, rod = 1.375,

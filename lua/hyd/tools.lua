@@ -45,6 +45,21 @@ local function put(c, section, key, value)
     sec = {}
     c[section] = sec
   end
+  -- a sub-table (piping.supply = { ... }): merged field by field, and a dotted
+  -- key ("supply.length") lands in it
+  local subs = params.subtables[section]
+  if subs and type(key) == "string" then
+    local sub, leaf = key:match("^([^.]+)%.(.+)$")
+    if sub and subs[sub] then
+      if type(sec[sub]) ~= "table" then sec[sub] = {} end
+      sec[sub][leaf] = params.copy(value)
+      return
+    end
+    if subs[key] and type(value) == "table" then
+      for k, v in pairs(value) do put(c, section, key .. "." .. tostring(k), v) end
+      return
+    end
+  end
   -- alternatives (valve.tau, valve.bandwidth_hz): giving one drops the other
   local row = params.field(section, key)
   if row and row.alt and value ~= nil then sec[row.alt] = nil end
@@ -96,8 +111,7 @@ function M.describe(p, file)
   end
   local rows, w = {}, { #"parameter", #"value", #"unit", #"listing" }
   for _, row in ipairs(params.schema) do
-    local sec = p[row.section]
-    local v = type(sec) == "table" and sec[row.key] or nil
+    local v = params.get(p, row.section, row.key)
     local unit = p.units == "si" and row.si_unit or row.unit
     local cells = { row.path, v == nil and "(unset)" or show(v), unit, row.listing, row.meaning }
     for i = 1, 4 do w[i] = math.max(w[i], #cells[i]) end

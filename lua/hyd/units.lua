@@ -177,11 +177,11 @@ M._inverse = inverse
 -- hyd.params.validate to judge.
 local function convert_set(p, dir)
   local out = require("hyd.params").copy(p)
+  local params = require("hyd.params")
   for _, row in ipairs(schema()) do
-    local sec = out[row[1]]
-    local v = type(sec) == "table" and sec[row[2]]
+    local v = params.get(out, row[1], row[2])
     local f = type(v) == "number" and factor_of(row, p)
-    if f and f ~= 1 then sec[row[2]] = dir > 0 and v * f or inverse(v, f) end
+    if f and f ~= 1 then params.set(out, row[1], row[2], dir > 0 and v * f or inverse(v, f)) end
   end
   return out
 end

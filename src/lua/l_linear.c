@@ -10,7 +10,8 @@
 #include "../sim/lapack.h"
 #include "../sim/linear.h"
 
-#define MAXN 32
+/* the largest state vector: every optional state and line segment (states.h) */
+#define MAXN HYD_NSTATE
 
 /* Reads an r x c matrix (array of rows) into out (row-major); raises naming it. */
 static void read_matrix(lua_State *L, int idx, const char *name, int r, int c, double *out)

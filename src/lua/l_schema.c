@@ -12,17 +12,46 @@
 #include "../model/schema.h"
 
 /* Pushes t[section][key], or nil; never raises (a section that is no table has no
- * fields). Returns the value's type. */
+ * fields). A dotted key "sub.leaf" is t[section][sub][leaf] (a sub-table, such
+ * as piping.supply). Returns the value's type. */
 static int push_field(lua_State *L, int t, const char *section, const char *key)
 {
+    const char *dot = strchr(key, '.');
+    t = lua_absindex(L, t);
     if (lua_getfield(L, t, section) != LUA_TTABLE) {
         lua_pop(L, 1);
         lua_pushnil(L);
         return LUA_TNIL;
     }
+    if (dot) {
+        lua_pushlstring(L, key, (size_t)(dot - key));
+        if (lua_gettable(L, -2) != LUA_TTABLE) {
+            lua_pop(L, 2);
+            lua_pushnil(L);
+            return LUA_TNIL;
+        }
+        lua_remove(L, -2);
+        key = dot + 1;
+    }
     lua_getfield(L, -1, key);
     lua_remove(L, -2);
     return lua_type(L, -1);
+}
+
+/* 1 when f is a field of a sub-table (a dotted key) that t leaves out. */
+static int sub_absent(lua_State *L, int t, const hyd_param_field *f)
+{
+    const char *dot = strchr(f->key, '.');
+    int absent;
+    if (!dot) return 0;
+    if (lua_getfield(L, t, f->section) != LUA_TTABLE) {
+        lua_pop(L, 1);
+        return 0;                         /* the section's own problem */
+    }
+    lua_pushlstring(L, f->key, (size_t)(dot - f->key));
+    absent = lua_gettable(L, -2) == LUA_TNIL;
+    lua_pop(L, 2);
+    return absent;
 }
 
 /* Pushes the value at idx as hyd.params shows values: strings quoted, NaN as
@@ -118,6 +147,10 @@ static int params_read(lua_State *L, int t, hyd_params *p, hyd_param_problem *pb
             hyd_param_store(p, f, k);
             continue;
         }
+        if (ty == LUA_TNIL && sub_absent(L, t, f)) {   /* stays 0: none given */
+            lua_pop(L, 1);
+            continue;
+        }
         if (ty == LUA_TNIL) {
             lua_pop(L, 1);
             pb->kind = HYD_PROBLEM_MISSING;
@@ -203,7 +236,7 @@ static int schema_table(lua_State *L)
         hydL_setstr(L, "rule", hyd_rule_name(f->rule));
         hydL_setstr(L, "rule_text", hyd_param_rule_text(f, buf, sizeof buf));
         hydL_setstr(L, "alt", f->alt);
-        lua_pushboolean(L, f->alt != NULL || f->choices != NULL);
+        lua_pushboolean(L, f->alt != NULL || f->choices != NULL || strchr(f->key, '.') != NULL);
         lua_setfield(L, -2, "optional");
         if (f->choices) {
             lua_newtable(L);
@@ -248,17 +281,31 @@ void hydL_params_push(lua_State *L, const hyd_params *p)
     lua_newtable(L);
     for (i = 0; i < hyd_param_nfields; i++) {
         const hyd_param_field *f = &hyd_param_fields[i];
+        const char *key = f->key, *dot = strchr(key, '.');
+        if (hyd_param_sub_absent(p, f)) continue;   /* a sub-table left out */
         if (lua_getfield(L, -1, f->section) != LUA_TTABLE) {
             lua_pop(L, 1);
             lua_newtable(L);
             lua_pushvalue(L, -1);
             lua_setfield(L, -3, f->section);
         }
+        if (dot) {   /* section.sub.leaf */
+            lua_pushlstring(L, key, (size_t)(dot - key));
+            if (lua_rawget(L, -2) != LUA_TTABLE) {
+                lua_pop(L, 1);
+                lua_newtable(L);
+                lua_pushlstring(L, key, (size_t)(dot - key));
+                lua_pushvalue(L, -2);
+                lua_rawset(L, -4);
+            }
+            lua_remove(L, -2);
+            key = dot + 1;
+        }
         if (f->rule == HYD_RULE_ENUM)
             lua_pushstring(L, f->choices[(int)hyd_param_load(p, f)]);
         else
             lua_pushnumber(L, hyd_param_load(p, f));
-        lua_setfield(L, -2, f->key);
+        lua_setfield(L, -2, key);
         lua_pop(L, 1);
     }
 }

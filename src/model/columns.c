@@ -55,6 +55,12 @@ const hyd_column hyd_columns[HYD_NCOLUMN] = {
     { "fspring", HYD_COL_FSPRING, A, "lbf", "N", FORCE, "spring force on the rod, -load.spring_rate (x - load.spring_x0)" },
     { "fdamp", HYD_COL_FDAMP, A, "lbf", "N", FORCE, "damper force on the rod, -load.damping xdot" },
     { "fstop", HYD_COL_FSTOP, A, "lbf", "N", FORCE, "compliant end stop's contact force, + along +x (0 off contact)" },
+    /* The pressures at the valve's four ports: after the K Q|Q| losses, eqs.
+     * (19)-(22), or a segmented line's valve-end node (line.c). */
+    { "psrvp", HYD_COL_PSRVP, A, "psig", "Pa", PRES, "pressure at the valve's supply port (PSRVP)" },
+    { "psrvt", HYD_COL_PSRVT, A, "psig", "Pa", PRES, "pressure at the valve's return port (PSRVT)" },
+    { "psrva", HYD_COL_PSRVA, A, "psig", "Pa", PRES, "pressure at the valve's rod-side port (PSRVA)" },
+    { "psrvb", HYD_COL_PSRVB, A, "psig", "Pa", PRES, "pressure at the valve's cap-side port (PSRVB)" },
     /* A rotary actuator's (actuator.kind = "rotary"): the X and XDOT states are
      * its angle and speed, the cylinder force eq. (9) its torque D (PA - PB). */
     { "theta", HYD_COL_THETA, HYD_WHEN_ROTARY, "rad", "rad", 1, "rotary: shaft angle (the X state)" },

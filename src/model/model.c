@@ -8,11 +8,35 @@
 
 #include <math.h>
 
+static int base_nstate(const hyd_model *m);
+
 int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
 {
+    int l, at;
     m->p = *p;
     m->fext = 0.0;
+    /* the segmented lines' states follow the others, in the table's order; laid
+     * out whatever the check says, for a C caller that goes on with INITIAL alone */
+    at = base_nstate(m);
+    for (l = 0; l < HYD_NLINE; l++) {
+        hyd_line_coefs(&m->p, l, &m->line[l]);
+        m->line_at[l] = m->line[l].n > 0 ? at : -1;
+        at += 2 * m->line[l].n;
+    }
+    m->nstate = at;
     return hyd_params_derive(&m->p, &m->d, err, n);
+}
+
+/* The pressure at a segmented line's valve port: its last node. */
+static double line_port(const hyd_model *m, const double *s, int l)
+{
+    return s[m->line_at[l] + 2 * m->line[l].n - 2];
+}
+
+/* The flow a segmented line passes at its far end, + toward the valve. */
+static double line_q1(const hyd_model *m, const double *s, int l)
+{
+    return s[m->line_at[l] + 1];
 }
 
 /* Signed square-root orifice law, eqs. (11)-(12): sqrt(|dp|) with dp's sign. With
@@ -59,6 +83,10 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
         v->vcap = d->acap * x;
         v->vrod = d->arod * (p->cystk - x);
     }
+    /* a segmented cap or rod line leaves half a segment's oil at the chamber's
+     * pressure (line.c) */
+    if (m->line_at[HYD_LINE_CAP] >= 0) v->vcap += 0.5 * m->line[HYD_LINE_CAP].cap * p->bulk;
+    if (m->line_at[HYD_LINE_ROD] >= 0) v->vrod += 0.5 * m->line[HYD_LINE_ROD].cap * p->bulk;
     v->ql = p->kqact * (pcap - prod);                             /* eq. (1) */
 
     {   /* eq. (18), or the pump's node (supply.c, pump.c) */
@@ -69,7 +97,15 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     /* QSUP/QRET = FCNSW(Y, ...): the listing takes them from the piston motion. */
     v->qsup = mode->region > 0 ? v->qcap : mode->region < 0 ? -v->qrod : 0.0;
     v->qret = mode->region > 0 ? v->qrod : mode->region < 0 ? -v->qcap : 0.0;
-    v->psrvp = v->pacc - loss(p->kqsup, v->qsup);                 /* eq. (19) */
+    /* A segmented line (line.c) gives its valve-end pressure from its states in
+     * place of eqs. (19)-(22), and the flow at its far end: what leaves the
+     * source (QSUP) and enters the tank (QRET). */
+    if (m->line_at[HYD_LINE_SUPPLY] >= 0) {
+        v->qsup = line_q1(m, s, HYD_LINE_SUPPLY);
+        v->psrvp = line_port(m, s, HYD_LINE_SUPPLY);
+    } else {
+        v->psrvp = v->pacc - loss(p->kqsup, v->qsup);             /* eq. (19) */
+    }
     if (p->supply_kind == HYD_SUPPLY_PUMP) {   /* node continuity, pump.c */
         const int at = hyd_model_state_at(m, HYD_PDISP);
         v->qpump = hyd_pump_flow(p) * (at >= 0 ? s[at] : 1.0);
@@ -81,9 +117,16 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     } else {
         v->qpump = v->qrelief = v->pdnode = v->qacc = v->pddisp = 0.0;
     }
-    v->psrvt = p->pret + loss(p->kqret, v->qret);                 /* eq. (22) */
-    v->psrva = prod - loss(p->kqrod, v->qrod);                    /* eq. (21) */
-    v->psrvb = pcap + loss(p->kqcap, v->qcap);                    /* eq. (20) */
+    if (m->line_at[HYD_LINE_RETURN] >= 0) {
+        v->qret = -line_q1(m, s, HYD_LINE_RETURN);
+        v->psrvt = line_port(m, s, HYD_LINE_RETURN);
+    } else {
+        v->psrvt = p->pret + loss(p->kqret, v->qret);             /* eq. (22) */
+    }
+    v->psrva = m->line_at[HYD_LINE_ROD] >= 0 ? line_port(m, s, HYD_LINE_ROD)
+             : prod - loss(p->kqrod, v->qrod);                    /* eq. (21) */
+    v->psrvb = m->line_at[HYD_LINE_CAP] >= 0 ? line_port(m, s, HYD_LINE_CAP)
+             : pcap + loss(p->kqcap, v->qcap);                    /* eq. (20) */
 
     if (mode->region > 0) {        /* FLOW1 supply->cap, FLOW3 rod->return */
         v->dp_a = v->psrvp - v->psrvb;
@@ -112,14 +155,24 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     v->fcf = mode->stuck ? -v->ftotl : hyd_friction_sliding(p, d, mode->fasf, xdot);
     v->xddot = (v->ftotl + v->fcf) / d->mtotl;
 
-    v->pdcap = (v->qvc - v->qcap - v->ql) * (p->bulk / v->vcap);  /* eq. (7) */
-    v->pdrod = (v->qvr + v->qrod + v->ql) * (p->bulk / v->vrod);  /* eq. (8) */
+    {   /* eqs. (7)-(8); through a segmented line the chamber gets the line's flow */
+        const double qc = m->line_at[HYD_LINE_CAP] >= 0 ? -line_q1(m, s, HYD_LINE_CAP) : v->qvc;
+        const double qr = m->line_at[HYD_LINE_ROD] >= 0 ? -line_q1(m, s, HYD_LINE_ROD) : v->qvr;
+        v->pdcap = (qc - v->qcap - v->ql) * (p->bulk / v->vcap);  /* eq. (7) */
+        v->pdrod = (qr + v->qrod + v->ql) * (p->bulk / v->vrod);  /* eq. (8) */
+    }
+}
+
+/* The states before the segmented lines'. */
+static int base_nstate(const hyd_model *m)
+{
+    return HYD_DELVOL + 1 + (m->p.vorder == 2) + (hyd_model_state_at(m, HYD_PNODE) >= 0)
+         + (hyd_model_state_at(m, HYD_PDISP) >= 0);
 }
 
 int hyd_model_nstate(const hyd_model *m)
 {
-    return HYD_DELVOL + 1 + (m->p.vorder == 2) + (hyd_model_state_at(m, HYD_PNODE) >= 0)
-         + (hyd_model_state_at(m, HYD_PDISP) >= 0);
+    return m->nstate;
 }
 
 int hyd_model_state_at(const hyd_model *m, int k)
@@ -131,13 +184,21 @@ int hyd_model_state_at(const hyd_model *m, int k)
     if (k == HYD_PNODE) return pump ? HYD_DELVOL + 1 + spool : -1;
     if (k == HYD_PDISP)
         return m->p.supply_kind == HYD_SUPPLY_PUMP && m->p.comp_p > 0 ? HYD_DELVOL + 1 + spool + pump : -1;
+    if (k >= HYD_LINE0 && k < HYD_NSTATE) {   /* line l, segment j, pressure or flow */
+        const int r = k - HYD_LINE0, l = r / (2 * HYD_LINE_NMAX), j = r % (2 * HYD_LINE_NMAX) / 2;
+        return m->line_at[l] >= 0 && j < m->line[l].n ? m->line_at[l] + 2 * j + r % 2 : -1;
+    }
     return -1;
 }
 
 int hyd_model_state_of(const hyd_model *m, int i)
 {
-    int k;
-    for (k = 0; k < HYD_NSTATE; k++)
+    int k, l;
+    for (l = HYD_NLINE - 1; l >= 0; l--)   /* a line's entries: from its layout */
+        if (m->line_at[l] >= 0 && i >= m->line_at[l])
+            return i < m->line_at[l] + 2 * m->line[l].n
+                 ? HYD_LINE_STATE(l, (i - m->line_at[l]) / 2, (i - m->line_at[l]) % 2) : -1;
+    for (k = 0; k < HYD_LINE0; k++)
         if (hyd_model_state_at(m, k) == i) return k;
     return -1;
 }
@@ -198,6 +259,38 @@ static int gas_status(const hyd_model *m, const double *s)
     return hyd_supply_defined(&m->p, &m->d, s[HYD_DELVOL]) ? HYD_RHS_OK : HYD_RHS_NO_GAS;
 }
 
+/* The segmented lines' derivatives (line.c): each between the pressure at its
+ * far end and the flow the valve draws at its port (the valve's flows QVC, QVR
+ * by the region's metering edges, into the cap and rod lines' ports). */
+static void line_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
+                     const hyd_vars *v, double *dydt)
+{
+    int l;
+    for (l = 0; l < HYD_NLINE; l++) {
+        double pend, qport;
+        if (m->line_at[l] < 0) continue;
+        switch (l) {
+        case HYD_LINE_SUPPLY:   /* P feeds the cap (region +1) or the rod (-1) */
+            pend = v->pacc;
+            qport = mode->region > 0 ? v->qvc : mode->region < 0 ? v->qvr : 0.0;
+            break;
+        case HYD_LINE_RETURN:   /* T takes the rod's (+1) or the cap's (-1) outflow */
+            pend = m->p.pret;
+            qport = mode->region > 0 ? v->qvr : mode->region < 0 ? v->qvc : 0.0;
+            break;
+        case HYD_LINE_CAP:
+            pend = s[HYD_PCAP];
+            qport = -v->qvc;
+            break;
+        default:
+            pend = s[HYD_PROD];
+            qport = -v->qvr;
+            break;
+        }
+        hyd_line_rhs(&m->line[l], s + m->line_at[l], pend, qport, dydt + m->line_at[l]);
+    }
+}
+
 /* dy/dt from an evaluated DERIVATIVE section, with held states frozen; its
  * status (HYD_RHS_*). */
 static int rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
@@ -217,6 +310,7 @@ static int rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
         dydt[hyd_model_state_at(m, HYD_PNODE)] = v->pdnode;
     if (hyd_model_state_at(m, HYD_PDISP) >= 0)
         dydt[hyd_model_state_at(m, HYD_PDISP)] = v->pddisp;
+    if (m->nstate > HYD_DELVOL + 1) line_rhs(m, mode, s, v, dydt);
     /* no gas: the NaN stays for callers that only read dydt */
     if (gas_status(m, s) != HYD_RHS_OK) {
         dydt[HYD_DELVOL] = NAN;
@@ -477,6 +571,25 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
     return changes;
 }
 
+void hyd_model_lines_rest(const hyd_model *m, double *s)
+{
+    int l, j;
+    for (l = 0; l < HYD_NLINE; l++) {
+        double pend;
+        if (m->line_at[l] < 0) continue;
+        if (l == HYD_LINE_SUPPLY) {
+            const int at = hyd_model_state_at(m, HYD_PNODE);
+            pend = hyd_supply_pressure(&m->p, &m->d, s[HYD_DELVOL], at >= 0 ? s[at] : 0.0);
+        } else {
+            pend = l == HYD_LINE_RETURN ? m->p.pret : l == HYD_LINE_CAP ? s[HYD_PCAP] : s[HYD_PROD];
+        }
+        for (j = 0; j < m->line[l].n; j++) {
+            s[m->line_at[l] + 2 * j] = pend;
+            s[m->line_at[l] + 2 * j + 1] = 0.0;
+        }
+    }
+}
+
 void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mode)
 {
     int k;
@@ -500,6 +613,7 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mod
         mode->comp = hyd_comp_region(&m->p, m->p.poilcg);
         s[hyd_model_state_at(m, HYD_PDISP)] = hyd_comp_target(&m->p, mode->comp, m->p.poilcg);
     }
+    hyd_model_lines_rest(m, s);         /* the valve is shut: no flow in the lines */
     mode->stuck = 1;                    /* STUCK = XDOT .EQ. 0.0 */
     mode->stop = 0;
     mode->fasf = 0.0;
@@ -555,6 +669,10 @@ void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,
     row[HYD_COL_FSPRING] = v.load.fspring;
     row[HYD_COL_FDAMP] = v.load.fdamp;
     row[HYD_COL_FSTOP] = v.fstop;
+    row[HYD_COL_PSRVP] = v.psrvp;
+    row[HYD_COL_PSRVT] = v.psrvt;
+    row[HYD_COL_PSRVA] = v.psrva;
+    row[HYD_COL_PSRVB] = v.psrvb;
     /* a motor's names for X, XDOT and eq. (9)'s FCYL = D (PA - PB) */
     row[HYD_COL_THETA] = s[HYD_X];
     row[HYD_COL_OMEGA] = s[HYD_XDOT];

@@ -6,6 +6,7 @@
 #define HYD_MODEL_H
 
 #include "columns.h"
+#include "line.h"
 #include "load.h"
 #include "stop.h"
 #include "params.h"
@@ -70,6 +71,11 @@ typedef struct hyd_model {
      * load_force) before each evaluation on its own copy of the model; 0 for a
      * model that no run drives (hyd_model_init). INITIAL balances its value. */
     double fext;
+    /* The segmented lines (line.c), laid out by hyd_model_init: each one's
+     * coefficients and where its 2N states start in the vector (-1: none). */
+    hyd_line_coef line[HYD_NLINE];
+    int line_at[HYD_NLINE];
+    int nstate;           /* hyd_model_nstate */
 } hyd_model;
 
 /* Builds the model from parameters; -1 and a message when they are unusable. */
@@ -77,9 +83,10 @@ int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n);
 
 /* How many states of the table (states.h) the system's state vector holds: the
  * listing's six (HYD_YV ... HYD_DELVOL) first, at their table indices, then
- * HYD_YVDOT with valve.order = 2 and HYD_PNODE with supply.kind = "pump", in the
- * table's order. The solvers' vectors have this length; the model reads and
- * writes no entry beyond it. */
+ * HYD_YVDOT with valve.order = 2, HYD_PNODE with supply.kind = "pump", HYD_PDISP
+ * with a compensated pump, then each segmented line's 2N states (p1, q1, ...,
+ * pN, qN; supply, return, cap, rod), in the table's order. The solvers' vectors
+ * have this length; the model reads and writes no entry beyond it. */
 int hyd_model_nstate(const hyd_model *m);
 /* Where state k (a table index) sits in the vector, or -1 when the system has
  * none; and the table index of the vector's entry i. */
@@ -88,6 +95,11 @@ int hyd_model_state_of(const hyd_model *m, int i);
 
 /* The listing's INITIAL section: initial states and the initial discrete state. */
 void hyd_model_initial(const hyd_model *m, double ycmd, double *y, hyd_mode *mode);
+
+/* Sets each segmented line's states at rest: every node at the pressure of the
+ * line's far end (the source's from DELVOL and PNODE, the tank's, a chamber's),
+ * no flow. For INITIAL and the trim, after the other states. */
+void hyd_model_lines_rest(const hyd_model *m, double *s);
 
 /* Evaluates the DERIVATIVE section at state y with command ycmd. */
 void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *y,

@@ -13,6 +13,22 @@ enum hyd_end_stop {
     HYD_STOP_COMPLIANT = 2  /* a spring and damper beyond the limits (stop.c) */
 };
 
+/* The four lines of eqs. (19)-(22), in the order of piping's k_* fields. */
+enum hyd_line_kind { HYD_LINE_SUPPLY, HYD_LINE_RETURN, HYD_LINE_CAP, HYD_LINE_ROD, HYD_NLINE };
+
+/* The most segments a line may have: 2 states each, so the state table
+ * (states.h) holds HYD_NLINE x 2 x HYD_LINE_NMAX line states. 16 segments put a
+ * line's quarter-wave resonance within 0.04 % of c/(4L) (docs/MODEL.md 13). */
+#define HYD_LINE_NMAX 16
+
+/* piping.<line> = { length, diameter, segments } (line.c): a line of N lumped
+ * segments in place of the K Q|Q| loss; all 0 (the table absent) = the loss. */
+typedef struct hyd_line {
+    double length;      /* in */
+    double diameter;    /* inside diameter, in */
+    double segments;    /* N, an integer in [1, HYD_LINE_NMAX] (line.h); 0 = none */
+} hyd_line;
+
 /* What the valve drives (docs/MODEL.md section 10). */
 enum hyd_actuator_kind {
     HYD_ACT_LINEAR = 0,     /* the paper's cylinder */
@@ -36,10 +52,13 @@ typedef struct hyd_params {
     double gamm;        /* ratio of specific heats (GAMM) */
     /* piping, DP = K Q|Q| */
     double kqsup, kqret, kqcap, kqrod;   /* lbf s^2/in^8 */
+    hyd_line line[HYD_NLINE];            /* segmented lines, enum hyd_line_kind */
     /* supply, return, fluid */
     double poilcg;      /* initial system pressure, psig (POILCG) */
     double pret;        /* return pressure, psig (PRET) */
     double bulk;        /* fluid bulk modulus, psi (B) */
+    double rho;         /* fluid mass density, lbf s^2/in^4 (the segmented lines, line.c) */
+    double nu;          /* fluid kinematic viscosity, in^2/s */
     int supply_kind;    /* enum hyd_supply_kind (supply.h): accumulator, ideal or pump */
     /* supply.kind = "pump" (pump.c): delivery, node, relief valve */
     double pump_flow;   /* delivery, gpm; 0 = from displacement and speed */

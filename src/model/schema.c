@@ -27,6 +27,16 @@ static const char *const end_stops[] = { "listing", "inelastic", "compliant", NU
 static const char *const supply_kinds[] = { "accumulator", "ideal", "pump", NULL };
 static const char *const pump_accs[] = { "none", "node", NULL };
 
+/* A segmented line's three fields: a sub-table piping.<name> of the section
+ * (a dotted key), given whole or not at all (hyd_param_sub_absent). */
+#define LINE(name, i) \
+    { "piping", name ".length", AT(line[i].length), D, "in", "m", IN, NULL, "-", \
+      name " line as segments: its length", HYD_RULE_POS, NULL, NULL }, \
+    { "piping", name ".diameter", AT(line[i].diameter), D, "in", "m", IN, NULL, "-", \
+      name " line as segments: its inside diameter", HYD_RULE_POS, NULL, NULL }, \
+    { "piping", name ".segments", AT(line[i].segments), D, "-", "-", 1, NULL, "-", \
+      name " line as segments: how many lumped segments N (2 states each)", HYD_RULE_SEGMENTS, NULL, NULL }
+
 /* Gauge, absolute and differential pressures convert alike (a scale, no offset).
  * The gal and gpm fields convert with the set's own gallon (si_per). */
 const hyd_param_field hyd_param_fields[] = {
@@ -66,6 +76,9 @@ const hyd_param_field hyd_param_fields[] = {
       "KQCAP", "cap line loss", HYD_RULE_NONNEG, NULL, NULL },
     { "piping", "k_rod", AT(kqrod), D, "lbf s^2/in^8", "Pa s^2/m^6", PSI / (IN3 * IN3), NULL,
       "KQROD", "rod line loss", HYD_RULE_NONNEG, NULL, NULL },
+    /* piping.<line> = { length, diameter, segments }: a segmented line (line.c)
+     * in place of that line's K Q|Q| loss; the table absent (all 0 here) = the loss */
+    LINE("supply", 0), LINE("return", 1), LINE("cap", 2), LINE("rod", 3),
     { "supply", "pressure", AT(poilcg), D, "psig", "Pa (gauge)", PSI, NULL,
       "POILCG", "initial system (supply) pressure", HYD_RULE_POS, NULL, NULL },
     { "supply", "return_pressure", AT(pret), D, "psig", "Pa (gauge)", PSI, NULL,
@@ -102,6 +115,11 @@ const hyd_param_field hyd_param_fields[] = {
       "(give this or full_flow_pressure)", HYD_RULE_POS, "full_flow_pressure", NULL },
     { "fluid", "bulk_modulus", AT(bulk), D, "psi", "Pa", PSI, NULL,
       "B", "fluid bulk modulus", HYD_RULE_POS, NULL, NULL },
+    /* the segmented lines' inertance and friction (line.c) */
+    { "fluid", "density", AT(rho), D, "lbf s^2/in^4", "kg/m^3", LBF / (IN * IN * IN * IN), NULL,
+      "-", "fluid mass density", HYD_RULE_POS, NULL, NULL },
+    { "fluid", "viscosity", AT(nu), D, "in^2/s", "m^2/s", IN * IN, NULL,
+      "-", "fluid kinematic viscosity", HYD_RULE_POS, NULL, NULL },
     { "actuator", "kind", AT(kind), HYD_STORE_INT, "-", "-", 1, NULL,
       "-", "\"linear\" (the paper's cylinder) or \"rotary\" (a hydraulic motor: the motor.* fields)",
       HYD_RULE_ENUM, NULL, actuator_kinds },
@@ -193,6 +211,7 @@ const hyd_param_field hyd_param_fields[] = {
 };
 const size_t hyd_param_nfields = sizeof hyd_param_fields / sizeof hyd_param_fields[0];
 
+#undef LINE
 #undef D
 #undef AT
 
@@ -219,11 +238,14 @@ const hyd_param_field *hyd_param_find_path(const char *path)
 }
 
 static const char *const rule_names[] = { "any", "pos", "nonneg", "frac", "gamma", "angle",
-    "order", "enum" };
+    "order", "segments", "enum" };
+#define STR_(x) #x
+#define STR(x) STR_(x)
 /* 1.4 for nitrogen; 5/3 (monatomic ideal gas) is the physical ceiling, 2 leaves
  * room for real-gas fits while keeping VLN20^GAMM (eq. 14) far from overflow. */
 static const char *const rule_texts[] = { "a finite number", "a finite number > 0",
-    "a finite number >= 0", "a number in [0, 1)", "a number in (1, 2]", "a number in [-90, 90]", "1 or 2" };
+    "a finite number >= 0", "a number in [0, 1)", "a number in (1, 2]", "a number in [-90, 90]", "1 or 2",
+    "an integer in [1, " STR(HYD_LINE_NMAX) "]" };
 
 const char *hyd_rule_name(int rule)
 {
@@ -259,6 +281,7 @@ int hyd_rule_ok(int rule, double v)
     case HYD_RULE_GAMMA: return v > 1 && v <= 2;
     case HYD_RULE_ANGLE: return v >= -90 && v <= 90;
     case HYD_RULE_ORDER: return v == 1 || v == 2;
+    case HYD_RULE_SEGMENTS: return v == floor(v) && v >= 1 && v <= HYD_LINE_NMAX;
     default: return 0;
     }
 }
@@ -281,6 +304,21 @@ double hyd_param_load(const hyd_params *p, const hyd_param_field *f)
     case HYD_STORE_INT: return *(const int *)at;
     default: return *(const double *)at;
     }
+}
+
+int hyd_param_sub_absent(const hyd_params *p, const hyd_param_field *f)
+{
+    const char *dot = strchr(f->key, '.');
+    size_t i, n;
+    if (!dot) return 0;
+    n = (size_t)(dot - f->key) + 1;   /* "supply." */
+    for (i = 0; i < hyd_param_nfields; i++) {
+        const hyd_param_field *g = &hyd_param_fields[i];
+        if (strcmp(g->section, f->section) == 0 && strncmp(g->key, f->key, n) == 0
+            && hyd_param_load(p, g) != 0)
+            return 0;
+    }
+    return 1;
 }
 
 int hyd_param_choice(const hyd_param_field *f, const char *name)

@@ -20,6 +20,7 @@ enum hyd_rule {
     HYD_RULE_GAMMA,   /* in (1, 2] */
     HYD_RULE_ANGLE,   /* in [-90, 90] (degrees above horizontal) */
     HYD_RULE_ORDER,   /* 1 or 2 (valve.order) */
+    HYD_RULE_SEGMENTS,/* an integer in [1, HYD_LINE_NMAX] (piping.<line>.segments) */
     HYD_RULE_ENUM     /* one of the names in choices (stored as its index, an int) */
 };
 
@@ -66,6 +67,10 @@ int hyd_rule_ok(int rule, double v);
  * reads it back (the inverse of the store). For ENUM fields: the index. */
 void hyd_param_store(hyd_params *p, const hyd_param_field *f, double v);
 double hyd_param_load(const hyd_params *p, const hyd_param_field *f);
+/* A dotted key ("supply.length") is a field of the sub-table section.supply,
+ * which a set gives whole or leaves out (then all its fields are 0). 1 when f
+ * is such a field and its sub-table is left out. */
+int hyd_param_sub_absent(const hyd_params *p, const hyd_param_field *f);
 /* The index of name among f's choices, or -1. */
 int hyd_param_choice(const hyd_param_field *f, const char *name);
 

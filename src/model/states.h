@@ -8,6 +8,8 @@
 #ifndef HYD_STATES_H
 #define HYD_STATES_H
 
+#include "params.h"   /* HYD_NLINE, HYD_LINE_NMAX */
+
 enum {
     HYD_YV,      /* spool position, fraction of full opening */
     HYD_X,       /* piston position, in */
@@ -20,8 +22,13 @@ enum {
     HYD_YVDOT,   /* valve.order = 2: spool velocity, 1/s */
     HYD_PNODE,   /* supply.kind = "pump": pressure-line node pressure, psig */
     HYD_PDISP,   /* pressure-compensated pump: displacement fraction */
-    HYD_NSTATE
+    /* The segmented lines (line.c): for line l (enum hyd_line_kind) and segment
+     * j = 0 .. N-1 the pressure at its valve-side end and the flow through it,
+     * HYD_LINE_STATE(l, j, 0) and (l, j, 1): "supply_p1", "supply_q1", ... */
+    HYD_LINE0,
+    HYD_NSTATE = HYD_LINE0 + HYD_NLINE * 2 * HYD_LINE_NMAX
 };
+#define HYD_LINE_STATE(l, j, q) (HYD_LINE0 + ((l) * HYD_LINE_NMAX + (j)) * 2 + (q))
 
 typedef struct hyd_state_info {
     const char *name;

@@ -92,6 +92,7 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
         s[HYD_DELVOL] = pow(d->kaccm / (d->relief_pf + p->atm), 1.0 / p->gamm) - d->vln20;
     else if (mode->relief)
         s[hyd_model_state_at(m, HYD_PNODE)] = d->relief_pf;
+    hyd_model_lines_rest(m, s);   /* the valve shut: the lines at their ends' pressures */
     mode->stuck = 0;
     mode->stop = 0;
     mode->contact = 0;

@@ -223,6 +223,11 @@ static int alt_given(const hyd_params *p, const hyd_param_field *f)
     return g && g->off != f->off && *(const double *)((const char *)p + g->off) != 0;
 }
 
+static double v0(const hyd_params *p, const hyd_param_field *f)
+{
+    return *(const double *)((const char *)p + f->off);
+}
+
 int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
 {
     hyd_derived d;
@@ -232,11 +237,25 @@ int hyd_params_check(const hyd_params *p, hyd_param_problem *pb)
         double v;
         /* the stored value: a bandwidth is checked as the tau it became */
         if (f->store != HYD_STORE_DOUBLE) continue;
+        /* a sub-table left out (a line without segments) has no values to check;
+         * in one given, its fields' own values first, then its zeros (below) */
+        if (hyd_param_sub_absent(p, f) || (strchr(f->key, '.') && v0(p, f) == 0)) continue;
         v = *(const double *)((const char *)p + f->off);
         /* an alternative left out (relief.gradient beside full_flow_pressure) stays 0 */
         if (f->alt && v == 0 && alt_given(p, f)) continue;
         if (!hyd_rule_ok(f->rule, v)) {
             bad(pb, NULL, v, "", NULL, 0, NULL);
+            pb->field = f;
+            pb->expect = hyd_param_rule_text(f, pb->text, sizeof pb->text);
+            pb->unit = f->unit;
+            return -1;
+        }
+    }
+    for (i = 0; i < hyd_param_nfields; i++) {   /* a sub-table's fields given as 0 */
+        const hyd_param_field *f = &hyd_param_fields[i];
+        if (f->store == HYD_STORE_DOUBLE && strchr(f->key, '.') && !hyd_param_sub_absent(p, f)
+            && !hyd_rule_ok(f->rule, v0(p, f))) {
+            bad(pb, NULL, 0.0, "", NULL, 0, NULL);
             pb->field = f;
             pb->expect = hyd_param_rule_text(f, pb->text, sizeof pb->text);
             pb->unit = f->unit;

@@ -64,6 +64,7 @@ static const double dp5_d[SMAX] = {
 typedef struct dense {
     double t0, h;
     const double *y0, *f0, *y1, *f1, *r5;
+    int n;                 /* the system's states: N is the table's */
 } dense;
 
 static void dense_at(const void *ctx, double t, double *y)
@@ -71,12 +72,12 @@ static void dense_at(const void *ctx, double t, double *y)
     const dense *s = ctx;
     const double th = (t - s->t0) / s->h, th1 = 1.0 - th, h = s->h;
     int i;
-    if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * HYD_NSTATE); return; }
+    if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * (size_t)s->n); return; }
     /* in differences from y0, so that a frozen state (a held LIMINT, x while
      * stuck: y1 = y0, f = 0) stays exactly what it is and its switching
      * function exactly 0 (rk4.c's sum of y0 and y1 moves it by an ulp, and
      * the function then takes a side: a spurious event) */
-    for (i = 0; i < HYD_NSTATE; i++) {
+    for (i = 0; i < s->n; i++) {
         const double dy = s->y1[i] - s->y0[i], c3 = h * s->f0[i] - dy;
         const double c4 = dy - h * s->f1[i] - c3;
         const double r = s->r5 ? c4 + th1 * s->r5[i] : c4;
@@ -160,7 +161,7 @@ static int initial_step(erk *e, double t, double rtol, double hlim, double *h)
     d0 = sqrt(d0 / e->n); d1 = sqrt(d1 / e->n);
     h0 = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : 0.01 * d0 / d1;
     if (h0 > hlim) h0 = hlim;
-    memcpy(yt, e->y0, sizeof yt);
+    memcpy(yt, e->y0, sizeof(double) * (size_t)e->n);
     for (i = 0; i < e->n; i++) yt[i] = e->y0[i] + h0 * e->k[0][i];
     memset(ft, 0, sizeof ft);
     st = rhs(e, t + h0, yt, ft);
@@ -188,13 +189,13 @@ static int attempt(erk *e, double t, double h, double *g1)
     int i, j, l, st;
     for (l = 1; l < p->s; l++) {
         double *y = l == p->s - 1 ? e->y1 : ys, acc[N];
-        memcpy(acc, e->y0, sizeof acc);
+        memcpy(acc, e->y0, sizeof(double) * (size_t)e->n);
         for (j = 0; j < l; j++) {
             const double c = h * p->a[l][j];
             if (c != 0.0)
                 for (i = 0; i < e->n; i++) acc[i] += c * e->k[j][i];
         }
-        memcpy(y, acc, sizeof acc);
+        memcpy(y, acc, sizeof(double) * (size_t)e->n);
         st = l == p->s - 1 ? rhs_roots(e, t + h, y, e->k[l], g1)
                            : rhs(e, t + p->c[l] * h, y, e->k[l]);
         if (st) return st;
@@ -280,6 +281,7 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         e.h = hs;
         hm.t0 = t; hm.h = hs; hm.y0 = e.y0; hm.f0 = e.k[0]; hm.y1 = e.y1; hm.f1 = e.k[e.p->s - 1];
         hm.r5 = NULL;
+        hm.n = e.n;
         if (o->pair == HYD_ERK_DP5) { dp5_dense(&e); hm.r5 = e.r5; }
         ds.t0 = t; ds.h = hs; ds.at = dense_at; ds.ctx = &hm; ds.dir = e.d.rootdir;
         st = hyd_explicit_cross(&e.d, &ds, g0, g1);
@@ -296,14 +298,14 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
 
         if (at_root || at_stop) {
             t = at_root ? troot : tstop;
-            memcpy(e.y0, at_root ? ys : e.y1, sizeof e.y0);
+            memcpy(e.y0, at_root ? ys : e.y1, sizeof(double) * (size_t)e.n);
             /* the event or the breakpoint's refresh, and the controller's sample */
             if (hyd_drive_restart(&e.d, t, e.y0, at_root ? dir : NULL)) goto fail;
             restart = 1;
         } else {
             t = t1;
-            memcpy(e.y0, e.y1, sizeof e.y0);
-            memcpy(e.k[0], e.k[e.p->s - 1], sizeof e.k[0]);   /* FSAL */
+            memcpy(e.y0, e.y1, sizeof(double) * (size_t)e.n);
+            memcpy(e.k[0], e.k[e.p->s - 1], sizeof(double) * (size_t)e.n);   /* FSAL */
             memcpy(g0, g1, sizeof g0);
         }
         if (restart && hyd_explicit_restarted(&e.d, t, e.y0, &ks)) goto fail;

@@ -102,7 +102,7 @@ int hyd_explicit_samples(hyd_drive *d, const hyd_dense *s, double t1, const doub
     while (*ks < nsamp) {
         double tk = hyd_sim_sample_time(o, *ks, nsamp), yk[HYD_NSTATE];
         if (tk > tend + d->eps || (at_restart && tk > tend - d->eps)) break;
-        if (tk >= t1 - d->eps) memcpy(yk, y1, sizeof yk);
+        if (tk >= t1 - d->eps) memcpy(yk, y1, sizeof(double) * (size_t)hyd_model_nstate(d->m));
         else s->at(s->ctx, tk, yk);
         if (hyd_drive_push(d, tk, yk)) return -1;
         (*ks)++;

@@ -38,6 +38,7 @@ static int rhs_roots(rk *k, double t, const double *y, double *f, double *g)
 typedef struct step {
     double t0, h;
     const double *y0, *f0, *y1, *f1;
+    int n;                 /* the system's states (hyd_model_nstate): N is the table's */
 } step;
 
 /* Cubic Hermite interpolant at t: 4th-order accurate like the step itself
@@ -54,15 +55,15 @@ static void interp(const void *ctx, double t, double *y)
     const double h00 = (1.0 + 2.0 * th) * a * a, h10 = th * a * a * s->h;
     const double h01 = th * th * (3.0 - 2.0 * th), h11 = -th * th * a * s->h;
     int i;
-    if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * N); return; }
-    for (i = 0; i < N; i++)
+    if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * (size_t)s->n); return; }
+    for (i = 0; i < s->n; i++)
         y[i] = h00 * s->y0[i] + h10 * s->f0[i] + h01 * s->y1[i] + h11 * s->f1[i];
 }
 
-static int finite_state(const double *y)
+static int finite_state(const double *y, int n)
 {
     int i;
-    for (i = 0; i < N; i++)
+    for (i = 0; i < n; i++)
         if (!isfinite(y[i])) return 0;
     return 1;
 }
@@ -76,10 +77,11 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     const double dt = o->dt, eps = 1e-12 * o->t_end;
     double t = 0.0, hmax;
     size_t ks = 0;
-    int dir[HYD_NROOT], restart = 1, i;
+    int dir[HYD_NROOT], restart = 1, i, n;
 
     memset(&k, 0, sizeof k);
     k.r = r;
+    n = hyd_model_nstate(m);
     /* the model fills the system's hyd_model_nstate entries; the rest stay 0 */
     memset(y, 0, sizeof y); memset(f0, 0, sizeof f0); memset(y1, 0, sizeof y1);
     memset(f1, 0, sizeof f1); memset(ys, 0, sizeof ys); memset(ka, 0, sizeof ka);
@@ -111,16 +113,16 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         at_stop = t1 == tstop;
 
         /* Classical RK4. */
-        for (i = 0; i < N; i++) ys[i] = y[i] + 0.5 * h * f0[i];
+        for (i = 0; i < n; i++) ys[i] = y[i] + 0.5 * h * f0[i];
         if (rhs(&k, t + 0.5 * h, ys, ka)) goto fail;
-        for (i = 0; i < N; i++) ys[i] = y[i] + 0.5 * h * ka[i];
+        for (i = 0; i < n; i++) ys[i] = y[i] + 0.5 * h * ka[i];
         if (rhs(&k, t + 0.5 * h, ys, kb)) goto fail;
-        for (i = 0; i < N; i++) ys[i] = y[i] + h * kb[i];
+        for (i = 0; i < n; i++) ys[i] = y[i] + h * kb[i];
         if (rhs(&k, t1, ys, kc)) goto fail;
-        for (i = 0; i < N; i++)
+        for (i = 0; i < n; i++)
             y1[i] = y[i] + h / 6.0 * (f0[i] + 2.0 * (ka[i] + kb[i]) + kc[i]);
         r->stats.steps++;
-        if (!finite_state(y1)) {
+        if (!finite_state(y1, n)) {
             hyd_sim_setmsg(r, "rk4: the state is not finite at t = %.9g s (dt = %g s is too "
                    "large for stability?)", t1, dt);
             r->t_fail = t1;
@@ -128,7 +130,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         }
         if (rhs_roots(&k, t1, y1, f1, g1)) goto fail;
 
-        s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1;
+        s.n = n; s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1;
         ds.t0 = t; ds.h = h; ds.at = interp; ds.ctx = &s;
         ds.dir = NULL;   /* both directions, as the fixture has it: see interp */
         st = hyd_explicit_cross(&k.d, &ds, g0, g1);
@@ -145,14 +147,14 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
 
         if (at_root || at_stop) {
             t = at_root ? troot : tstop;
-            memcpy(y, at_root ? ys : y1, sizeof y);
+            memcpy(y, at_root ? ys : y1, sizeof(double) * (size_t)n);
             /* the event or the breakpoint's refresh, and the controller's sample */
             if (hyd_drive_restart(&k.d, t, y, at_root ? dir : NULL)) goto fail;
             restart = 1;
         } else {
             t = t1;
-            memcpy(y, y1, sizeof y);
-            memcpy(f0, f1, sizeof f0);
+            memcpy(y, y1, sizeof(double) * (size_t)n);
+            memcpy(f0, f1, sizeof(double) * (size_t)n);
             memcpy(g0, g1, sizeof g0);
         }
         if (restart && hyd_explicit_restarted(&k.d, t, y, &ks)) goto fail;

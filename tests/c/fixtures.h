@@ -24,6 +24,7 @@ static inline hyd_params table1(void)
     p.pn2chg = 1800.0; p.volacc = 5.0; p.gamm = 1.4;
     p.kqsup = p.kqret = p.kqcap = p.kqrod = 0.0125;
     p.poilcg = 3000.0; p.pret = 25.0; p.bulk = 100000.0;
+    p.rho = 7.95e-5; p.nu = 0.0217;   /* the presets' oil (segmented lines only) */
     p.cystk = 17.0; p.cydia = 2.0; p.roddia = 1.375;
     p.wactr = 50.0; p.wload = 2000.0; p.kfv = 50.0;
     p.fstk = 75.0; p.fcol = 50.0; p.kqact = 0.0;

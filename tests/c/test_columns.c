@@ -2,6 +2,7 @@
  * states.c): each stored value is shown by exactly one always-present column, the
  * extra columns of SI and closed-loop runs sit where runs show them, names are
  * unique and found, SI factors are the exact ones of units.h. */
+#include <stdio.h>
 #include <string.h>
 
 #include "check.h"
@@ -39,11 +40,11 @@ static void test_column_kinds(void)
         n_rot += hyd_column_shown(&hyd_columns[c], 0, 0, 1);
         n_all += hyd_column_shown(&hyd_columns[c], 1, 1, 1);
     }
-    CHECK_INT(35, n_in);
-    CHECK_INT(39, n_si);
-    CHECK_INT(37, n_cl);
+    CHECK_INT(39, n_in);
+    CHECK_INT(43, n_si);
+    CHECK_INT(41, n_cl);
     CHECK_INT(HYD_NCOLUMN - 4, n_si_cl);
-    CHECK_INT(39, n_rot);                /* theta, omega, rpm, torque */
+    CHECK_INT(43, n_rot);                /* theta, omega, rpm, torque */
     CHECK_INT(HYD_NCOLUMN, n_all);
     c = hyd_column_find("theta");
     CHECK_STR("torque", hyd_columns[c + 3].name);
@@ -80,15 +81,28 @@ static void test_column_factors(void)
 static void test_states(void)
 {
     int i;
-    static const char *const names[HYD_NSTATE] = { "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode", "pdisp" };
-    for (i = 0; i < HYD_NSTATE; i++) {
+    static const char *const names[HYD_LINE0] = { "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode", "pdisp" };
+    static const char *const lines[HYD_NLINE] = { "supply", "return", "cap", "rod" };
+    char name[32];
+    for (i = 0; i < HYD_LINE0; i++) {
         CHECK_STR(names[i], hyd_states[i].name);
         CHECK_INT(i, hyd_state_find(names[i]));
         CHECK(hyd_states[i].scale > 0 && hyd_states[i].si_factor > 0);
     }
+    /* the segmented lines' rows: <line>_p<j>, <line>_q<j> at HYD_LINE_STATE */
+    for (i = 0; i < HYD_NLINE * HYD_LINE_NMAX; i++) {
+        int l = i / HYD_LINE_NMAX, j = i % HYD_LINE_NMAX;
+        snprintf(name, sizeof name, "%s_p%d", lines[l], j + 1);
+        CHECK_STR(name, hyd_states[HYD_LINE_STATE(l, j, 0)].name);
+        CHECK_STR("psig", hyd_states[HYD_LINE_STATE(l, j, 0)].unit);
+        snprintf(name, sizeof name, "%s_q%d", lines[l], j + 1);
+        CHECK_INT(HYD_LINE_STATE(l, j, 1), hyd_state_find(name));
+        CHECK(hyd_states[HYD_LINE_STATE(l, j, 1)].si_factor == HYD_M3_PER_IN3);
+    }
     CHECK_INT(-1, hyd_state_find("ycmd"));
-    /* a state and the column showing it agree on units and factors */
-    for (i = 0; i < HYD_NSTATE; i++) {
+    /* a state and the column showing it agree on units and factors (a line's
+     * states have no columns: the valve ports' pressures psrv* show their ends) */
+    for (i = 0; i < HYD_LINE0; i++) {
         int c = hyd_column_find(hyd_states[i].name);
         if (!CHECK(c >= 0)) continue;
         CHECK_STR(hyd_columns[c].unit, hyd_states[i].unit);

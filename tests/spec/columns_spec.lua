@@ -61,8 +61,8 @@ describe("the column table", function()
       local path = helpers.tmpdir() .. "/run.csv"
       r:write_csv(path)
       assert.are.equal(table.concat(head, ","), helpers.read(path):match("^[^\n]*"))
-      -- how many: 35, 39 in SI, 37 closed loop, 41 both
-      assert.are.equal(35 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
+      -- how many: 39, 43 in SI, 41 closed loop, 45 both
+      assert.are.equal(39 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
     end)
   end
 
@@ -116,7 +116,12 @@ describe("the state table", function()
       names[k] = s.name
       assert.truthy(s.scale > 0 and s.si_factor > 0 and #s.meaning > 0, s.name)
     end
-    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode", "pdisp" }, names)
+    assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode", "pdisp" },
+      { table.unpack(names, 1, 9) })
+    -- then 16 segments of each segmented line (line_spec): <line>_p<j>, <line>_q<j>
+    assert.are.equal(9 + 4 * 2 * 16, #names)
+    assert.are.same({ "supply_p1", "supply_q1", "supply_p2" }, { table.unpack(names, 10, 12) })
+    assert.are.equal("rod_q16", names[#names])
     local sys = hyd.system(hyd.presets.tm101644())
     local atol = {}
     for _, s in ipairs(hyd.states) do atol[s.name] = 1e-6 * s.scale end
@@ -194,8 +199,19 @@ describe("docs/MODEL.md", function()
 
   it("documents every state with its units and scale", function()
     local doc = rows(state_part)
-    assert.are.equal(#hyd.states, #doc)
-    for k, st in ipairs(hyd.states) do
+    -- the segmented lines' states as two pattern rows, `<line>_p1` ... `<line>_p16`
+    local base, line = {}, {}
+    for _, st in ipairs(hyd.states) do
+      local kind = st.name:match("^%a+_([pq])%d+$")
+      if kind then line[kind] = line[kind] or st else base[#base + 1] = st end
+    end
+    for kind, st in pairs(line) do
+      local cells = state_part:match("\n| `<line>_" .. kind .. "1` ... `<line>_" .. kind .. "16` |([^\n]*)")
+      assert.truthy(cells, kind)
+      assert.truthy(cells:find("`" .. st.unit .. "` | `" .. st.si_unit .. "` | " .. string.format("%g", st.scale) .. " |", 1, true), cells)
+    end
+    assert.are.equal(#base, #doc)
+    for k, st in ipairs(base) do
       assert.are.equal(st.name, doc[k].name)
       assert.are.equal("`" .. st.unit .. "`", doc[k].cells[2])
       assert.are.equal("`" .. st.si_unit .. "`", doc[k].cells[3])

@@ -21,6 +21,9 @@ local function base_for(section, key)
   local p = hyd.presets.tm101644()
   -- the relief by its gradient, in place of its full-flow pressure
   if section == "relief" and key == "gradient" then p.relief.full_flow_pressure, p.relief.gradient = nil, 5 end
+  -- a segmented line's field (a dotted key) exists in its given sub-table
+  local sub = key:match("^([^.]+)%.")
+  if sub then p[section][sub] = { length = 240, diameter = 0.5, segments = 4 } end
   return p
 end
 
@@ -40,6 +43,7 @@ local OUT_OF_RANGE = {
   gt1 = { 1, 0.5, -2 },
   gamma = { 1, 0.5, 2.5 },
   order = { 0, 3, 1.5, -1 },
+  segments = { 0, 17, 1.5, -1 },
 }
 -- Fields whose range is a cross-field rule (or a tighter one than their row's).
 local FIELD_OUT = {
@@ -67,7 +71,7 @@ for _, row in ipairs(schema) do
   local path = s .. "." .. k
   local function with(v)
     local p = base_for(s, k)
-    p[s][k] = v
+    hyd.params.set(p, s, k, v)
     return p
   end
   if rule == "enum" then
@@ -235,7 +239,7 @@ describe("hyd.core.system (the last guard in C)", function()
         for _, v in ipairs(OUT_OF_RANGE[rule] or {}) do bads[#bads + 1] = v end
         for _, v in ipairs(bads) do
           local p = base_for(s, k)
-          p[s][k] = v
+          hyd.params.set(p, s, k, v)
           tried = tried + 1
           local ok, err = pcall(hyd.core.system, p)
           -- a tau of the wrong type is read as "no tau", so bandwidth_hz is named

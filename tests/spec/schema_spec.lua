@@ -7,6 +7,8 @@ local helpers = require("helpers")
 local hyd = require "hyd"
 
 local S = hyd.core.schema()
+-- a field's value by section and key: a dotted key lives in a sub-table
+local get, set = hyd.params.get, hyd.params.set
 
 -- The preset that holds a field: tau only exists in the listing variant.
 local function base_for(row)
@@ -16,6 +18,9 @@ local function base_for(row)
   if row.key == "end_stop" then p.actuator.stop_stiffness = 1e5 end
   -- the relief by its gradient in place of its full-flow pressure (alternatives)
   if row.path == "relief.gradient" then p.relief.full_flow_pressure, p.relief.gradient = nil, 5 end
+  -- a segmented line's fields exist when its sub-table is given (line_spec)
+  local sub = row.key:match("^([^.]+)%.")
+  if sub then p[row.section][sub] = { length = 240, diameter = 0.5, segments = 4 } end
   -- order 2 needs its wn_hz and zeta (a cross rule)
   if row.path == "valve.order" then p.valve.wn_hz, p.valve.zeta = 60, 0.5 end
   -- a motor's fields are valid only on a rotary actuator (rotary_spec)
@@ -33,6 +38,7 @@ local function other_value(v, row)
   if v == 0 then return 1e-3 end
   if row and row.rule == "angle" then return v * 0.999 end   -- 90 is the rule's bound
   if row and row.rule == "order" then return 3 - v end         -- 1 or 2
+  if row and row.rule == "segments" then return v + 1 end      -- an integer
   return v * 1.001
 end
 
@@ -40,7 +46,7 @@ end
 local function same_except(a, b, path)
   for _, row in ipairs(S.params) do
     if row.path ~= path and not (row.alt and path == row.section .. "." .. row.alt) then
-      local x, y = a[row.section][row.key], b[row.section][row.key]
+      local x, y = get(a, row.section, row.key), get(b, row.section, row.key)
       if x ~= y then return row.path .. ": " .. tostring(x) .. " became " .. tostring(y) end
     end
   end
@@ -104,13 +110,13 @@ describe("every schema key round-trips through Lua and C", function()
           n = n + 1
         end
       else
-        local v = other_value(p[row.section][row.key], row)
-        p[row.section][row.key] = v
+        local v = other_value(get(p, row.section, row.key), row)
+        set(p, row.section, row.key, v)
         local got = hyd.system(p):core_params()
         if row.key == "bandwidth_hz" then   -- stored as tau = 1/(2 pi f) and back
           assert.is.rel_near(v, got.valve.bandwidth_hz, 1e-15)
         else
-          assert.are.equal(v, got[row.section][row.key], row.path)
+          assert.are.equal(v, get(got, row.section, row.key), row.path)
         end
         assert.is_nil(same_except(before, got, row.path))
         n = n + 1
@@ -132,14 +138,14 @@ describe("every schema key round-trips through Lua and C", function()
     local p = hyd.presets.tm101644()
     local si = hyd.units.params_to_si(p)
     for _, row in ipairs(S.params) do
-      local v = p[row.section][row.key]
+      local v = get(p, row.section, row.key)
       if type(v) == "number" then
         local f = row.si_factor
         if row.si_per then
           local s, k = row.si_per:match("^(.-)%.(.*)$")
           f = p[s][k] * f
         end
-        assert.are.equal(v * f, si[row.section][row.key], row.path)
+        assert.are.equal(v * f, get(si, row.section, row.key), row.path)
       end
     end
   end)
@@ -148,7 +154,7 @@ describe("every schema key round-trips through Lua and C", function()
     for _, row in ipairs(S.params) do
       if not row.choices then
         local p = base_for(row)
-        p[row.section][row.key] = 0 / 0
+        set(p, row.section, row.key, 0 / 0)
         local ok, msg = hyd.params.validate(p)
         assert.is_nil(ok)
         assert.truthy(msg:find(row.path .. " = nan: expected " .. row.rule_text, 1, true), msg)
@@ -215,7 +221,7 @@ describe("docs/MODEL.md's parameter table", function()
   for line in sec:gmatch("[^\n]+") do
     local cells = {}
     for cell in line:gsub("\\|", "\1"):gmatch("|%s*([^|]-)%s*%f[|]") do cells[#cells + 1] = cell end
-    local path = cells[1] and cells[1]:match("^`([%w_]+%.[%w_]+)`$")
+    local path = cells[1] and cells[1]:match("^`([%w_]+%.[%w_.]+)`$")
     if path then rows[#rows + 1] = { path = path, cells = cells } end
   end
 
@@ -224,7 +230,7 @@ describe("docs/MODEL.md's parameter table", function()
     for i, row in ipairs(S.params) do
       local doc = rows[i].cells
       assert.are.equal(row.path, rows[i].path)
-      assert.are.equal(row.cfield, doc[2]:match("`([%w_]+)`"), row.path)
+      assert.are.equal(row.cfield, doc[2]:match("`([%w_.%[%]]+)`"), row.path)
       assert.are.equal(row.listing == "-" and "–" or row.listing, doc[3], row.path)
       assert.are.equal("`" .. row.unit .. "`", doc[4], row.path)
       assert.are.equal("`" .. row.si_unit .. "`", doc[5], row.path)

@@ -122,6 +122,7 @@ end)
 local FACTOR = {
   x = { "in", "m" }, xdot = { "in", "m" }, xddot = { "in", "m" },
   pcap = { "psi", "Pa" }, prod = { "psi", "Pa" }, pacc = { "psi", "Pa" }, pnode = { "psi", "Pa" },
+  psrvp = { "psi", "Pa" }, psrvt = { "psi", "Pa" }, psrva = { "psi", "Pa" }, psrvb = { "psi", "Pa" },
   qpump = { "in3/s", "m3/s" }, qrelief = { "in3/s", "m3/s" },
   qcap = { "in3/s", "m3/s" }, qrod = { "in3/s", "m3/s" }, qsup = { "in3/s", "m3/s" },
   qret = { "in3/s", "m3/s" }, ql = { "in3/s", "m3/s" }, delvol = { "in3", "m3" },
