@@ -271,8 +271,21 @@ local function params(schema)
   for _, s in ipairs(schema.sections) do put("---@field %s hyd.Params.%s", s, s) end
   put("")
   local last
+  -- a dotted key "sub.leaf" is a field of the sub-table section.sub (piping.supply =
+  -- { length, diameter, segments }), a class of its own after its section's
+  local subs, sub_order = {}, {}
+  local function flush()
+    for _, name in ipairs(sub_order) do
+      put("")
+      put("---Sub-table %s, given whole or not at all (src/model/schema.c).", name)
+      put("---@class hyd.Params.%s", name)
+      for _, line in ipairs(subs[name]) do put("%s", line) end
+    end
+    subs, sub_order = {}, {}
+  end
   for _, f in ipairs(schema.params) do
     if f.section ~= last then
+      flush()
       if last then put("") end
       put("---Parameter section %s (src/model/schema.c).", f.section)
       put("---@class hyd.Params.%s", f.section)
@@ -285,9 +298,21 @@ local function params(schema)
       ty = table.concat(c, "|")
     end
     local listing = f.listing ~= "-" and f.listing .. "; " or ""
-    put("---@field %s%s %s %s [%s; SI %s] (%s%s)", f.key, f.optional and "?" or "", ty,
-      text(f.meaning), f.unit, f.si_unit, listing, text(f.rule_text))
+    local sub, leaf = f.key:match("^([^.]+)%.(.+)$")
+    if sub then
+      local name = f.section .. "." .. sub
+      if not subs[name] then
+        subs[name], sub_order[#sub_order + 1] = {}, name
+        put("---@field %s? hyd.Params.%s a sub-table, given whole or not at all", sub, name)
+      end
+      table.insert(subs[name], string.format("---@field %s number %s [%s; SI %s] (%s%s)", leaf,
+        text(f.meaning), f.unit, f.si_unit, listing, text(f.rule_text)))
+    else
+      put("---@field %s%s %s %s [%s; SI %s] (%s%s)", f.key, f.optional and "?" or "", ty,
+        text(f.meaning), f.unit, f.si_unit, listing, text(f.rule_text))
+    end
   end
+  flush()
   put("")
   put("---A parameter's path, section.key (hyd.sweep's vary, hyd.montecarlo's draw, hyd.merge).")
   put("---@alias hyd.ParamPath")

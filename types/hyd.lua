@@ -503,6 +503,7 @@ local StateInfo = {}
 ---@field sections string[] section names in order
 ---@field cross_rules string[] the cross-field rules in words
 ---@field derived table[] the quantities sys:derived() gives
+---@field subtables table<string, table<string, table<string, hyd.ParamField>>> section -> sub-table -> leaf -> row
 hyd.params = {}
 
 ---p, or nil and a message naming the first bad field, its value and what was expected.
@@ -515,6 +516,21 @@ function hyd.params.validate(p) end
 ---@param p table
 ---@return table
 function hyd.params.copy(p) end
+
+---The value of field section.key in p, or nil; a dotted key ("supply.length") is read
+---from its sub-table (p.piping.supply.length).
+---@param p hyd.Params
+---@param section string
+---@param key string
+---@return any
+function hyd.params.get(p, section, key) end
+
+---Sets field section.key of p to v, making the section and sub-table it needs.
+---@param p hyd.Params
+---@param section string
+---@param key string
+---@param v any
+function hyd.params.set(p, section, key, v) end
 
 ---The schema row of section.key, or nil.
 ---@param section string

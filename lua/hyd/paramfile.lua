@@ -58,6 +58,10 @@ end
 
 -- Appends to L the fields of p (its own fields, then each section's in the schema's
 -- order, with unit, listing name and meaning as comments), indented by ind.
+local KEYWORD = {}
+for w in ("and break do else elseif end false for function goto if in local nil not or repeat "
+    .. "return then true until while"):gmatch("%a+") do KEYWORD[w] = true end
+
 function M.param_lines(p, ind, L)
   local si = p.units == "si"
   for _, k in ipairs(META) do
@@ -80,7 +84,8 @@ function M.param_lines(p, ind, L)
       local listing = row.listing ~= "-" and (", " .. row.listing) or ""
       if s and s ~= sub then
         sub = s
-        L[#L + 1] = fmt("%s  %s = {", ind, s)
+        -- "return" is a Lua keyword: ["return"] keeps the file a Lua table literal
+        L[#L + 1] = fmt(KEYWORD[s] and "%s  [%q] = {" or "%s  %s = {", ind, s)
       end
       L[#L + 1] = fmt("%s  %s%s = %s,  -- [%s]%s: %s", ind, sub and "  " or "", leaf or row.key,
         value_text(v), si and row.si_unit or row.unit, listing, row.meaning)

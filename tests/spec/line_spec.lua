@@ -140,8 +140,10 @@ describe("a segmented line", function()
     assert.are.same(hyd.system(p):core_params(), hyd.system(si):core_params())
     assert.are.same(p.piping.supply, hyd.system(p):core_params().piping.supply)
     assert.is_nil(hyd.system(hyd.presets.tm101644()):core_params().piping.supply)
+    p.piping["return"] = { length = 60, diameter = 0.625, segments = 1 }
     local path = helpers.tmpdir() .. "/line.lua"
     assert(hyd.params.save(p, path))
     assert.are.same(p, hyd.params.load(path))
+    assert.are.same(p, dofile(path))                 -- a Lua table literal ("return" quoted)
   end)
 end)
