@@ -65,20 +65,22 @@ static void read_params(lua_State *L, int t, const hyd_model *m, hyd_sens_opts *
     lua_pop(L, 1);
 }
 
-/* columns = { "x", ... } (default: the system's states): stored, state-derived
+/* columns = { "x", ... } (default: the system's states with a column): stored, state-derived
  * columns that the run shows; rows of hyd_columns into cols. */
 static int read_columns(lua_State *L, int t, const hyd_model *m, int si, hyd_sens_opts *so,
                         int *rows)
 {
     lua_Integer k, n;
     if (lua_getfield(L, t, "columns") == LUA_TNIL) {
-        int i, ns = hyd_model_nstate(m);
-        for (i = 0; i < ns; i++) {
-            rows[i] = hyd_column_find(hyd_states[hyd_model_state_of(m, i)].name);
-            so->col[i] = hyd_columns[rows[i]].src;
+        int i, ns = hyd_model_nstate(m), nc = 0;
+        for (i = 0; i < ns; i++) {   /* a segmented line's states have no column */
+            const int c = hyd_column_find(hyd_states[hyd_model_state_of(m, i)].name);
+            if (c < 0) continue;
+            rows[nc] = c;
+            so->col[nc++] = hyd_columns[c].src;
         }
         lua_pop(L, 1);
-        return so->ncol = ns;
+        return so->ncol = nc;
     }
     if (!lua_istable(L, -1))
         luaL_error(L, "sensitivity: columns must be a list of column names, got %s",

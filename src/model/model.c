@@ -27,6 +27,17 @@ int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
     return hyd_params_derive(&m->p, &m->d, err, n);
 }
 
+void hyd_model_rederive(hyd_model *m)
+{
+    int l;
+    hyd_params_initial(&m->p, &m->d);
+    for (l = 0; l < HYD_NLINE; l++) {
+        const int n = m->line[l].n;   /* the layout stays: only the coefficients move */
+        hyd_line_coefs(&m->p, l, &m->line[l]);
+        m->line[l].n = n;
+    }
+}
+
 /* The pressure at a segmented line's valve port: its last node. */
 static double line_port(const hyd_model *m, const double *s, int l)
 {

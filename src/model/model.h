@@ -81,6 +81,10 @@ typedef struct hyd_model {
 /* Builds the model from parameters; -1 and a message when they are unusable. */
 int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n);
 
+/* After an edit of m->p that keeps the state layout (a perturbed parameter):
+ * INITIAL's derived quantities and the lines' coefficients recomputed. */
+void hyd_model_rederive(hyd_model *m);
+
 /* How many states of the table (states.h) the system's state vector holds: the
  * listing's six (HYD_YV ... HYD_DELVOL) first, at their table indices, then
  * HYD_YVDOT with valve.order = 2, HYD_PNODE with supply.kind = "pump", HYD_PDISP

@@ -63,7 +63,7 @@ static const hyd_model *model_at(sens *c, int j, double e)
     if (j < 0 || e == 0) return c->d.m;
     c->mt = *c->d.m;
     hyd_param_store(&c->mt.p, c->so->par[j], c->sr->value[j] + e);
-    hyd_params_initial(&c->mt.p, &c->mt.d);
+    hyd_model_rederive(&c->mt);   /* derived quantities and line coefficients */
     return &c->mt;
 }
 
@@ -306,8 +306,13 @@ int hyd_sens_param_check(const hyd_model *m, const hyd_param_field *f, char *err
 {
     double v;
     int side, k;
-    if (f->store == HYD_STORE_INT || f->rule == HYD_RULE_ENUM || f->rule == HYD_RULE_ORDER) {
+    if (f->store == HYD_STORE_INT || f->rule == HYD_RULE_ENUM || f->rule == HYD_RULE_ORDER
+        || f->rule == HYD_RULE_SEGMENTS) {
         snprintf(err, n, "not a continuous parameter (%s)", f->meaning);
+        return -1;
+    }
+    if (hyd_param_sub_absent(&m->p, f)) {   /* a segmented line's field, no such line */
+        snprintf(err, n, "belongs to a sub-table the set does not give (%s)", f->meaning);
         return -1;
     }
     v = hyd_param_load(&m->p, f);
@@ -320,7 +325,7 @@ int hyd_sens_param_check(const hyd_model *m, const hyd_param_field *f, char *err
     for (side = -1; side <= 1; side += 2) {
         hyd_model t = *m;
         hyd_param_store(&t.p, f, v + side * DELTA * (v != 0 ? fabs(v) : 1.0));
-        hyd_params_initial(&t.p, &t.d);
+        hyd_model_rederive(&t);
         for (k = 0; k < HYD_NSTATE; k++)
             if (hyd_model_state_at(&t, k) != hyd_model_state_at(m, k)) {
                 snprintf(err, n, "changes the system's states when it moves (%s)", f->meaning);

@@ -1,5 +1,5 @@
 -- line_spec.lua: segmented lines, piping.<line> = { length, diameter, segments }
--- (src/model/line.c, docs/MODEL.md section 12).
+-- (src/model/line.c, docs/MODEL.md section 13).
 --
 -- Expected values come from the equations, not from runs:
 --   a line blocked at the valve and fed at constant pressure is a fixed-free
@@ -109,6 +109,28 @@ describe("a segmented line", function()
     end
     assert.is.near(x[1], x[2], 1e-3)
     assert.is.near(x[1], x[3], 1e-3)
+  end)
+
+  it("gives sys:sensitivity the line's coefficients (d(x)/d(diameter) against central FD)", function()
+    local p = hyd.presets.tm101644()
+    p.piping.supply = { length = L, diameter = D, segments = 2 }
+    local cmd = 0.3 * (S.step(0.2) - S.step(0.7))
+    local r = hyd.system(p):sensitivity{ command = cmd, params = { "piping.supply.diameter" },
+      columns = { "x" }, t_end = 0.4, output_dt = 1e-3 }
+    assert.are.equal("ok", r.status)
+    local h, x = 1e-4 * D, {}
+    for i, d in ipairs { D + h, D - h } do
+      local q = hyd.merge(p, { ["piping.supply.diameter"] = d })
+      x[i] = hyd.system(q):simulate{ command = cmd, t_end = 0.4, output_dt = 1e-3,
+        solver = { rtol = 1e-9 } }:at(0.4, "x")
+    end
+    local fd = (x[1] - x[2]) / (2 * h)
+    assert.is.near(fd, r:at(0.4, "d(x)/d(piping.supply.diameter)"), 1e-4 * math.abs(fd))
+    local sys = hyd.system(p)
+    helpers.raises("not a continuous parameter", sys.sensitivity, sys,
+      { command = cmd, params = { "piping.supply.segments" }, t_end = 0.1 })
+    helpers.raises("belongs to a sub-table the set does not give", sys.sensitivity, sys,
+      { command = cmd, params = { "piping.cap.length" }, t_end = 0.1 })
   end)
 
   it("refuses a bad line by name", function()
