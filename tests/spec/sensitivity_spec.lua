@@ -165,7 +165,9 @@ describe("sys:sensitivity", function()
     local names = {}
     for _, c in ipairs(run:columns()) do names[c] = true end
     for _, st in ipairs(hyd.states) do
-      if st.name ~= "yvdot" and st.name ~= "pnode" and st.name ~= "pdisp" then
+      -- (a segmented line's states, supply_p1 ..., are not this system's either)
+      if st.name ~= "yvdot" and st.name ~= "pnode" and st.name ~= "pdisp"
+          and not st.name:match("^%a+_[pq]%d+$") then
         assert.is_true(names["d(" .. st.name .. ")/d(fluid.bulk_modulus)"], st.name)
       end
     end
