@@ -44,7 +44,8 @@ int hyd_sens_param_check(const hyd_model *m, const hyd_param_field *f, char *err
 
 /* Runs the simulation into r (as hyd_simulate, which it does not call) and the
  * sensitivities into sr (both initialised here; free both, whatever it returns).
- * o->method must be BDF or Adams and o->ctl NULL (the binding refuses the rest).
+ * o->method must be BDF or Adams (not RK4 or ERK) and o->ctl NULL (the binding
+ * refuses the rest).
  * Returns r->status. */
 int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
                     const hyd_sens_opts *so, hyd_result *r, hyd_sens_result *sr);

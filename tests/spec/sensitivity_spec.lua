@@ -224,6 +224,8 @@ describe("sys:sensitivity", function()
       sys.sensitivity, sys, opts{ solver = { method = "rk4", dt = 1e-4 } })
     helpers.raises("solver.method = \"erk\": expected \"bdf\" or \"adams\"",
       sys.sensitivity, sys, opts{ solver = { method = "erk" } })
+    helpers.raises("solver.method = \"erk\": expected \"bdf\" or \"adams\"",
+      sys.sensitivity, sys, opts{ solver = { method = "erk" } })
     helpers.raises("unknown column 'zz'", sys.sensitivity, sys, opts{ columns = { "zz" } })
     helpers.raises("columns[1] = 't' is the time", sys.sensitivity, sys, opts{ columns = { "t" } })
     helpers.raises("columns[1] = 'stuck' is a discrete flag", sys.sensitivity, sys,
