@@ -209,6 +209,14 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/lua/hyd DESTINATION ${HYD_LUA_INSTALL_DI
   FILES_MATCHING PATTERN "*.lua")
 # `man hydlua` (tests/spec/manpage_spec.lua keeps it equal to `hydlua --help`)
 install(FILES ${PROJECT_SOURCE_DIR}/doc/hydlua.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# The scenario scripts as examples and the docs they cite, where Debian puts a
+# package's (share/doc/hydlua, share/doc/hydlua/examples); each script is
+# self-contained, so `hydlua .../examples/case2.lua` runs from any directory
+# (tests/spec/install_spec.lua).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples
+  FILES_MATCHING PATTERN "*.lua")
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/MODEL.md
+  ${PROJECT_SOURCE_DIR}/docs/EXTENDING.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # lua-language-server definitions of hyd (types/: README, "Editor support"), for
 # an editor's workspace.library; the rockspec puts them in the rock's directory.
 set(HYD_LUALS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/hydlua/luals CACHE PATH

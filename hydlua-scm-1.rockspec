@@ -30,6 +30,7 @@ build = {
     HYD_CMOD_INSTALL_DIR = "$(LIBDIR)",
     CMAKE_INSTALL_BINDIR = "$(BINDIR)",
     HYD_LUALS_INSTALL_DIR = "$(PREFIX)/luals",   -- `luarocks show --rock-dir hydlua`/luals
+    CMAKE_INSTALL_DOCDIR = "$(PREFIX)/doc",       -- README, docs/, examples/ (scripts)
     BUILD_TESTING = "OFF",
     HYD_BENCH = "OFF",
   },

@@ -33,3 +33,6 @@ rockdir=$(luarocks --lua-version 5.4 show --tree "$tree" --rock-dir hydlua)
 for f in hyd.lua hyd_tables.lua; do
   [ -f "$rockdir/luals/$f" ] || { echo "luarocks.sh: $rockdir/luals/$f not installed" >&2; exit 1; }
 done
+# the scenario scripts as examples, runnable from the rock's directory
+[ -f "$rockdir/doc/examples/case2.lua" ] && [ -f "$rockdir/doc/MODEL.md" ] \
+  || { echo "luarocks.sh: examples/docs not in $rockdir/doc" >&2; exit 1; }
