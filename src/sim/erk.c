@@ -93,6 +93,7 @@ typedef struct erk {
     double atol[N];        /* per entry of the state vector */
     double h;              /* the accepted step's */
     double y0[N], y1[N], k[SMAX][N];
+    double ys[N];          /* a stage's argument */
     double r5[N];          /* dp5: h sum d_j k_j of the accepted step */
 } erk;
 
@@ -124,22 +125,20 @@ static void dp5_dense(erk *e)
 }
 
 /* The WRMS norm of the local error estimate h sum e_j k_j, weighed by
- * rtol max(|y0|, |y1|) + atol; infinite when the step is not finite. The
- * sums run stage by stage over the states (contiguous). */
+ * rtol max(|y0|, |y1|) + atol; infinite when the step is not finite. Each
+ * state's sum stays in a register (summed in memory stage by stage, the stores
+ * and reloads cost more than the arithmetic). */
 static double error_norm(const erk *e, double rtol, double h)
 {
-    double est[N], sum = 0.0;
+    const erk_pair *p = e->p;
+    double sum = 0.0;
     int i, j;
-    for (i = 0; i < e->n; i++) est[i] = 0.0;
-    for (j = 0; j < e->p->s; j++) {
-        const double c = e->p->e[j];
-        if (c != 0.0)
-            for (i = 0; i < e->n; i++) est[i] += c * e->k[j][i];
-    }
     for (i = 0; i < e->n; i++) {
         const double a0 = fabs(e->y0[i]), a1 = fabs(e->y1[i]);
         const double w = rtol * (a0 > a1 ? a0 : a1) + e->atol[i];
-        const double q = h * est[i] / w;
+        double est = 0.0, q;
+        for (j = 0; j < p->s; j++) est += p->e[j] * e->k[j][i];
+        q = h * est / w;
         sum += q * q;
     }
     sum = sqrt(sum / e->n);
@@ -185,17 +184,14 @@ static int initial_step(erk *e, double t, double rtol, double hlim, double *h)
 static int attempt(erk *e, double t, double h, double *g1)
 {
     const erk_pair *p = e->p;
-    double ys[N];
     int i, j, l, st;
     for (l = 1; l < p->s; l++) {
-        double *y = l == p->s - 1 ? e->y1 : ys, acc[N];
-        memcpy(acc, e->y0, sizeof(double) * (size_t)e->n);
-        for (j = 0; j < l; j++) {
-            const double c = h * p->a[l][j];
-            if (c != 0.0)
-                for (i = 0; i < e->n; i++) acc[i] += c * e->k[j][i];
+        double *y = l == p->s - 1 ? e->y1 : e->ys;
+        for (i = 0; i < e->n; i++) {   /* the sum in a register, as error_norm */
+            double sum = 0.0;
+            for (j = 0; j < l; j++) sum += p->a[l][j] * e->k[j][i];
+            y[i] = e->y0[i] + h * sum;
         }
-        memcpy(y, acc, sizeof(double) * (size_t)e->n);
         st = l == p->s - 1 ? rhs_roots(e, t + h, y, e->k[l], g1)
                            : rhs(e, t + p->c[l] * h, y, e->k[l]);
         if (st) return st;
@@ -211,7 +207,8 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     erk e;
     double ys[N], g0[HYD_NROOT], g1[HYD_NROOT];
     const double eps = 1e-12 * o->t_end;
-    double t = 0.0, hmax, h = 0.0, lerrold = log(1e-4), expo;
+    double t = 0.0, hmax, h = 0.0, lerrold = log(1e-4), expo, tstop = 0.0;
+    const size_t nsamp = hyd_sim_sample_count(o);
     size_t ks = 0;
     int dir[HYD_NROOT], restart = 1, i;
 
@@ -232,14 +229,15 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     ks = 1;
 
     while (t < o->t_end - eps) {
-        const double tstop = hyd_drive_tstop(&e.d);
         double t1, hs, err, tend, troot = 0.0;
         int at_root = 0, at_stop, rejected = 0, st;
         dense hm;
         hyd_dense ds;
 
-        if (restart) {
-            const double hlim = hmax > 0 && hmax < tstop - t ? hmax : tstop - t;
+        if (restart) {   /* the stop time changes at restarts only (drive.c) */
+            double hlim;
+            tstop = hyd_drive_tstop(&e.d);
+            hlim = hmax > 0 && hmax < tstop - t ? hmax : tstop - t;
             st = rhs_roots(&e, t, e.y0, e.k[0], g0);
             if (st) goto fail;   /* > 0: the state the event left has no gas */
             if (o->h0 > 0) h = o->h0;
@@ -294,7 +292,8 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
 
         /* Samples inside the step from the dense output; one at a restart waits
          * until the event (or the breakpoint's refresh) has been applied. */
-        if (hyd_explicit_samples(&e.d, &ds, t1, e.y1, tend, at_root || at_stop, &ks)) goto fail;
+        if (hyd_explicit_samples(&e.d, &ds, t1, e.y1, tend, at_root || at_stop, nsamp, &ks))
+            goto fail;
 
         if (at_root || at_stop) {
             t = at_root ? troot : tstop;
@@ -308,7 +307,7 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
             memcpy(e.k[0], e.k[e.p->s - 1], sizeof(double) * (size_t)e.n);   /* FSAL */
             memcpy(g0, g1, sizeof g0);
         }
-        if (restart && hyd_explicit_restarted(&e.d, t, e.y0, &ks)) goto fail;
+        if (restart && hyd_explicit_restarted(&e.d, t, e.y0, nsamp, &ks)) goto fail;
         if (hyd_drive_poll(&e.d, t, r->stats.steps)) goto fail;
     }
     hyd_drive_end(&e.d);

@@ -46,9 +46,13 @@ static int sides(hyd_drive *d, const hyd_dense *s, double *g0)
 
 int hyd_explicit_cross(hyd_drive *d, const hyd_dense *s, double *g0, const double *g1)
 {
-    int i, zero = 0;
-    for (i = 0; i < HYD_NROOT; i++) zero |= g0[i] == 0.0;
-    if (zero && sides(d, s, g0)) return -1;
+    int i, zero = 0, any = 0;
+    for (i = 0; i < HYD_NROOT; i++) {   /* one pass: crossed(0, g) is never true */
+        zero |= g0[i] == 0.0;
+        any |= crossed(g0[i], g1[i], s->dir ? s->dir[i] : 0);
+    }
+    if (!zero) return any;
+    if (sides(d, s, g0)) return -1;
     return hyd_explicit_any(s, g0, g1);
 }
 
@@ -95,10 +99,9 @@ int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, cons
 }
 
 int hyd_explicit_samples(hyd_drive *d, const hyd_dense *s, double t1, const double *y1,
-                         double tend, int at_restart, size_t *ks)
+                         double tend, int at_restart, size_t nsamp, size_t *ks)
 {
     const hyd_sim_opts *o = d->o;
-    const size_t nsamp = hyd_sim_sample_count(o);
     while (*ks < nsamp) {
         double tk = hyd_sim_sample_time(o, *ks, nsamp), yk[HYD_NSTATE];
         if (tk > tend + d->eps || (at_restart && tk > tend - d->eps)) break;
@@ -110,10 +113,10 @@ int hyd_explicit_samples(hyd_drive *d, const hyd_dense *s, double t1, const doub
     return 0;
 }
 
-int hyd_explicit_restarted(hyd_drive *d, double t, const double *y, size_t *ks)
+int hyd_explicit_restarted(hyd_drive *d, double t, const double *y, size_t nsamp,
+                           size_t *ks)
 {
     const hyd_sim_opts *o = d->o;
-    const size_t nsamp = hyd_sim_sample_count(o);
     while (*ks < nsamp && hyd_sim_sample_time(o, *ks, nsamp) <= t + d->eps) {
         if (hyd_drive_push(d, hyd_sim_sample_time(o, *ks, nsamp), y)) return -1;
         (*ks)++;

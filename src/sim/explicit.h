@@ -37,16 +37,18 @@ int hyd_explicit_cross(hyd_drive *d, const hyd_dense *s, double *g0, const doubl
 int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, const double *g1,
                      double *troot, double *yr, int *dir);
 
-/* The output samples (*ks: the next) of a step ending at t1 with state y1, up
+/* The output samples (*ks: the next of nsamp, hyd_sim_sample_count) of a step
+ * ending at t1 with state y1, up
  * to tend (a root inside it, or t1), from its dense output; one at tend waits
  * when the step ends at a restart (an event or a stop time: at_restart) and is
  * taken after it, by hyd_explicit_restarted. 0, or -1 (out of memory). */
 int hyd_explicit_samples(hyd_drive *d, const hyd_dense *s, double t1, const double *y1,
-                         double tend, int at_restart, size_t *ks);
+                         double tend, int at_restart, size_t nsamp, size_t *ks);
 
 /* After the restart at t (state y, the event applied): its samples, and the
  * restart counted. 0, or -1. */
-int hyd_explicit_restarted(hyd_drive *d, double t, const double *y, size_t *ks);
+int hyd_explicit_restarted(hyd_drive *d, double t, const double *y, size_t nsamp,
+                           size_t *ks);
 
 /* A loop named name failed at t (its last accepted time): the run fails with
  * the model's cause where there is one (no gas), else the message already

@@ -76,6 +76,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     double g0[HYD_NROOT], g1[HYD_NROOT];
     const double dt = o->dt, eps = 1e-12 * o->t_end;
     double t = 0.0, hmax;
+    const size_t nsamp = hyd_sim_sample_count(o);
     size_t ks = 0;
     int dir[HYD_NROOT], restart = 1, i, n;
 
@@ -143,7 +144,8 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
 
         /* Samples inside the step from the interpolant; one at a restart waits
          * until the event (or the breakpoint's refresh) has been applied. */
-        if (hyd_explicit_samples(&k.d, &ds, t1, y1, tend, at_root || at_stop, &ks)) goto fail;
+        if (hyd_explicit_samples(&k.d, &ds, t1, y1, tend, at_root || at_stop, nsamp, &ks))
+            goto fail;
 
         if (at_root || at_stop) {
             t = at_root ? troot : tstop;
@@ -157,7 +159,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
             memcpy(f0, f1, sizeof(double) * (size_t)n);
             memcpy(g0, g1, sizeof g0);
         }
-        if (restart && hyd_explicit_restarted(&k.d, t, y, &ks)) goto fail;
+        if (restart && hyd_explicit_restarted(&k.d, t, y, nsamp, &ks)) goto fail;
         if (hyd_drive_poll(&k.d, t, r->stats.steps)) goto fail;
     }
     hyd_drive_end(&k.d);
