@@ -28,7 +28,6 @@ M.runs = setmetatable({}, { __mode = "k" })
 
 M.format = "hydlua run metadata 1"
 
-local PID_FIELDS = { "kp", "ki", "kd", "rate_hz", "out_min", "out_max", "anti_windup", "d_filter_hz" }
 
 -- One input (command, reference, load_force) as it can be written: a number, or
 -- the signal's expression; a function is not reproducible.
@@ -61,7 +60,7 @@ function M.describe_options(opts)
   if c ~= nil then
     if type(c) == "userdata" and pcall(function() return c.kp end) and c.kp ~= nil then
       d.controller = { pid = {} }
-      for _, f in ipairs(PID_FIELDS) do d.controller.pid[f] = c[f] end
+      for _, f in ipairs(core.pid_keys) do d.controller.pid[f] = c[f] end
     else
       d.controller, ok = "lua controller", false
     end
