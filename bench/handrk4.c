@@ -36,19 +36,20 @@ static int crossed(double ga, double gb, int dir)
     return (dir >= 0 && ga < 0 && gb >= 0) || (dir <= 0 && ga > 0 && gb <= 0);
 }
 
+/* One RK4 step over the system's n states (the model reads and writes no more;
+ * ys: scratch, zeroed once by the caller). */
 static void rk4_step(const hyd_model *m, const hyd_mode *mode, double u, const double *y,
-                     const double *k1, double h, double *y1)
+                     const double *k1, double h, double *y1, int n, double *ys)
 {
-    double ys[N], k2[N], k3[N], k4[N];
+    double k2[N], k3[N], k4[N];
     int i;
-    memset(ys, 0, sizeof ys);
-    for (i = 0; i < N; i++) ys[i] = y[i] + 0.5 * h * k1[i];
+    for (i = 0; i < n; i++) ys[i] = y[i] + 0.5 * h * k1[i];
     hyd_model_rhs(m, mode, ys, u, k2);
-    for (i = 0; i < N; i++) ys[i] = y[i] + 0.5 * h * k2[i];
+    for (i = 0; i < n; i++) ys[i] = y[i] + 0.5 * h * k2[i];
     hyd_model_rhs(m, mode, ys, u, k3);
-    for (i = 0; i < N; i++) ys[i] = y[i] + h * k3[i];
+    for (i = 0; i < n; i++) ys[i] = y[i] + h * k3[i];
     hyd_model_rhs(m, mode, ys, u, k4);
-    for (i = 0; i < N; i++) y1[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    for (i = 0; i < n; i++) y1[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
 }
 
 /* Case 1 to t_end at dt; x at each step's end into tx/xx (*np points) when not
@@ -58,13 +59,15 @@ static long hand_rk4(const hyd_model *m, double dt, double t_end, double *tx, do
 {
     static const double corners[] = { 0.2, 0.7 };
     hyd_mode mode;
-    double y[N], k1[N], g[HYD_NROOT], y1[N], k1n[N], g1[HYD_NROOT], t = 0.0, u = 0.0;
+    double y[N], k1[N], g[HYD_NROOT], y1[N], k1n[N], g1[HYD_NROOT], ys[N], t = 0.0, u = 0.0;
     int dir[HYD_NROOT], ev[HYD_NROOT], i, c = 0;
+    const int ns = hyd_model_nstate(m);
+    const size_t bytes = sizeof(double) * (size_t)ns;
     long evals = 0;
     size_t n = 0;
 
     memset(y, 0, sizeof y); memset(k1, 0, sizeof k1);
-    memset(y1, 0, sizeof y1); memset(k1n, 0, sizeof k1n);
+    memset(y1, 0, sizeof y1); memset(k1n, 0, sizeof k1n); memset(ys, 0, sizeof ys);
     memset(&mode, 0, sizeof mode);
     hyd_model_initial(m, u, y, &mode);
     hyd_model_root_dirs(m, &mode, dir);
@@ -74,7 +77,7 @@ static long hand_rk4(const hyd_model *m, double dt, double t_end, double *tx, do
         double tb = c < 2 ? corners[c] : t_end, h = dt, lo = 0.0, hi = 0.0, glo = 0.0, ghi = 0.0;
         int any = 0, k = -1, it;
         if (t + h > tb - 1e-12) h = tb - t;
-        rk4_step(m, &mode, u, y, k1, h, y1);
+        rk4_step(m, &mode, u, y, k1, h, y1, ns, ys);
         hyd_model_rhs_roots(m, &mode, y1, u, k1n, g1);
         evals += 4;
         for (i = 0; i < HYD_NROOT; i++)
@@ -90,7 +93,7 @@ static long hand_rk4(const hyd_model *m, double dt, double t_end, double *tx, do
             for (it = 0; it < 6; it++) {
                 hs = hi - ghi * (hi - lo) / (ghi - glo);
                 if (!(hs > lo && hs < hi)) hs = 0.5 * (lo + hi);
-                rk4_step(m, &mode, u, y, k1, hs, y1);
+                rk4_step(m, &mode, u, y, k1, hs, y1, ns, ys);
                 hyd_model_rhs_roots(m, &mode, y1, u, k1n, g1);
                 evals += 4;
                 if (crossed(g[k], g1[k], dir[k])) { hi = hs; ghi = g1[k]; }
@@ -99,25 +102,25 @@ static long hand_rk4(const hyd_model *m, double dt, double t_end, double *tx, do
             }
             if (!crossed(g[k], g1[k], dir[k])) {   /* end just past the root */
                 hs = hi;
-                rk4_step(m, &mode, u, y, k1, hs, y1);
+                rk4_step(m, &mode, u, y, k1, hs, y1, ns, ys);
                 hyd_model_rhs_roots(m, &mode, y1, u, k1n, g1);
                 evals += 4;
             }
             for (i = 0; i < HYD_NROOT; i++)       /* every root crossed there */
                 ev[i] = crossed(g[i], g1[i], dir[i]) ? (g1[i] > g[i] ? 1 : -1) : 0;
             t += hs;
-            memcpy(y, y1, sizeof y);
+            memcpy(y, y1, bytes);
             hyd_model_event(m, &mode, y, u, ev);
         } else {
             t += h;
-            memcpy(y, y1, sizeof y);
+            memcpy(y, y1, bytes);
             if (t >= tb - 1e-12 && c < 2) {     /* a corner: the command's new value */
                 t = tb;
                 u = c == 0 ? 0.3 : 0.0;
                 c++;
                 hyd_model_refresh(m, &mode, y, u);
             } else {
-                memcpy(k1, k1n, sizeof k1);
+                memcpy(k1, k1n, bytes);
                 memcpy(g, g1, sizeof g);
                 goto row;
             }
