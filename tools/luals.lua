@@ -292,6 +292,9 @@ local function params(schema)
       last = f.section
     end
     local ty = "number"
+    -- table-valued fields (valve.lap, valve.flow_curve)
+    if f.rule == "lap" then ty = "{ pa: number, pb: number, at: number, bt: number }" end
+    if f.rule == "curve" then ty = "number[][]" end
     if f.choices then
       local c = {}
       for i, v in ipairs(f.choices) do c[i] = quote(v) end

@@ -25,7 +25,9 @@
 ---@class hyd.Params.valve
 ---@field rated_flow number servovalve flow at rated pressure drop [gpm; SI m^3/s] (SERVFL; a finite number > 0)
 ---@field rated_dp number servovalve pressure drop at rated flow [psid; SI Pa (diff)] (SERVPR; a finite number > 0)
----@field deadband number spool overlap, fraction of full opening [-; SI -] (DBAND; a number in [0, 1))
+---@field deadband? number spool overlap, fraction of full opening (give this or lap) [-; SI -] (DBAND; a number in [0, 1))
+---@field lap? { pa: number, pb: number, at: number, bt: number } overlap of each metering edge P->A, P->B, A->T, B->T, fraction of full opening: + overlap, - underlap (give this or deadband) [-; SI -] (a table { pa =, pb =, at =, bt = } of numbers in (-1, 1))
+---@field flow_curve? number[][] each edge's rated-flow fraction by its opening, { { 0, 0 }, { opening, fraction }, ... } (monotone cubic between the points); absent = linear [-; SI -] (an array of 2 to 32 points { opening, fraction }, increasing from { 0, 0 })
 ---@field bandwidth_hz? number servovalve bandwidth f; tau = 1/(2 pi f) (give this or tau) [Hz; SI Hz] (a finite number > 0)
 ---@field tau? number servovalve time constant (give this or bandwidth_hz) [s; SI s] (TAU; a finite number > 0)
 ---@field laminar_dp number laminar transition of the orifice law; 0 = pure square root [psid; SI Pa (diff)] (a finite number >= 0)
@@ -161,7 +163,9 @@
 ---@alias hyd.ParamPath
 ---| "valve.rated_flow" # servovalve flow at rated pressure drop [gpm]
 ---| "valve.rated_dp" # servovalve pressure drop at rated flow [psid]
----| "valve.deadband" # spool overlap, fraction of full opening [-]
+---| "valve.deadband" # spool overlap, fraction of full opening (give this or lap) [-]
+---| "valve.lap" # overlap of each metering edge P->A, P->B, A->T, B->T, fraction of full opening: + overlap, - underlap (give this or deadband) [-]
+---| "valve.flow_curve" # each edge's rated-flow fraction by its opening, { { 0, 0 }, { opening, fraction }, ... } (monotone cubic between the points); absent = linear [-]
 ---| "valve.bandwidth_hz" # servovalve bandwidth f; tau = 1/(2 pi f) (give this or tau) [Hz]
 ---| "valve.tau" # servovalve time constant (give this or bandwidth_hz) [s]
 ---| "valve.laminar_dp" # laminar transition of the orifice law; 0 = pure square root [psid]
@@ -263,7 +267,7 @@
 ---| "ycmd" # valve command, fraction of full opening (YCMD) [-] (always)
 ---| "yv" # spool position, fraction of full opening (YV) [-] (always)
 ---| "yvdot" # spool velocity dYV/dt, fraction of full opening per s (eq. 10, valve.c) [1/s] (always)
----| "y" # spool opening beyond the deadband (Y = DEAD(-DBAND, DBAND, YV)) [-] (always)
+---| "y" # spool opening beyond the deadband (Y = DEAD(-DBAND, DBAND, YV)); with valve.lap's four edges the supply edges' net opening, P->A less P->B [-] (always)
 ---| "x" # piston position (X) [in] (always)
 ---| "xdot" # piston velocity (XDOT) [in/s] (always)
 ---| "xddot" # piston acceleration (XDDOT) [in/s^2] (always)

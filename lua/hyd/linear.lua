@@ -18,7 +18,7 @@ local function paper_params(p)
   p = params.copy(p)
   p.actuator.coulomb, p.actuator.stick_force, p.actuator.leakage = 0, 0, 0   -- 1.
   p.piping.k_supply, p.piping.k_return, p.piping.k_cap, p.piping.k_rod = 0, 0, 0, 0  -- 2.
-  p.valve.deadband = 0                                                        -- 4.
+  p.valve.deadband, p.valve.lap = 0, nil                                      -- 4. (zero lap)
   return p
 end
 

@@ -87,8 +87,11 @@ function M.param_lines(p, ind, L)
         -- "return" is a Lua keyword: ["return"] keeps the file a Lua table literal
         L[#L + 1] = fmt(KEYWORD[s] and "%s  [%q] = {" or "%s  %s = {", ind, s)
       end
+      -- a table field (valve.lap, valve.flow_curve) as its literal on one line
+      local text = type(v) == "table" and M.literal(v, ""):gsub("\n%s*", " "):gsub(", }", " }")
+        or value_text(v)
       L[#L + 1] = fmt("%s  %s%s = %s,  -- [%s]%s: %s", ind, sub and "  " or "", leaf or row.key,
-        value_text(v), si and row.si_unit or row.unit, listing, row.meaning)
+        text, si and row.si_unit or row.unit, listing, row.meaning)
     end
   end
   if sub then L[#L + 1] = ind .. "  }," end

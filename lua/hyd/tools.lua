@@ -23,6 +23,14 @@ local M = {}
 
 local function show(v)
   if type(v) == "string" then return string.format("%q", v) end
+  if type(v) == "table" then   -- valve.lap, valve.flow_curve: { pa = 0.02, ... }, { { 0, 0 }, ... }
+    local parts, keys = {}, {}
+    for i = 1, #v do parts[#parts + 1] = show(v[i]) end
+    for k in pairs(v) do if type(k) ~= "number" then keys[#keys + 1] = tostring(k) end end
+    table.sort(keys)
+    for _, k in ipairs(keys) do parts[#parts + 1] = k .. " = " .. show(v[k]) end
+    return "{ " .. table.concat(parts, ", ") .. " }"
+  end
   if type(v) == "number" then
     if v ~= v then return "nan" end
     if math.type(v) == "float" and v == math.floor(v) and math.abs(v) < 1e15 then

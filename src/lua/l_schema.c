@@ -3,6 +3,8 @@
  * with the values as Lua shows them, and hyd.core.schema(), the table that
  * lua/hyd/params.lua, units.lua and tools.lua build on. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <lauxlib.h>
@@ -67,6 +69,40 @@ static const char *show_value(lua_State *L, int idx)
     return luaL_tolstring(L, idx, NULL);
 }
 
+/* Pushes the value at path `what` of table t, dotted names and [i] indices
+ * ("valve.lap.pa", "valve.flow_curve[3][2]"), nil where it leads nowhere; 0
+ * (nothing pushed) unless its first name is a table of t. Never raises. */
+static int push_path(lua_State *L, int t, const char *what)
+{
+    char name[64];
+    const char *s = what;
+    size_t n = strcspn(s, ".[");
+    if (n == 0 || n >= sizeof name || strchr(what, ' ')) return 0;
+    memcpy(name, s, n);
+    name[n] = 0;
+    if (lua_getfield(L, t, name) != LUA_TTABLE) { lua_pop(L, 1); return 0; }
+    for (s += n; *s; ) {
+        if (*s == '.') {
+            n = strcspn(s + 1, ".[");
+            if (n == 0 || n >= sizeof name) break;
+            memcpy(name, s + 1, n);
+            name[n] = 0;
+            s += n + 1;
+            if (lua_type(L, -1) == LUA_TTABLE) lua_getfield(L, -1, name); else lua_pushnil(L);
+        } else if (*s == '[') {
+            char *end;
+            long i = strtol(s + 1, &end, 10);
+            if (*end != ']') break;
+            s = end + 1;
+            if (lua_type(L, -1) == LUA_TTABLE) lua_rawgeti(L, -1, i); else lua_pushnil(L);
+        } else {
+            break;
+        }
+        lua_remove(L, -2);
+    }
+    return 1;
+}
+
 /* Pushes how the message shows `what` of table t: a field path or a section
  * shows the table's own value (2, not 2.0, for an integer); an expression of
  * fields shows v as a Lua float. Returns it. */
@@ -76,6 +112,8 @@ static const char *show_path(lua_State *L, int t, const char *what, double v)
     const char *s;
     if (f) {
         push_field(L, t, f->section, f->key);
+    } else if (what && push_path(L, t, what)) {
+        /* inside a table field: valve.lap.pa, valve.flow_curve[2][1] */
     } else if (what && !strchr(what, '.') && !strchr(what, ' ') && what[0]) {
         lua_getfield(L, t, what);
     } else {
@@ -101,6 +139,89 @@ static const char *push_problem(lua_State *L, int t, const hyd_param_problem *pb
     hyd_param_problem_format(pb, lua_tostring(L, -2), lua_tostring(L, -1), buf, sizeof buf);
     lua_pop(L, 2);
     return lua_pushstring(L, buf);
+}
+
+/* A problem with the table field f's value: kind VALUE, naming lhs (a path
+ * under f, built in pb->text) or f itself; returns -1. */
+static int table_problem(hyd_param_problem *pb, const hyd_param_field *f, const char *lhs,
+                         const char *expect)
+{
+    memset(pb, 0, sizeof *pb);
+    pb->kind = HYD_PROBLEM_VALUE;
+    pb->field = f;
+    if (lhs) {
+        snprintf(pb->text, sizeof pb->text, "%s", lhs);
+        pb->lhs = pb->text;
+        pb->expect = expect;
+    } else {
+        pb->expect = hyd_param_rule_text(f, pb->text, sizeof pb->text);
+    }
+    return -1;
+}
+
+/* valve.lap (HYD_STORE_LAP): { pa =, pb =, at =, bt = }, numbers, no other key;
+ * the range is hyd_params_check's. */
+static int read_lap(lua_State *L, int idx, hyd_params *p, const hyd_param_field *f,
+                    hyd_param_problem *pb)
+{
+    const char *const *keys = hyd_lap_keys;
+    double *lap = (double *)((char *)p + f->off);
+    char path[96];
+    int e;
+    if (!lua_istable(L, idx)) return table_problem(pb, f, NULL, NULL);
+    for (e = 0; e < HYD_NEDGE; e++) {
+        int ty = lua_getfield(L, idx, keys[e]);
+        lap[e] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+        if (ty != LUA_TNUMBER) {
+            snprintf(path, sizeof path, "%s.%s.%s", f->section, f->key, keys[e]);
+            return table_problem(pb, f, path, "a number in (-1, 1) (+ overlap, - underlap, fraction of full opening)");
+        }
+    }
+    lua_pushnil(L);
+    while (lua_next(L, idx)) {
+        const char *k = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
+        int known = 0;
+        for (e = 0; k && e < HYD_NEDGE; e++) known |= strcmp(k, keys[e]) == 0;
+        lua_pop(L, 1);
+        if (!known) {
+            lua_pop(L, 1);
+            if (!k) return table_problem(pb, f, NULL, NULL);
+            snprintf(path, sizeof path, "%s.%s.%s", f->section, f->key, k);
+            return table_problem(pb, f, path, "only the edges pa, pb, at, bt as keys");
+        }
+    }
+    p->lap_given = 1;
+    return 0;
+}
+
+/* valve.flow_curve (HYD_STORE_CURVE): an array of 2 to HYD_CURVE_MAX points
+ * { opening, fraction }; their order is hyd_params_check's. */
+static int read_curve(lua_State *L, int idx, hyd_params *p, const hyd_param_field *f,
+                      hyd_param_problem *pb)
+{
+    hyd_curve *c = (hyd_curve *)((char *)p + f->off);
+    char path[96];
+    lua_Integer i, n;
+    if (!lua_istable(L, idx)) return table_problem(pb, f, NULL, NULL);
+    n = (lua_Integer)lua_rawlen(L, idx);
+    if (n < 2 || n > HYD_CURVE_MAX) return table_problem(pb, f, NULL, NULL);
+    for (i = 1; i <= n; i++) {
+        int ok = lua_rawgeti(L, idx, i) == LUA_TTABLE && lua_rawlen(L, -1) == 2;
+        if (ok) {
+            ok = lua_rawgeti(L, -1, 1) == LUA_TNUMBER && lua_rawgeti(L, -2, 2) == LUA_TNUMBER;
+            c->x[i - 1] = lua_tonumber(L, -2);
+            c->q[i - 1] = lua_tonumber(L, -1);
+            lua_pop(L, 2);
+        }
+        lua_pop(L, 1);
+        if (!ok) {
+            snprintf(path, sizeof path, "%s.%s[%d]", f->section, f->key, (int)i);
+            return table_problem(pb, f, path, "a point { opening, fraction } of two numbers");
+        }
+    }
+    c->n = (int)n;
+    return 0;
 }
 
 /* Reads table t into p through the schema, in the schema's order: each field given
@@ -149,6 +270,13 @@ static int params_read(lua_State *L, int t, hyd_params *p, hyd_param_problem *pb
         }
         if (ty == LUA_TNIL && sub_absent(L, t, f)) {   /* stays 0: none given */
             lua_pop(L, 1);
+            continue;
+        }
+        if (f->store == HYD_STORE_LAP || f->store == HYD_STORE_CURVE) {   /* absent: none */
+            int r = ty == LUA_TNIL ? 0 : f->store == HYD_STORE_LAP
+                  ? read_lap(L, lua_gettop(L), p, f, pb) : read_curve(L, lua_gettop(L), p, f, pb);
+            lua_pop(L, 1);
+            if (r) return -1;
             continue;
         }
         if (ty == LUA_TNIL) {
@@ -236,7 +364,8 @@ static int schema_table(lua_State *L)
         hydL_setstr(L, "rule", hyd_rule_name(f->rule));
         hydL_setstr(L, "rule_text", hyd_param_rule_text(f, buf, sizeof buf));
         hydL_setstr(L, "alt", f->alt);
-        lua_pushboolean(L, f->alt != NULL || f->choices != NULL || strchr(f->key, '.') != NULL);
+        lua_pushboolean(L, f->alt != NULL || f->choices != NULL || strchr(f->key, '.') != NULL
+                        || f->store == HYD_STORE_CURVE);
         lua_setfield(L, -2, "optional");
         if (f->choices) {
             lua_newtable(L);
@@ -275,6 +404,35 @@ static int schema_table(lua_State *L)
     return 1;
 }
 
+/* Pushes a table field's value as the reader takes it, or nothing (0) when it
+ * was not given. */
+static int push_table_field(lua_State *L, const hyd_params *p, const hyd_param_field *f)
+{
+    const char *const *keys = hyd_lap_keys;
+    int i;
+    if (f->store == HYD_STORE_LAP) {
+        const double *lap = (const double *)((const char *)p + f->off);
+        if (!p->lap_given) return 0;
+        lua_createtable(L, 0, HYD_NEDGE);
+        for (i = 0; i < HYD_NEDGE; i++) hydL_setnum(L, keys[i], lap[i]);
+        return 1;
+    }
+    {
+        const hyd_curve *c = (const hyd_curve *)((const char *)p + f->off);
+        if (c->n == 0) return 0;
+        lua_createtable(L, c->n, 0);
+        for (i = 0; i < c->n; i++) {
+            lua_createtable(L, 2, 0);
+            lua_pushnumber(L, c->x[i]);
+            lua_rawseti(L, -2, 1);
+            lua_pushnumber(L, c->q[i]);
+            lua_rawseti(L, -2, 2);
+            lua_rawseti(L, -2, i + 1);
+        }
+        return 1;
+    }
+}
+
 void hydL_params_push(lua_State *L, const hyd_params *p)
 {
     size_t i;
@@ -301,7 +459,9 @@ void hydL_params_push(lua_State *L, const hyd_params *p)
             lua_remove(L, -2);
             key = dot + 1;
         }
-        if (f->rule == HYD_RULE_ENUM)
+        if (f->store == HYD_STORE_LAP || f->store == HYD_STORE_CURVE) {
+            if (!push_table_field(L, p, f)) { lua_pop(L, 1); continue; }   /* not given */
+        } else if (f->rule == HYD_RULE_ENUM)
             lua_pushstring(L, f->choices[(int)hyd_param_load(p, f)]);
         else
             lua_pushnumber(L, hyd_param_load(p, f));

@@ -20,7 +20,8 @@ const hyd_column hyd_columns[HYD_NCOLUMN] = {
     { "ycmd", HYD_COL_YCMD, A, "-", "-", 1, "valve command, fraction of full opening (YCMD)" },
     { "yv", HYD_COL_YV, A, "-", "-", 1, "spool position, fraction of full opening (YV)" },
     { "yvdot", HYD_COL_YVDOT, A, "1/s", "1/s", 1, "spool velocity dYV/dt, fraction of full opening per s (eq. 10, valve.c)" },
-    { "y", HYD_COL_Y, A, "-", "-", 1, "spool opening beyond the deadband (Y = DEAD(-DBAND, DBAND, YV))" },
+    { "y", HYD_COL_Y, A, "-", "-", 1, "spool opening beyond the deadband (Y = DEAD(-DBAND, DBAND, YV)); with valve.lap's "
+      "four edges the supply edges' net opening, P->A less P->B" },
     { "x", HYD_COL_X, A, "in", "m", LEN, "piston position (X)" },
     { "xdot", HYD_COL_XDOT, A, "in/s", "m/s", LEN, "piston velocity (XDOT)" },
     { "xddot", HYD_COL_XDDOT, A, "in/s^2", "m/s^2", LEN, "piston acceleration (XDDOT)" },

@@ -5,6 +5,7 @@
 #include "supply.h"
 #include "pump.h"
 #include "valve.h"
+#include "orifice.h"
 
 #include <math.h>
 
@@ -13,6 +14,7 @@ static int base_nstate(const hyd_model *m);
 int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
 {
     int l, at;
+    double d;
     m->p = *p;
     m->fext = 0.0;
     /* the segmented lines' states follow the others, in the table's order; laid
@@ -24,6 +26,11 @@ int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
         at += 2 * m->line[l].n;
     }
     m->nstate = at;
+    m->curved = p->curve.n > 0;
+    if (m->curved) hyd_valve_curve_slopes(&p->curve, m->curve_m);
+    /* valve.lap: one overlap d >= 0 on every edge is the listing's DBAND = d */
+    m->lapped = p->lap_given && !hyd_valve_lap_uniform(p, &d);
+    if (p->lap_given && !m->lapped) m->p.dband = d;
     return hyd_params_derive(&m->p, &m->d, err, n);
 }
 
@@ -50,17 +57,54 @@ static double line_q1(const hyd_model *m, const double *s, int l)
     return s[m->line_at[l] + 1];
 }
 
-/* Signed square-root orifice law, eqs. (11)-(12): sqrt(|dp|) with dp's sign. With
- * a laminar transition dp_t > 0 it becomes dp / (dp^2 + dp_t^2)^(1/4): linear in dp
- * for |dp| << dp_t, the square root law for |dp| >> dp_t, smooth everywhere. */
-static double orifice(double dp, double dpt)
-{
-    if (dpt > 0) return dp / sqrt(sqrt(dp * dp + dpt * dpt));
-    return dp >= 0 ? sqrt(dp) : -sqrt(-dp);
-}
 
 /* K Q|Q| line loss, eqs. (19)-(22). */
 static double loss(double k, double q) { return k * q * fabs(q); }
+
+/* The four-edge valve (valve.lap with unequal or negative laps). A is the cap
+ * port (PSRVB, the listing's name for it), B the rod port (PSRVA).
+ * Line losses: the listing takes the supply and return lines' flows from the
+ * piston's motion (interpretation 3); so does this valve while one edge joins
+ * each line to one chamber: P->A alone passes QCAP, P->B alone -QROD (B->T alone
+ * QROD, A->T alone -QCAP). With both edges of a line open (inside an underlap)
+ * the line carries the null leakage, a flow of the order of the underlap, and
+ * its loss K Q|Q| is neglected (0), as is a shut line's. */
+static void edge_line_flows(int edges, hyd_vars *v)
+{
+    const int pa = edges >> HYD_EDGE_PA & 1, pb = edges >> HYD_EDGE_PB & 1;
+    const int at = edges >> HYD_EDGE_AT & 1, bt = edges >> HYD_EDGE_BT & 1;
+    v->qsup = pa && !pb ? v->qcap : pb && !pa ? -v->qrod : 0.0;
+    v->qret = bt && !at ? v->qrod : at && !bt ? -v->qcap : 0.0;
+}
+
+/* Eqs. (11)-(12) per edge: Q_e = g(o_e) KQSER orifice(dp_e) while edge e is
+ * open, g the opening or valve.flow_curve's fraction; QVC = Q_PA - Q_AT,
+ * QVR = Q_PB - Q_BT (into the chambers), and the source's and tank's flows
+ * are the valve's own, QSUP = Q_PA + Q_PB, QRET = Q_AT + Q_BT (null leakage
+ * included; the listing's piston flows know no leakage). */
+static void meter_edges(const hyd_model *m, int edges, double yv, hyd_vars *v)
+{
+    const hyd_params *p = &m->p;
+    double o[HYD_NEDGE], q[HYD_NEDGE];
+    int e;
+    hyd_valve_openings(p, yv, o);
+    v->dpe[HYD_EDGE_PA] = v->psrvp - v->psrvb;
+    v->dpe[HYD_EDGE_PB] = v->psrvp - v->psrva;
+    v->dpe[HYD_EDGE_AT] = v->psrvb - v->psrvt;
+    v->dpe[HYD_EDGE_BT] = v->psrva - v->psrvt;
+    for (e = 0; e < HYD_NEDGE; e++) {
+        const double g = m->curved ? hyd_valve_curve(&p->curve, m->curve_m, o[e]) : o[e];
+        q[e] = edges >> e & 1 ? g * m->d.kqser * hyd_orifice(v->dpe[e], p->laminar_dp) : 0.0;
+    }
+    v->qvc = q[HYD_EDGE_PA] - q[HYD_EDGE_AT];
+    v->qvr = q[HYD_EDGE_PB] - q[HYD_EDGE_BT];
+    v->qsup = q[HYD_EDGE_PA] + q[HYD_EDGE_PB];
+    v->qret = q[HYD_EDGE_AT] + q[HYD_EDGE_BT];
+    /* Y: the supply edges' net opening (+ toward the cap) */
+    v->y = (edges >> HYD_EDGE_PA & 1 ? o[HYD_EDGE_PA] : 0.0)
+         - (edges >> HYD_EDGE_PB & 1 ? o[HYD_EDGE_PB] : 0.0);
+    v->dp_a = v->dp_b = 0.0;
+}
 
 void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
                     double ycmd, hyd_vars *v)
@@ -79,7 +123,8 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
         v->yfree = sp.free;
         v->yacc = sp.acc;
     }
-    /* Y = DEAD(-DBAND, DBAND, YV), with the side frozen by the mode. */
+    /* Y = DEAD(-DBAND, DBAND, YV), with the side frozen by the mode (the
+     * four-edge valve sets its own, meter_edges) */
     v->y = mode->region > 0 ? s[HYD_YV] - p->dband
          : mode->region < 0 ? s[HYD_YV] + p->dband : 0.0;
 
@@ -105,9 +150,13 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
         const double pnode = at >= 0 ? s[at] : 0.0;
         v->pacc = hyd_supply_pressure(p, d, s[HYD_DELVOL], pnode);
     }
-    /* QSUP/QRET = FCNSW(Y, ...): the listing takes them from the piston motion. */
-    v->qsup = mode->region > 0 ? v->qcap : mode->region < 0 ? -v->qrod : 0.0;
-    v->qret = mode->region > 0 ? v->qrod : mode->region < 0 ? -v->qcap : 0.0;
+    if (m->lapped) {
+        edge_line_flows(mode->edges, v);
+    } else {
+        /* QSUP/QRET = FCNSW(Y, ...): the listing takes them from the piston motion. */
+        v->qsup = mode->region > 0 ? v->qcap : mode->region < 0 ? -v->qrod : 0.0;
+        v->qret = mode->region > 0 ? v->qrod : mode->region < 0 ? -v->qcap : 0.0;
+    }
     /* A segmented line (line.c) gives its valve-end pressure from its states in
      * place of eqs. (19)-(22), and the flow at its far end: what leaves the
      * source (QSUP) and enters the tank (QRET). */
@@ -116,17 +165,6 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
         v->psrvp = line_port(m, s, HYD_LINE_SUPPLY);
     } else {
         v->psrvp = v->pacc - loss(p->kqsup, v->qsup);             /* eq. (19) */
-    }
-    if (p->supply_kind == HYD_SUPPLY_PUMP) {   /* node continuity, pump.c */
-        const int at = hyd_model_state_at(m, HYD_PDISP);
-        v->qpump = hyd_pump_flow(p) * (at >= 0 ? s[at] : 1.0);
-        v->pddisp = at >= 0
-            ? (hyd_comp_target(p, mode->comp, v->pacc) - s[at]) / p->comp_tau : 0.0;
-        v->qrelief = hyd_relief_flow(p, d, mode->relief, v->pacc);
-        v->pdnode = hyd_node_dpdt(p, v->qpump, v->qrelief, v->qsup, v->pacc,
-                                  d->vln20 + s[HYD_DELVOL], &v->qacc);
-    } else {
-        v->qpump = v->qrelief = v->pdnode = v->qacc = v->pddisp = 0.0;
     }
     if (m->line_at[HYD_LINE_RETURN] >= 0) {
         v->qret = -line_q1(m, s, HYD_LINE_RETURN);
@@ -139,19 +177,41 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     v->psrvb = m->line_at[HYD_LINE_CAP] >= 0 ? line_port(m, s, HYD_LINE_CAP)
              : pcap + loss(p->kqcap, v->qcap);                    /* eq. (20) */
 
-    if (mode->region > 0) {        /* FLOW1 supply->cap, FLOW3 rod->return */
-        v->dp_a = v->psrvp - v->psrvb;
-        v->dp_b = v->psrva - v->psrvt;
-        v->qvc = v->y * kq * orifice(v->dp_a, p->laminar_dp);     /* eq. (11) */
-        v->qvr = -v->y * kq * orifice(v->dp_b, p->laminar_dp);    /* eq. (12) */
-    } else if (mode->region < 0) { /* FLOW4 supply->rod, FLOW2 cap->return */
-        v->dp_a = v->psrvp - v->psrva;
-        v->dp_b = v->psrvb - v->psrvt;
-        v->qvr = -v->y * kq * orifice(v->dp_a, p->laminar_dp);
-        v->qvc = v->y * kq * orifice(v->dp_b, p->laminar_dp);
+    if (m->lapped) {
+        meter_edges(m, mode->edges, s[HYD_YV], v);
+        /* a segmented supply or return line: its far end's flow is the source's */
+        if (m->line_at[HYD_LINE_SUPPLY] >= 0) v->qsup = line_q1(m, s, HYD_LINE_SUPPLY);
+        if (m->line_at[HYD_LINE_RETURN] >= 0) v->qret = -line_q1(m, s, HYD_LINE_RETURN);
     } else {
-        v->dp_a = v->dp_b = 0.0;
-        v->qvc = v->qvr = 0.0;
+        /* valve.flow_curve: the rated-flow fraction of the opening Y (valve.c) */
+        const double yq = !m->curved ? v->y
+            : v->y >= 0 ? hyd_valve_curve(&p->curve, m->curve_m, v->y)
+                        : -hyd_valve_curve(&p->curve, m->curve_m, -v->y);
+        if (mode->region > 0) {        /* FLOW1 supply->cap, FLOW3 rod->return */
+            v->dp_a = v->psrvp - v->psrvb;
+            v->dp_b = v->psrva - v->psrvt;
+            v->qvc = yq * kq * hyd_orifice(v->dp_a, p->laminar_dp);   /* eq. (11) */
+            v->qvr = -yq * kq * hyd_orifice(v->dp_b, p->laminar_dp);  /* eq. (12) */
+        } else if (mode->region < 0) { /* FLOW4 supply->rod, FLOW2 cap->return */
+            v->dp_a = v->psrvp - v->psrva;
+            v->dp_b = v->psrvb - v->psrvt;
+            v->qvr = -yq * kq * hyd_orifice(v->dp_a, p->laminar_dp);
+            v->qvc = yq * kq * hyd_orifice(v->dp_b, p->laminar_dp);
+        } else {
+            v->dp_a = v->dp_b = 0.0;
+            v->qvc = v->qvr = 0.0;
+        }
+    }
+    if (p->supply_kind == HYD_SUPPLY_PUMP) {   /* node continuity, pump.c */
+        const int at = hyd_model_state_at(m, HYD_PDISP);
+        v->qpump = hyd_pump_flow(p) * (at >= 0 ? s[at] : 1.0);
+        v->pddisp = at >= 0
+            ? (hyd_comp_target(p, mode->comp, v->pacc) - s[at]) / p->comp_tau : 0.0;
+        v->qrelief = hyd_relief_flow(p, d, mode->relief, v->pacc);
+        v->pdnode = hyd_node_dpdt(p, v->qpump, v->qrelief, v->qsup, v->pacc,
+                                  d->vln20 + s[HYD_DELVOL], &v->qacc);
+    } else {
+        v->qpump = v->qrelief = v->pdnode = v->qacc = v->pddisp = 0.0;
     }
 
     v->fcyl = pcap * d->acap - prod * d->arod;                    /* eq. (9) */
@@ -375,6 +435,17 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
         g[HYD_ROOT_COMP_LO] = g[HYD_ROOT_COMP_HI] = 1.0;
     }
 
+    if (m->lapped) {   /* each edge opening and closing, and its dp (as below) */
+        double o[HYD_NEDGE];
+        hyd_valve_openings(&m->p, s[HYD_YV], o);
+        for (k = 0; k < HYD_NEDGE; k++) {
+            g[HYD_ROOT_OPEN + k] = o[k];
+            g[HYD_ROOT_EDGE_DP + k] = mode->edges >> k & 1 && m->p.laminar_dp <= 0 ? v->dpe[k] : 1.0;
+        }
+        g[HYD_ROOT_DB_LO] = g[HYD_ROOT_DB_HI] = g[HYD_ROOT_EDGE_A] = g[HYD_ROOT_EDGE_B] = 1.0;
+        return;
+    }
+    for (k = 0; k < HYD_NEDGE; k++) g[HYD_ROOT_OPEN + k] = g[HYD_ROOT_EDGE_DP + k] = 1.0;
     g[HYD_ROOT_DB_LO] = s[HYD_YV] + m->p.dband;
     g[HYD_ROOT_DB_HI] = s[HYD_YV] - m->p.dband;
     /* The square root is not Lipschitz at dp = 0: restart the integrator there. */
@@ -534,8 +605,13 @@ int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *s, double ycmd
             changes++;
         }
     }
-    region = classify_region(s[HYD_YV], v.ydot, m->p.dband);
-    if (region != mode->region) { mode->region = region; changes++; }
+    if (m->lapped) {   /* the four-edge valve: which edges are open */
+        const int edges = hyd_valve_edges(&m->p, s[HYD_YV], v.ydot);
+        if (edges != mode->edges) { mode->edges = edges; changes++; }
+    } else {
+        region = classify_region(s[HYD_YV], v.ydot, m->p.dband);
+        if (region != mode->region) { mode->region = region; changes++; }
+    }
 
     /* A stuck piston whose net force exceeds the breakaway force is not stuck; on
      * an inelastic stop only a pull away from the stop counts. */
@@ -630,6 +706,7 @@ void hyd_model_initial(const hyd_model *m, double ycmd, double *s, hyd_mode *mod
     mode->fasf = 0.0;
     for (k = 0; k < HYD_NLIM; k++) mode->hold[k] = 0;
     mode->region = 0;
+    mode->edges = 0;
     mode->contact = 0;
     hyd_model_refresh(m, mode, s, ycmd);
 }

@@ -28,7 +28,10 @@ enum {
     HYD_ROOT_RELIEF,                        /* pump node at relief.crack_pressure (pump.c) */
     HYD_ROOT_COMP_LO,                       /* node at compensator_pressure - band */
     HYD_ROOT_COMP_HI,                       /* node at compensator_pressure */
-    HYD_NROOT
+    /* valve.lap with unequal or negative laps only (the four-edge valve): */
+    HYD_ROOT_OPEN,                          /* edge e's opening, HYD_ROOT_OPEN + e */
+    HYD_ROOT_EDGE_DP = HYD_ROOT_OPEN + HYD_NEDGE,   /* dp across open edge e */
+    HYD_NROOT = HYD_ROOT_EDGE_DP + HYD_NEDGE
 };
 
 /* Discrete state, constant between events. */
@@ -38,6 +41,7 @@ typedef struct hyd_mode {
     double fasf;          /* FASF: Coulomb force set at the last velocity event, lbf */
     int hold[HYD_NLIM];   /* LIMINT: -1 held at lower bound, +1 at upper, 0 free */
     int region;           /* spool: -1 below -DBAND, 0 inside the deadband, +1 above */
+    int edges;            /* four-edge valve (valve.lap): bit e set = edge e open */
     int contact;          /* compliant stop: -1/+1 in contact with the lower/upper one */
     int rate;             /* spool rate limit (valve.c): -1/+1 limited at -R/+R, 0 free */
     int relief;           /* pump's relief valve (pump.c): 1 open (past crack), 0 shut */
@@ -57,6 +61,8 @@ typedef struct hyd_vars {
     double qacc;                    /* pump with its accumulator: its oil into the node */
     double pddisp;                  /* compensated pump: dPDISP/dt */
     double dp_a, dp_b;           /* pressure drops across the two active edges */
+    double dpe[HYD_NEDGE];       /* four-edge valve: the drop across each edge, in its
+                                    direction (P->A: PSRVP - cap port, ...) */
     double fcyl, fvisc, ftotl, fcf, xddot;
     hyd_load load;               /* gravity, external force, spring, damper (load.c) */
     double fstop;                /* compliant stop's contact force, + along +x (stop.c) */
@@ -76,6 +82,12 @@ typedef struct hyd_model {
     hyd_line_coef line[HYD_NLINE];
     int line_at[HYD_NLINE];
     int nstate;           /* hyd_model_nstate */
+    /* How the valve meters, decided once per system (hyd_model_init): the
+     * listing's two regions with DBAND (a uniform valve.lap is that deadband), or
+     * the four-edge valve of valve.lap; and valve.flow_curve's slopes. */
+    int lapped;                  /* 1: four edges (HYD_EDGE_*), mode.edges */
+    int curved;                  /* 1: valve.flow_curve given */
+    double curve_m[HYD_CURVE_MAX];
 } hyd_model;
 
 /* Builds the model from parameters; -1 and a message when they are unusable. */

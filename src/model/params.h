@@ -35,6 +35,18 @@ enum hyd_actuator_kind {
     HYD_ACT_ROTARY = 1      /* a hydraulic motor: the motor.* fields */
 };
 
+/* The servovalve's four metering edges (valve.lap): A is the cap port, B the
+ * rod port (a positive spool opens P->A and B->T: the piston extends). */
+enum { HYD_EDGE_PA, HYD_EDGE_PB, HYD_EDGE_AT, HYD_EDGE_BT, HYD_NEDGE };
+
+/* valve.flow_curve: opening (fraction of full) -> rated-flow fraction, at most
+ * HYD_CURVE_MAX points from (0, 0), both increasing; n = 0: linear (q = opening). */
+#define HYD_CURVE_MAX 32
+typedef struct hyd_curve {
+    int n;
+    double x[HYD_CURVE_MAX], q[HYD_CURVE_MAX];
+} hyd_curve;
+
 typedef struct hyd_params {
     /* servovalve */
     double servfl;      /* rated flow, gpm (SERVFL) */
@@ -46,6 +58,10 @@ typedef struct hyd_params {
     double wn_hz;       /* order 2: natural frequency, Hz */
     double zeta;        /* order 2: damping ratio */
     double rate_limit;  /* spool velocity limit, fraction of full stroke per s; 0 none */
+    double lap[HYD_NEDGE]; /* valve.lap: overlap of each edge (HYD_EDGE_*), fraction of
+                              full opening, + overlap, - underlap; given in place of dband */
+    int lap_given;      /* 1: valve.lap was given (dband is then 0) */
+    hyd_curve curve;    /* valve.flow_curve (valve.c) */
     /* accumulator */
     double pn2chg;      /* gas precharge, psia (PN2CHG) */
     double volacc;      /* accumulator volume, gal (VOLACC) */

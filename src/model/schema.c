@@ -45,7 +45,15 @@ const hyd_param_field hyd_param_fields[] = {
     { "valve", "rated_dp", AT(servpr), D, "psid", "Pa (diff)", PSI, NULL,
       "SERVPR", "servovalve pressure drop at rated flow", HYD_RULE_POS, NULL, NULL },
     { "valve", "deadband", AT(dband), D, "-", "-", 1, NULL,
-      "DBAND", "spool overlap, fraction of full opening", HYD_RULE_FRAC, NULL, NULL },
+      "DBAND", "spool overlap, fraction of full opening (give this or lap)", HYD_RULE_FRAC, "lap", NULL },
+    /* Per metering edge (valve.c, model.c's four-edge valve); a uniform lap d >= 0
+     * is the deadband d. A = cap port, B = rod port. */
+    { "valve", "lap", AT(lap), HYD_STORE_LAP, "-", "-", 1, NULL,
+      "-", "overlap of each metering edge P->A, P->B, A->T, B->T, fraction of full opening: "
+      "+ overlap, - underlap (give this or deadband)", HYD_RULE_LAP, "deadband", NULL },
+    { "valve", "flow_curve", AT(curve), HYD_STORE_CURVE, "-", "-", 1, NULL,
+      "-", "each edge's rated-flow fraction by its opening, { { 0, 0 }, { opening, fraction }, ... } "
+      "(monotone cubic between the points); absent = linear", HYD_RULE_CURVE, NULL, NULL },
     /* Table I gives the bandwidth, the listing TAU: tau = 1/(2 pi f). */
     { "valve", "bandwidth_hz", AT(tau), HYD_STORE_INV_2PI, "Hz", "Hz", 1, NULL,
       "-", "servovalve bandwidth f; tau = 1/(2 pi f) (give this or tau)", HYD_RULE_POS, "tau", NULL },
@@ -212,6 +220,8 @@ const hyd_param_field hyd_param_fields[] = {
 const size_t hyd_param_nfields = sizeof hyd_param_fields / sizeof hyd_param_fields[0];
 
 #undef LINE
+const char *const hyd_lap_keys[HYD_NEDGE] = { "pa", "pb", "at", "bt" };
+
 #undef D
 #undef AT
 
@@ -238,18 +248,20 @@ const hyd_param_field *hyd_param_find_path(const char *path)
 }
 
 static const char *const rule_names[] = { "any", "pos", "nonneg", "frac", "gamma", "angle",
-    "order", "segments", "enum" };
+    "order", "segments", "enum", "lap", "curve" };
 #define STR_(x) #x
 #define STR(x) STR_(x)
 /* 1.4 for nitrogen; 5/3 (monatomic ideal gas) is the physical ceiling, 2 leaves
  * room for real-gas fits while keeping VLN20^GAMM (eq. 14) far from overflow. */
 static const char *const rule_texts[] = { "a finite number", "a finite number > 0",
     "a finite number >= 0", "a number in [0, 1)", "a number in (1, 2]", "a number in [-90, 90]", "1 or 2",
-    "an integer in [1, " STR(HYD_LINE_NMAX) "]" };
+    "an integer in [1, " STR(HYD_LINE_NMAX) "]",
+    "", "a table { pa =, pb =, at =, bt = } of numbers in (-1, 1)",
+    "an array of 2 to 32 points { opening, fraction }, increasing from { 0, 0 }" };
 
 const char *hyd_rule_name(int rule)
 {
-    return rule >= 0 && rule <= HYD_RULE_ENUM ? rule_names[rule] : "?";
+    return rule >= 0 && rule <= HYD_RULE_CURVE ? rule_names[rule] : "?";
 }
 
 const char *hyd_param_rule_text(const hyd_param_field *f, char *buf, size_t n)
@@ -292,6 +304,7 @@ void hyd_param_store(hyd_params *p, const hyd_param_field *f, double v)
     switch (f->store) {
     case HYD_STORE_INV_2PI: *(double *)at = 1.0 / (2.0 * PI * v); break;
     case HYD_STORE_INT: *(int *)at = (int)v; break;
+    case HYD_STORE_LAP: case HYD_STORE_CURVE: break;   /* tables: the binding reads them */
     default: *(double *)at = v; break;
     }
 }
@@ -302,6 +315,7 @@ double hyd_param_load(const hyd_params *p, const hyd_param_field *f)
     switch (f->store) {
     case HYD_STORE_INV_2PI: return 1.0 / (2.0 * PI * *(const double *)at);
     case HYD_STORE_INT: return *(const int *)at;
+    case HYD_STORE_LAP: case HYD_STORE_CURVE: return 0.0;
     default: return *(const double *)at;
     }
 }

@@ -21,14 +21,20 @@ enum hyd_rule {
     HYD_RULE_ANGLE,   /* in [-90, 90] (degrees above horizontal) */
     HYD_RULE_ORDER,   /* 1 or 2 (valve.order) */
     HYD_RULE_SEGMENTS,/* an integer in [1, HYD_LINE_NMAX] (piping.<line>.segments) */
-    HYD_RULE_ENUM     /* one of the names in choices (stored as its index, an int) */
+    HYD_RULE_ENUM,    /* one of the names in choices (stored as its index, an int) */
+    /* Table values (read by the binding, checked by hyd_params_check): */
+    HYD_RULE_LAP,     /* { pa =, pb =, at =, bt = }, each in (-1, 1) (valve.lap) */
+    HYD_RULE_CURVE    /* { {x, q}, ... } from {0, 0}, x increasing, q not decreasing;
+                         absent = none (valve.flow_curve) */
 };
 
 /* How a given value lands in hyd_params. */
 enum hyd_store {
     HYD_STORE_DOUBLE,   /* as is, a double at off */
     HYD_STORE_INV_2PI,  /* 1/(2 pi v) at off: a bandwidth f given for a time constant */
-    HYD_STORE_INT       /* the index of the choice, an int at off */
+    HYD_STORE_INT,      /* the index of the choice, an int at off */
+    HYD_STORE_LAP,      /* HYD_RULE_LAP: double[HYD_NEDGE] at off, and lap_given */
+    HYD_STORE_CURVE     /* HYD_RULE_CURVE: a hyd_curve at off */
 };
 
 typedef struct hyd_param_field {
@@ -51,6 +57,9 @@ typedef struct hyd_param_field {
 } hyd_param_field;
 
 extern const hyd_param_field hyd_param_fields[];
+
+/* valve.lap's keys, by edge (HYD_EDGE_*): "pa", "pb", "at", "bt". */
+extern const char *const hyd_lap_keys[HYD_NEDGE];
 extern const size_t hyd_param_nfields;
 
 /* The field section.key (or the dotted path "section.key"), or NULL. */
@@ -58,13 +67,15 @@ const hyd_param_field *hyd_param_find(const char *section, const char *key);
 const hyd_param_field *hyd_param_find_path(const char *path);
 
 /* The rule in words ("a finite number > 0", "\"listing\" or \"inelastic\"") into
- * buf; returns buf. rule_ok: v satisfies a numeric rule (false for ENUM). */
+ * buf; returns buf. rule_ok: v satisfies a numeric rule (false for ENUM and the
+ * table rules). */
 const char *hyd_param_rule_text(const hyd_param_field *f, char *buf, size_t n);
 const char *hyd_rule_name(int rule);   /* "pos", "nonneg", ..., "enum" */
 int hyd_rule_ok(int rule, double v);
 
 /* Stores a numeric value v of field f into p (HYD_STORE_DOUBLE / INV_2PI), or
- * reads it back (the inverse of the store). For ENUM fields: the index. */
+ * reads it back (the inverse of the store). For ENUM fields: the index. Table
+ * fields (HYD_STORE_LAP, HYD_STORE_CURVE) are not numbers: no-op, and 0. */
 void hyd_param_store(hyd_params *p, const hyd_param_field *f, double v);
 double hyd_param_load(const hyd_params *p, const hyd_param_field *f);
 /* A dotted key ("supply.length") is a field of the sub-table section.supply,

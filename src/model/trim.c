@@ -2,6 +2,8 @@
 #include "trim.h"
 #include "pump.h"
 #include "supply.h"
+#include "valve.h"
+#include "orifice.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -12,13 +14,76 @@ static int fail(char *err, int n, const char *msg)
     return -1;
 }
 
+/* The flow weight of edge e at opening o (0 when covered): the opening, or
+ * valve.flow_curve's fraction of it. */
+static double edge_gain(const hyd_model *m, double o)
+{
+    if (!(o > 0)) return 0.0;
+    return m->curved ? hyd_valve_curve(&m->p.curve, m->curve_m, o) : o;
+}
+
+/* A chamber of the four-edge valve at rest: with its edges to supply (weight gp)
+ * and to return (gt) both open, where their flows are equal,
+ * gp orifice(ps - P) = gt orifice(P - pt) (decreasing in P: bisection); with one
+ * open, that line's pressure (no flow at dp = 0); with none, *free = 1. */
+static double chamber_at_rest(const hyd_model *m, double gp, double gt, double ps, double pt,
+                              int *free)
+{
+    double lo = pt, hi = ps;
+    int i;
+    *free = gp == 0 && gt == 0;
+    if (gt == 0) return ps;
+    if (gp == 0) return pt;
+    for (i = 0; i < 200 && hi - lo > 1e-13 * ps; i++) {
+        const double mid = 0.5 * (lo + hi);
+        const double f = gp * hyd_orifice(ps - mid, m->p.laminar_dp)
+                       - gt * hyd_orifice(mid - pt, m->p.laminar_dp);
+        if (f > 0) lo = mid; else hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/* valve.lap's four-edge valve with the spool at rest at ycmd: the chamber
+ * pressures the open edges hold (chamber_at_rest; a free chamber balances the
+ * static load; 0), 1 when every edge is covered (the chambers as for the
+ * listing's shut valve), or -1 with the reason in buf when the piston cannot be
+ * at rest. */
+static int trim_edges(const hyd_model *m, double x, double ycmd, double *pcap, double *prod,
+                      char *buf, size_t n)
+{
+    const hyd_params *p = &m->p;
+    const hyd_derived *d = &m->d;
+    const double fs = hyd_load_static(p, d, x, 0.0), ps = p->poilcg, pt = p->pret;
+    double o[HYD_NEDGE];
+    int cfree, rfree;
+    hyd_valve_openings(p, ycmd, o);
+    *pcap = chamber_at_rest(m, edge_gain(m, o[HYD_EDGE_PA]), edge_gain(m, o[HYD_EDGE_AT]), ps, pt, &cfree);
+    *prod = chamber_at_rest(m, edge_gain(m, o[HYD_EDGE_PB]), edge_gain(m, o[HYD_EDGE_BT]), ps, pt, &rfree);
+    if (cfree && rfree) return 1;    /* every edge covered: as the listing's valve */
+    if ((!cfree || !rfree) && (p->supply_kind == HYD_SUPPLY_PUMP || p->kqact > 0)) {
+        snprintf(buf, n, "ycmd = %.9g leaves edges of valve.lap open: trim solves no such rest "
+                 "with a pump's node or seal leakage (actuator.leakage)", ycmd);
+        return -1;
+    }
+    if (cfree) *pcap = (fs + *prod * d->arod) / d->acap;
+    else if (rfree) *prod = (*pcap * d->acap - fs) / d->arod;
+    else if (fabs(*pcap * d->acap - *prod * d->arod - fs) > 1e-9 * (fabs(fs) + ps * d->acap)) {
+        snprintf(buf, n, "ycmd = %.9g: the open edges of valve.lap hold the chambers at %.6g "
+                 "(cap) and %.6g (rod) psig, a force of %.6g lbf against the static load of "
+                 "%.6g lbf: the piston cannot be at rest there, so there is no equilibrium",
+                 ycmd, *pcap, *prod, *pcap * d->acap - *prod * d->arod, fs);
+        return -1;
+    }
+    return 0;
+}
+
 int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
                    double *s, hyd_mode *mode, char *err, int n)
 {
     const hyd_params *p = &m->p;
     const hyd_derived *d = &m->d;
     double pcap, prod;
-    char buf[256];
+    char buf[384];
     int k;
 
     if (!(x > d->xmin && x < d->xmax)) {
@@ -33,12 +98,16 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
     }
     /* At rest the spool sits at the command (eq. 10 with dy/dt = 0). An open valve
      * keeps driving flow into a cylinder that cannot move: no equilibrium. */
-    if (fabs(ycmd) > p->dband) {
+    k = m->lapped ? trim_edges(m, x, ycmd, &pcap, &prod, buf, sizeof buf) : 1;
+    if (k < 0) return fail(err, n, buf);
+    if (!m->lapped && fabs(ycmd) > p->dband) {
         snprintf(buf, sizeof buf, "ycmd = %.9g opens the valve (|ycmd| > deadband %.9g): the "
                  "piston cannot be at rest there, so there is no equilibrium", ycmd, p->dband);
         return fail(err, n, buf);
     }
-    if (p->kqact > 0 && d->acap != d->arod) {
+    if (k == 0) {
+        /* the open edges of valve.lap hold them (trim_edges) */
+    } else if (p->kqact > 0 && d->acap != d->arod) {
         /* Seal leakage equalises the chambers: the rod section carries the static
          * load (gravity along the rod and the spring at x, load.c). */
         pcap = prod = hyd_load_static(p, d, x, 0.0) / (d->acap - d->arod);
@@ -100,5 +169,7 @@ int hyd_model_trim(const hyd_model *m, double x, double ycmd, int direction,
     for (k = 0; k < HYD_NLIM; k++) mode->hold[k] = 0;
     mode->region = ycmd > p->dband ? 1 : ycmd < -p->dband ? -1
                  : (p->dband == 0 ? (direction < 0 ? -1 : 1) : 0);
+    /* four edges: an edge exactly at its lap opens in the direction given */
+    mode->edges = m->lapped ? hyd_valve_edges(p, ycmd, direction < 0 ? -1.0 : 1.0) : 0;
     return 0;
 }

@@ -4,6 +4,7 @@
  * hyd.params (through hyd.core.check_params). */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "params.h"
@@ -29,6 +30,9 @@ static int bad(hyd_param_problem *pb, const char *lhs, double lv, const char *ex
 const char *const hyd_param_cross_rules[] = {
     "exactly one of valve.tau and valve.bandwidth_hz",
     "valve.order = 2: valve.wn_hz > 0 and valve.zeta > 0",
+    "exactly one of valve.deadband and valve.lap; valve.lap.pa, .pb, .at, .bt each in (-1, 1)",
+    "valve.flow_curve: 2 to 32 points { opening, fraction }, the first { 0, 0 }, openings increasing, "
+    "fractions not decreasing (monotonic), the last fraction > 0",
     "supply.kind = \"pump\": pump.flow > 0, or pump.displacement > 0 and pump.speed_rpm > 0",
     "supply.kind = \"pump\": supply.return_pressure < relief.crack_pressure < relief.full_flow_pressure "
     "(exactly one of relief.full_flow_pressure and relief.gradient)",
@@ -107,6 +111,62 @@ static int motor_check(const hyd_params *p, hyd_param_problem *pb)
     return 0;
 }
 
+/* valve.lap's range and valve.flow_curve's shape (their structure is the
+ * reader's: l_schema.c). Paths like "valve.lap.pa" and "valve.flow_curve[3][2]"
+ * are built in pb->text (lhs, then rhs after its NUL). */
+static int valve_tables_check(const hyd_params *p, hyd_param_problem *pb)
+{
+    const hyd_curve *c = &p->curve;
+    int e, k;
+    for (e = 0; p->lap_given && e < HYD_NEDGE; e++)
+        if (!(p->lap[e] > -1 && p->lap[e] < 1)) {
+            bad(pb, NULL, p->lap[e], "a number in (-1, 1) (+ overlap, - underlap, fraction of full "
+                "opening)", NULL, 0, NULL);
+            snprintf(pb->text, sizeof pb->text, "valve.lap.%s", hyd_lap_keys[e]);
+            pb->lhs = pb->text;
+            return -1;
+        }
+    if (c->n == 0) return 0;
+    if (c->n < 2 || c->n > HYD_CURVE_MAX)
+        return bad(pb, "valve.flow_curve", c->n, "2 to 32 points", NULL, 0, NULL);
+    for (k = 0; k < c->n; k++) {
+        /* point k + 1's opening (j = 1) or fraction (j = 2) against point k's */
+        int j = 0, w;
+        double v = 0;
+        if (!isfinite(c->x[k]) || !isfinite(c->q[k])) {
+            j = isfinite(c->x[k]) ? 2 : 1;
+            bad(pb, NULL, j == 1 ? c->x[k] : c->q[k], "a finite number", NULL, 0, NULL);
+        } else if (k == 0 && (c->x[0] != 0 || c->q[0] != 0)) {
+            j = c->x[0] != 0 ? 1 : 2;
+            bad(pb, NULL, j == 1 ? c->x[0] : c->q[0], "0 (the curve starts at { 0, 0 }: a covered "
+                "edge passes nothing)", NULL, 0, NULL);
+        } else if (k > 0 && !(c->x[k] > c->x[k - 1])) {
+            j = 1;
+            v = c->x[k - 1];
+            bad(pb, NULL, c->x[k], "greater than", "", v, " (openings increasing)");
+        } else if (k > 0 && !(c->q[k] >= c->q[k - 1])) {
+            j = 2;
+            v = c->q[k - 1];
+            bad(pb, NULL, c->q[k], "at least", "", v, " (a monotonic curve: fractions never decrease)");
+        }
+        if (!j) continue;
+        w = snprintf(pb->text, sizeof pb->text, "valve.flow_curve[%d][%d]", k + 1, j);
+        pb->lhs = pb->text;
+        if (pb->rhs) {   /* the previous point's entry */
+            snprintf(pb->text + w + 1, sizeof pb->text - (size_t)w - 1, "valve.flow_curve[%d][%d]", k, j);
+            pb->rhs = pb->text + w + 1;
+        }
+        return -1;
+    }
+    if (!(c->q[c->n - 1] > 0)) {
+        bad(pb, NULL, c->q[c->n - 1], "> 0 (the valve passes some flow)", NULL, 0, NULL);
+        snprintf(pb->text, sizeof pb->text, "valve.flow_curve[%d][2]", c->n);
+        pb->lhs = pb->text;
+        return -1;
+    }
+    return 0;
+}
+
 /* The rules above in code, in that order (the first, about which fields are
  * given, belongs to whoever reads a table: see l_system.c). */
 static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_problem *pb)
@@ -132,6 +192,7 @@ static int cross_check(const hyd_params *p, const hyd_derived *d, hyd_param_prob
         return bad(pb, "valve.wn_hz", p->wn_hz, "> 0 with valve.order = 2", NULL, 0, NULL);
     if (p->vorder == 2 && !(p->zeta > 0))
         return bad(pb, "valve.zeta", p->zeta, "> 0 with valve.order = 2", NULL, 0, NULL);
+    if (valve_tables_check(p, pb)) return -1;
     /* A pump delivers: its flow, or displacement and speed (pump.c). */
     if (p->supply_kind == HYD_SUPPLY_PUMP && !(p->pump_flow > 0)) {
         if (!(p->pump_disp > 0))

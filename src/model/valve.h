@@ -33,4 +33,23 @@ int hyd_valve_rate_mode(const hyd_params *p, int rate, double vv, const hyd_spoo
 /* The spool's natural frequency, rad/s (2 pi wn_hz). */
 double hyd_valve_wn(const hyd_params *p);
 
+/* valve.flow_curve: the slopes m[] of the monotone cubic Hermite interpolant
+ * through the curve's points (Fritsch-Carlson: C1, never overshooting a monotonic
+ * table), computed once per system; and the rated-flow fraction at opening
+ * o >= 0 (linear past the last point, with its slope). */
+void hyd_valve_curve_slopes(const hyd_curve *c, double *m);
+double hyd_valve_curve(const hyd_curve *c, const double *m, double o);
+
+/* valve.lap: 1 when every edge has the same overlap d >= 0 (stored in *d): the
+ * listing's symmetric deadband DBAND = d, whose two-region model (model.c)
+ * applies exactly. */
+int hyd_valve_lap_uniform(const hyd_params *p, double *d);
+/* Each edge's opening at spool position yv, fraction of full opening: o > 0
+ * open, o <= 0 covered. P->A and B->T open with +yv: o = yv - lap; P->B and
+ * A->T with -yv: o = -yv - lap. */
+void hyd_valve_openings(const hyd_params *p, double yv, double *o);
+/* The open edges at yv as a bit mask (bit e = HYD_EDGE_e): o > 0, or o = 0 with
+ * the spool moving to open it (spool velocity ydot). */
+int hyd_valve_edges(const hyd_params *p, double yv, double ydot);
+
 #endif

@@ -41,6 +41,12 @@ static void test_store_load(void)
         hyd_params p = table1(), q = table1();
         double v = f->rule == HYD_RULE_ENUM ? 1 : 0.123;
         hyd_param_store(&p, f, v);
+        if (f->store == HYD_STORE_LAP || f->store == HYD_STORE_CURVE) {
+            /* table fields are no numbers: the binding reads them (l_schema.c) */
+            CHECK(hyd_param_load(&p, f) == 0.0);
+            CHECK(memcmp(&p, &q, sizeof p) == 0);
+            continue;
+        }
         if (f->store == HYD_STORE_INV_2PI) CHECK_REL(v, hyd_param_load(&p, f), 1e-15);
         else CHECK(hyd_param_load(&p, f) == v);
         hyd_param_store(&p, f, hyd_param_load(&q, f));   /* back as it was */
@@ -104,7 +110,7 @@ static void test_cross_rules(void)
     {
         size_t n = 0;
         while (hyd_param_cross_rules[n]) n++;
-        CHECK(n == 24);
+        CHECK(n == 26);
     }
 }
 

@@ -82,10 +82,77 @@ static void test_layout(void)
     CHECK(strstr(err, "valve.wn_hz") != NULL);
 }
 
+/* valve.flow_curve: through its points, monotone between them (a table with a
+ * steep and a flat stretch, where a plain cubic spline overshoots), C1 at a
+ * point, linear past the last; two points are the line itself. */
+static void test_flow_curve(void)
+{
+    hyd_curve c;
+    double m[HYD_CURVE_MAX], prev = -1, o;
+    int k, mono = 1;
+    const double x[] = { 0, 0.1, 0.2, 0.6, 1.0 }, q[] = { 0, 0.02, 0.5, 0.55, 1.0 };
+    memset(&c, 0, sizeof c);
+    c.n = 5;
+    for (k = 0; k < 5; k++) { c.x[k] = x[k]; c.q[k] = q[k]; }
+    hyd_valve_curve_slopes(&c, m);
+    for (k = 0; k < 5; k++) CHECK_NEAR(q[k], hyd_valve_curve(&c, m, x[k]), 1e-15);
+    for (o = 0; o <= 1.0; o += 1e-3) {
+        const double v = hyd_valve_curve(&c, m, o);
+        if (v < prev - 1e-15) mono = 0;
+        prev = v;
+    }
+    CHECK(mono);
+    /* C1 at the point 0.2: one-sided slopes agree */
+    CHECK_NEAR((hyd_valve_curve(&c, m, 0.2 + 1e-7) - 0.5) / 1e-7,
+               (0.5 - hyd_valve_curve(&c, m, 0.2 - 1e-7)) / 1e-7, 1e-4);
+    CHECK_NEAR(1.0 + m[4] * 0.05, hyd_valve_curve(&c, m, 1.05), 1e-15);
+    c.n = 2; c.x[1] = 1; c.q[1] = 1;
+    hyd_valve_curve_slopes(&c, m);
+    CHECK(hyd_valve_curve(&c, m, 0.3) == 0.3);   /* the linear valve, exactly */
+}
+
+/* valve.lap: the openings of the four edges, which are open, and the refusals */
+static void test_lap(void)
+{
+    hyd_params p = table1();
+    hyd_derived d;
+    double o[HYD_NEDGE], dd;
+    char err[256];
+    p.lap[HYD_EDGE_PA] = 0.02; p.lap[HYD_EDGE_PB] = -0.01;
+    p.lap[HYD_EDGE_AT] = 0.0; p.lap[HYD_EDGE_BT] = -0.03;
+    p.lap_given = 1;
+    hyd_valve_openings(&p, 0.01, o);
+    CHECK_NEAR(-0.01, o[HYD_EDGE_PA], 1e-15);
+    CHECK_NEAR(0.0, o[HYD_EDGE_PB], 1e-15);
+    CHECK_NEAR(-0.01, o[HYD_EDGE_AT], 1e-15);
+    CHECK_NEAR(0.04, o[HYD_EDGE_BT], 1e-15);
+    /* P->B exactly at its lap: open only if the spool moves to open it (down) */
+    CHECK_INT(1 << HYD_EDGE_BT, hyd_valve_edges(&p, 0.01, 1.0));
+    CHECK_INT(1 << HYD_EDGE_BT | 1 << HYD_EDGE_PB, hyd_valve_edges(&p, 0.01, -1.0));
+    CHECK(!hyd_valve_lap_uniform(&p, &dd));
+    p.lap[0] = p.lap[1] = p.lap[2] = p.lap[3] = 0.02;
+    CHECK(hyd_valve_lap_uniform(&p, &dd) && dd == 0.02);
+    p.lap[0] = p.lap[1] = p.lap[2] = p.lap[3] = -0.02;   /* uniform underlap: four edges */
+    CHECK(!hyd_valve_lap_uniform(&p, &dd));
+    p.lap[HYD_EDGE_AT] = 1.0;
+    CHECK(hyd_params_derive(&p, &d, err, sizeof err) != 0);
+    CHECK(strstr(err, "valve.lap.at = 1: expected a number in (-1, 1)") != NULL);
+    p.lap[HYD_EDGE_AT] = 0;
+    p.curve.n = 3;
+    p.curve.x[0] = 0; p.curve.x[1] = 0.5; p.curve.x[2] = 1;
+    p.curve.q[0] = 0; p.curve.q[1] = 0.6; p.curve.q[2] = 0.5;
+    CHECK(hyd_params_derive(&p, &d, err, sizeof err) != 0);
+    CHECK(strstr(err, "valve.flow_curve[3][2] = 0.5: expected at least valve.flow_curve[2][2] = 0.6") != NULL);
+    p.curve.q[2] = 1;
+    CHECK(hyd_params_derive(&p, &d, err, sizeof err) == 0);
+}
+
 int main(void)
 {
     test_first_order();
     test_second_order();
     test_layout();
+    test_flow_curve();
+    test_lap();
     return check_summary();
 }

@@ -74,27 +74,51 @@ describe("supply.kind = \"pump\"", function()
     assert.is.near(3.0, r:get("qpumpg")[1], 1e-12)
   end)
 
-  it("balances the flows at every sample through a step: pump = relief + actuator + compressibility", function()
-    local p = pump_preset()
+  -- The valve's source flow QSUP is the actuator's (the listing's piston flow) for
+  -- the paper's overlapped valve; an underlapped valve (valve.lap, the four-edge
+  -- valve) also leaks through its open null (its own metered flows), and here the
+  -- relief is given by its gradient: QP t = INT QR + INT QSUP + (V/B)(P - P0) holds
+  -- at every sample for both.
+  for _, form in ipairs { "deadband", "underlap" } do
+  it("balances the flows at every sample through a step: pump = relief + actuator + leakage + compressibility ("
+      .. form .. ")", function()
+    local p = pump_preset(function(q)
+      if form == "underlap" then
+        q.valve.deadband, q.valve.lap = nil, { pa = -0.01, pb = -0.01, at = -0.01, bt = -0.01 }
+        q.relief.full_flow_pressure, q.relief.gradient = nil, 200 / (12 * 3.85)
+      end
+    end)
     local B, V = p.fluid.bulk_modulus, p.pump.node_volume
     local r = hyd.system(p):simulate{ command = 0.3 * (S.step(0.2) - S.step(0.5)), t_end = 1.0,
       output_dt = 2e-5 }
     assert.are.equal("ok", r.status)
     local t, qp, qr, dv, pn = r:get("t"), r:get("qpump"), r:get("qrelief"), r:get("delvol"), r:get("pnode")
-    local relief_vol, worst, pumped = 0, 0, 0
+    local qs = r:get("qsup")
+    local relief_vol, sup_vol, worst, worst_sup, pumped = 0, 0, 0, 0, 0
     for i = 2, #t do
       local h = t[i] - t[i - 1]
       relief_vol = relief_vol + 0.5 * h * (qr[i] + qr[i - 1])      -- trapezoid
+      sup_vol = sup_vol + 0.5 * h * (qs[i] + qs[i - 1])
       pumped = qp[i] * t[i]
       local stored = V / B * (pn[i] - pn[1])
       worst = math.max(worst, math.abs(pumped - (relief_vol + dv[i] + stored)))
+      worst_sup = math.max(worst_sup, math.abs(pumped - (relief_vol + sup_vol + stored)))
     end
-    print(string.format("pump_spec: flow balance over %d samples: pumped %.4f in^3, worst imbalance %.3g in^3",
-      #t, pumped, worst))
+    local n = #t
+    print(string.format("pump_spec (%s): flow balance over %d samples: pumped %.4f in^3, worst imbalance %.3g in^3"
+      .. " (%.3g with INT QSUP); at the end QP %.4f = QR %.4f + QSUP %.4f in^3/s", form,
+      n, pumped, worst, worst_sup, qp[n], qr[n], qs[n]))
     assert.is_true(r:min("pnode") < p.relief.crack_pressure - 100)   -- the step draws it down
     assert.is_true(r:max("qrelief") > 0.9 * qp[1])                   -- and the relief takes it all after
     assert.is_true(worst < 1e-4 * pumped)
+    assert.is_true(worst_sup < 1e-4 * pumped)
+    if form == "underlap" then
+      assert.is_true(qs[n] > 0.1)                  -- the null leakage keeps drawing from the node
+    else
+      assert.are.equal(0, qs[n])                   -- the overlapped valve shut: nothing
+    end
   end)
+  end
 
   it("adds the node pressure to the states: trim and linearize see it", function()
     local sys = hyd.system(pump_preset())

@@ -19,6 +19,9 @@ local rng = helpers.rng
 local function base_for(section, key)
   if section == "valve" and key == "tau" then return hyd.presets.tm101644 { variant = "listing" } end
   local p = hyd.presets.tm101644()
+  -- valve.lap in place of valve.deadband, and a flow curve
+  if key == "lap" then p.valve.deadband, p.valve.lap = nil, { pa = 0.02, pb = 0.02, at = -0.01, bt = -0.01 } end
+  if key == "flow_curve" then p.valve.flow_curve = { { 0, 0 }, { 0.5, 0.3 }, { 1, 1 } } end
   -- the relief by its gradient, in place of its full-flow pressure
   if section == "relief" and key == "gradient" then p.relief.full_flow_pressure, p.relief.gradient = nil, 5 end
   -- a segmented line's field (a dotted key) exists in its given sub-table
@@ -90,7 +93,8 @@ for _, row in ipairs(schema) do
       add(path .. " = " .. shown(v) .. " (cross-field)", with(v), { path }, shown(v))
     end
     -- missing: for the optional pair tau/bandwidth_hz, dropping the one given leaves neither
-    add(path .. " missing", with(nil), { path })
+    -- (valve.flow_curve alone may be absent: linear)
+    if row.alt or not row.optional then add(path .. " missing", with(nil), { path }) end
   end
 end
 

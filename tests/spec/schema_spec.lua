@@ -21,6 +21,9 @@ local function base_for(row)
   -- a segmented line's fields exist when its sub-table is given (line_spec)
   local sub = row.key:match("^([^.]+)%.")
   if sub then p[row.section][sub] = { length = 240, diameter = 0.5, segments = 4 } end
+  -- valve.lap in place of valve.deadband; valve.flow_curve (absent = linear)
+  if row.path == "valve.lap" then p.valve.deadband, p.valve.lap = nil, { pa = 0.02, pb = 0.01, at = -0.01, bt = 0 } end
+  if row.path == "valve.flow_curve" then p.valve.flow_curve = { { 0, 0 }, { 0.5, 0.25 }, { 1, 1 } } end
   -- order 2 needs its wn_hz and zeta (a cross rule)
   if row.path == "valve.order" then p.valve.wn_hz, p.valve.zeta = 60, 0.5 end
   -- a motor's fields are valid only on a rotary actuator (rotary_spec)
@@ -35,6 +38,12 @@ end
 -- A valid value of row other than the preset's: 0.1 % more, or a small positive
 -- number for a zero (x0, leakage, laminar_dp); every cross-field rule still holds.
 local function other_value(v, row)
+  if type(v) == "table" then   -- valve.lap, valve.flow_curve: each number changed
+    local c = {}
+    for k, x in pairs(v) do c[k] = other_value(x) end
+    if type(c[1]) == "table" then c[1][1], c[1][2] = 0, 0 end   -- a curve still starts at { 0, 0 }
+    return c
+  end
   if v == 0 then return 1e-3 end
   if row and row.rule == "angle" then return v * 0.999 end   -- 90 is the rule's bound
   if row and row.rule == "order" then return 3 - v end         -- 1 or 2
@@ -47,6 +56,7 @@ local function same_except(a, b, path)
   for _, row in ipairs(S.params) do
     if row.path ~= path and not (row.alt and path == row.section .. "." .. row.alt) then
       local x, y = get(a, row.section, row.key), get(b, row.section, row.key)
+      if type(x) == "table" and type(y) == "table" then x, y = require("hyd.paramfile").literal(x), require("hyd.paramfile").literal(y) end
       if x ~= y then return row.path .. ": " .. tostring(x) .. " became " .. tostring(y) end
     end
   end
@@ -115,6 +125,8 @@ describe("every schema key round-trips through Lua and C", function()
         local got = hyd.system(p):core_params()
         if row.key == "bandwidth_hz" then   -- stored as tau = 1/(2 pi f) and back
           assert.is.rel_near(v, got.valve.bandwidth_hz, 1e-15)
+        elseif type(v) == "table" then
+          assert.are.same(v, got[row.section][row.key], row.path)
         else
           assert.are.equal(v, get(got, row.section, row.key), row.path)
         end
@@ -198,7 +210,7 @@ describe("the cross-field rules", function()
       assert.is_false(ok, b[1])
       assert.are.equal("hyd.system: " .. msg, (tostring(err):gsub("^[^:]*:%d+: ", "")))
     end
-    assert.are.equal(#S.cross_rules, 24)
+    assert.are.equal(#S.cross_rules, 26)
   end)
 end)
 
