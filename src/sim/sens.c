@@ -306,8 +306,9 @@ int hyd_sens_param_check(const hyd_model *m, const hyd_param_field *f, char *err
 {
     double v;
     int side, k;
+    /* a table field (valve.lap, valve.flow_curve) has no one number to perturb */
     if (f->store == HYD_STORE_INT || f->rule == HYD_RULE_ENUM || f->rule == HYD_RULE_ORDER
-        || f->rule == HYD_RULE_SEGMENTS) {
+        || f->rule == HYD_RULE_SEGMENTS || f->store == HYD_STORE_LAP || f->store == HYD_STORE_CURVE) {
         snprintf(err, n, "not a continuous parameter (%s)", f->meaning);
         return -1;
     }
