@@ -28,12 +28,14 @@ function M.default_outputs(p)
 end
 
 -- Every numeric field of the schema (not a kind, nor valve.order: they change the
--- state vector), and of two alternatives (valve.tau, valve.bandwidth_hz) the one p gives.
+-- state vector; nor a table, valve.lap, valve.flow_curve), and of two alternatives
+-- (valve.tau, valve.bandwidth_hz) the one p gives.
+local TABLE_RULE = { lap = true, curve = true }
 function M.default_parameters(p)
   local out = {}
   for _, f in ipairs(core.schema().params) do
     local given = type(p[f.section]) == "table" and p[f.section][f.key] ~= nil
-    if f.rule ~= "enum" and f.rule ~= "order" and (not f.alt or given) then
+    if f.rule ~= "enum" and f.rule ~= "order" and not TABLE_RULE[f.rule] and (not f.alt or given) then
       out[#out + 1] = f.path
     end
   end

@@ -89,6 +89,10 @@ static int add_var(hyd_fmu_desc *d, int kind, const char *name, char *err, size_
                      "hyd.params.schema)", name);
             return -1;
         }
+        if (f->store == HYD_STORE_LAP || f->store == HYD_STORE_CURVE) {
+            snprintf(err, n, "parameter '%s': a table, not a real", name);
+            return -1;
+        }
         if (f->store == HYD_STORE_INT || f->rule == HYD_RULE_ORDER) {
             snprintf(err, n, "parameter '%s': a choice that changes the system's states "
                      "cannot be an FMU parameter (set it in the exported set)", name);
@@ -133,6 +137,12 @@ int hyd_fmu_desc_make(hyd_fmu_desc *d, const char *name, const hyd_params *p, do
         return -1;
     }
     strcpy(d->name, name);
+    /* the resource holds one number per field: a table field would be lost */
+    if (p->lap_given || p->curve.n) {
+        snprintf(err, n, "%s is a table, which an FMU does not carry yet (give valve.deadband, "
+                 "no valve.flow_curve)", p->lap_given ? "valve.lap" : "valve.flow_curve");
+        return -1;
+    }
     d->p = *p;
     d->rtol = rtol;
     if (add_list(d, HYD_FMU_INPUT, inputs, err, n) || add_list(d, HYD_FMU_OUTPUT, outputs, err, n)

@@ -168,6 +168,15 @@ describe("valve.lap", function()
     p.valve.lap = nil
     raises("valve.order = 3: expected 1 or 2", hyd.system, p)
   end)
+
+  it("is no continuous parameter: sys:sensitivity and an FMU refuse it rather than lose it", function()
+    local p = lapped(under(0.01))
+    raises("valve.lap\" not a continuous parameter", function()
+      return hyd.system(p):sensitivity{ command = 0.3, params = { "valve.lap" }, t_end = 0.1 } end)
+    raises("valve.lap is a table, which an FMU does not carry yet", hyd.fmu.export, p, "never_written.fmu")
+    raises("parameter 'valve.lap': a table", hyd.fmu.export, hyd.presets.tm101644(), "never_written.fmu",
+      { parameters = { "valve.lap" } })
+  end)
 end)
 
 describe("valve.flow_curve", function()
