@@ -13,7 +13,7 @@
 #include "binding.h"
 #include "../model/units.h"
 
-static const char *const when_names[] = { "always", "si", "closed_loop", "rotary" };
+static const char *const when_names[] = { "always", "si", "closed_loop", "rotary", "lines" };
 
 
 

@@ -93,7 +93,8 @@ static int read_columns(lua_State *L, int t, const hyd_model *m, int si, hyd_sen
         if (lua_rawgeti(L, -1, k) != LUA_TSTRING)
             luaL_error(L, "sensitivity: columns[%d] must be a column name, got %s", (int)k,
                        luaL_typename(L, -1));
-        c = hydL_columns_find(L, lua_tostring(L, -1), si, 0, m->p.kind == HYD_ACT_ROTARY,
+        c = hydL_columns_find(L, lua_tostring(L, -1), si, 0, (m->p.kind == HYD_ACT_ROTARY)
+                              | (m->nline ? HYD_KIND_LINES : 0),
                               "sensitivity");
         if (hyd_columns[c].src == HYD_COL_T || hyd_columns[c].src == HYD_COL_YCMD
             || hyd_columns[c].src == HYD_COL_STUCK)
@@ -221,7 +222,7 @@ static int system_sensitivity(lua_State *L)
 
     run = hydL_run_push(L, c.sig);      /* owns the signal from here on */
     run->si = si;
-    run->rotary = rotary;
+    run->rotary = rotary | (m->nline ? HYD_KIND_LINES : 0);   /* column kinds */
     memset(&lc, 0, sizeof lc);
     if (hydL_load_read_as(L, iload, rotary ? "load_torque" : "load_force",
                           si ? (rotary ? HYD_N_PER_LBF * HYD_M_PER_IN : HYD_N_PER_LBF) : 0,

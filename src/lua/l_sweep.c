@@ -106,7 +106,7 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
             const hyd_column *h;
             snprintf(what, sizeof what, "hyd.sweep: outputs[%d]", (int)k + 1);
             /* a study may run motors: their columns are allowed (0 for a cylinder's) */
-            h = &hyd_columns[hydL_columns_find(L, col, si, closed, 1, what)];
+            h = &hyd_columns[hydL_columns_find(L, col, si, closed, HYD_KIND_ROTARY | HYD_KIND_LINES, what)];
             d->col = h->src;
             d->scale = si ? h->si_factor : 1.0;
         }
@@ -152,7 +152,7 @@ static hyd_reduction *read_keep(lua_State *L, int t, int si, int closed, size_t 
         lua_rawgeti(L, -1, (lua_Integer)k + 1);
         col = lua_tostring(L, -1);
         if (!col) luaL_error(L, "hyd.sweep: keep[%d] must be a column name", (int)k + 1);
-        h = &hyd_columns[hydL_columns_find(L, col, si, closed, 1, "hyd.sweep: keep")];
+        h = &hyd_columns[hydL_columns_find(L, col, si, closed, HYD_KIND_ROTARY | HYD_KIND_LINES, "hyd.sweep: keep")];
         memset(&keep[k], 0, sizeof keep[k]);
         keep[k].col = h->src;
         keep[k].scale = si ? h->si_factor : 1.0;

@@ -148,7 +148,7 @@ static int system_simulate(lua_State *L)
      * is collected by its __gc. The signal is parked in its user value. */
     run = hydL_run_push(L, c.sig);
     run->si = b->si;
-    run->rotary = rotary;
+    run->rotary = rotary | (b->m.nline ? HYD_KIND_LINES : 0);   /* column kinds */
     memset(&lc, 0, sizeof lc);
     if (hydL_load_read_as(L, iload, rotary ? "load_torque" : "load_force",
                      b->si ? (rotary ? HYD_N_PER_LBF * HYD_M_PER_IN : HYD_N_PER_LBF) : 0,

@@ -57,11 +57,14 @@ const hyd_column hyd_columns[HYD_NCOLUMN] = {
     { "fdamp", HYD_COL_FDAMP, A, "lbf", "N", FORCE, "damper force on the rod, -load.damping xdot" },
     { "fstop", HYD_COL_FSTOP, A, "lbf", "N", FORCE, "compliant end stop's contact force, + along +x (0 off contact)" },
     /* The pressures at the valve's four ports: after the K Q|Q| losses, eqs.
-     * (19)-(22), or a segmented line's valve-end node (line.c). */
-    { "psrvp", HYD_COL_PSRVP, A, "psig", "Pa", PRES, "pressure at the valve's supply port (PSRVP)" },
-    { "psrvt", HYD_COL_PSRVT, A, "psig", "Pa", PRES, "pressure at the valve's return port (PSRVT)" },
-    { "psrva", HYD_COL_PSRVA, A, "psig", "Pa", PRES, "pressure at the valve's rod-side port (PSRVA)" },
-    { "psrvb", HYD_COL_PSRVB, A, "psig", "Pa", PRES, "pressure at the valve's cap-side port (PSRVB)" },
+     * (19)-(22), or a segmented line's valve-end node (line.c); in the runs of
+     * systems with a segmented line only (the paper's CSVs keep their width). */
+#define L HYD_WHEN_LINES
+    { "psrvp", HYD_COL_PSRVP, L, "psig", "Pa", PRES, "pressure at the valve's supply port (PSRVP)" },
+    { "psrvt", HYD_COL_PSRVT, L, "psig", "Pa", PRES, "pressure at the valve's return port (PSRVT)" },
+    { "psrva", HYD_COL_PSRVA, L, "psig", "Pa", PRES, "pressure at the valve's rod-side port (PSRVA)" },
+    { "psrvb", HYD_COL_PSRVB, L, "psig", "Pa", PRES, "pressure at the valve's cap-side port (PSRVB)" },
+#undef L
     /* A rotary actuator's (actuator.kind = "rotary"): the X and XDOT states are
      * its angle and speed, the cylinder force eq. (9) its torque D (PA - PB). */
     { "theta", HYD_COL_THETA, HYD_WHEN_ROTARY, "rad", "rad", 1, "rotary: shaft angle (the X state)" },
@@ -89,18 +92,22 @@ int hyd_column_find(const char *name)
 int hyd_column_shown(const hyd_column *c, int si, int closed, int rotary)
 {
     return c->when == HYD_WHEN_ALWAYS || (c->when == HYD_WHEN_SI && si)
-        || (c->when == HYD_WHEN_CLOSED && closed) || (c->when == HYD_WHEN_ROTARY && rotary);
+        || (c->when == HYD_WHEN_CLOSED && closed)
+        || (c->when == HYD_WHEN_ROTARY && (rotary & HYD_KIND_ROTARY))
+        || (c->when == HYD_WHEN_LINES && (rotary & HYD_KIND_LINES));
 }
 
 const char *hyd_column_when_name(const hyd_column *c)
 {
-    return c->when == HYD_WHEN_SI ? "SI" : c->when == HYD_WHEN_ROTARY ? "rotary" : "closed-loop";
+    return c->when == HYD_WHEN_SI ? "SI" : c->when == HYD_WHEN_ROTARY ? "rotary"
+         : c->when == HYD_WHEN_LINES ? "segmented-line" : "closed-loop";
 }
 
 void hyd_columns_scale(int si, double scale[HYD_NCOL])
 {
     int c;
     for (c = 0; c < HYD_NCOLUMN; c++)
-        if (hyd_columns[c].when == HYD_WHEN_ALWAYS || hyd_columns[c].when == HYD_WHEN_ROTARY)
+        if (hyd_columns[c].when == HYD_WHEN_ALWAYS || hyd_columns[c].when == HYD_WHEN_ROTARY
+            || hyd_columns[c].when == HYD_WHEN_LINES)
             scale[hyd_columns[c].src] = si ? hyd_columns[c].si_factor : 1.0;
 }

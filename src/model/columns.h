@@ -34,8 +34,11 @@ enum hyd_col_when {
     HYD_WHEN_ALWAYS,     /* every run */
     HYD_WHEN_SI,         /* runs of a system built from an SI set */
     HYD_WHEN_CLOSED,     /* closed-loop runs (reference + controller) */
-    HYD_WHEN_ROTARY      /* runs of a rotary actuator (actuator.kind = "rotary") */
+    HYD_WHEN_ROTARY,     /* runs of a rotary actuator (actuator.kind = "rotary") */
+    HYD_WHEN_LINES       /* runs of a system with a segmented line (piping.<line> = {...}) */
 };
+/* hyd_column_shown's kinds: a motor's run, a run with segmented lines */
+enum { HYD_KIND_ROTARY = 1, HYD_KIND_LINES = 2 };
 
 typedef struct hyd_column {
     const char *name;
@@ -58,7 +61,8 @@ extern const hyd_column hyd_columns[HYD_NCOLUMN];
 int hyd_column_find(const char *name);
 
 /* 1 when column c appears in a run of that kind (si: an SI system's run; closed:
- * a closed loop; rotary: a motor's run). */
+ * a closed loop; rotary: HYD_KIND_ROTARY for a motor's run, | HYD_KIND_LINES for
+ * one with segmented lines). */
 int hyd_column_shown(const hyd_column *c, int si, int closed, int rotary);
 
 /* "SI", "closed-loop" or "rotary": the kind of run a column not always shown

@@ -9,6 +9,14 @@
 
 #include <math.h>
 
+/* The segmented lines' code stays out of line: inlined into the right-hand side
+ * it cost the paper's systems, which have none, a few percent (callgrind). */
+#if defined(__GNUC__)
+#define COLD __attribute__((noinline, cold))
+#else
+#define COLD
+#endif
+
 static int base_nstate(const hyd_model *m);
 
 int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
@@ -20,10 +28,12 @@ int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
     /* the segmented lines' states follow the others, in the table's order; laid
      * out whatever the check says, for a C caller that goes on with INITIAL alone */
     at = base_nstate(m);
+    m->nline = 0;
     for (l = 0; l < HYD_NLINE; l++) {
         hyd_line_coefs(&m->p, l, &m->line[l]);
         m->line_at[l] = m->line[l].n > 0 ? at : -1;
         at += 2 * m->line[l].n;
+        m->nline += m->line[l].n > 0;
     }
     m->nstate = at;
     m->curved = p->curve.n > 0;
@@ -44,6 +54,7 @@ void hyd_model_rederive(hyd_model *m)
         m->line[l].n = n;
     }
 }
+
 
 /* The pressure at a segmented line's valve port: its last node. */
 static double line_port(const hyd_model *m, const double *s, int l)
@@ -106,6 +117,39 @@ static void meter_edges(const hyd_model *m, int edges, double yv, hyd_vars *v)
     v->dp_a = v->dp_b = 0.0;
 }
 
+/* A segmented line (line.c) gives its valve-end pressure from its states in
+ * place of eqs. (19)-(22), and the flow at its far end: what leaves the source
+ * (QSUP) and enters the tank (QRET). Out of hyd_model_eval's way, so that the
+ * paper's systems pay one test for them. */
+COLD static void line_ports(const hyd_model *m, const double *s, hyd_vars *v)
+{
+    if (m->line_at[HYD_LINE_SUPPLY] >= 0) {
+        v->qsup = line_q1(m, s, HYD_LINE_SUPPLY);
+        v->psrvp = line_port(m, s, HYD_LINE_SUPPLY);
+    }
+    if (m->line_at[HYD_LINE_RETURN] >= 0) {
+        v->qret = -line_q1(m, s, HYD_LINE_RETURN);
+        v->psrvt = line_port(m, s, HYD_LINE_RETURN);
+    }
+    if (m->line_at[HYD_LINE_ROD] >= 0) v->psrva = line_port(m, s, HYD_LINE_ROD);
+    if (m->line_at[HYD_LINE_CAP] >= 0) v->psrvb = line_port(m, s, HYD_LINE_CAP);
+}
+
+/* Eqs. (7)-(8) through a segmented cap or rod line: the chamber gets the line's
+ * flow, and half a segment's oil is at its pressure (line.c). */
+COLD static void line_chambers(const hyd_model *m, const double *s, hyd_vars *v)
+{
+    const double b = m->p.bulk;
+    if (m->line_at[HYD_LINE_CAP] >= 0) {
+        v->vcap += 0.5 * m->line[HYD_LINE_CAP].cap * b;
+        v->pdcap = (-line_q1(m, s, HYD_LINE_CAP) - v->qcap - v->ql) * (b / v->vcap);
+    }
+    if (m->line_at[HYD_LINE_ROD] >= 0) {
+        v->vrod += 0.5 * m->line[HYD_LINE_ROD].cap * b;
+        v->pdrod = (-line_q1(m, s, HYD_LINE_ROD) + v->qrod + v->ql) * (b / v->vrod);
+    }
+}
+
 void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
                     double ycmd, hyd_vars *v)
 {
@@ -139,10 +183,6 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
         v->vcap = d->acap * x;
         v->vrod = d->arod * (p->cystk - x);
     }
-    /* a segmented cap or rod line leaves half a segment's oil at the chamber's
-     * pressure (line.c) */
-    if (m->line_at[HYD_LINE_CAP] >= 0) v->vcap += 0.5 * m->line[HYD_LINE_CAP].cap * p->bulk;
-    if (m->line_at[HYD_LINE_ROD] >= 0) v->vrod += 0.5 * m->line[HYD_LINE_ROD].cap * p->bulk;
     v->ql = p->kqact * (pcap - prod);                             /* eq. (1) */
 
     {   /* eq. (18), or the pump's node (supply.c, pump.c) */
@@ -157,25 +197,11 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
         v->qsup = mode->region > 0 ? v->qcap : mode->region < 0 ? -v->qrod : 0.0;
         v->qret = mode->region > 0 ? v->qrod : mode->region < 0 ? -v->qcap : 0.0;
     }
-    /* A segmented line (line.c) gives its valve-end pressure from its states in
-     * place of eqs. (19)-(22), and the flow at its far end: what leaves the
-     * source (QSUP) and enters the tank (QRET). */
-    if (m->line_at[HYD_LINE_SUPPLY] >= 0) {
-        v->qsup = line_q1(m, s, HYD_LINE_SUPPLY);
-        v->psrvp = line_port(m, s, HYD_LINE_SUPPLY);
-    } else {
-        v->psrvp = v->pacc - loss(p->kqsup, v->qsup);             /* eq. (19) */
-    }
-    if (m->line_at[HYD_LINE_RETURN] >= 0) {
-        v->qret = -line_q1(m, s, HYD_LINE_RETURN);
-        v->psrvt = line_port(m, s, HYD_LINE_RETURN);
-    } else {
-        v->psrvt = p->pret + loss(p->kqret, v->qret);             /* eq. (22) */
-    }
-    v->psrva = m->line_at[HYD_LINE_ROD] >= 0 ? line_port(m, s, HYD_LINE_ROD)
-             : prod - loss(p->kqrod, v->qrod);                    /* eq. (21) */
-    v->psrvb = m->line_at[HYD_LINE_CAP] >= 0 ? line_port(m, s, HYD_LINE_CAP)
-             : pcap + loss(p->kqcap, v->qcap);                    /* eq. (20) */
+    v->psrvp = v->pacc - loss(p->kqsup, v->qsup);                 /* eq. (19) */
+    v->psrvt = p->pret + loss(p->kqret, v->qret);                 /* eq. (22) */
+    v->psrva = prod - loss(p->kqrod, v->qrod);                    /* eq. (21) */
+    v->psrvb = pcap + loss(p->kqcap, v->qcap);                    /* eq. (20) */
+    if (m->nline) line_ports(m, s, v);   /* segmented lines in place of those */
 
     if (m->lapped) {
         meter_edges(m, mode->edges, s[HYD_YV], v);
@@ -226,12 +252,9 @@ void hyd_model_eval(const hyd_model *m, const hyd_mode *mode, const double *s,
     v->fcf = mode->stuck ? -v->ftotl : hyd_friction_sliding(p, d, mode->fasf, xdot);
     v->xddot = (v->ftotl + v->fcf) / d->mtotl;
 
-    {   /* eqs. (7)-(8); through a segmented line the chamber gets the line's flow */
-        const double qc = m->line_at[HYD_LINE_CAP] >= 0 ? -line_q1(m, s, HYD_LINE_CAP) : v->qvc;
-        const double qr = m->line_at[HYD_LINE_ROD] >= 0 ? -line_q1(m, s, HYD_LINE_ROD) : v->qvr;
-        v->pdcap = (qc - v->qcap - v->ql) * (p->bulk / v->vcap);  /* eq. (7) */
-        v->pdrod = (qr + v->qrod + v->ql) * (p->bulk / v->vrod);  /* eq. (8) */
-    }
+    v->pdcap = (v->qvc - v->qcap - v->ql) * (p->bulk / v->vcap);  /* eq. (7) */
+    v->pdrod = (v->qvr + v->qrod + v->ql) * (p->bulk / v->vrod);  /* eq. (8) */
+    if (m->nline) line_chambers(m, s, v);
 }
 
 /* The states before the segmented lines'. */
@@ -333,7 +356,7 @@ static int gas_status(const hyd_model *m, const double *s)
 /* The segmented lines' derivatives (line.c): each between the pressure at its
  * far end and the flow the valve draws at its port (the valve's flows QVC, QVR
  * by the region's metering edges, into the cap and rod lines' ports). */
-static void line_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
+COLD static void line_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
                      const hyd_vars *v, double *dydt)
 {
     int l;
@@ -381,7 +404,7 @@ static int rhs_of(const hyd_model *m, const hyd_mode *mode, const double *s,
         dydt[hyd_model_state_at(m, HYD_PNODE)] = v->pdnode;
     if (hyd_model_state_at(m, HYD_PDISP) >= 0)
         dydt[hyd_model_state_at(m, HYD_PDISP)] = v->pddisp;
-    if (m->nstate > HYD_DELVOL + 1) line_rhs(m, mode, s, v, dydt);
+    if (m->nline) line_rhs(m, mode, s, v, dydt);
     /* no gas: the NaN stays for callers that only read dydt */
     if (gas_status(m, s) != HYD_RHS_OK) {
         dydt[HYD_DELVOL] = NAN;

@@ -81,6 +81,7 @@ typedef struct hyd_model {
      * coefficients and where its 2N states start in the vector (-1: none). */
     hyd_line_coef line[HYD_NLINE];
     int line_at[HYD_NLINE];
+    int nline;            /* how many lines have segments */
     int nstate;           /* hyd_model_nstate */
     /* How the valve meters, decided once per system (hyd_model_init): the
      * listing's two regions with DBAND (a uniform valve.lap is that deadband), or

@@ -21,7 +21,8 @@ static void test_stored_columns_once(void)
         CHECK(h->si_factor > 0);
         CHECK_INT(c, hyd_column_find(h->name));          /* names are unique */
         /* a motor's four replace no always row: they are its own quantities */
-        if (h->when == HYD_WHEN_ALWAYS || h->when == HYD_WHEN_ROTARY) seen[h->src]++;
+        if (h->when == HYD_WHEN_ALWAYS || h->when == HYD_WHEN_ROTARY || h->when == HYD_WHEN_LINES)
+            seen[h->src]++;
         /* a closed loop's columns, and only they, come from xdata */
         CHECK((h->when == HYD_WHEN_CLOSED) == (h->src >= HYD_NCOL));
     }
@@ -31,21 +32,24 @@ static void test_stored_columns_once(void)
 
 static void test_column_kinds(void)
 {
-    int c, n_in = 0, n_si = 0, n_cl = 0, n_si_cl = 0, n_rot = 0, n_all = 0;
+    int c, n_in = 0, n_si = 0, n_cl = 0, n_si_cl = 0, n_rot = 0, n_all = 0, n_lines = 0;
     for (c = 0; c < HYD_NCOLUMN; c++) {
         n_in += hyd_column_shown(&hyd_columns[c], 0, 0, 0);
         n_si += hyd_column_shown(&hyd_columns[c], 1, 0, 0);
         n_cl += hyd_column_shown(&hyd_columns[c], 0, 1, 0);
         n_si_cl += hyd_column_shown(&hyd_columns[c], 1, 1, 0);
         n_rot += hyd_column_shown(&hyd_columns[c], 0, 0, 1);
-        n_all += hyd_column_shown(&hyd_columns[c], 1, 1, 1);
+        n_all += hyd_column_shown(&hyd_columns[c], 1, 1, HYD_KIND_ROTARY | HYD_KIND_LINES);
+        n_lines += hyd_column_shown(&hyd_columns[c], 0, 0, HYD_KIND_LINES);
     }
-    CHECK_INT(39, n_in);
-    CHECK_INT(43, n_si);
-    CHECK_INT(41, n_cl);
-    CHECK_INT(HYD_NCOLUMN - 4, n_si_cl);
-    CHECK_INT(43, n_rot);                /* theta, omega, rpm, torque */
+    CHECK_INT(35, n_in);
+    CHECK_INT(39, n_si);
+    CHECK_INT(37, n_cl);
+    CHECK_INT(HYD_NCOLUMN - 8, n_si_cl);    /* less the rotary and the lines' four */
+    CHECK_INT(39, n_rot);                /* theta, omega, rpm, torque */
     CHECK_INT(HYD_NCOLUMN, n_all);
+    CHECK_INT(39, n_lines);              /* psrvp, psrvt, psrva, psrvb */
+    CHECK_STR("segmented-line", hyd_column_when_name(&hyd_columns[hyd_column_find("psrvp")]));
     c = hyd_column_find("theta");
     CHECK_STR("torque", hyd_columns[c + 3].name);
     CHECK_STR("rotary", hyd_column_when_name(&hyd_columns[c]));

@@ -36,7 +36,8 @@ describe("the column table", function()
       assert.are.equal(c.name, hyd.columns[k])
       assert.are.equal(c.unit, hyd.units[c.name])           -- hyd.units.<column>, as before
       assert.truthy(c.si_factor > 0 and #c.meaning > 0, c.name)
-      assert.truthy(c.when == "always" or c.when == "si" or c.when == "closed_loop" or c.when == "rotary")
+      assert.truthy(c.when == "always" or c.when == "si" or c.when == "closed_loop" or c.when == "rotary"
+        or c.when == "lines")
     end
     assert.are.same(hyd.core.si_factors.m_per_in, hyd.units.constants.m_per_in)
     assert.are.same(hyd.core.si_factors.pa_per_psi, hyd.units.constants.pa_per_psi)
@@ -61,8 +62,8 @@ describe("the column table", function()
       local path = helpers.tmpdir() .. "/run.csv"
       r:write_csv(path)
       assert.are.equal(table.concat(head, ","), helpers.read(path):match("^[^\n]*"))
-      -- how many: 39, 43 in SI, 41 closed loop, 45 both
-      assert.are.equal(39 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
+      -- how many: 35, 39 in SI, 37 closed loop, 41 both
+      assert.are.equal(35 + (si and 4 or 0) + (closed and 2 or 0), #r:columns())
     end)
   end
 
