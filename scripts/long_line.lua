@@ -8,7 +8,8 @@
 -- into it. Copy it and put your own line below.
 --   hydlua scripts/long_line.lua [--variant listing] [--out DIR] [--no-plot]
 -- writes DIR/long_line.csv (case 1 with the line), DIR/long_line_caseN.csv and
--- DIR/long_line.png (case 1, both supplies overlaid).
+-- DIR/long_line.png (case 1, both supplies overlaid), DIR/long_line_port.png (the
+-- line's valve end).
 local hyd = require("hyd")
 local opts = hyd.scenario.args(arg)
 
@@ -38,9 +39,12 @@ for k, case in ipairs(hyd.presets.tm101644_cases()) do
     local run = sys:simulate{ command = case.command, t_end = t_end, output_dt = 1e-3 }
     if run.status ~= "ok" then error(case.name .. ": " .. tostring(run.message), 0) end
     runs[i] = run
-    io.write(string.format("  %-6s %-7s %8.2f %8.3f %8.3f %9.4f %9.1f %9.1f %7d\n", case.name,
+    -- the valve's port pressures are columns of a run with a segmented line only
+    local port = i == 2 and string.format("%9.1f %9.1f", run:min("psrvp"), run:max("psrvp"))
+      or string.format("%9s %9s", "-", "-")
+    io.write(string.format("  %-6s %-7s %8.2f %8.3f %8.3f %9.4f %s %7d\n", case.name,
       i == 1 and "lumped" or "line", run:max("qcapg"), run:max("xg"), run:min("xg"),
-      run:at(t_end, "x"), run:min("psrvp"), run:max("psrvp"), run.stats.steps))
+      run:at(t_end, "x"), port, run.stats.steps))
   end
   assert(runs[2]:write_csv(opts.out .. "/long_line_" .. case.name .. ".csv"))
   if k == 1 then first = runs end
@@ -53,12 +57,18 @@ if opts.plot then
     panels = {
       { title = "(a) Actuator Position (X), in", left = { "x" } },
       { title = "(b) Actuator Acceleration (XG), g", left = { "xg" } },
-      { title = "(c) Pressure at the Valve's Supply Port (PSRVP), psig", left = { "psrvp" } },
+      { title = "(c) Accumulator Pressure (PACC), psig", left = { "pacc" } },
       { title = "(d) Supply Flow out of the Accumulator (QSUPG), gpm", left = { "qsupg" } },
     },
   }
   local png = opts.out .. "/long_line.png"
   local ok, err = hyd.plot.runs(png, layout, first, { labels = { "lumped K Q|Q|", "20 ft line" } })
   if not ok then error(err, 0) end
-  io.write("  wrote " .. opts.out .. "/long_line.csv, " .. png .. "\n")
+  -- the line's valve end: the water hammer at the supply port, with the accumulator
+  local port = opts.out .. "/long_line_port.png"
+  ok, err = hyd.plot.run(first[2], port, { title = "Case 1, 20 ft Line: Pressure at the Valve's Supply Port",
+    panels = { { title = "Supply Port (PSRVP) and Accumulator (PACC) Pressure, psig", left = { "psrvp", "pacc" } },
+      { title = "Supply Flow out of the Accumulator (QSUPG), gpm", left = { "qsupg" } } } })
+  if not ok then error(err, 0) end
+  io.write("  wrote " .. opts.out .. "/long_line.csv, " .. png .. ", " .. port .. "\n")
 end
