@@ -131,8 +131,9 @@ describe("sys:simulate closed loop", function()
     assert.is_true(r.closed_loop)
     local open = sys:simulate{ command = 0.1, t_end = 0.1 }
     assert.is_false(open.closed_loop)
-    -- no ref, u, nor SI's *_lpm, nor a motor's theta, omega, rpm, torque
-    assert.are.equal(#hyd.columns - 2 - 4 - 4, #open:columns())
+    -- no ref, u, nor SI's *_lpm, nor a motor's theta, omega, rpm, torque, nor the
+    -- valve-port pressures of a system with a segmented line (psrvp ...)
+    assert.are.equal(#hyd.columns - 2 - 4 - 4 - 4, #open:columns())
     raises("unknown column 'ref'", open.get, open, "ref")
   end)
 
