@@ -55,17 +55,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 # The number formatter's digits (src/model/numtext_digits.cc): Debian's
-# libdouble-conversion, linked statically (its .a is PIC) with the one C++ runtime
-# piece it needs (libsupc++'s static-local guard) and a static libgcc, so neither
-# hydlua nor hyd/core.so maps libstdc++ or libgcc_s: each would cost every process
-# at start-up (libstdc++ about 2 ms here). The targets link with the C driver.
+# libdouble-conversion, linked statically (its .a is PIC). The one C++ runtime
+# piece it needs, the static-local guard, is numtext_digits.cc's own: libsupc++'s
+# would bring its exception machinery and the 72 KB emergency pool it allocates at
+# load, which dlclose (an FMU importer, LeakSanitizer in tests/fmu) leaks. So
+# neither hydlua, hyd/core.so nor the FMU maps libstdc++ or libgcc_s: each would
+# cost every process at start-up (libstdc++ about 2 ms here). The targets link
+# with the C driver.
 find_library(HYD_DOUBLE_CONVERSION NAMES libdouble-conversion.a double-conversion REQUIRED)
-execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libsupc++.a
-  OUTPUT_VARIABLE HYD_SUPCXX OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT IS_ABSOLUTE "${HYD_SUPCXX}" OR NOT EXISTS "${HYD_SUPCXX}")
-  set(HYD_SUPCXX stdc++)   # no libsupc++.a: the shared C++ runtime then
-endif()
-set(HYD_NUMTEXT_LIBS ${HYD_DOUBLE_CONVERSION} ${HYD_SUPCXX} -static-libgcc)
+set(HYD_NUMTEXT_LIBS ${HYD_DOUBLE_CONVERSION} -static-libgcc)
 # CVODES, not CVODE: the same API plus forward sensitivities (src/sim/sens.c).
 # The two libraries define the same symbols, so only CVODES is linked.
 foreach(t cvodes nvecserial sunmatrixdense sunlinsoldense)

@@ -23,7 +23,10 @@ void hyd_line_coefs(const hyd_params *p, int l, hyd_line_coef *c)
     const hyd_line *ln = &p->line[l];
     const double d = ln->diameter, a = PI / 4.0 * d * d;
     const double ls = ln->segments > 0 ? ln->length / ln->segments : 0.0;
-    c->n = (int)ln->segments;
+    /* laid out before the parameters are checked: a count the check refuses
+     * (NaN, fractional, past HYD_LINE_NMAX) lays out no states rather than
+     * converting out of int's range */
+    c->n = ln->segments >= 1.0 && ln->segments <= HYD_LINE_NMAX ? (int)ln->segments : 0;
     if (c->n <= 0) {
         c->n = 0;
         c->cap = c->inert = c->rlam = c->re_per_q = c->kphi = 0.0;
