@@ -25,16 +25,6 @@ static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
     return hyd_drive_eval(ud, t, HYD_NVEC_DATA(y), NULL, g);
 }
 
-/* CVODE's own words for a failure, kept for the message of the run. */
-static void f_err(int code, const char *module, const char *function, char *msg, void *ud)
-{
-    (void)module;
-    if (code < 0) {
-        hyd_sim_setmsg(ud, "%s: %s", function, msg);
-        ((hyd_result *)ud)->cvode_said = 1;   /* the message may cite CVODE's flag */
-    }
-}
-
 /* --- the vectors CVODE makes ------------------------------------------------
  * SUNDIALS 6.4's N_VClone and N_VCloneEmpty use the new vector unchecked: out
  * of memory in CVodeInit (N_VClone), CVodeSetLinearSolver or, at every step, the
@@ -282,7 +272,7 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     DRIVE(hyd_drive_begin(&d, m, cmd, o, r, HYD_NVEC_DATA(y)));
 
     NEW(mem, CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx), "CVodeCreate");
-    CVodeSetErrHandlerFn(mem, f_err, r);
+    CVodeSetErrHandlerFn(mem, hyd_sim_cvode_err, r);
     ALLOC(CVodeInit(mem, f_rhs, 0.0, y), CV_MEM_FAIL, "CVodeInit");
     ALLOC(CVodeSVtolerances(mem, o->rtol, atol), CV_MEM_FAIL, "CVodeSVtolerances");
     CHECK(CVodeSetUserData(mem, &d) == 0, "CVodeSetUserData");
@@ -312,7 +302,7 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
             flag = CVode(mem, tstop, y, &tret, CV_ONE_STEP);
             if (flag < 0) {
                 r->t_fail = tret;
-                /* CVODE's message (f_err) said the RHS failed; ours says why */
+                /* CVODE's message (hyd_sim_cvode_err) said the RHS failed; ours says why */
                 if (d.failed) hyd_sim_setmsg(r, "the %s failed at t = %.9g s",
                                              o->ctl ? "reference" : "command", tret);
                 hyd_drive_failure(&d, tret);

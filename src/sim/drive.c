@@ -24,6 +24,16 @@ void hyd_sim_setmsg(hyd_result *r, const char *fmt, ...)
     va_end(ap);
 }
 
+void hyd_sim_cvode_err(int code, const char *module, const char *function, char *msg,
+                       void *ud)
+{
+    (void)module;
+    if (code < 0) {
+        hyd_sim_setmsg(ud, "%s: %s", function, msg);
+        ((hyd_result *)ud)->cvode_said = 1;
+    }
+}
+
 int hyd_sim_fail(hyd_result *r, int flag, double t, const char *fmt, ...)
 {
     r->status = -1;

@@ -41,6 +41,12 @@ typedef struct hyd_drive {
 /* The run's message, printf-style (the one place that writes r->msg). */
 void hyd_sim_setmsg(hyd_result *r, const char *fmt, ...);
 
+/* CVODE's error handler for the CVODE-based loops (cvode.c, sens.c, session.c),
+ * ud the run's hyd_result: CVODE's own words for a failure become the run's
+ * message, which may then cite CVODE's flag (cvode_said). */
+void hyd_sim_cvode_err(int code, const char *module, const char *function, char *msg,
+                       void *ud);
+
 /* Fails the run at t: status -1, the flag, t_fail and (when fmt is not NULL
  * and no message is there yet) the message. Returns -1. */
 int hyd_sim_fail(hyd_result *r, int flag, double t, const char *fmt, ...);

@@ -164,15 +164,6 @@ static int f_sens(int ns, realtype t, N_Vector y, N_Vector ydot, N_Vector *yS,
     return 0;
 }
 
-static void f_err(int code, const char *module, const char *function, char *msg, void *ud)
-{
-    (void)module;
-    if (code < 0) {
-        hyd_sim_setmsg(ud, "%s: %s", function, msg);
-        ((hyd_result *)ud)->cvode_said = 1;
-    }
-}
-
 /* --- initial values, samples, jumps ---------------------------------------- */
 
 /* s_j(0) = dy0/dp_j: INITIAL (x0, the chamber pressures balancing the load, a
@@ -402,7 +393,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
 
     mem = CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx);
     CHECK(mem, "CVodeCreate");
-    CVodeSetErrHandlerFn(mem, f_err, r);
+    CVodeSetErrHandlerFn(mem, hyd_sim_cvode_err, r);
     CHECK(CVodeInit(mem, f_rhs, 0.0, y) == 0, "CVodeInit");
     CHECK(CVodeSVtolerances(mem, o->rtol, atol) == 0, "CVodeSVtolerances");
     CHECK(CVodeSetUserData(mem, c) == 0, "CVodeSetUserData");

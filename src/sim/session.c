@@ -68,16 +68,6 @@ static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
     return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), NULL, g);
 }
 
-/* CVODE's own words for a failure (as cvode.c keeps them). */
-static void f_err(int code, const char *module, const char *function, char *msg, void *ud)
-{
-    (void)module;
-    if (code < 0) {
-        hyd_sim_setmsg(ud, "%s: %s", function, msg);
-        ((hyd_result *)ud)->cvode_said = 1;
-    }
-}
-
 /* CVODE's counters restart at each CVodeReInit: folded into the totals first. */
 static void fold_stats(hyd_session *s)
 {
@@ -155,7 +145,7 @@ hyd_session *hyd_session_new(const hyd_model *m, const hyd_sim_opts *o, double t
     for (i = 0; i < s->n; i++) NV_Ith_S(s->atol, i) = o->atol[hyd_model_state_of(m, i)];
     if (begin(s, t0)) goto bad;
     NEW(s->mem, CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, s->ctx));
-    CVodeSetErrHandlerFn(s->mem, f_err, &s->r);
+    CVodeSetErrHandlerFn(s->mem, hyd_sim_cvode_err, &s->r);
     OK(CVodeInit(s->mem, f_rhs, t0, s->y));
     OK(CVodeSVtolerances(s->mem, o->rtol, s->atol));
     OK(CVodeSetUserData(s->mem, &s->d));
