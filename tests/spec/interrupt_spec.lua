@@ -7,13 +7,16 @@
 -- assertions), and bench/interrupt.sh measures it properly.
 local helpers = require "helpers"
 
--- A run that takes ~8 s on the dev machine: a 5 Hz sine command for 1000 s.
+-- A run that takes seconds: a 5 Hz sine command for 1000 s (BDF: 3.5 million
+-- steps, ~4 s on an optimised SUNDIALS, ~6 s on Debian's). With the default
+-- budgets it ended at max_events after 116 s of it, in 0.5-0.7 s: before the
+-- signal, on an optimised SUNDIALS (issue 17). Rows every 10 ms: 34 MB, not 344.
 local LONG_RUN = [[
 local hyd = require "hyd"
 local S = hyd.signal
 local sys = hyd.system(hyd.presets.tm101644())
 local run = sys:simulate{ command = 0.3 * S.sine{ amp = 1, freq_hz = 5 }, t_end = 1000,
-  solver = %s }
+  output_dt = 0.01, solver = %s }
 run:write_csv("out.csv")
 print("finished", run.status)
 ]]
@@ -65,7 +68,7 @@ local hydlua = helpers.quote(helpers.HYDLUA)
 
 describe("SIGINT and SIGTERM", function()
   it("stop a long CVODE run under hydlua: exit 130, 'interrupted!', no CSV", function()
-    local r = interrupt(hydlua, LONG_RUN:format("nil"))
+    local r = interrupt(hydlua, LONG_RUN:format("{ max_steps = 1e9, max_events = 1e9 }"))
     assert.are.equal(130, r.code, r.stderr)
     assert.matches("hydlua: .*interrupted!", r.stderr)
     assert.is_nil(r.stdout:find("finished", 1, true))
@@ -136,7 +139,7 @@ print(run.status, #run, run:get("t")[#run], run.message)
     assert.matches("lua5.4: .*interrupted", r.stderr)
     assert.is_false(exists(r.cwd .. "/out.csv"))
     -- SIGTERM, whose default lua5.4 keeps: the process ends by it, the C work wound down
-    r = interrupt(env, LONG_RUN:format("nil"), "TERM")
+    r = interrupt(env, LONG_RUN:format("{ max_steps = 1e9, max_events = 1e9 }"), "TERM")
     assert.are.equal(143, r.code, r.stderr)
     assert.is_false(exists(r.cwd .. "/out.csv"))
   end)
