@@ -285,6 +285,10 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     with_ls = 1;
     ALLOC(CVodeRootInit(mem, HYD_NROOT, f_roots), CV_MEM_FAIL, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
+    /* Only the crossings that are events in the mode (hyd_model_root_dirs), as
+     * rk4.c and erk.c count them: without, Adams on the listing's cases 1 and 2
+     * took a dip back up through a stop just after breakaway for an event. */
+    CHECK(CVodeSetRootDirection(mem, d.rootdir) == 0, "CVodeSetRootDirection");
     CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
     if (hyd_drive_hmax(&d) > 0)
         CHECK(CVodeSetMaxStep(mem, hyd_drive_hmax(&d)) == 0, "CVodeSetMaxStep");
@@ -340,6 +344,8 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
         add_stats(mem, with_ls, &r->stats);
         r->stats.restarts++;
         CHECK(CVodeReInit(mem, t, y) == 0, "CVodeReInit");
+        /* the crossings that are events in the new mode (hyd_model_root_dirs) */
+        CHECK(CVodeSetRootDirection(mem, d.rootdir) == 0, "CVodeSetRootDirection");
     }
     add_stats(mem, with_ls, &r->stats);
     flag = 0;

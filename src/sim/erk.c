@@ -6,9 +6,9 @@
  * controller picks the next step. Segments, stop times, events and restarts
  * are drive.c's, as for cvode.c and rk4.c: the switching functions come from
  * the FSAL evaluation at each step's end, a sign change is located on the
- * step's dense output (explicit.c: bs3 the cubic Hermite, dp5 its 4th-order
- * continuous extension), and samples come from that dense output too. Plain
- * C: no SUNDIALS. */
+ * step's dense output (explicit.c's hyd_hermite_at: bs3 the cubic Hermite,
+ * dp5 its 4th-order continuous extension), and samples come from that dense
+ * output too. Plain C: no SUNDIALS. */
 #include "explicit.h"
 
 #include <float.h>
@@ -57,33 +57,6 @@ static const double dp5_d[SMAX] = {
     -12715105075.0 / 11282082432.0, 0, 87487479700.0 / 32700410799.0,
     -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0,
     -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0 };
-
-/* A step's dense output: the cubic Hermite of y0, f0 at t0 and y1, f1 at
- * t0 + h (bs3: error O(h^4) as the step's), plus th^2 (1-th)^2 r5 when r5 is
- * not NULL (dp5). */
-typedef struct dense {
-    double t0, h;
-    const double *y0, *f0, *y1, *f1, *r5;
-    int n;                 /* the system's states: N is the table's */
-} dense;
-
-static void dense_at(const void *ctx, double t, double *y)
-{
-    const dense *s = ctx;
-    const double th = (t - s->t0) / s->h, th1 = 1.0 - th, h = s->h;
-    int i;
-    if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * (size_t)s->n); return; }
-    /* in differences from y0, so that a frozen state (a held LIMINT, x while
-     * stuck: y1 = y0, f = 0) stays exactly what it is and its switching
-     * function exactly 0 (rk4.c's sum of y0 and y1 moves it by an ulp, and
-     * the function then takes a side: a spurious event) */
-    for (i = 0; i < s->n; i++) {
-        const double dy = s->y1[i] - s->y0[i], c3 = h * s->f0[i] - dy;
-        const double c4 = dy - h * s->f1[i] - c3;
-        const double r = s->r5 ? c4 + th1 * s->r5[i] : c4;
-        y[i] = s->y0[i] + th * (dy + th1 * (c3 + th * r));
-    }
-}
 
 typedef struct erk {
     hyd_drive d;           /* mode, command, breakpoints, controller (drive.c) */
@@ -231,7 +204,7 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     while (t < o->t_end - eps) {
         double t1, hs, err, tend, troot = 0.0;
         int at_root = 0, at_stop, rejected = 0, st;
-        dense hm;
+        hyd_hermite hm;
         hyd_dense ds;
 
         if (restart) {   /* the stop time changes at restarts only (drive.c) */
@@ -281,7 +254,7 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         hm.r5 = NULL;
         hm.n = e.n;
         if (o->pair == HYD_ERK_DP5) { dp5_dense(&e); hm.r5 = e.r5; }
-        ds.t0 = t; ds.h = hs; ds.at = dense_at; ds.ctx = &hm; ds.dir = e.d.rootdir;
+        ds.t0 = t; ds.h = hs; ds.at = hyd_hermite_at; ds.ctx = &hm; ds.dir = e.d.rootdir;
         st = hyd_explicit_cross(&e.d, &ds, g0, g1);
         if (st < 0) goto fail;
         if (st) {

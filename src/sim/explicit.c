@@ -1,5 +1,5 @@
 /* explicit.c: the per-step work of the explicit loops rk4.c and erk.c
- * (explicit.h): sign changes of the switching functions over a step and their
+ * (explicit.h): the step's Hermite dense output, sign changes of the switching functions over a step and their
  * location on the step's interpolant (root evaluations count in the run's
  * root_evals), the step's output samples, and a failed run's message. */
 #include "explicit.h"
@@ -7,6 +7,25 @@
 #include <float.h>
 #include <math.h>
 #include <string.h>
+
+void hyd_hermite_at(const void *ctx, double t, double *y)
+{
+    const hyd_hermite *s = ctx;
+    const double th = (t - s->t0) / s->h, th1 = 1.0 - th, h = s->h;
+    int i;
+    if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * (size_t)s->n); return; }
+    /* In differences from y0, so that a frozen state (a held LIMINT, x while
+     * stuck: y1 = y0, f = 0) stays exactly what it is and its switching
+     * function exactly 0: written as a sum of y0 and y1 (h00 y0 + h01 y1 + ...)
+     * the interpolant moved it by an ulp, the function then took a side, and
+     * a spurious event followed (issue 17: erk's prototypes, RK4). */
+    for (i = 0; i < s->n; i++) {
+        const double dy = s->y1[i] - s->y0[i], c3 = h * s->f0[i] - dy;
+        const double c4 = dy - h * s->f1[i] - c3;
+        const double r = s->r5 ? c4 + th1 * s->r5[i] : c4;
+        y[i] = s->y0[i] + th * (dy + th1 * (c3 + th * r));
+    }
+}
 
 static int roots(hyd_drive *d, double t, const double *y, double *g)
 {
@@ -25,7 +44,7 @@ int hyd_explicit_any(const hyd_dense *s, const double *ga, const double *gb)
 {
     int i;
     for (i = 0; i < HYD_NROOT; i++)
-        if (crossed(ga[i], gb[i], s->dir ? s->dir[i] : 0)) return 1;
+        if (crossed(ga[i], gb[i], s->dir[i])) return 1;
     return 0;
 }
 
@@ -49,7 +68,7 @@ int hyd_explicit_cross(hyd_drive *d, const hyd_dense *s, double *g0, const doubl
     int i, zero = 0, any = 0;
     for (i = 0; i < HYD_NROOT; i++) {   /* one pass: crossed(0, g) is never true */
         zero |= g0[i] == 0.0;
-        any |= crossed(g0[i], g1[i], s->dir ? s->dir[i] : 0);
+        any |= crossed(g0[i], g1[i], s->dir[i]);
     }
     if (!zero) return any;
     if (sides(d, s, g0)) return -1;
@@ -70,7 +89,7 @@ int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, cons
         double tm, maxfrac = -1.0;
         int imax = 0;
         for (i = 0; i < HYD_NROOT; i++)
-            if (crossed(ga[i], gb[i], s->dir ? s->dir[i] : 0)) {
+            if (crossed(ga[i], gb[i], s->dir[i])) {
                 double frac = fabs(gb[i] / (gb[i] - ga[i]));
                 if (frac > maxfrac) { maxfrac = frac; imax = i; }
             }
@@ -92,7 +111,7 @@ int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, cons
         else { ta = tm; memcpy(ga, gm, sizeof ga); side = 2; }
     }
     for (i = 0; i < HYD_NROOT; i++)
-        dir[i] = crossed(ga[i], gb[i], s->dir ? s->dir[i] : 0) ? (gb[i] > ga[i] ? 1 : -1) : 0;
+        dir[i] = crossed(ga[i], gb[i], s->dir[i]) ? (gb[i] > ga[i] ? 1 : -1) : 0;
     *troot = tb;
     s->at(s->ctx, tb, yr);
     return 0;

@@ -2,7 +2,7 @@
  * take: which switching functions crossed zero between the step's ends, and
  * where, located on the step's interpolant (dense output) as CVODE's
  * rootfinder does; the output samples inside the step and at a restart; the
- * failure's message. Internal to src/sim; the interpolant is the loop's. */
+ * failure's message; the Hermite interpolant both use. Internal to src/sim. */
 #ifndef HYD_EXPLICIT_H
 #define HYD_EXPLICIT_H
 
@@ -10,14 +10,27 @@
 
 /* A step's dense output: the state at t in [t0, t0 + h] into y (HYD_NSTATE
  * entries), from the loop's own data ctx; and the directions of the crossings
- * that count (hyd_model_root_dirs: the drive's rootdir), or NULL for both
- * (rk4.c: see there). */
+ * that count (hyd_model_root_dirs: the drive's rootdir, +1 rising, -1 falling,
+ * 0 both). */
 typedef struct hyd_dense {
     double t0, h;
     void (*at)(const void *ctx, double t, double *y);
     const void *ctx;
     const int *dir;
 } hyd_dense;
+
+/* A step's dense output from its ends: the cubic Hermite of y0, f0 at t0 and
+ * y1, f1 at t0 + h (rk4.c, erk.c's bs3: error O(h^4) as the step's), plus
+ * th^2 (1-th)^2 r5 when r5 is not NULL (erk.c's dp5, DOPRI5's continuous
+ * extension). n: the system's states (HYD_NSTATE is the table's). */
+typedef struct hyd_hermite {
+    double t0, h;
+    const double *y0, *f0, *y1, *f1, *r5;
+    int n;
+} hyd_hermite;
+
+/* A hyd_dense's at for ctx a hyd_hermite: the state at t into y. */
+void hyd_hermite_at(const void *ctx, double t, double *y);
 
 /* A function going from ga to gb crossed zero (in s->dir's direction); one
  * starting exactly at zero has no side yet: it is not crossed. */

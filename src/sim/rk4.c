@@ -1,10 +1,12 @@
 /* rk4.c: ACSL's default integrator, classical fixed-step RK4, behind hyd_simulate.
  * Steps end on the grid n * dt, and are cut short at command breakpoints and at
  * the controller's sample instants (closed loop). The
- * switching functions are checked at each step's end; a sign change is located on
- * the step's cubic Hermite interpolant (modified regula falsi, as CVODE's
- * rootfinder), the event is applied there and the integration restarts. Outputs
- * come from the same interpolant. Plain C: no SUNDIALS. A sibling of cvode.c:
+ * switching functions are checked at each step's end; a sign change in the
+ * direction the mode counts (hyd_model_root_dirs) is located on the step's cubic
+ * Hermite interpolant (explicit.c: in differences from y0, so a frozen state
+ * stays exact; modified regula falsi, as CVODE's rootfinder), the event is
+ * applied there and the integration restarts. Outputs come from the same
+ * interpolant. Plain C: no SUNDIALS. A sibling of cvode.c:
  * both only call drive.c. */
 #include "explicit.h"
 
@@ -32,32 +34,6 @@ static int rhs_roots(rk *k, double t, const double *y, double *f, double *g)
     k->r->stats.rhs_evals++;
     k->r->stats.root_evals++;
     return 0;
-}
-
-/* One step's dense output: y0, f0 at t0 and y1, f1 at t0 + h. */
-typedef struct step {
-    double t0, h;
-    const double *y0, *f0, *y1, *f1;
-    int n;                 /* the system's states (hyd_model_nstate): N is the table's */
-} step;
-
-/* Cubic Hermite interpolant at t: 4th-order accurate like the step itself
- * (a hyd_dense's at, ctx a step). As a sum of y0 and y1 it can move a frozen
- * state (x stuck at its stop) by an ulp: a switching function exactly 0 at a
- * restart then takes a side, and an event BDF does not have follows (the
- * listing runs, and Table I case 1 at dt = 1e-4 with hyd_model_root_dirs).
- * erk.c's difference form and root directions avoid that; RK4 keeps both as
- * they were, because the regression fixture records its runs so (issue 17). */
-static void interp(const void *ctx, double t, double *y)
-{
-    const step *s = ctx;
-    const double th = (t - s->t0) / s->h, a = 1.0 - th;
-    const double h00 = (1.0 + 2.0 * th) * a * a, h10 = th * a * a * s->h;
-    const double h01 = th * th * (3.0 - 2.0 * th), h11 = -th * th * a * s->h;
-    int i;
-    if (th >= 1.0) { memcpy(y, s->y1, sizeof(double) * (size_t)s->n); return; }
-    for (i = 0; i < s->n; i++)
-        y[i] = h00 * s->y0[i] + h10 * s->f0[i] + h01 * s->y1[i] + h11 * s->f1[i];
 }
 
 static int finite_state(const double *y, int n)
@@ -99,7 +75,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         const double tstop = hyd_drive_tstop(&k.d);
         double t1, h, tend, troot = 0.0;
         int at_root = 0, at_stop, st;
-        step s;
+        hyd_hermite s;
         hyd_dense ds;
 
         if (restart) {
@@ -131,9 +107,9 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         }
         if (rhs_roots(&k, t1, y1, f1, g1)) goto fail;
 
-        s.n = n; s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1;
-        ds.t0 = t; ds.h = h; ds.at = interp; ds.ctx = &s;
-        ds.dir = NULL;   /* both directions, as the fixture has it: see interp */
+        s.n = n; s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1; s.r5 = NULL;
+        ds.t0 = t; ds.h = h; ds.at = hyd_hermite_at; ds.ctx = &s;
+        ds.dir = k.d.rootdir;   /* the crossings that are events in this mode */
         st = hyd_explicit_cross(&k.d, &ds, g0, g1);
         if (st < 0) goto fail;
         if (st) {

@@ -404,6 +404,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     CHECK(CVodeSetLinearSolver(mem, LS, A) == 0, "CVodeSetLinearSolver");
     CHECK(CVodeRootInit(mem, HYD_NROOT, f_roots) == 0, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
+    CHECK(CVodeSetRootDirection(mem, c->d.rootdir) == 0, "CVodeSetRootDirection");
     CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
     if (hyd_drive_hmax(&c->d) > 0)
         CHECK(CVodeSetMaxStep(mem, hyd_drive_hmax(&c->d)) == 0, "CVodeSetMaxStep");
@@ -465,6 +466,8 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
         r->stats.restarts++;
         CHECK(CVodeReInit(mem, t, y) == 0, "CVodeReInit");
         CHECK(CVodeSensReInit(mem, CV_STAGGERED, yS) == 0, "CVodeSensReInit");
+        /* the crossings that are events in the new mode, as cvode.c */
+        CHECK(CVodeSetRootDirection(mem, c->d.rootdir) == 0, "CVodeSetRootDirection");
     }
     add_stats(mem, &r->stats);
     flag = 0;

@@ -154,6 +154,9 @@ hyd_session *hyd_session_new(const hyd_model *m, const hyd_sim_opts *o, double t
     OK(CVodeSetLinearSolver(s->mem, s->LS, s->A));
     OK(CVodeRootInit(s->mem, HYD_NROOT, f_roots));
     CVodeSetNoInactiveRootWarn(s->mem);
+    /* the crossings that are events in the mode (hyd_model_root_dirs), given
+     * again after every restart, as cvode.c does */
+    OK(CVodeSetRootDirection(s->mem, s->d.rootdir));
     if (o->hmax > 0) OK(CVodeSetMaxStep(s->mem, o->hmax));
     if (o->max_order > 0) OK(CVodeSetMaxOrd(s->mem, o->max_order));
     if (o->h0 > 0) OK(CVodeSetInitStep(s->mem, o->h0));
@@ -226,6 +229,8 @@ static int restart(hyd_session *s)
     fold_stats(s);
     s->r.stats.restarts++;
     if (CVodeReInit(s->mem, s->t, s->y) < 0) return fail(s, s->t, NULL, "CVodeReInit");
+    if (CVodeSetRootDirection(s->mem, s->d.rootdir) < 0)
+        return fail(s, s->t, NULL, "CVodeSetRootDirection");
     s->dirty = 0;
     return 0;
 }
@@ -264,6 +269,8 @@ int hyd_session_advance(hyd_session *s, double tout)
             fold_stats(s);
             s->r.stats.restarts++;
             if (CVodeReInit(s->mem, tret, s->y) < 0) return fail(s, tret, NULL, "CVodeReInit");
+            if (CVodeSetRootDirection(s->mem, s->d.rootdir) < 0)
+                return fail(s, tret, NULL, "CVodeSetRootDirection");
             if (tret >= tout - eps) break;
             if (CVodeSetStopTime(s->mem, tout) < 0) return fail(s, tret, NULL, "CVodeSetStopTime");
             continue;
@@ -285,6 +292,8 @@ int hyd_session_reset(hyd_session *s, double t0)
     s->o.max_events = s->max_events;
     if (begin(s, t0)) return -1;
     if (CVodeReInit(s->mem, t0, s->y) < 0) return fail(s, t0, NULL, "CVodeReInit");
+    if (CVodeSetRootDirection(s->mem, s->d.rootdir) < 0)
+        return fail(s, t0, NULL, "CVodeSetRootDirection");
     return 0;
 }
 

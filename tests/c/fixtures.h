@@ -2,7 +2,7 @@
  * set (lua/hyd/presets.lua's default: the listing's CONSTANT lines with Kq_act = 0,
  * 2050 lb moving weight as 50 piston + 2000 load, and a 25 Hz valve) and the
  * listing's, a signal as the solver's command input, and the three cases'
- * commands. */
+ * commands (paper_run: the six runs of the two presets). */
 #ifndef HYD_TEST_FIXTURES_H
 #define HYD_TEST_FIXTURES_H
 
@@ -82,5 +82,14 @@ static inline hyd_signal *ramps(double amp, double a, double b, double c, double
 }
 static inline hyd_signal *case2(void) { return ramps(1.5, 0.2, 0.4, 0.6, 0.8); }
 static inline hyd_signal *case3(void) { return ramps(0.6, 0.1, 0.6, 0.7, 1.2); }
+
+/* Paper run `variant` (0 Table I, 1 the listing), case c = 1..3: its parameters, a
+ * new reference to its command, and its t_end (case 3: 1.5 s). */
+static inline hyd_signal *paper_run(int variant, int c, hyd_params *p, double *t_end)
+{
+    *p = variant ? listing() : table1();
+    *t_end = c == 3 ? 1.5 : 1.0;
+    return c == 1 ? case1() : c == 2 ? case2() : case3();
+}
 
 #endif

@@ -17,53 +17,8 @@
 #include "model/model.h"
 #include "sim/signal.h"
 #include "sim/simulate.h"
+#include "events.h"
 #include "fixtures.h"
-
-#define MAXEV 64
-
-typedef struct event {
-    double t;
-    int dir[HYD_NROOT];
-    hyd_mode mode;
-} event;
-
-typedef struct evlog {
-    int n;
-    event ev[MAXEV];
-} evlog;
-
-static void log_event(void *ctx, double t, const int *dir, const hyd_mode *mode, const double *y)
-{
-    evlog *l = ctx;
-    (void)y;
-    if (l->n < MAXEV) {
-        l->ev[l->n].t = t;
-        memcpy(l->ev[l->n].dir, dir, sizeof l->ev[0].dir);
-        l->ev[l->n].mode = *mode;
-    }
-    l->n++;
-}
-
-static int same_mode(const hyd_mode *a, const hyd_mode *b)
-{
-    int k;
-    for (k = 0; k < HYD_NLIM; k++)
-        if (a->hold[k] != b->hold[k]) return 0;
-    return a->stuck == b->stuck && a->stop == b->stop && a->region == b->region &&
-           a->fasf == b->fasf && a->rate == b->rate;
-}
-
-/* The first n events of a and b agree (times within dt); returns the first
- * that does not, or n. */
-static int agree(const evlog *a, const evlog *b, int n, double dt)
-{
-    int i;
-    for (i = 0; i < n && i < a->n && i < b->n && i < MAXEV; i++)
-        if (memcmp(a->ev[i].dir, b->ev[i].dir, sizeof a->ev[i].dir) != 0 ||
-            !same_mode(&a->ev[i].mode, &b->ev[i].mode) || fabs(a->ev[i].t - b->ev[i].t) > dt)
-            return i;
-    return i;
-}
 
 static int run(const hyd_model *m, hyd_signal *cmd, double t_end, int method, int pair,
                double rtol, evlog *l, hyd_result *r)
@@ -97,11 +52,11 @@ static void paper_runs(void)
     int variant, c, pair, k;
     for (variant = 0; variant < 2; variant++)
         for (c = 1; c <= 3; c++) {
-            hyd_params p = variant ? listing() : table1();
+            hyd_params p;
             hyd_model m;
             char err[128];
-            hyd_signal *cmd = c == 1 ? case1() : c == 2 ? case2() : case3();
-            const double t_end = c == 3 ? 1.5 : 1.0;
+            double t_end;
+            hyd_signal *cmd = paper_run(variant, c, &p, &t_end);
             static evlog lb, lr, le;
             hyd_result bdf, ref, r;
             CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
