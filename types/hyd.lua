@@ -1129,6 +1129,11 @@ function hyd.core.signal.table(knots) end
 ---@return { params: hyd.ParamField[], sections: string[], cross_rules: string[], derived: table[] }
 function hyd.core.schema() end
 
+---Each schema row's section and key, in order (what hyd.params checks a set's names with).
+---@return string[] sections
+---@return string[] keys
+function hyd.core.schema_keys() end
+
 ---nil, or the message naming the first bad field of t.
 ---@param t hyd.Params
 ---@return string|nil

@@ -3,19 +3,17 @@
 local core = require("hyd.core")
 local params = require("hyd.params")
 
+-- Also, on first use (the lazy table at the end): hyd.controller, hyd.units
+-- (conversions; hyd.units.<column> is still the column's unit), hyd.merge and
+-- hyd.describe (lua/hyd/tools.lua); hyd.columns, hyd.column_table (every column a
+-- run can have, src/model/columns.c: which appear when, their units and meaning)
+-- and hyd.states (the continuous states, src/model/states.c) from the core.
 local hyd = {
   core = core,
   version = core.version,
   presets = require("hyd.presets"),
   signal = require("hyd.signal"),
-  controller = require("hyd.controller"),
   params = params,
-  -- every column a run can have (src/model/columns.c): column_table says which
-  -- appear when ("always", "si", "closed_loop", "rotary"), their units and meaning
-  columns = core.columns,
-  column_table = core.column_table,
-  states = core.states,   -- the continuous states (src/model/states.c)
-  units = require("hyd.units"),   -- conversions; hyd.units.<column> is still the column's unit
 }
 
 -- hyd.system(params): validates every field (type, range, unknown keys, cross
@@ -47,10 +45,20 @@ function make_system(p)
   return core.system(params.copy(p))
 end
 
-local tools = require("hyd.tools")
-hyd.merge = tools.merge
-hyd.describe = tools.describe
-require("hyd.run")   -- adds run:summary and run:slice to core.Run
+-- run:summary and run:slice: lua/hyd/run.lua adds them to core.Run when first
+-- called (a tail call, so its error levels still point at the caller).
+for _, k in ipairs { "summary", "slice" } do
+  if rawget(core.Run, k) == nil then
+    local stub
+    function stub(...)
+      require("hyd.run")
+      local f = rawget(core.Run, k)
+      assert(f ~= stub, "hyd.run did not define run:" .. k)
+      return f(...)
+    end
+    core.Run[k] = stub
+  end
+end
 
 -- Methods of hyd.System written in Lua.
 function core.System.linearize(sys, opts)
@@ -86,17 +94,25 @@ function core.Run.plot(run, path, layout, opts)
   return require("hyd.plot").run(run, path, layout or require("hyd.figures").tm101644(), opts)
 end
 
--- Loaded on first use, so a script pays only for what it uses: hyd.plot,
+-- Loaded on first use, so a script pays only for what it uses (each module is
+-- compiled when loaded, the larger part of a short script's start): hyd.plot,
 -- hyd.figures, hyd.scenario, hyd.linear, and hyd.sweep (with hyd.montecarlo and
--- hyd.dist from the same module), hyd.optimize and hyd.fit, hyd.sensitivity, hyd.fmu.
+-- hyd.dist from the same module), hyd.optimize and hyd.fit, hyd.sensitivity, hyd.fmu,
+-- hyd.controller, hyd.units, hyd.merge and hyd.describe; the core's tables too.
 local LAZY = { plot = "hyd.plot", figures = "hyd.figures", scenario = "hyd.scenario",
   linear = "hyd.linear", sweep = "hyd.sweep", meta = "hyd.meta", sensitivity = "hyd.sensitivity",
-  fmu = "hyd.fmu" }
+  fmu = "hyd.fmu", controller = "hyd.controller", units = "hyd.units" }
+local TOOLS = { merge = true, describe = true }
+local CORE = { columns = true, column_table = true, states = true }
 setmetatable(hyd, { __index = function(t, k)
   if LAZY[k] then
     local m = require(LAZY[k])
     rawset(t, k, m)
     return m
+  elseif TOOLS[k] or CORE[k] then
+    local v = TOOLS[k] and require("hyd.tools")[k] or core[k]
+    rawset(t, k, v)
+    return v
   elseif k == "montecarlo" or k == "dist" then
     return t.sweep[k]
   elseif k == "optimize" or k == "fit" then   -- lua/hyd/optimize.lua, lua/hyd/fit.lua

@@ -16,7 +16,10 @@
 --     the expressions evaluated with hyd.signal's constructors only. Raises for a
 --     run that is not reproducible.
 local core = require("hyd.core")
-local paramfile = require("hyd.paramfile")
+
+-- lua/hyd/paramfile.lua writes and reads the sidecar: loaded when one is, not when
+-- a run is only recorded (every sys:simulate records its options).
+local function paramfile() return require("hyd.paramfile") end
 
 local M = {}
 
@@ -103,10 +106,10 @@ function M.text(run, csv, names)
   local keys = {}
   for k in pairs(m) do keys[#keys + 1] = k end
   table.sort(keys)
-  for _, k in ipairs(keys) do L[#L + 1] = string.format("  %s = %s,", k, paramfile.literal(m[k], "  ")) end
+  for _, k in ipairs(keys) do L[#L + 1] = string.format("  %s = %s,", k, paramfile().literal(m[k], "  ")) end
   if p then
     L[#L + 1] = "  params = {"
-    paramfile.param_lines(p, "    ", L)
+    paramfile().param_lines(p, "    ", L)
     L[#L + 1] = "  },"
   end
   L[#L + 1] = "}"
@@ -120,7 +123,7 @@ function M.write(run, csv, names)
 end
 
 function M.load(path)
-  return paramfile.read(path, "hyd.meta.load")
+  return paramfile().read(path, "hyd.meta.load")
 end
 
 -- An expression of hyd.signal's constructors (tostring(sig)), evaluated with those

@@ -8,27 +8,29 @@ local core = require("hyd.core")
 
 local M = {}
 
-local S = core.schema()
+-- Row i's section and key, all that checking a set's names needs; the full rows
+-- (core.schema(): units, listing names, meanings, rules) are built on first use
+-- of M.schema, M.field, M.subtables, M.cross_rules or M.derived (the lazy table
+-- at the end), not by every script that only builds a system.
+local SECS, FKEYS = core.schema_keys()
 
--- One row per field, as the C table gives it (row.section, row.key, row.unit,
+-- M.schema: one row per field, as the C table gives it (row.section, row.key, row.unit,
 -- row.si_unit, row.si_factor, row.si_per, row.listing, row.meaning, row.rule,
 -- row.alt, row.choices, row.optional, row.cfield, row.offset), and positionally
 -- { section, key, unit, listing, meaning, rule } as this table always was.
 -- Rules: "pos" (> 0), "nonneg" (>= 0), "frac" ([0, 1)), "any" (finite), "gamma"
 -- ((1, 2]), "enum" (one of row.choices; absent = the first).
-M.schema = {}
-for i, row in ipairs(S.params) do
-  row[1], row[2], row[3], row[4], row[5], row[6] = row.section, row.key, row.unit, row.listing,
-    row.meaning, row.rule
-  M.schema[i] = row
+-- M.cross_rules: the cross-field rules the core checks after every field passed
+-- its own rule, in words (the C validator, hyd_params_check, is their definition).
+-- M.derived: the quantities the INITIAL section derives (sys:derived() gives their values).
+local function full_schema()
+  local S = core.schema()
+  for _, row in ipairs(S.params) do
+    row[1], row[2], row[3], row[4], row[5], row[6] = row.section, row.key, row.unit, row.listing,
+      row.meaning, row.rule
+  end
+  return S
 end
-
--- The cross-field rules the core checks after every field passed its own rule, in
--- words (the C validator, hyd_params_check, is their definition).
-M.cross_rules = S.cross_rules
-
--- The quantities the INITIAL section derives (sys:derived() gives their values).
-M.derived = S.derived
 
 local META = { name = "string", variant = "string" }
 
@@ -48,35 +50,32 @@ M.suggest = suggest
 local Problem = {}
 local function fail(msg) error(setmetatable({ msg = msg }, Problem), 0) end
 
--- The fields of the schema, by section.
-local sections = {}
-for _, row in ipairs(M.schema) do
-  sections[row.section] = sections[row.section] or {}
-  sections[row.section][row.key] = row
+-- The fields of the schema, by section: sections[section][key] = the row's index.
+-- order: the sections in the schema's order (as core.schema().sections).
+local sections, order, KEYS = {}, {}, {}
+for i, s in ipairs(SECS) do
+  if not sections[s] then
+    sections[s], KEYS[s] = {}, {}
+    order[#order + 1] = s
+  end
+  sections[s][FKEYS[i]] = i
+  table.insert(KEYS[s], FKEYS[i])
 end
-local order = S.sections
 M.sections = order
-
-local PATHS, KEYS = {}, {}
-for _, row in ipairs(M.schema) do
-  PATHS[#PATHS + 1] = row.path
-  KEYS[row.section] = KEYS[row.section] or {}
-  table.insert(KEYS[row.section], row.key)
-end
 
 -- A dotted key "sub.leaf" is the field leaf of the sub-table section.sub (a
 -- segmented line, piping.supply = { length, diameter, segments }), which a set
--- gives whole or leaves out: SUBS[section][sub][leaf] = row.
+-- gives whole or leaves out: SUBS[section][sub][leaf] = the row's index
+-- (M.subtables: the same with the rows).
 local SUBS = {}
-for _, row in ipairs(M.schema) do
-  local sub, leaf = row.key:match("^([^.]+)%.(.+)$")
+for i, s in ipairs(SECS) do
+  local sub, leaf = FKEYS[i]:match("^([^.]+)%.(.+)$")
   if sub then
-    SUBS[row.section] = SUBS[row.section] or {}
-    SUBS[row.section][sub] = SUBS[row.section][sub] or {}
-    SUBS[row.section][sub][leaf] = row
+    SUBS[s] = SUBS[s] or {}
+    SUBS[s][sub] = SUBS[s][sub] or {}
+    SUBS[s][sub][leaf] = i
   end
 end
-M.subtables = SUBS
 
 -- The value of field section.key in set p (nil when absent), a dotted key read
 -- from its sub-table.
@@ -117,17 +116,20 @@ function M.suggest_path(path)
     if near then return "; did you mean " .. s .. "." .. near .. "?" end
   end
   if k then
-    for _, sec in ipairs(S.sections) do
+    for _, sec in ipairs(order) do
       if sections[sec][k] then return "; did you mean " .. sec .. "." .. k .. "?" end
     end
   end
   if s and KEYS[s] then return "" end
-  return suggest(path, PATHS)
+  local paths = {}
+  for i, sec in ipairs(SECS) do paths[i] = sec .. "." .. FKEYS[i] end
+  return suggest(path, paths)
 end
 
 -- The row of section.key, or nil.
 function M.field(section, key)
-  return sections[section] and sections[section][key]
+  local i = sections[section] and sections[section][key]
+  return i and M.schema[i]
 end
 
 local check
@@ -204,5 +206,27 @@ end
 -- (lua/hyd/paramfile.lua), loaded on first use.
 function M.save(p, path) return require("hyd.paramfile").save(p, path) end
 function M.load(path) return require("hyd.paramfile").load(path) end
+
+-- The full schema's tables, built once when first read.
+setmetatable(M, { __index = function(t, k)
+  if k == "schema" or k == "cross_rules" or k == "derived" then
+    local S = full_schema()
+    rawset(t, "schema", S.params)
+    rawset(t, "cross_rules", S.cross_rules)
+    rawset(t, "derived", S.derived)
+    return rawget(t, k)
+  elseif k == "subtables" then
+    local subs = {}
+    for s, bysub in pairs(SUBS) do
+      subs[s] = {}
+      for sub, leaves in pairs(bysub) do
+        subs[s][sub] = {}
+        for leaf, i in pairs(leaves) do subs[s][sub][leaf] = t.schema[i] end
+      end
+    end
+    rawset(t, k, subs)
+    return subs
+  end
+end })
 
 return M

@@ -6,7 +6,10 @@
  *                       (when: "always", "si", "closed_loop" or "rotary")
  *   core.states         { name, unit, si_unit, si_factor, scale, meaning } per state
  *   core.si_factors     the exact factors of src/model/units.h (m_per_in, n_per_lbf,
- *                       pa_per_psi, m3_per_in3), which lua/hyd/units.lua builds on */
+ *                       pa_per_psi, m3_per_in3), which lua/hyd/units.lua builds on
+ * (all but si_factors built on first use: core_index). */
+#include <string.h>
+
 #include <lauxlib.h>
 #include <lua.h>
 
@@ -29,7 +32,8 @@ int hydL_columns_find(lua_State *L, const char *name, int si, int closed, int ro
     return c;
 }
 
-int hydL_columns_open(lua_State *L)
+/* core.columns, core.units and core.column_table into the table at t. */
+static void push_columns(lua_State *L, int t)
 {
     int c;
     lua_createtable(L, HYD_NCOLUMN, 0);     /* columns */
@@ -50,9 +54,15 @@ int hydL_columns_open(lua_State *L)
         hydL_setstr(L, "meaning", h->meaning);
         lua_rawseti(L, -2, c + 1);
     }
-    lua_setfield(L, -4, "column_table");
-    lua_setfield(L, -3, "units");
-    lua_setfield(L, -2, "columns");
+    lua_setfield(L, t, "column_table");
+    lua_setfield(L, t, "units");
+    lua_setfield(L, t, "columns");
+}
+
+/* core.states into the table at t. */
+static void push_states(lua_State *L, int t)
+{
+    int c;
     lua_createtable(L, HYD_NSTATE, 0);
     for (c = 0; c < HYD_NSTATE; c++) {
         const hyd_state_info *s = &hyd_states[c];
@@ -65,7 +75,33 @@ int hydL_columns_open(lua_State *L)
         hydL_setstr(L, "meaning", s->meaning);
         lua_rawseti(L, -2, c + 1);
     }
-    lua_setfield(L, -2, "states");
+    lua_setfield(L, t, "states");
+}
+
+/* The module's __index: the tables above are built (and kept, rawset) when a
+ * script first reads one, not by every require: with the line segments' states
+ * they are most of what loading hyd.core would allocate. */
+static int core_index(lua_State *L)
+{
+    const char *k;
+    if (lua_type(L, 2) != LUA_TSTRING) return 0;
+    k = lua_tostring(L, 2);
+    if (strcmp(k, "columns") == 0 || strcmp(k, "units") == 0 || strcmp(k, "column_table") == 0)
+        push_columns(L, 1);
+    else if (strcmp(k, "states") == 0)
+        push_states(L, 1);
+    else
+        return 0;
+    lua_rawget(L, 1);
+    return 1;
+}
+
+int hydL_columns_open(lua_State *L)
+{
+    lua_createtable(L, 0, 1);
+    lua_pushcfunction(L, core_index);
+    lua_setfield(L, -2, "__index");
+    lua_setmetatable(L, -2);
     lua_createtable(L, 0, 4);
     hydL_setnum(L, "m_per_in", HYD_M_PER_IN);
     hydL_setnum(L, "n_per_lbf", HYD_N_PER_LBF);

@@ -404,6 +404,23 @@ static int schema_table(lua_State *L)
     return 1;
 }
 
+/* core.schema_keys() -> sections, keys: row i's section and key (the rows of
+ * core.schema(), in order), all that hyd.params needs to check a set's names:
+ * the full rows are built only when asked for. */
+static int schema_keys(lua_State *L)
+{
+    size_t i;
+    lua_createtable(L, (int)hyd_param_nfields, 0);
+    lua_createtable(L, (int)hyd_param_nfields, 0);
+    for (i = 0; i < hyd_param_nfields; i++) {
+        lua_pushstring(L, hyd_param_fields[i].section);
+        lua_rawseti(L, -3, (lua_Integer)i + 1);
+        lua_pushstring(L, hyd_param_fields[i].key);
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 2;
+}
+
 /* Pushes a table field's value as the reader takes it, or nothing (0) when it
  * was not given. */
 static int push_table_field(lua_State *L, const hyd_params *p, const hyd_param_field *f)
@@ -484,6 +501,8 @@ int hydL_schema_open(lua_State *L)
 {
     lua_pushcfunction(L, schema_table);
     lua_setfield(L, -2, "schema");
+    lua_pushcfunction(L, schema_keys);
+    lua_setfield(L, -2, "schema_keys");
     lua_pushcfunction(L, schema_check);
     lua_setfield(L, -2, "check_params");
     return 0;
