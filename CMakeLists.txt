@@ -55,15 +55,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 # The number formatter's digits (src/model/numtext_digits.cc): Debian's
-# libdouble-conversion, linked statically (its .a is PIC). The one C++ runtime
-# piece it needs, the static-local guard, is numtext_digits.cc's own: libsupc++'s
-# would bring its exception machinery and the 72 KB emergency pool it allocates at
-# load, which dlclose (an FMU importer, LeakSanitizer in tests/fmu) leaks. So
-# neither hydlua, hyd/core.so nor the FMU maps libstdc++ or libgcc_s: each would
-# cost every process at start-up (libstdc++ about 2 ms here). The targets link
-# with the C driver.
-find_library(HYD_DOUBLE_CONVERSION NAMES libdouble-conversion.a double-conversion REQUIRED)
-set(HYD_NUMTEXT_LIBS ${HYD_DOUBLE_CONVERSION} -static-libgcc)
+# header-only Dragonbox (libdragonbox-dev), compiled without exceptions or RTTI:
+# it needs no C++ runtime at all, so neither hydlua, hyd/core.so nor the FMU maps
+# libstdc++ or libgcc_s, each of which would cost every process at start-up
+# (libstdc++ about 2 ms here). The targets link with the C driver.
+find_package(dragonbox 1.1 CONFIG REQUIRED)
+set(HYD_NUMTEXT_LIBS dragonbox::dragonbox -static-libgcc)
 # CVODES, not CVODE: the same API plus forward sensitivities (src/sim/sens.c).
 # The two libraries define the same symbols, so only CVODES is linked.
 foreach(t cvodes nvecserial sunmatrixdense sunlinsoldense)
@@ -99,9 +96,9 @@ add_dependencies(hyd_objs hyd_revision)
 # module loaded later, and hydlua (-Wl,-E below) re-exports none of them.
 set_target_properties(hyd_objs PROPERTIES POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-# ... and nothing of the static archives behind the number formatter either
+# ... and nothing of libgcc's static archives (-static-libgcc) either
 # (tests/symbols.cmake): neither core.so nor hydlua (-Wl,-E) re-exports them.
-set(HYD_HIDE_ARCHIVES "LINKER:--exclude-libs,libdouble-conversion.a:libsupc++.a:libgcc_eh.a:libgcc.a")
+set(HYD_HIDE_ARCHIVES "LINKER:--exclude-libs,libgcc_eh.a:libgcc.a")
 target_include_directories(hyd_objs PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Only the binding sees lua.h: a model or sim file including it fails to build.
 set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES

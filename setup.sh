@@ -10,10 +10,10 @@ cd "$(dirname "$0")"
 # luarocks: .ci/run's `luarocks make` of hydlua-scm-1.rockspec (tests/luarocks.sh)
 # libcminpack-dev, libnlopt-dev: hyd.fit's Levenberg-Marquardt, hyd.optimize's NLopt
 # libxml2-dev, unzip: the FMU test harness (tests/fmu/test_fmu.c) reads an exported FMU
-# g++, libdouble-conversion-dev: the number formatter's shortest digits (src/model/numtext_digits.cc)
+# g++, libdragonbox-dev: the number formatter's shortest digits (src/model/numtext_digits.cc)
 PKGS=(liblua5.4-dev lua5.4 libsundials-dev liblapack3 libblas3 lua-busted gnuplot-nox
       cmake gcc libc6-dev make pkg-config lua-check luarocks
-      libcminpack-dev libnlopt-dev libxml2-dev unzip g++ libdouble-conversion-dev)
+      libcminpack-dev libnlopt-dev libxml2-dev unzip g++ libdragonbox-dev)
 
 die() { echo "setup.sh: $*" >&2; exit 1; }
 

@@ -1,5 +1,5 @@
 /* numtext.c: shortest round-trip formatting of doubles (see numtext.h): the
- * digits from libdouble-conversion (numtext_digits.cc), placed here as %g would
+ * digits from Dragonbox (numtext_digits.cc), placed here as %g would
  * place them. Before, the first of %.15g, %.16g, %.17g that strtod read back:
  * two or three snprintf and strtod calls per number, most of write_csv's time. */
 #include <math.h>
@@ -73,7 +73,7 @@ int hyd_numtext(char buf[HYD_NUMTEXT_SIZE], double v)
     if (isnan(v)) return (int)strlen(strcpy(buf, "nan"));
     if (isinf(v)) return (int)strlen(strcpy(buf, v > 0 ? "inf" : "-inf"));
     if (fabs(v) < 1e15 && v == (double)(long long)v) return integral_text(buf, v);
-    /* the shortest digits that read back as v (libdouble-conversion) */
+    /* the shortest digits that read back as v (Dragonbox) */
     n = hyd_numtext_digits(fabs(v), d, &point);
     if (signbit(v)) {
         buf[0] = '-';

@@ -1,53 +1,40 @@
-// numtext_digits.cc: hyd_numtext_digits (numtext_digits.h) on
-// double_conversion::DoubleToStringConverter::DoubleToAscii in SHORTEST mode.
-// Built without exceptions or RTTI; the library is linked statically, so no
-// process maps libstdc++ for it (see CMakeLists.txt).
+// numtext_digits.cc: hyd_numtext_digits (numtext_digits.h) on Dragonbox
+// (jkj::dragonbox::to_decimal, Debian's header-only libdragonbox-dev): the
+// shortest significand and exponent that read back as v, and of those the
+// nearest to v, as libdouble-conversion's SHORTEST mode gave them before (the
+// same digits: tests/c/test_numtext.c), in about half its time. Built without
+// exceptions or RTTI: no C++ runtime is linked, so no process maps libstdc++.
 #include "numtext_digits.h"
 
-#include <double-conversion/double-to-string.h>
+#include <cstring>
 
-#include <pthread.h>
-
-// The Itanium C++ ABI's guard of a function-local static, which
-// double-to-string.o calls: ours, so that libsupc++'s (which throws, and so
-// brings the exception runtime and its emergency pool) is not linked. The first
-// byte of the guard is 1 once the object is built; a recursive mutex, because
-// one static's constructor may reach another's guard. Hidden: never seen outside.
-namespace {
-pthread_mutex_t guard_mutex = PTHREAD_RECURSIVE_MUTEX_INITIALIZER_NP;
-}
-
-extern "C" {
-__attribute__((visibility("hidden"))) int __cxa_guard_acquire(unsigned long long *g)
-{
-    if (__atomic_load_n(reinterpret_cast<unsigned char *>(g), __ATOMIC_ACQUIRE)) return 0;
-    pthread_mutex_lock(&guard_mutex);
-    if (*reinterpret_cast<unsigned char *>(g)) {
-        pthread_mutex_unlock(&guard_mutex);
-        return 0;
-    }
-    return 1;   // the caller builds the object, then calls release (or abort)
-}
-
-__attribute__((visibility("hidden"))) void __cxa_guard_release(unsigned long long *g)
-{
-    __atomic_store_n(reinterpret_cast<unsigned char *>(g), 1, __ATOMIC_RELEASE);
-    pthread_mutex_unlock(&guard_mutex);
-}
-
-__attribute__((visibility("hidden"))) void __cxa_guard_abort(unsigned long long *g)
-{
-    (void)g;
-    pthread_mutex_unlock(&guard_mutex);
-}
-}
+#include <dragonbox/dragonbox.h>
 
 extern "C" int hyd_numtext_digits(double v, char digits[HYD_DIGITS_SIZE], int *point)
 {
-    using double_conversion::DoubleToStringConverter;
-    bool negative = false;
-    int n = 0;
-    DoubleToStringConverter::DoubleToAscii(v, DoubleToStringConverter::SHORTEST, 0, digits,
-                                           HYD_DIGITS_SIZE, &negative, &n, point);
+    // "00" .. "99": two digits per division
+    static const char pairs[] =
+        "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+        "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+        "8081828384858687888990919293949596979899";
+    auto d = jkj::dragonbox::to_decimal(v, jkj::dragonbox::policy::sign::ignore);
+    std::uint64_t s = d.significand;   // no trailing zeros (the default policy removes them)
+    int n = 1;
+    for (std::uint64_t t = s; t >= 10; t /= 10) n++;
+    char *e = digits + n;
+    *e = '\0';
+    while (s >= 100) {
+        unsigned q = static_cast<unsigned>(s % 100);
+        s /= 100;
+        e -= 2;
+        std::memcpy(e, pairs + 2 * q, 2);
+    }
+    if (s >= 10) {
+        e -= 2;
+        std::memcpy(e, pairs + 2 * s, 2);
+    } else {
+        *--e = static_cast<char>('0' + s);
+    }
+    *point = d.exponent + n;
     return n;
 }

@@ -1,6 +1,6 @@
-/* numtext_digits.h: the shortest decimal digits of a double, from Debian's
- * libdouble-conversion (Grisu3 with its bignum fallback), behind a C function
- * for numtext.c. The one C++ unit of the core (numtext_digits.cc). */
+/* numtext_digits.h: the shortest decimal digits of a double (the nearest of
+ * them to it), from Debian's header-only Dragonbox, behind a C function for
+ * numtext.c. The one C++ unit of the core (numtext_digits.cc). */
 #ifndef HYD_NUMTEXT_DIGITS_H
 #define HYD_NUMTEXT_DIGITS_H
 

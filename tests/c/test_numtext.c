@@ -1,9 +1,12 @@
 /* test_numtext.c: the one number formatter (src/model/numtext.c, digits from
- * libdouble-conversion): the shortest decimal that reads back exactly, laid out
- * as %g, for known values and for random doubles of every magnitude (each reads
- * back, and one digit fewer would not); against the formatter it replaced (the
- * first of %.15g..%.17g that reads back): never longer, the same text whenever
- * that one was already shortest. */
+ * Dragonbox): the shortest decimal that reads back exactly, laid out as %g, for
+ * known values and for random doubles of every magnitude (each reads back, one
+ * digit fewer would not, and its digits are the correctly rounded ones of that
+ * length, %.*e's: the nearest of the shortest, ties to even, as
+ * libdouble-conversion's were, so CSVs kept their bytes when the library
+ * changed); against the formatter before both (the first of %.15g..%.17g that
+ * reads back): never longer, the same text whenever that one was already
+ * shortest. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,20 +15,23 @@
 #include "check.h"
 #include "model/numtext.h"
 
-/* Significant digits of a %g string. */
-static int digits(const char *s)
+/* The significant digits of a %g or %e string, leading zeros and the exponent
+ * left out, into out (at most 17 + NUL); returns how many. */
+static int digit_string(const char *s, char *out)
 {
   int n = 0, lead = 1;
   for (; *s && *s != 'e'; s++) {
     if (*s < '0' || *s > '9') continue;
     if (lead && *s == '0') continue;
     lead = 0;
+    if (n < 17) out[n] = *s;
     n++;
   }
+  out[n < 17 ? n : 17] = '\0';
   return n;
 }
 
-/* The formatter before libdouble-conversion, for comparison. */
+/* The formatter before the shortest digits, for comparison. */
 static int old_text(char *buf, size_t size, double v)
 {
   int prec;
@@ -68,7 +74,7 @@ static void compare_old(void)
 int main(void)
 {
   char buf[HYD_NUMTEXT_SIZE];
-  int i, bad_trip = 0, not_shortest = 0;
+  int i, bad_trip = 0, not_shortest = 0, not_nearest = 0;
   unsigned long long x = 0x9e3779b97f4a7c15ULL;
 
   CHECK_INT(3, hyd_numtext(buf, 0.3));
@@ -96,25 +102,33 @@ int main(void)
   hyd_numtext(buf, -1.7976931348623157e308);
   CHECK_STR("-1.7976931348623157e+308", buf);
 
-  /* Random bit patterns (finite ones): every text reads back; when it has more
-   * than 15 digits, the %g one digit shorter does not. */
-  for (i = 0; i < 200000; i++) {
+  /* Random bit patterns (finite ones), and k / 1000 and k * 2^-20 (short
+   * decimals, exact binary fractions with ties): every text reads back; when it
+   * has more than 15 digits, the %g one digit shorter does not; its digits are
+   * %.*e's correctly rounded ones. */
+  for (i = 0; i < 400000; i++) {
     double v;
-    char shorter[400];   /* what gcc assumes %.*g may take */
+    char shorter[400], mine[18], nearest[18];   /* 400: what gcc assumes %.*g may take */
     int d;
     x ^= x << 13; x ^= x >> 7; x ^= x << 17;
     memcpy(&v, &x, sizeof v);
-    if (!isfinite(v)) continue;
+    if (i % 4 == 1) v = (double)(long long)(x % 20000001) / 1000.0;
+    if (i % 4 == 2) v = ldexp((double)(long long)(x % 2000000001), -20);
+    if (!isfinite(v) || v == 0) continue;
     hyd_numtext(buf, v);
     if (strtod(buf, NULL) != v) bad_trip++;
-    d = digits(buf);
+    d = digit_string(buf, mine);
     if (d > 15) {
       snprintf(shorter, sizeof shorter, "%.*g", d - 1, v);
       if (strtod(shorter, NULL) == v) not_shortest++;
     }
+    snprintf(shorter, sizeof shorter, "%.*e", d - 1, v);
+    digit_string(shorter, nearest);
+    if (strcmp(mine, nearest) != 0) not_nearest++;
   }
   CHECK_INT(0, bad_trip);
   CHECK_INT(0, not_shortest);
+  CHECK_INT(0, not_nearest);
   compare_old();
   /* the layouts of %g: exponent below 1e-4 and from 1e15 (1e16, 1e17 for 16, 17
    * digits), two exponent digits at least */
