@@ -3,6 +3,7 @@
  * breakpoints still ahead, events and refreshes at restarts, output rows and
  * the run's message. */
 #include "drive.h"
+#include "prefault.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -69,6 +70,8 @@ static int result_reserve(hyd_result *r, size_t cap)
     p = hyd_sim_fault() ? NULL : realloc(r->data, cap * HYD_NCOL * sizeof *p);
     if (!p) return -1;
     r->data = p;
+    /* the new rows' pages at once, not a fault per page as the solver reaches them */
+    hyd_prefault(p + r->cap * HYD_NCOL, (cap - r->cap) * HYD_NCOL * sizeof *p);
     if (r->closed) {
         p = hyd_sim_fault() ? NULL : realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
         if (!p) return -1;
