@@ -61,9 +61,19 @@ pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 # (libstdc++ about 2 ms here). The targets link with the C driver.
 find_package(dragonbox 1.1 CONFIG REQUIRED)
 set(HYD_NUMTEXT_LIBS dragonbox::dragonbox -static-libgcc)
+# The sparse linear solver for large systems (src/sim/linsol.c): SUNDIALS'
+# sunlinsol_klu over SuiteSparse's KLU (Debian: libsuitesparse-dev), linked
+# statically (their archives are PIC): as shared libraries these six cost every
+# process about 1 ms at start-up, used or not. The band and sparse matrices are
+# in libsundials_cvodes already.
+foreach(lib klu amd colamd btf suitesparseconfig)
+  find_library(HYD_${lib}_A NAMES lib${lib}.a REQUIRED)
+endforeach()
+set(HYD_KLU_LIBS $<TARGET_FILE:SUNDIALS::sunlinsolklu_static> ${HYD_klu_A} ${HYD_amd_A}
+  ${HYD_colamd_A} ${HYD_btf_A} ${HYD_suitesparseconfig_A})
 # CVODES, not CVODE: the same API plus forward sensitivities (src/sim/sens.c).
 # The two libraries define the same symbols, so only CVODES is linked.
-foreach(t cvodes nvecserial sunmatrixdense sunlinsoldense)
+foreach(t cvodes nvecserial sunmatrixdense sunlinsoldense sunlinsolklu_static)
   if(NOT TARGET SUNDIALS::${t})
     message(FATAL_ERROR "SUNDIALS config does not provide SUNDIALS::${t}")
   endif()
@@ -98,19 +108,22 @@ set_target_properties(hyd_objs PROPERTIES POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # ... and nothing of libgcc's static archives (-static-libgcc) either
 # (tests/symbols.cmake): neither core.so nor hydlua (-Wl,-E) re-exports them.
-set(HYD_HIDE_ARCHIVES "LINKER:--exclude-libs,libgcc_eh.a:libgcc.a")
+set(HYD_HIDE_ARCHIVES "LINKER:--exclude-libs,libgcc_eh.a:libgcc.a:libsundials_sunlinsolklu.a:libklu.a:libamd.a:libcolamd.a:libbtf.a:libsuitesparseconfig.a")
 target_include_directories(hyd_objs PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Only the binding sees lua.h: a model or sim file including it fails to build.
 set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
   INCLUDE_DIRECTORIES "${LUA_INCLUDE_DIR}")
 set(HYD_LINK_LIBS
   SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-  SUNDIALS::sunlinsoldense ${HYD_NUMTEXT_LIBS}
+  SUNDIALS::sunlinsoldense ${HYD_KLU_LIBS} ${HYD_NUMTEXT_LIBS}
   Threads::Threads ${CMAKE_DL_LIBS} m
   PkgConfig::CMINPACK PkgConfig::NLOPT)
 target_link_libraries(hyd_objs PUBLIC ${HYD_LINK_LIBS})
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/model/numtext_digits.cc PROPERTIES
   COMPILE_OPTIONS "-fno-exceptions;-fno-rtti")
+# klu.h, which sunlinsol_klu.h includes, is in SuiteSparse's directory
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/linsol.c PROPERTIES
+  INCLUDE_DIRECTORIES "$<TARGET_PROPERTY:SUNDIALS::KLU,INTERFACE_INCLUDE_DIRECTORIES>")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/lapack.c PROPERTIES
   COMPILE_DEFINITIONS "HYD_REF_BLAS=\"${HYD_REF_BLAS}\";HYD_REF_LAPACK=\"${HYD_REF_LAPACK}\"")
 
@@ -147,7 +160,7 @@ add_library(hyd_fmu MODULE ${PROJECT_SOURCE_DIR}/src/fmu/fmi2.c)
 add_dependencies(hyd_fmu hyd_static)
 target_include_directories(hyd_fmu PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hyd_fmu PRIVATE $<TARGET_FILE:hyd_static> ${HYD_FMU_SUNDIALS}
-  ${HYD_NUMTEXT_LIBS} m -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+  ${HYD_KLU_LIBS} ${HYD_NUMTEXT_LIBS} m -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 set_target_properties(hyd_fmu PROPERTIES LINKER_LANGUAGE C PREFIX "" OUTPUT_NAME hydfmu
   C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu)
 

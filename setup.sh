@@ -11,9 +11,11 @@ cd "$(dirname "$0")"
 # libcminpack-dev, libnlopt-dev: hyd.fit's Levenberg-Marquardt, hyd.optimize's NLopt
 # libxml2-dev, unzip: the FMU test harness (tests/fmu/test_fmu.c) reads an exported FMU
 # g++, libdragonbox-dev: the number formatter's shortest digits (src/model/numtext_digits.cc)
+# libsuitesparse-dev: KLU, behind SUNDIALS' sunlinsol_klu (solver.linear_solver = "sparse", src/sim/linsol.c)
 PKGS=(liblua5.4-dev lua5.4 libsundials-dev liblapack3 libblas3 lua-busted gnuplot-nox
       cmake gcc libc6-dev make pkg-config lua-check luarocks
-      libcminpack-dev libnlopt-dev libxml2-dev unzip g++ libdragonbox-dev)
+      libcminpack-dev libnlopt-dev libxml2-dev unzip g++ libdragonbox-dev
+      libsuitesparse-dev)
 
 die() { echo "setup.sh: $*" >&2; exit 1; }
 

@@ -16,7 +16,7 @@
 #include "suggest.h"
 
 static const char *const solver_keys[] = { "method", "rtol", "atol", "max_steps",
-    "max_events", "h0", "hmax", "max_order", "dt", "pair", NULL };
+    "max_events", "h0", "hmax", "max_order", "dt", "pair", "linear_solver", NULL };
 /* CVODE's options, which the fixed-step RK4 has no use for. */
 static const char *const cvode_only[] = { "rtol", "atol", "h0", "hmax", "max_order", NULL };
 /* solver.atol's keys: the state names of the table of states (states.c),
@@ -206,7 +206,8 @@ int hydL_opts_count(lua_State *L, int t, const char *what, const char *key, doub
 }
 
 /* An optional string field of table t that must be one of names (NULL-terminated,
- * a C table's): its index into *out; else an error listing them. */
+ * a C table's): its index into *out; else an error listing them, with the
+ * nearest when a string is a small edit away ("did you mean", suggest.h). */
 static void opts_choice(lua_State *L, int t, const char *what, const char *key,
                         const char *const *names, int *out)
 {
@@ -226,6 +227,8 @@ static void opts_choice(lua_State *L, int t, const char *what, const char *key,
     luaL_pushresult(&b);
     {
         const char *list = lua_tostring(L, -1), *got = luaL_tolstring(L, -2, NULL);
+        const char *near = v ? hyd_suggest(v, names, (size_t)n) : NULL;
+        if (near) luaL_error(L, "%s: %s must be %s, got %s; did you mean %s?", what, key, list, got, near);
         luaL_error(L, "%s: %s must be %s, got %s", what, key, list, got);
     }
 }
@@ -250,6 +253,14 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
     } else {
         lua_pop(L, 1);
     }
+    /* CVODE's Newton iteration: the RK methods solve no linear systems */
+    if (o->method == HYD_METHOD_BDF || o->method == HYD_METHOD_ADAMS)
+        opts_choice(L, t, what, "linear_solver", hyd_linsol_names, &o->linsol);
+    else if (lua_getfield(L, t, "linear_solver") != LUA_TNIL)
+        luaL_error(L, "%s: linear_solver is used only by methods \"bdf\" and \"adams\" (method "
+                   "\"%s\" solves no linear systems)", what, hyd_method_names[o->method]);
+    else
+        lua_pop(L, 1);
     if (o->method == HYD_METHOD_RK4) {
         int i;
         for (i = 0; cvode_only[i]; i++) {

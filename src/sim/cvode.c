@@ -2,8 +2,11 @@
  * segment runs between restarts; a segment ends at a stop time (a command
  * breakpoint or a controller sample, from drive.c), at a root of a switching
  * function (an event), or at t_end. Outputs come from CVODE's interpolant. */
+#include "band.h"
 #include "dense.h"
 #include "drive.h"
+#include "linsol.h"
+#include "sparse.h"
 #include "nvec.h"
 
 #include <pthread.h>
@@ -13,7 +16,9 @@
 #include <cvodes/cvodes.h>
 #include <cvodes/cvodes_ls.h>
 #include <sundials/sundials_context.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
 {
@@ -114,14 +119,42 @@ static void pool_ops(N_Vector v)
     v->ops->nvdestroy = pool_give_back;
 }
 
+/* A clone of the run's matrix (dense, band or sparse: linsol.c) made here, and
+ * its destructor: SUNDIALS' own, with dense.c's, band.c's or sparse.c's operations. */
+static SUNMatrix mat_clone(SUNMatrix A)
+{
+    SUNMatrix B;
+    switch (SUNMatGetID(A)) {
+    case SUNMATRIX_BAND:
+        B = SUNMatClone_Band(A);
+        if (B) hyd_band_matrix_ops(B);
+        return B;
+    case SUNMATRIX_SPARSE:
+        B = SUNMatClone_Sparse(A);
+        if (B) hyd_sparse_matrix_ops(B);
+        return B;
+    default:
+        B = SUNMatClone_Dense(A);
+        if (B) hyd_dense_matrix_ops(B);
+        return B;
+    }
+}
+
+static void mat_destroy(SUNMatrix A)
+{
+    switch (SUNMatGetID(A)) {
+    case SUNMATRIX_BAND: SUNMatDestroy_Band(A); break;
+    case SUNMATRIX_SPARSE: SUNMatDestroy_Sparse(A); break;
+    default: SUNMatDestroy_Dense(A); break;
+    }
+}
+
 static SUNMatrix pool_mat_clone(SUNMatrix A)
 {
     vpool *p = pool_here();
     if (!p || !p->mat || p->mat_busy) {
-        SUNMatrix B = SUNMatClone_Dense(A);
         pool_miss();
-        if (B) hyd_dense_matrix_ops(B);
-        return B;
+        return mat_clone(A);
     }
     p->mat_busy = 1;
     return p->mat;
@@ -131,16 +164,15 @@ static void pool_mat_give_back(SUNMatrix A)
 {
     vpool *p = pool_here();
     if (p && A == p->mat) p->mat_busy = 0;
-    else SUNMatDestroy_Dense(A);
+    else mat_destroy(A);
 }
 
 /* The matrix CVODE will clone from A: -1 when out of memory. */
 static int pool_matrix(vpool *p, SUNMatrix A)
 {
     if (pool_here() != p) return 0;              /* no pool on this thread */
-    p->mat = hyd_sim_fault() ? NULL : SUNMatClone_Dense(A);
+    p->mat = hyd_sim_fault() ? NULL : mat_clone(A);
     if (!p->mat) return -1;
-    hyd_dense_matrix_ops(p->mat);
     p->mat->ops->clone = A->ops->clone = pool_mat_clone;
     p->mat->ops->destroy = A->ops->destroy = pool_mat_give_back;
     return 0;
@@ -183,7 +215,7 @@ static void pool_end(vpool *p, void *prev)
         N_VDestroy(p->empty);
     }
     if (p->mat) {
-        p->mat->ops->destroy = SUNMatDestroy_Dense;
+        p->mat->ops->destroy = mat_destroy;
         SUNMatDestroy(p->mat);
     }
 }
@@ -221,11 +253,13 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     const int n = hyd_model_nstate(m);   /* the system's states (model.h) */
     const char *oom_what = "";
     vpool pool;
+    hyd_linsol_ctx lsol;
     void *pool_prev = NULL, *reserve;
     int with_ls = 0;
 
     memset(&d, 0, sizeof d);
     memset(&pool, 0, sizeof pool);
+    memset(&lsol, 0, sizeof lsol);
 
 #define CHECK(cond, what) do {                                   \
         if (!(cond)) {                                           \
@@ -276,13 +310,12 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     ALLOC(CVodeInit(mem, f_rhs, 0.0, y), CV_MEM_FAIL, "CVodeInit");
     ALLOC(CVodeSVtolerances(mem, o->rtol, atol), CV_MEM_FAIL, "CVodeSVtolerances");
     CHECK(CVodeSetUserData(mem, &d) == 0, "CVodeSetUserData");
-    NEW(A, SUNDenseMatrix(n, n, ctx), "SUNDenseMatrix");
-    hyd_dense_matrix_ops(A);
-    oom_what = "SUNMatClone_Dense";
+    if (hyd_linsol_make(&lsol, m, o, ctx, &A, &LS, &oom_what)) { flag = CV_MEM_FAIL; goto oom; }
+    oom_what = "SUNMatClone";
     if (pool_matrix(&pool, A)) { flag = CV_MEM_FAIL; goto oom; }
-    NEW(LS, hyd_dense_solver(n, ctx), "the dense linear solver");
     ALLOC(CVodeSetLinearSolver(mem, LS, A), CVLS_MEM_FAIL, "CVodeSetLinearSolver");
     with_ls = 1;
+    CHECK(hyd_linsol_attach(&lsol, mem, &d) == 0, "CVodeSetJacFn");
     ALLOC(CVodeRootInit(mem, HYD_NROOT, f_roots), CV_MEM_FAIL, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
     /* Only the crossings that are events in the mode (hyd_model_root_dirs), as
@@ -363,10 +396,12 @@ done:
 #undef DRIVE
 #undef NEW
 #undef ALLOC
+    r->stats.lin_rhs_evals += lsol.nfe;   /* band/sparse: their Jacobians' (CVODE counts none) */
     hyd_drive_end(&d);
     CVodeFree(&mem);
     SUNLinSolFree(LS);
     SUNMatDestroy(A);
+    hyd_linsol_free(&lsol);
     pool_end(&pool, pool_prev);
     N_VDestroy(atol);
     N_VDestroy(tmp);

@@ -36,6 +36,7 @@ typedef struct hyd_drive {
     int no_gas;            /* a model evaluation since the last step found no gas */
     int gas_hits;          /* steps that met the end of the gas since gas_t */
     double gas_t;
+    void *jac;             /* cvode.c's band or sparse Jacobian (linsol.c), else NULL */
 } hyd_drive;
 
 /* The run's message, printf-style (the one place that writes r->msg). */

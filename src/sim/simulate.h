@@ -42,6 +42,22 @@ extern const char *const hyd_method_names[HYD_NMETHOD + 1];
 enum hyd_erk_pair { HYD_ERK_BS3 = 0, HYD_ERK_DP5 = 1, HYD_NERK_PAIR };
 extern const char *const hyd_erk_pair_names[HYD_NERK_PAIR + 1];
 
+/* CVODE's linear solver for the Newton iteration (solver.linear_solver, linsol.c):
+ * "dense", LU of the whole matrix, CVODE's difference-quotient Jacobian (one
+ * right-hand side per state); "band" and "sparse", on the Jacobian's structure
+ * (the model's, src/model/pattern.c), the Jacobian by coloured finite
+ * differences (one right-hand side per colour), LU within the band of a
+ * reordered state vector or KLU; "auto", dense below HYD_LINSOL_AUTO_MIN states
+ * (every system of the paper: their runs stay bit for bit), band from there
+ * (bench/linsol.c measured the crossover). Names indexed by the enum,
+ * NULL-terminated. */
+enum hyd_linsol { HYD_LINSOL_AUTO = 0, HYD_LINSOL_DENSE, HYD_LINSOL_BAND, HYD_LINSOL_SPARSE,
+                  HYD_NLINSOL };
+extern const char *const hyd_linsol_names[HYD_NLINSOL + 1];
+#define HYD_LINSOL_AUTO_MIN 40
+/* The solver a request gives for n states: requested itself, or auto's choice. */
+int hyd_linsol_pick(int requested, int n);
+
 typedef struct hyd_sim_opts {
     double t_end;          /* s, > 0 */
     double output_dt;      /* s, in (0, t_end] */
@@ -55,6 +71,7 @@ typedef struct hyd_sim_opts {
     int max_order;         /* 0 = the method's maximum */
     double dt;             /* RK4's step, s, in (0, t_end]; unused by CVODE */
     int pair;              /* method "erk": enum hyd_erk_pair */
+    int linsol;            /* bdf/adams: enum hyd_linsol, 0 = auto */
     /* Closed loop: NULL for open loop. The input is then the reference; the valve
      * command is the controller's output, held between its sample instants, which
      * are stop times like the breakpoints. Read-only: the per-run state of the

@@ -107,6 +107,20 @@ static void test_runs(void)
     o.t_end = 0.5;
     o.ctl = &ctl;
     fail_each("bdf closed loop", &m, &in, &o, 12 + 33 + 1 + 2);   /* + the state, xdata */
+
+    /* band and sparse (linsol.c): the Jacobian's structure (the pattern, then
+     * its arrays) before their matrix and solver (KLU: a serial vector, made for it) */
+    p.line[HYD_LINE_SUPPLY].length = p.line[HYD_LINE_CAP].length = 120.0;
+    p.line[HYD_LINE_SUPPLY].diameter = p.line[HYD_LINE_CAP].diameter = 0.5;
+    p.line[HYD_LINE_SUPPLY].segments = p.line[HYD_LINE_CAP].segments = 3;
+    CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
+    hyd_sim_defaults(&o);
+    o.t_end = 0.3;
+    o.linsol = HYD_LINSOL_BAND;
+    fail_each("bdf band", &m, &in, &o, 12 + 33 + 1 + 2);
+    o.linsol = HYD_LINSOL_SPARSE;
+    fail_each("bdf sparse", &m, &in, &o, 12 + 33 + 1 + 2);
+    CHECK_INT(0, hyd_cvode_pool_misses);
     hyd_signal_release(cmd);
 }
 

@@ -1,0 +1,97 @@
+/* bench/linsol.c: CVODE's linear solvers (solver.linear_solver: dense, band,
+ * sparse; src/sim/linsol.c) on systems with segmented lines, from the paper's
+ * (no line) to four lines of 16 segments (137 states): the Jacobian's
+ * structure (nonzeros, colours, bandwidths in the model's layout and after
+ * reordering), then per solver the median time of a case 1 BDF run, its steps,
+ * RHS, Jacobians and the RHS those took, and x(1 s) against dense's. The
+ * crossover sets HYD_LINSOL_AUTO_MIN (simulate.h). Measures and prints; asserts
+ * nothing.
+ *   build/bench/bench_linsol [reps=7]          (built by bench/CMakeLists.txt) */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/model.h"
+#include "sim/jacobian.h"
+#include "sim/signal.h"
+#include "sim/simulate.h"
+#include "fixtures.h"
+#include "timing.h"
+
+/* A system with nl lines (supply, return, cap, rod in that order) of nseg
+ * segments, 240 in long, 0.5 in bore. */
+static int system_of(hyd_model *m, int nl, int nseg)
+{
+    hyd_params p = table1();
+    char err[256];
+    int l;
+    for (l = 0; l < nl; l++) {
+        p.line[l].length = 240.0;
+        p.line[l].diameter = 0.5;
+        p.line[l].segments = nseg;
+    }
+    if (hyd_model_init(m, &p, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const int reps = argc > 1 ? atoi(argv[1]) : 7;
+    static const struct { int nl, nseg; } sys[] = {
+        { 0, 0 }, { 1, 1 }, { 1, 2 }, { 4, 1 }, { 1, 4 }, { 2, 4 }, { 1, 8 }, { 4, 2 },
+        { 1, 12 }, { 4, 3 }, { 1, 16 }, { 2, 8 }, { 4, 4 }, { 2, 16 }, { 4, 8 }, { 3, 16 },
+        { 4, 12 }, { 4, 16 },
+    };
+    hyd_signal *c1 = case1();
+    hyd_input in = sig_input(c1);
+    size_t s;
+    printf("case 1, BDF rtol 1e-6, output_dt 1e-3, median of %d runs per solver\n", reps);
+    printf("%-11s %4s %5s %4s %8s %8s | %-6s %9s %6s %6s %4s %7s %10s\n", "lines", "n", "nnz",
+           "col", "ml+mu", "(layout)", "solver", "ms", "steps", "rhs", "jac", "jac-rhs",
+           "dx(1 s)");
+    for (s = 0; s < sizeof sys / sizeof sys[0]; s++) {
+        hyd_model m;
+        hyd_jac jc;
+        double x_dense = 0.0;
+        int ls;
+        char name[32];
+        if (system_of(&m, sys[s].nl, sys[s].nseg)) return 1;
+        if (hyd_jac_init(&jc, &m)) return 1;
+        snprintf(name, sizeof name, "%d x %d", sys[s].nl, sys[s].nseg);
+        for (ls = HYD_LINSOL_DENSE; ls < HYD_NLINSOL; ls++) {
+            hyd_sim_opts o;
+            hyd_result r;
+            double *t = malloc((size_t)reps * sizeof *t), x1 = 0.0;
+            int k;
+            hyd_sim_defaults(&o);
+            o.linsol = ls;
+            for (k = 0; k < reps; k++) {
+                double t0 = now();
+                hyd_simulate(&m, &in, &o, &r);
+                t[k] = now() - t0;
+                x1 = r.data[(r.nrows - 1) * HYD_NCOL + HYD_COL_X];
+                if (k + 1 < reps) hyd_result_free(&r);
+            }
+            qsort(t, (size_t)reps, sizeof *t, cmp);
+            if (ls == HYD_LINSOL_DENSE) x_dense = x1;
+            if (ls == HYD_LINSOL_DENSE)
+                printf("%-11s %4d %5d %4d %8d %8d | ", name, jc.n, jc.nnz, jc.ncolor,
+                       jc.ml + jc.mu, jc.ml0 + jc.mu0);
+            else
+                printf("%-11s %4s %5s %4s %8s %8s | ", "", "", "", "", "", "");
+            printf("%-6s %9.3f %6ld %6ld %4ld %7ld %10.2e%s\n", hyd_linsol_names[ls],
+                   t[reps / 2] * 1e3, r.stats.steps, r.stats.rhs_evals, r.stats.jac_evals,
+                   r.stats.lin_rhs_evals, x1 - x_dense, r.status ? " FAILED" : "");
+            hyd_result_free(&r);
+            free(t);
+        }
+        printf("%-11s auto picks %s\n", "", hyd_linsol_names[hyd_linsol_pick(HYD_LINSOL_AUTO, jc.n)]);
+        hyd_jac_free(&jc);
+    }
+    hyd_signal_release(c1);
+    return 0;
+}
