@@ -5,6 +5,7 @@
  * project's flags: Debian's libsundials is not optimised, and its band LU took
  * more than dense.c's full LU on 134 states (bench/linsol.c). */
 #include "band.h"
+#include "dense.h"   /* the direct solvers' shell */
 
 #include <math.h>
 #include <stdlib.h>
@@ -82,10 +83,7 @@ void hyd_band_solve(realtype **a, sunindextype n, sunindextype ml, sunindextype 
 }
 
 typedef struct band_solver {
-    struct _generic_SUNLinearSolver s;
-    struct _generic_SUNLinearSolver_Ops ops;
-    sunindextype n;
-    long last_flag;
+    hyd_direct h;         /* dense.h's shell */
     sunindextype *piv;
     int *perm;
     realtype *w;          /* the right-hand side in the band's order */
@@ -93,36 +91,18 @@ typedef struct band_solver {
 
 #define BS(S) ((band_solver *)(S))
 
-static SUNLinearSolver_Type ls_type(SUNLinearSolver S)
-{
-    (void)S;
-    return SUNLINEARSOLVER_DIRECT;
-}
-
-static SUNLinearSolver_ID ls_id(SUNLinearSolver S)
-{
-    (void)S;
-    return SUNLINEARSOLVER_CUSTOM;
-}
-
-static int ls_initialize(SUNLinearSolver S)
-{
-    BS(S)->last_flag = SUNLS_SUCCESS;
-    return SUNLS_SUCCESS;
-}
-
 /* A holds M in the band's order, factored in place (CVODE copies J afresh);
  * its storage has room for the fill-in (SUNBandMatrix: smu = mu + ml). */
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
-    if (!A || SUNMatGetID(A) != SUNMATRIX_BAND || SM_COLUMNS_B(A) != BS(S)->n
+    if (!A || SUNMatGetID(A) != SUNMATRIX_BAND || SM_COLUMNS_B(A) != BS(S)->h.n
         || SM_SUBAND_B(A) < SM_UBAND_B(A) + SM_LBAND_B(A)) {
-        BS(S)->last_flag = SUNLS_ILL_INPUT;
+        BS(S)->h.last_flag = SUNLS_ILL_INPUT;
         return SUNLS_ILL_INPUT;
     }
-    BS(S)->last_flag = hyd_band_factor(SM_COLS_B(A), BS(S)->n, SM_LBAND_B(A), SM_SUBAND_B(A),
-                                       BS(S)->piv);
-    return BS(S)->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+    BS(S)->h.last_flag = hyd_band_factor(SM_COLS_B(A), BS(S)->h.n, SM_LBAND_B(A),
+                                         SM_SUBAND_B(A), BS(S)->piv);
+    return BS(S)->h.last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
 }
 
 static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol)
@@ -132,51 +112,24 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, real
     const realtype *bd = b->ops->nvgetarraypointer(b);
     sunindextype k;
     (void)tol;
-    for (k = 0; k < s->n; k++) s->w[k] = bd[s->perm[k]];
-    hyd_band_solve(SM_COLS_B(A), s->n, SM_LBAND_B(A), SM_SUBAND_B(A), s->piv, s->w);
-    for (k = 0; k < s->n; k++) xd[s->perm[k]] = s->w[k];
-    s->last_flag = SUNLS_SUCCESS;
-    return SUNLS_SUCCESS;
-}
-
-static sunindextype ls_lastflag(SUNLinearSolver S) { return BS(S)->last_flag; }
-
-static int ls_space(SUNLinearSolver S, long *lrw, long *liw)
-{
-    *lrw = (long)BS(S)->n;
-    *liw = 2 + 2 * (long)BS(S)->n;
-    return SUNLS_SUCCESS;
-}
-
-static int ls_free(SUNLinearSolver S)
-{
-    free(S);
+    for (k = 0; k < s->h.n; k++) s->w[k] = bd[s->perm[k]];
+    hyd_band_solve(SM_COLS_B(A), s->h.n, SM_LBAND_B(A), SM_SUBAND_B(A), s->piv, s->w);
+    for (k = 0; k < s->h.n; k++) xd[s->perm[k]] = s->w[k];
+    s->h.last_flag = SUNLS_SUCCESS;
     return SUNLS_SUCCESS;
 }
 
 SUNLinearSolver hyd_band_solver(sunindextype n, const int *perm, SUNContext ctx)
 {
-    band_solver *s;
-    if (n < 1 || !ctx) return NULL;
-    s = calloc(1, sizeof *s + (size_t)n * (sizeof *s->w + sizeof *s->piv + sizeof *s->perm));
+    const size_t m = n > 0 ? (size_t)n : 0;
+    band_solver *s = hyd_direct_new(sizeof *s + m * (sizeof *s->w + sizeof *s->piv + sizeof *s->perm),
+                                    n, ctx, ls_setup, ls_solve);
     if (!s) return NULL;
     s->w = (realtype *)(void *)(s + 1);
     s->piv = (sunindextype *)(void *)(s->w + n);
     s->perm = (int *)(void *)(s->piv + n);
-    memcpy(s->perm, perm, (size_t)n * sizeof *perm);
-    s->ops.gettype = ls_type;
-    s->ops.getid = ls_id;
-    s->ops.initialize = ls_initialize;
-    s->ops.setup = ls_setup;
-    s->ops.solve = ls_solve;
-    s->ops.lastflag = ls_lastflag;
-    s->ops.space = ls_space;
-    s->ops.free = ls_free;
-    s->s.ops = &s->ops;
-    s->s.content = &s->n;
-    s->s.sunctx = ctx;
-    s->n = n;
-    return &s->s;
+    memcpy(s->perm, perm, m * sizeof *perm);
+    return &s->h.s;
 }
 
 /* --- the matrix operations CVODE's Newton set-up calls ------------------------

@@ -67,17 +67,8 @@ void hyd_lu_solve(realtype **a, sunindextype n, const sunindextype *piv, realtyp
     if (n > 0) b[0] /= a[0][0];
 }
 
-/* --- the SUNLinearSolver ------------------------------------------------------ */
-
-typedef struct lu_solver {
-    struct _generic_SUNLinearSolver s;
-    struct _generic_SUNLinearSolver_Ops ops;
-    sunindextype n;
-    long last_flag;
-    sunindextype piv[];
-} lu_solver;
-
-#define LU(S) ((lu_solver *)(S))
+/* --- the SUNLinearSolver ------------------------------------------------------
+ * The shell hydlua's direct solvers share (dense.h; band.c's too). */
 
 static SUNLinearSolver_Type ls_type(SUNLinearSolver S)
 {
@@ -93,39 +84,16 @@ static SUNLinearSolver_ID ls_id(SUNLinearSolver S)
 
 static int ls_initialize(SUNLinearSolver S)
 {
-    LU(S)->last_flag = SUNLS_SUCCESS;
+    HYD_DIRECT(S)->last_flag = SUNLS_SUCCESS;
     return SUNLS_SUCCESS;
 }
 
-/* A is CVODE's M = I - gamma J, factored in place (CVODE copies J afresh). */
-static int ls_setup(SUNLinearSolver S, SUNMatrix A)
-{
-    if (!A || SUNMatGetID(A) != SUNMATRIX_DENSE || SM_ROWS_D(A) != LU(S)->n
-        || SM_COLUMNS_D(A) != LU(S)->n) {
-        LU(S)->last_flag = SUNLS_ILL_INPUT;
-        return SUNLS_ILL_INPUT;
-    }
-    LU(S)->last_flag = hyd_lu_factor(SM_COLS_D(A), LU(S)->n, LU(S)->piv);
-    return LU(S)->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
-}
+static sunindextype ls_lastflag(SUNLinearSolver S) { return HYD_DIRECT(S)->last_flag; }
 
-static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol)
-{
-    realtype *xd = x->ops->nvgetarraypointer(x);
-    const realtype *bd = b->ops->nvgetarraypointer(b);
-    (void)tol;
-    if (xd != bd) memcpy(xd, bd, (size_t)LU(S)->n * sizeof *xd);
-    hyd_lu_solve(SM_COLS_D(A), LU(S)->n, LU(S)->piv, xd);
-    LU(S)->last_flag = SUNLS_SUCCESS;
-    return SUNLS_SUCCESS;
-}
-
-static sunindextype ls_lastflag(SUNLinearSolver S) { return LU(S)->last_flag; }
-
-static int ls_space(SUNLinearSolver S, long *lrw, long *liw)
+static int ls_space(SUNLinearSolver S, long *lrw, long *liw)   /* the pivots */
 {
     *lrw = 0;
-    *liw = 2 + (long)LU(S)->n;
+    *liw = 2 + (long)HYD_DIRECT(S)->n;
     return SUNLS_SUCCESS;
 }
 
@@ -135,17 +103,19 @@ static int ls_free(SUNLinearSolver S)
     return SUNLS_SUCCESS;
 }
 
-SUNLinearSolver hyd_dense_solver(sunindextype n, SUNContext ctx)
+void *hyd_direct_new(size_t size, sunindextype n, SUNContext ctx,
+                     int (*setup)(SUNLinearSolver, SUNMatrix),
+                     int (*solve)(SUNLinearSolver, SUNMatrix, N_Vector, N_Vector, realtype))
 {
-    lu_solver *s;
-    if (n < 1 || !ctx) return NULL;
-    s = calloc(1, sizeof *s + (size_t)n * sizeof s->piv[0]);
+    hyd_direct *s;
+    if (n < 1 || !ctx || size < sizeof *s) return NULL;
+    s = calloc(1, size);
     if (!s) return NULL;
     s->ops.gettype = ls_type;
     s->ops.getid = ls_id;
     s->ops.initialize = ls_initialize;
-    s->ops.setup = ls_setup;
-    s->ops.solve = ls_solve;
+    s->ops.setup = setup;
+    s->ops.solve = solve;
     s->ops.lastflag = ls_lastflag;
     s->ops.space = ls_space;
     s->ops.free = ls_free;
@@ -153,7 +123,44 @@ SUNLinearSolver hyd_dense_solver(sunindextype n, SUNContext ctx)
     s->s.content = &s->n;
     s->s.sunctx = ctx;
     s->n = n;
-    return &s->s;
+    return s;
+}
+
+typedef struct lu_solver {
+    hyd_direct h;
+    sunindextype piv[];
+} lu_solver;
+
+#define LU(S) ((lu_solver *)(S))
+
+/* A is CVODE's M = I - gamma J, factored in place (CVODE copies J afresh). */
+static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+{
+    if (!A || SUNMatGetID(A) != SUNMATRIX_DENSE || SM_ROWS_D(A) != LU(S)->h.n
+        || SM_COLUMNS_D(A) != LU(S)->h.n) {
+        LU(S)->h.last_flag = SUNLS_ILL_INPUT;
+        return SUNLS_ILL_INPUT;
+    }
+    LU(S)->h.last_flag = hyd_lu_factor(SM_COLS_D(A), LU(S)->h.n, LU(S)->piv);
+    return LU(S)->h.last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+}
+
+static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol)
+{
+    realtype *xd = x->ops->nvgetarraypointer(x);
+    const realtype *bd = b->ops->nvgetarraypointer(b);
+    (void)tol;
+    if (xd != bd) memcpy(xd, bd, (size_t)LU(S)->h.n * sizeof *xd);
+    hyd_lu_solve(SM_COLS_D(A), LU(S)->h.n, LU(S)->piv, xd);
+    LU(S)->h.last_flag = SUNLS_SUCCESS;
+    return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver hyd_dense_solver(sunindextype n, SUNContext ctx)
+{
+    lu_solver *s = hyd_direct_new(sizeof *s + (size_t)(n > 0 ? n : 0) * sizeof s->piv[0], n,
+                                  ctx, ls_setup, ls_solve);
+    return s ? &s->h.s : NULL;
 }
 
 /* --- the matrix operations CVODE's Newton set-up calls ------------------------ */

@@ -6,9 +6,27 @@
 #ifndef HYD_DENSE_H
 #define HYD_DENSE_H
 
+#include <stddef.h>
+
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
+
+/* The shell of hydlua's direct solvers (this one, band.c's): a SUNLinearSolver
+ * whose first member is this header, its operations in it, one allocation. */
+typedef struct hyd_direct {
+    struct _generic_SUNLinearSolver s;
+    struct _generic_SUNLinearSolver_Ops ops;
+    sunindextype n;
+    long last_flag;
+} hyd_direct;
+#define HYD_DIRECT(S) ((hyd_direct *)(S))
+
+/* A zeroed solver of size bytes (a struct whose first member is a hyd_direct)
+ * for n x n systems with the given setup and solve; NULL when out of memory. */
+void *hyd_direct_new(size_t size, sunindextype n, SUNContext ctx,
+                     int (*setup)(SUNLinearSolver, SUNMatrix),
+                     int (*solve)(SUNLinearSolver, SUNMatrix, N_Vector, N_Vector, realtype));
 
 /* The solver for n x n systems (SUNLinSol_Dense's place), NULL when out of
  * memory: the solver, its operations and pivots are one allocation. */

@@ -37,13 +37,7 @@ local function raises(fragment, f, ...)
   return err
 end
 
-local function maxdiff(a, b, name)
-  local A, B = a:get(name), b:get(name)
-  assert.are.equal(#A, #B)
-  local m = 0
-  for i = 1, #A do m = math.max(m, math.abs(A[i] - B[i])) end
-  return m
-end
+local maxdiff = helpers.maxdiff
 
 -- One stick-slip step at x = 8.5 in (see the bounds above).
 local function slip_length()

@@ -28,6 +28,15 @@ function helpers.raises(fragment, f, ...)
   return err
 end
 
+-- The largest |a - b| over column name of two runs with the same rows.
+function helpers.maxdiff(a, b, name)
+  local A, B = a:get(name), b:get(name)
+  assert.are.equal(#A, #B)
+  local m = 0
+  for i = 1, #A do m = math.max(m, math.abs(A[i] - B[i])) end
+  return m
+end
+
 function helpers.path(rel)
   return helpers.root .. "/" .. rel
 end

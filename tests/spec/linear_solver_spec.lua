@@ -6,6 +6,7 @@
 local hyd = require "hyd"
 local helpers = require "helpers"
 local S = hyd.signal
+local maxdiff = helpers.maxdiff
 
 local case1 = 0.3 * (S.step(0.2) - S.step(0.7))
 local case2 = 1.5 * (S.ramp(0.2) - S.ramp(0.4) - S.ramp(0.6) + S.ramp(0.8))
@@ -24,14 +25,6 @@ local function run(sys, cmd, t_end, ls, method)
                           solver = { method = method, linear_solver = ls } }
   assert.are.equal("ok", r.status, r.message)
   return r
-end
-
-local function maxdiff(a, b, name)
-  local A, B = a:get(name), b:get(name)
-  assert.are.equal(#A, #B)
-  local m = 0
-  for i = 1, #A do m = math.max(m, math.abs(A[i] - B[i])) end
-  return m
 end
 
 describe("solver.linear_solver", function()
