@@ -248,6 +248,13 @@ static int run_len(lua_State *L)
     return 1;
 }
 
+/* write_csv's last value of a column and its text (len 0: none yet). */
+typedef struct {
+    double v;
+    unsigned char len;
+    char text[HYD_NUMTEXT_SIZE];
+} csv_cell;
+
 /* run:write_csv(path [, names]): a header of `name [unit]` fields, then one row
  * per sample, each number the shortest that reads back (numtext.h), through the
  * one writer (atomic for a
@@ -260,9 +267,11 @@ static int run_write_csv(lua_State *L)
     const int maxcols = 4 * col_count(run);
     /* a userdata, not a C array: a sensitivity run has as many columns as it asked for */
     int *cols = lua_newuserdatauv(L, sizeof(int) * (size_t)maxcols, 0), ncols = 0, err;
+    csv_cell *last = lua_newuserdatauv(L, sizeof *last * (size_t)maxcols, 0);
     size_t i;
     hyd_wfile w;
     char msg[512];
+    memset(last, 0, sizeof *last * (size_t)maxcols);
     if (lua_isnoneornil(L, 3)) {
         for (ncols = 0; ncols < col_count(run); ncols++) cols[ncols] = ncols;
     } else {
@@ -290,11 +299,20 @@ static int run_write_csv(lua_State *L)
         for (i = 0; i < run->r.nrows; i++) {
             int k;
             for (k = 0; k < ncols; k++) {
+                double v = cell(run, i, cols[k]);
+                csv_cell *c = &last[k];
                 if (used > sizeof block - HYD_NUMTEXT_SIZE - 2) {
                     fwrite(block, 1, used, w.f);
                     used = 0;
                 }
-                used += (size_t)hyd_numtext(block + used, cell(run, i, cols[k]));
+                /* the same bits as the row above (half the cells of a paper run:
+                 * held pressures, a piston at rest): the same text, not formatted again */
+                if (c->len == 0 || memcmp(&c->v, &v, sizeof v) != 0) {
+                    c->v = v;
+                    c->len = (unsigned char)hyd_numtext(c->text, v);
+                }
+                memcpy(block + used, c->text, c->len);
+                used += c->len;
                 block[used++] = k + 1 < ncols ? ',' : '\n';
             }
         }

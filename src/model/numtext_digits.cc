@@ -6,6 +6,7 @@
 // exceptions or RTTI: no C++ runtime is linked, so no process maps libstdc++.
 #include "numtext_digits.h"
 
+#include <cstdint>
 #include <cstring>
 
 #include <dragonbox/dragonbox.h>
@@ -19,22 +20,33 @@ extern "C" int hyd_numtext_digits(double v, char digits[HYD_DIGITS_SIZE], int *p
         "8081828384858687888990919293949596979899";
     auto d = jkj::dragonbox::to_decimal(v, jkj::dragonbox::policy::sign::ignore);
     std::uint64_t s = d.significand;   // no trailing zeros (the default policy removes them)
-    int n = 1;
-    for (std::uint64_t t = s; t >= 10; t /= 10) n++;
-    char *e = digits + n;
-    *e = '\0';
-    while (s >= 100) {
-        unsigned q = static_cast<unsigned>(s % 100);
-        s /= 100;
-        e -= 2;
-        std::memcpy(e, pairs + 2 * q, 2);
+    char tmp[24], *e = tmp + sizeof tmp;
+    int n;
+    // from the last digit back: 8 at a time in 32-bit arithmetic, then two by two
+    while (s >= 100000000) {
+        std::uint32_t lo = static_cast<std::uint32_t>(s % 100000000);
+        s /= 100000000;
+        for (int k = 0; k < 4; k++) {
+            e -= 2;
+            std::memcpy(e, pairs + 2 * (lo % 100), 2);
+            lo /= 100;
+        }
     }
-    if (s >= 10) {
+    std::uint32_t h = static_cast<std::uint32_t>(s);
+    while (h >= 100) {
         e -= 2;
-        std::memcpy(e, pairs + 2 * s, 2);
+        std::memcpy(e, pairs + 2 * (h % 100), 2);
+        h /= 100;
+    }
+    if (h >= 10) {
+        e -= 2;
+        std::memcpy(e, pairs + 2 * h, 2);
     } else {
-        *--e = static_cast<char>('0' + s);
+        *--e = static_cast<char>('0' + h);
     }
+    n = static_cast<int>(tmp + sizeof tmp - e);
+    std::memcpy(digits, e, static_cast<std::size_t>(n));
+    digits[n] = '\0';
     *point = d.exponent + n;
     return n;
 }
