@@ -8,4 +8,4 @@ local opts = hyd.scenario.args(arg)
 local sys = hyd.system(hyd.presets.tm101644{ variant = opts.variant })
 local command = 0.3 * (S.step(0.2) - S.step(0.7))          -- Table I, case 1
 local run = sys:simulate{ command = command, t_end = opts.t_end or 1.0, output_dt = 1e-3 }
-hyd.scenario.report(run, "case1", opts, hyd.figures.tm101644(1))
+hyd.scenario.report(run, "case1", opts, 1)   -- Figure 3

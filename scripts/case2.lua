@@ -8,4 +8,4 @@ local opts = hyd.scenario.args(arg)
 local sys = hyd.system(hyd.presets.tm101644{ variant = opts.variant })
 local command = 1.5 * (S.ramp(0.2) - S.ramp(0.4) - S.ramp(0.6) + S.ramp(0.8))  -- Table I, case 2
 local run = sys:simulate{ command = command, t_end = opts.t_end or 1.0, output_dt = 1e-3 }
-hyd.scenario.report(run, "case2", opts, hyd.figures.tm101644(2))
+hyd.scenario.report(run, "case2", opts, 2)   -- Figure 4

@@ -8,4 +8,4 @@ local opts = hyd.scenario.args(arg)
 local sys = hyd.system(hyd.presets.tm101644{ variant = opts.variant })
 local command = 0.6 * (S.ramp(0.1) - S.ramp(0.6) - S.ramp(0.7) + S.ramp(1.2))  -- Table I, case 3
 local run = sys:simulate{ command = command, t_end = opts.t_end or 1.5, output_dt = 1e-3 }
-hyd.scenario.report(run, "case3", opts, hyd.figures.tm101644(3))
+hyd.scenario.report(run, "case3", opts, 3)   -- Figure 5

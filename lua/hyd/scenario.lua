@@ -50,6 +50,8 @@ end
 
 -- Writes DIR/NAME.csv (and DIR/NAME.png unless opts.plot is false), prints the
 -- summary, and raises after the CSV is safely written if the figure failed.
+-- figure: a layout (hyd.plot), or what hyd.figures.tm101644 takes (a case number,
+-- a command description), its layout made only when the figure is drawn.
 function M.report(run, name, opts, figure)
   core.mkdir_p(opts.out)
   local csv = opts.out .. "/" .. name .. ".csv"
@@ -75,6 +77,7 @@ function M.report(run, name, opts, figure)
   local plot_err
   if opts.plot then
     local png = opts.out .. "/" .. name .. ".png"
+    if type(figure) ~= "table" then figure = require("hyd.figures").tm101644(figure) end
     local drawn, perr = require("hyd.plot").run(run, png, figure)
     if drawn then wrote[#wrote + 1] = png else plot_err = perr end
   end
