@@ -55,19 +55,39 @@ static void run_columns_init(run_box *run)
     }
 }
 
-/* The user value holds the fields of the run: stats, status, message. */
-/* The rows live in C memory the collector cannot see (200 kB for a 1000-sample
+/* The rows live in C memory the collector cannot see (344 kB for a 1000-sample
  * run, against a userdata of 1 kB): without this, a loop of runs dropped
  * without run:close() let tens of MB pile up before a cycle (issue 12 item 9).
  * Counted as if Lua had allocated them, as large-buffer bindings do, so the
- * collector paces itself by what runs really hold. Not when the script stopped
+ * collector paces itself by what runs really hold. That step only paces minor
+ * collections in generational mode (lua.c's and hydlua's), and a run still
+ * referenced when the next one finishes (`run = sys:simulate(...)` in a loop:
+ * the variable keeps the last run until the call returns) is old by the next:
+ * only a major collection frees it, which Lua starts when its own heap has
+ * doubled, rows not counted (100 runs, 34 MB, piled up in bench/cases.lua, each
+ * the next run's fresh pages). So the rows accounted since the last full
+ * collection start one when they pass the Lua heap's size and 1 MB, as the
+ * heap's own growth would (genmajormul 100 %). Not when the script stopped
  * the collector. */
+static char run_pending_key;   /* registry: KB accounted since the last full collection */
+
 static void run_account(lua_State *L, const run_box *run)
 {
     size_t per_row = (HYD_NCOL + (run->r.closed ? HYD_NXCOL : 0)) * sizeof(double);
     size_t kb = run->r.cap * per_row / 1024;
-    if (kb > 0 && lua_gc(L, LUA_GCISRUNNING))
-        lua_gc(L, LUA_GCSTEP, kb > (size_t)1 << 30 ? 1 << 30 : (int)kb);
+    lua_Integer pending;
+    if (kb == 0 || !lua_gc(L, LUA_GCISRUNNING)) return;
+    if (kb > (size_t)1 << 30) kb = (size_t)1 << 30;
+    lua_gc(L, LUA_GCSTEP, (int)kb);
+    lua_rawgetp(L, LUA_REGISTRYINDEX, &run_pending_key);
+    pending = lua_tointeger(L, -1) + (lua_Integer)kb;
+    lua_pop(L, 1);
+    if (pending > 1024 && pending > lua_gc(L, LUA_GCCOUNT)) {
+        lua_gc(L, LUA_GCCOLLECT);
+        pending = 0;
+    }
+    lua_pushinteger(L, pending);
+    lua_rawsetp(L, LUA_REGISTRYINDEX, &run_pending_key);
 }
 
 void hydL_run_push_failure(lua_State *L, double t_fail, int flag, int cvode_said, const char *msg)

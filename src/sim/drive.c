@@ -3,7 +3,7 @@
  * breakpoints still ahead, events and refreshes at restarts, output rows and
  * the run's message. */
 #include "drive.h"
-#include "prefault.h"
+#include "rowbuf.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -67,11 +67,14 @@ static int result_reserve(hyd_result *r, size_t cap)
     double *p;
     if (cap <= r->cap) return 0;
     if (cap > (size_t)-1 / (HYD_NCOL * sizeof *p)) return -1;
-    p = hyd_sim_fault() ? NULL : realloc(r->data, cap * HYD_NCOL * sizeof *p);
+    /* the first rows in a buffer an earlier run handed back where one fits,
+     * later ones by resizing; fresh memory comes mapped (rowbuf.h: fresh pages
+     * cost more than the rows) */
+    p = hyd_sim_fault() ? NULL
+        : r->data ? hyd_rowbuf_resize(r->data, cap * HYD_NCOL * sizeof *p)
+        : hyd_rowbuf_get(cap * HYD_NCOL * sizeof *p);
     if (!p) return -1;
     r->data = p;
-    /* the new rows' pages at once, not a fault per page as the solver reaches them */
-    hyd_prefault(p + r->cap * HYD_NCOL, (cap - r->cap) * HYD_NCOL * sizeof *p);
     if (r->closed) {
         p = hyd_sim_fault() ? NULL : realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
         if (!p) return -1;

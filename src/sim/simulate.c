@@ -3,6 +3,7 @@
  * the CVODE loop (cvode.c), the RK4 loop (rk4.c) or the embedded Runge-Kutta
  * loop (erk.c). The discrete side they share is drive.c. */
 #include "drive.h"
+#include "rowbuf.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -43,7 +44,7 @@ int hyd_simulate(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o
 
 void hyd_result_free(hyd_result *r)
 {
-    free(r->data);
+    hyd_rowbuf_put(r->data);   /* kept for the next run (rowbuf.h) */
     free(r->xdata);
     r->data = NULL;
     r->xdata = NULL;
