@@ -38,6 +38,19 @@ static int system_of(hyd_model *m, int nl, int nseg)
     return 0;
 }
 
+/* The machine's load, printed with the numbers (the benches take medians under it). */
+static void print_load(const char *when)
+{
+    char buf[128] = "?";
+    FILE *f = fopen("/proc/loadavg", "r");
+    if (f) {
+        if (!fgets(buf, sizeof buf, f)) buf[0] = 0;
+        fclose(f);
+    }
+    buf[strcspn(buf, "\n")] = 0;
+    printf("load average %s: %s\n", when, buf);
+}
+
 int main(int argc, char **argv)
 {
     const int reps = argc > 1 ? atoi(argv[1]) : 7;
@@ -49,6 +62,7 @@ int main(int argc, char **argv)
     hyd_signal *c1 = case1();
     hyd_input in = sig_input(c1);
     size_t s;
+    print_load("before");
     printf("case 1, BDF rtol 1e-6, output_dt 1e-3, median of %d runs per solver\n", reps);
     printf("%-11s %4s %5s %4s %8s %8s | %-6s %9s %6s %6s %4s %7s %10s\n", "lines", "n", "nnz",
            "col", "ml+mu", "(layout)", "solver", "ms", "steps", "rhs", "jac", "jac-rhs",
@@ -92,6 +106,7 @@ int main(int argc, char **argv)
         printf("%-11s auto picks %s\n", "", hyd_linsol_names[hyd_linsol_pick(HYD_LINSOL_AUTO, jc.n)]);
         hyd_jac_free(&jc);
     }
+    print_load("after");
     hyd_signal_release(c1);
     return 0;
 }

@@ -16,12 +16,16 @@
 static sunindextype min_i(sunindextype a, sunindextype b) { return a < b ? a : b; }
 
 /* a: the columns of the band storage (element (i, j) at a[j][i - j + smu]),
- * n x n, lower bandwidth ml, storage upper bandwidth smu >= mu + ml. 0, or
- * k + 1 when the k-th pivot is zero. */
-long hyd_band_factor(realtype **a, sunindextype n, sunindextype ml, sunindextype smu,
-                     sunindextype *piv)
+ * n x n, bandwidths mu and ml, storage upper bandwidth smu >= mu + ml. 0, or
+ * k + 1 when the k-th pivot is zero. *ub: U's upper bandwidth, mu + the
+ * farthest pivot row (a row swapped up from k + d brings entries to k + d + mu,
+ * and updates from the rows above reach no farther), at most smu: M = I - gamma J
+ * pivots little, and the solve then skips the fill-in room left empty. */
+long hyd_band_factor(realtype **a, sunindextype n, sunindextype mu, sunindextype ml,
+                     sunindextype smu, sunindextype *piv, sunindextype *ub)
 {
-    sunindextype i, j, k;
+    sunindextype i, j, k, d = 0;
+    *ub = smu;
     for (k = 0; k + 1 < n; k++) {
         realtype *restrict ck = a[k], mult;
         const sunindextype last_row = min_i(n - 1, k + ml), last_col = min_i(k + smu, n - 1);
@@ -31,6 +35,7 @@ long hyd_band_factor(realtype **a, sunindextype n, sunindextype ml, sunindextype
             if (fabs(ck[i - k + smu]) > fabs(ck[l - k + smu])) l = i;
         piv[k] = l;
         if (ck[l - k + smu] == 0.0) return (long)k + 1;
+        if (l - k > d) d = l - k;
         swap = l != k;
         if (swap) {
             const realtype t = ck[l - k + smu];
@@ -54,12 +59,13 @@ long hyd_band_factor(realtype **a, sunindextype n, sunindextype ml, sunindextype
         piv[n - 1] = n - 1;
         if (a[n - 1][smu] == 0.0) return (long)n;
     }
+    *ub = mu + d < smu ? mu + d : smu;
     return 0;
 }
 
-/* Solves A x = b with hyd_band_factor's factors, b overwritten by x. */
+/* Solves A x = b with hyd_band_factor's factors (ub its *ub), b overwritten by x. */
 void hyd_band_solve(realtype **a, sunindextype n, sunindextype ml, sunindextype smu,
-                    const sunindextype *piv, realtype *restrict b)
+                    sunindextype ub, const sunindextype *piv, realtype *restrict b)
 {
     sunindextype i, k;
     for (k = 0; k + 1 < n; k++) {   /* L y = P b */
@@ -74,7 +80,7 @@ void hyd_band_solve(realtype **a, sunindextype n, sunindextype ml, sunindextype 
     }
     for (k = n - 1; k >= 0; k--) {   /* U x = y */
         const realtype *restrict dk = a[k] + smu;
-        const sunindextype first_row = k - smu > 0 ? k - smu : 0;
+        const sunindextype first_row = k - ub > 0 ? k - ub : 0;
         realtype mult;
         b[k] /= dk[0];
         mult = -b[k];
@@ -84,6 +90,7 @@ void hyd_band_solve(realtype **a, sunindextype n, sunindextype ml, sunindextype 
 
 typedef struct band_solver {
     hyd_direct h;         /* dense.h's shell */
+    sunindextype ub;      /* U's upper bandwidth (hyd_band_factor) */
     sunindextype *piv;
     int *perm;
     realtype *w;          /* the right-hand side in the band's order */
@@ -100,8 +107,8 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
         BS(S)->h.last_flag = SUNLS_ILL_INPUT;
         return SUNLS_ILL_INPUT;
     }
-    BS(S)->h.last_flag = hyd_band_factor(SM_COLS_B(A), BS(S)->h.n, SM_LBAND_B(A),
-                                         SM_SUBAND_B(A), BS(S)->piv);
+    BS(S)->h.last_flag = hyd_band_factor(SM_COLS_B(A), BS(S)->h.n, SM_UBAND_B(A),
+                                         SM_LBAND_B(A), SM_SUBAND_B(A), BS(S)->piv, &BS(S)->ub);
     return BS(S)->h.last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
 }
 
@@ -113,7 +120,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, real
     sunindextype k;
     (void)tol;
     for (k = 0; k < s->h.n; k++) s->w[k] = bd[s->perm[k]];
-    hyd_band_solve(SM_COLS_B(A), s->h.n, SM_LBAND_B(A), SM_SUBAND_B(A), s->piv, s->w);
+    hyd_band_solve(SM_COLS_B(A), s->h.n, SM_LBAND_B(A), SM_SUBAND_B(A), s->ub, s->piv, s->w);
     for (k = 0; k < s->h.n; k++) xd[s->perm[k]] = s->w[k];
     s->h.last_flag = SUNLS_SUCCESS;
     return SUNLS_SUCCESS;

@@ -20,10 +20,10 @@ void hyd_band_matrix_ops(SUNMatrix A);
 
 /* The LU underneath (band.c says whose), for tests: a holds the band's columns
  * (element (i, j) at a[j][i - j + smu]), smu >= mu + ml. 0, or k + 1 when the
- * k-th pivot is zero. */
-long hyd_band_factor(realtype **a, sunindextype n, sunindextype ml, sunindextype smu,
-                     sunindextype *piv);
+ * k-th pivot is zero; *ub: U's upper bandwidth, which the solve takes. */
+long hyd_band_factor(realtype **a, sunindextype n, sunindextype mu, sunindextype ml,
+                     sunindextype smu, sunindextype *piv, sunindextype *ub);
 void hyd_band_solve(realtype **a, sunindextype n, sunindextype ml, sunindextype smu,
-                    const sunindextype *piv, realtype *b);
+                    sunindextype ub, const sunindextype *piv, realtype *b);
 
 #endif

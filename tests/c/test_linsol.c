@@ -246,39 +246,53 @@ static void test_fd(void)
     hyd_jac_free(&jc);
 }
 
-/* The band LU solves a random banded system as the dense LU does. */
-static void test_band_lu(void)
+enum { N = 40, ML = 5, MU = 3, SMU = MU + ML, LD = SMU + ML + 1 };
+
+/* A random N x N matrix of bandwidths ML, MU, dg added to its diagonal, in band
+ * storage (bc) and dense (fc). */
+static void banded(realtype **bc, realtype **fc, double dg)
 {
-    enum { N = 40, ML = 5, MU = 3, SMU = MU + ML, LD = SMU + ML + 1 };
-    static realtype band[N * LD], full[N * N];
-    realtype *bc[N], *fc[N], x[N], b[N];
-    sunindextype pb[N], pf[N];
     unsigned seed = 11;
     int i, j;
-    memset(band, 0, sizeof band);
-    memset(full, 0, sizeof full);
     for (j = 0; j < N; j++) {
-        bc[j] = band + j * LD;
-        fc[j] = full + j * N;
+        memset(bc[j], 0, LD * sizeof **bc);
+        memset(fc[j], 0, N * sizeof **fc);
         for (i = j - MU; i <= j + ML; i++) {
             double v;
             if (i < 0 || i >= N) continue;
             seed = seed * 1103515245u + 12345u;
-            v = (double)(seed >> 8 & 0xffff) / 65536.0 - 0.5 + (i == j ? 0.1 : 0.0);
+            v = (double)(seed >> 8 & 0xffff) / 65536.0 - 0.5 + (i == j ? dg : 0.0);
             bc[j][i - j + SMU] = v;
             fc[j][i] = v;
         }
     }
-    for (i = 0; i < N; i++) b[i] = x[i] = sin(i + 1.0);
-    CHECK_INT(0, hyd_band_factor(bc, N, ML, SMU, pb));
-    CHECK_INT(0, hyd_lu_factor(fc, N, pf));
-    hyd_band_solve(bc, N, ML, SMU, pb, x);
-    hyd_lu_solve(fc, N, pf, b);
-    for (i = 0; i < N; i++) CHECK_NEAR(b[i], x[i], 1e-10 * (1 + fabs(b[i])));
+}
+
+/* The band LU solves a random banded system as the dense LU does. */
+static void test_band_lu(void)
+{
+    static realtype band[N * LD], full[N * N];
+    realtype *bc[N], *fc[N], x[N], b[N];
+    sunindextype pb[N], pf[N], ub;
+    int i, j, k;
+    for (j = 0; j < N; j++) {
+        bc[j] = band + j * LD;
+        fc[j] = full + j * N;
+    }
+    for (k = 0; k < 2; k++) {   /* pivoting (random), then none (diagonally dominant) */
+        banded(bc, fc, k == 0 ? 0.1 : 10.0);
+        for (i = 0; i < N; i++) b[i] = x[i] = sin(i + 1.0);
+        CHECK_INT(0, hyd_band_factor(bc, N, MU, ML, SMU, pb, &ub));
+        CHECK(k == 0 ? ub > MU && ub <= SMU : ub == MU);   /* U's band: mu + the pivots' reach */
+        CHECK_INT(0, hyd_lu_factor(fc, N, pf));
+        hyd_band_solve(bc, N, ML, SMU, ub, pb, x);
+        hyd_lu_solve(fc, N, pf, b);
+        for (i = 0; i < N; i++) CHECK_NEAR(b[i], x[i], 1e-10 * (1 + fabs(b[i])));
+    }
     /* a zero column is a zero pivot, named by its index */
     memset(band, 0, sizeof band);
     for (j = 0; j < N; j++) bc[j][SMU] = j == 7 ? 0.0 : 1.0;
-    CHECK_INT(8, hyd_band_factor(bc, N, ML, SMU, pb));
+    CHECK_INT(8, hyd_band_factor(bc, N, MU, ML, SMU, pb, &ub));
 }
 
 static double col_at(const hyd_result *r, size_t row, int col)
