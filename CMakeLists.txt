@@ -188,6 +188,29 @@ else()
   set(HYD_LUA_INSTALL_ABS "${CMAKE_INSTALL_PREFIX}/${HYD_LUA_INSTALL_DIR}")
 endif()
 
+# The source tree's modules compiled by luac (Debian's lua5.4), each under its own
+# path as chunk name: hydlua in this build tree loads a module from its bytecode
+# when that is at least as new as the source (src/lua/hydlua.c, search_bytecode),
+# which spares a short script most of what requiring hyd costs it.
+find_program(HYD_LUAC NAMES luac5.4 luac)
+set(HYD_LUAC_DIR ${CMAKE_BINARY_DIR}/luac)
+if(HYD_LUAC)
+  file(GLOB HYD_LUA_MODULES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lua/hyd/*.lua)
+  set(HYD_LUAC_OUTPUTS)
+  foreach(src ${HYD_LUA_MODULES})
+    get_filename_component(base ${src} NAME)
+    set(out ${HYD_LUAC_DIR}/hyd/${base}c)
+    add_custom_command(OUTPUT ${out}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${HYD_LUAC_DIR}/hyd
+      COMMAND ${HYD_LUAC} -o ${out} ${src}
+      DEPENDS ${src} VERBATIM)
+    list(APPEND HYD_LUAC_OUTPUTS ${out})
+  endforeach()
+  add_custom_target(hyd_luac ALL DEPENDS ${HYD_LUAC_OUTPUTS})
+else()
+  message(STATUS "no luac5.4: hydlua loads the modules from source")
+endif()
+
 add_executable(hydlua ${PROJECT_SOURCE_DIR}/src/lua/hydlua.c $<TARGET_OBJECTS:hyd_objs>)
 target_include_directories(hydlua PRIVATE ${PROJECT_SOURCE_DIR}/src ${LUA_INCLUDE_DIR})
 target_link_libraries(hydlua PRIVATE ${LUA_LIBRARIES} ${HYD_LINK_LIBS})
@@ -197,7 +220,8 @@ target_compile_definitions(hydlua PRIVATE
   HYD_SOURCE_LUA_DIR="${PROJECT_SOURCE_DIR}/lua"
   HYD_INSTALL_LUA_DIR="${HYD_LUA_INSTALL_ABS}"
   HYD_INSTALL_LUA_REL="${HYD_LUA_INSTALL_DIR}"
-  HYD_INSTALL_BIN_REL="${CMAKE_INSTALL_BINDIR}")
+  HYD_INSTALL_BIN_REL="${CMAKE_INSTALL_BINDIR}"
+  $<$<BOOL:${HYD_LUAC}>:HYD_LUAC_DIR="${HYD_LUAC_DIR}">)
 # Export the host's symbols (-Wl,-E) so C modules loaded by hydlua (lfs,
 # system.core used by busted) resolve the Lua API as they do under lua5.4, also
 # when liblua is linked statically. The hyd objects are hidden (above), so what

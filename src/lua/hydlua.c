@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <lua.h>
@@ -90,6 +91,66 @@ static void push_lua_dir(lua_State *L, const char *argv0)
   else lua_pushnil(L);
 }
 
+/* --- the build's bytecode of the source tree's modules ----------------------
+ * The build compiles the modules of lua/hyd with luac (HYD_LUAC_DIR, CMakeLists.txt) under
+ * the file's own path as chunk name, so messages and tracebacks read as from the
+ * source. A module that package.path finds in the source tree loads from that
+ * bytecode when it is at least as new as the source: parsing is most of what
+ * requiring the pure-Lua half costs a short script. An edit takes effect at once
+ * (the source is then newer until the next build), and anything else (no bytecode,
+ * another path, a chunk this liblua refuses) falls through to Lua's own searcher. */
+#ifdef HYD_LUAC_DIR
+static int newer_or_same(const struct stat *a, const struct stat *b)
+{
+  return a->st_mtim.tv_sec > b->st_mtim.tv_sec
+         || (a->st_mtim.tv_sec == b->st_mtim.tv_sec && a->st_mtim.tv_nsec >= b->st_mtim.tv_nsec);
+}
+
+/* package.searchers entry, before Lua's: the loader and the source's path, or nothing. */
+static int search_bytecode(lua_State *L)
+{
+  const char *name = luaL_checkstring(L, 1), *src;
+  const size_t nd = strlen(HYD_SOURCE_LUA_DIR);
+  char bc[PATH_MAX];
+  struct stat ss, sb;
+  size_t ns;
+  int n;
+  if (strcmp(name, "hyd") != 0 && strncmp(name, "hyd.", 4) != 0) return 0;
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "searchpath");
+  lua_pushvalue(L, 1);
+  lua_getfield(L, -3, "path");
+  lua_call(L, 2, 1);
+  src = lua_tostring(L, -1);
+  if (src == NULL || strncmp(src, HYD_SOURCE_LUA_DIR "/", nd + 1) != 0) return 0;
+  ns = strlen(src);
+  if (ns < 4 || strcmp(src + ns - 4, ".lua") != 0) return 0;
+  n = snprintf(bc, sizeof bc, "%s/%.*sc", HYD_LUAC_DIR, (int)(ns - nd - 1), src + nd + 1);
+  if (n < 0 || (size_t)n >= sizeof bc || stat(src, &ss) != 0 || stat(bc, &sb) != 0
+      || !newer_or_same(&sb, &ss))
+    return 0;
+  if (luaL_loadfilex(L, bc, "b") != LUA_OK) return 0;
+  lua_pushvalue(L, -2);   /* the source's path: the loader's second argument, as Lua's */
+  return 2;
+}
+
+/* Puts search_bytecode before Lua's searcher (package.searchers[2]). May raise. */
+static void add_bytecode_searcher(lua_State *L)
+{
+  lua_Integer i, n;
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "searchers");
+  n = (lua_Integer)lua_rawlen(L, -1);
+  for (i = n; i >= 2; i--) {
+    lua_rawgeti(L, -1, i);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_pushcfunction(L, search_bytecode);
+  lua_rawseti(L, -2, 2);
+  lua_pop(L, 2);
+}
+#endif
+
 /* package.preload["hyd.core"] and the package.path prefix. May raise. */
 static void open_hyd(lua_State *L, const char *argv0)
 {
@@ -105,6 +166,9 @@ static void open_hyd(lua_State *L, const char *argv0)
     lua_pushfstring(L, "%s/?.lua;%s/?/init.lua;%s", dir, dir, lua_tostring(L, -1));
     lua_setfield(L, -3, "path");
     lua_pop(L, 2);
+#ifdef HYD_LUAC_DIR
+    if (strcmp(dir, HYD_SOURCE_LUA_DIR) == 0) add_bytecode_searcher(L);
+#endif
   }
   lua_pop(L, 1);
 }

@@ -1,0 +1,72 @@
+-- bytecode_spec.lua: hydlua of the build tree loads hyd's modules from the build's
+-- bytecode (src/lua/hydlua.c, search_bytecode; CMakeLists.txt compiles it with
+-- luac): what it loads is exactly the current source compiled, under the source's
+-- own chunk name, and a module whose bytecode is older than its source, or that
+-- is not hyd's, is left to Lua's searcher.
+local helpers = require("helpers")
+local lfs = require("lfs")
+
+-- In a child hydlua: for each module, "name same|differs|none" from the searcher
+-- before Lua's (package.searchers[2]) against loadfile of the source's path.
+local PROBE = [[
+local search = package.searchers[2]
+for name in (...):gmatch("%S+") do
+  local f, path = search(name)
+  local verdict = "none"
+  if type(f) == "function" then
+    local src = assert(loadfile(path))
+    verdict = string.dump(f) == string.dump(src) and debug.getinfo(f, "S").source == "@" .. path
+      and "same" or "differs"
+  end
+  print(name .. " " .. verdict)
+end
+]]
+
+local function probe(names)
+  local script = helpers.tmpdir() .. "/probe.lua"
+  helpers.write(script, PROBE)
+  local r = helpers.hydlua({ script, table.concat(names, " ") })
+  assert.are.equal(0, r.code, r.stderr)
+  local out = {}
+  for name, verdict in r.stdout:gmatch("(%S+) (%S+)") do out[name] = verdict end
+  return out
+end
+
+local function modules()
+  local names = {}
+  for f in lfs.dir(helpers.path("lua/hyd")) do
+    local m = f:match("^(.+)%.lua$")
+    if m then names[#names + 1] = m == "init" and "hyd" or "hyd." .. m end
+  end
+  table.sort(names)
+  return names
+end
+
+local luac_dir = helpers.root .. "/build/luac/hyd"
+
+describe("hydlua's bytecode of the source tree", function()
+  local have = lfs.attributes(luac_dir, "mode") == "directory"
+      and helpers.HYDLUA == helpers.root .. "/build/hydlua"
+
+  it("loads every hyd module from bytecode identical to its source, under the source's name", function()
+    if not have then return pending("no build/luac (no luac5.4) or another hydlua") end
+    local names = modules()
+    assert.is_true(#names > 0)
+    local got = probe(names)
+    for _, name in ipairs(names) do assert.are.equal("same", got[name], name) end
+  end)
+
+  it("leaves other modules, and a module whose bytecode is older than its source, to Lua", function()
+    if not have then return pending("no build/luac (no luac5.4) or another hydlua") end
+    local bc = luac_dir .. "/figures.luac"
+    local src_mtime = assert(lfs.attributes(helpers.path("lua/hyd/figures.lua"), "modification"))
+    assert(lfs.touch(bc, src_mtime - 10, src_mtime - 10))
+    local ok, got = pcall(probe, { "hyd.figures", "hyd.signal", "lfs", "helpers" })
+    assert(lfs.touch(bc))   -- now: newer than the source again, as the build left it
+    assert(ok, got)
+    assert.are.equal("none", got["hyd.figures"])
+    assert.are.equal("same", got["hyd.signal"])
+    assert.are.equal("none", got["lfs"])
+    assert.are.equal("none", got["helpers"])
+  end)
+end)
