@@ -295,7 +295,7 @@
 ---| "qreliefg" # qrelief in gal/min [gpm] (always)
 ---| "pdisp" # pump displacement, fraction of full (1 without a compensator, 0 without a pump) [-] (always)
 ---| "stuck" # 1 while the piston is stuck (STUCK) [-] (always)
----| "delvol" # oil delivered by the accumulator (DELVOL) [in^3] (always)
+---| "delvol" # oil delivered by the accumulator (DELVOL); per axis: the oil it drew [in^3] (always)
 ---| "ftotl" # net force on the piston without Coulomb friction (FTOTL) [lbf] (always)
 ---| "fcf" # friction force (FCF) [lbf] (always)
 ---| "fload" # external load force on the rod, + along +x (the run's load_force) [lbf] (always)

@@ -40,6 +40,13 @@ enum hyd_col_when {
 /* hyd_column_shown's kinds: a motor's run, a run with segmented lines */
 enum { HYD_KIND_ROTARY = 1, HYD_KIND_LINES = 2 };
 
+/* Where a column belongs in a system of several axes (axes.h): each axis's own
+ * ("<axis>.x"), the supply's once (unprefixed "pacc"), or a flow every axis
+ * has whose sum the supply sees: the total unprefixed ("qsup") and each axis's
+ * own prefixed ("aileron.qsup"). A legacy (one-axis) run shows every column
+ * unprefixed, as it always did. */
+enum hyd_col_scope { HYD_SCOPE_AXIS = 0, HYD_SCOPE_SHARED = 1, HYD_SCOPE_TOTAL = 2 };
+
 typedef struct hyd_column {
     const char *name;
     int src;             /* the stored value: HYD_COL_* (data) or HYD_NCOL + HYD_XCOL_* */
@@ -48,6 +55,7 @@ typedef struct hyd_column {
     const char *si_unit; /* in an SI run */
     double si_factor;    /* an SI run shows the stored value times this */
     const char *meaning;
+    int scope;           /* enum hyd_col_scope (0, the default: per axis) */
 } hyd_column;
 
 /* All of them, in the order a run shows them: each stored value once, the loop's

@@ -8,6 +8,7 @@
 #include "orifice.h"
 
 #include <math.h>
+#include <stddef.h>
 
 /* The segmented lines' code stays out of line: inlined into the right-hand side
  * it cost the paper's systems, which have none, a few percent (callgrind). */
@@ -25,6 +26,7 @@ int hyd_model_init(hyd_model *m, const hyd_params *p, char *err, int n)
     double d;
     m->p = *p;
     m->fext = 0.0;
+    m->axes = NULL;
     /* the segmented lines' states follow the others, in the table's order; laid
      * out whatever the check says, for a C caller that goes on with INITIAL alone */
     at = base_nstate(m);
@@ -507,6 +509,18 @@ int hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *s,
     hyd_vars v;
     hyd_model_eval(m, mode, s, ycmd, &v);
     return rhs_of(m, mode, s, &v, dydt);
+}
+
+int hyd_model_rhs_from(const hyd_model *m, const hyd_mode *mode, const double *s,
+                       const hyd_vars *v, double *dydt)
+{
+    return rhs_of(m, mode, s, v, dydt);
+}
+
+void hyd_model_roots_from(const hyd_model *m, const hyd_mode *mode, const double *s,
+                          const hyd_vars *v, double *g)
+{
+    roots_of(m, mode, s, v, g);
 }
 
 int hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *s,

@@ -69,6 +69,8 @@ typedef struct hyd_vars {
     double pdcap, pdrod;         /* unclamped pressure derivatives */
 } hyd_vars;
 
+struct hyd_axes;   /* axes.h: several axes on one supply */
+
 typedef struct hyd_model {
     hyd_params p;
     hyd_derived d;
@@ -89,6 +91,11 @@ typedef struct hyd_model {
     int lapped;                  /* 1: four edges (HYD_EDGE_*), mode.edges */
     int curved;                  /* 1: valve.flow_curve given */
     double curve_m[HYD_CURVE_MAX];
+    /* Several axes on one supply (axes.h, hyd_model_init_axes): their models
+     * and layout, the caller's storage; NULL for a single-axis (legacy) model,
+     * whose hyd_sys_* calls are the functions below. The fields above are then
+     * axis 0's. */
+    const struct hyd_axes *axes;
 } hyd_model;
 
 /* Builds the model from parameters; -1 and a message when they are unusable. */
@@ -160,6 +167,14 @@ int hyd_model_event(const hyd_model *m, hyd_mode *mode, double *y, double ycmd,
 /* Makes the mode consistent with the state at a restart (a limited state at its
  * bound and pushed outward is held; one pushed inward is released). */
 int hyd_model_refresh(const hyd_model *m, hyd_mode *mode, double *y, double ycmd);
+
+/* hyd_model_rhs and hyd_model_roots from an evaluated DERIVATIVE section v
+ * (hyd_model_eval at the same mode, s and command): for axes.c, which needs
+ * each axis's variables too. */
+int hyd_model_rhs_from(const hyd_model *m, const hyd_mode *mode, const double *s,
+                       const hyd_vars *v, double *dydt);
+void hyd_model_roots_from(const hyd_model *m, const hyd_mode *mode, const double *s,
+                          const hyd_vars *v, double *g);
 
 /* One output row at time t: the stored columns HYD_COL_* (columns.h). */
 void hyd_model_outputs(const hyd_model *m, const hyd_mode *mode, double t,

@@ -9,6 +9,8 @@
 #include "sparse.h"
 #include "nvec.h"
 
+#include <float.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,6 +30,52 @@ static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
 static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 {
     return hyd_drive_eval(ud, t, HYD_NVEC_DATA(y), NULL, g);
+}
+
+/* --- several axes ------------------------------------------------------------
+ * Each axis is held to the tolerance a one-axis run would hold it to: the
+ * WRMS norm is the largest of the axes' own (nvec.h, content.axes), and the
+ * Jacobian is CVODE's difference quotient (cvLsDenseDQJac) with each column's
+ * increment the one a one-axis run takes for that entry (the minimum
+ * increment 1000 |h| uround n fnorm / w with that axis's length n), so N
+ * identical axes step as one axis does, bit for bit. */
+typedef struct axes_ctx {
+    void *mem;
+} axes_ctx;
+
+static int f_jac(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_Vector tmp1,
+                 N_Vector tmp2, N_Vector tmp3)
+{
+    hyd_drive *d = ud;
+    const axes_ctx *e = d->jac_ctx;
+    const hyd_axes *ax = d->m->axes;
+    realtype *yd = HYD_NVEC_DATA(y), *f0 = HYD_NVEC_DATA(fy), *ft = HYD_NVEC_DATA(tmp1);
+    const realtype *w = HYD_NVEC_DATA(tmp2);
+    const realtype srur = sqrt(DBL_EPSILON);
+    realtype h, fnorm;
+    const int n = hyd_sys_nstate(d->m);
+    int i, j, st;
+    (void)tmp3;
+    if (CVodeGetCurrentStep(e->mem, &h) != 0 || CVodeGetErrWeights(e->mem, tmp2) != 0) return -1;
+    fnorm = N_VWrmsNorm(fy, tmp2);
+    for (j = 0; j < n; j++) {
+        int axis;
+        const realtype yj = yd[j];
+        realtype inc, inv, *col = SUNDenseMatrix_Column(J, j);
+        hyd_sys_state_of(d->m, j, &axis);
+        inc = fnorm != 0.0 ? 1000.0 * fabs(h) * DBL_EPSILON * ax->ax[axis < 0 ? 0 : axis].nstate
+                             * fnorm : 1.0;
+        inc = inc / w[j];
+        if (srur * fabs(yj) > inc) inc = srur * fabs(yj);
+        yd[j] += inc;
+        st = hyd_drive_eval(d, t, yd, ft, NULL);
+        d->r->stats.lin_rhs_evals++;
+        yd[j] = yj;
+        if (st != 0) return st;
+        inv = 1.0 / inc;
+        for (i = 0; i < n; i++) col[i] = inv * (ft[i] - f0[i]);
+    }
+    return 0;
 }
 
 /* --- the vectors CVODE makes ------------------------------------------------
@@ -248,9 +296,10 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     const double eps = 1e-12 * o->t_end;
     const size_t nsamp = hyd_sim_sample_count(o);
     size_t k = 0;
-    int rootdir[HYD_NROOT];
-    int flag, i;
-    const int n = hyd_model_nstate(m);   /* the system's states (model.h) */
+    int rootdir[HYD_SYS_NROOT];
+    int flag;
+    const int n = hyd_sys_nstate(m);   /* the system's states (axes.h) */
+    axes_ctx ax_ctx;
     const char *oom_what = "";
     vpool pool;
     hyd_linsol_ctx lsol;
@@ -298,9 +347,11 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     NEW(y, hyd_nvec_new(n, ctx), "N_VNew");
     NEW(tmp, hyd_nvec_new(n, ctx), "N_VNew");
     NEW(atol, hyd_nvec_new(n, ctx), "N_VNew");
+    if (hyd_sys_naxes(m) > 1)   /* the axes' norm (nvec.h): CVODE clones y */
+        ((hyd_nvec_content *)y->content)->axes = m->axes;
     oom_what = "N_VClone";
     if (pool_begin(&pool, y, atol, &pool_prev)) { flag = CV_MEM_FAIL; goto oom; }
-    for (i = 0; i < n; i++) HYD_NVEC_DATA(atol)[i] = o->atol[hyd_model_state_of(m, i)];
+    hyd_drive_atol(m, o, HYD_NVEC_DATA(atol));
 
     /* the initial state, the controller's first sample and the row at t = 0 */
     DRIVE(hyd_drive_begin(&d, m, cmd, o, r, HYD_NVEC_DATA(y)));
@@ -308,15 +359,27 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     NEW(mem, CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx), "CVodeCreate");
     CVodeSetErrHandlerFn(mem, hyd_sim_cvode_err, r);
     ALLOC(CVodeInit(mem, f_rhs, 0.0, y), CV_MEM_FAIL, "CVodeInit");
-    ALLOC(CVodeSVtolerances(mem, o->rtol, atol), CV_MEM_FAIL, "CVodeSVtolerances");
     CHECK(CVodeSetUserData(mem, &d) == 0, "CVodeSetUserData");
+    ALLOC(CVodeSVtolerances(mem, o->rtol, atol), CV_MEM_FAIL, "CVodeSVtolerances");
+    if (m->axes && o->linsol != HYD_LINSOL_AUTO && o->linsol != HYD_LINSOL_DENSE) {
+        /* the band and sparse structure (pattern.c) is a single axis's */
+        hyd_sim_setmsg(r, "solver.linear_solver = \"%s\" with several axes is not supported "
+                       "(\"dense\" or \"auto\")", hyd_linsol_names[o->linsol]);
+        flag = -1;
+        goto fail;
+    }
     if (hyd_linsol_make(&lsol, m, o, ctx, &A, &LS, &oom_what)) { flag = CV_MEM_FAIL; goto oom; }
     oom_what = "SUNMatClone";
     if (pool_matrix(&pool, A)) { flag = CV_MEM_FAIL; goto oom; }
     ALLOC(CVodeSetLinearSolver(mem, LS, A), CVLS_MEM_FAIL, "CVodeSetLinearSolver");
     with_ls = 1;
     CHECK(hyd_linsol_attach(&lsol, mem, &d) == 0, "CVodeSetJacFn");
-    ALLOC(CVodeRootInit(mem, HYD_NROOT, f_roots), CV_MEM_FAIL, "CVodeRootInit");
+    if (hyd_sys_naxes(m) > 1) {   /* each axis's columns as a one-axis run has them */
+        ax_ctx.mem = mem;
+        d.jac_ctx = &ax_ctx;
+        CHECK(CVodeSetJacFn(mem, f_jac) == 0, "CVodeSetJacFn");
+    }
+    ALLOC(CVodeRootInit(mem, d.nroot, f_roots), CV_MEM_FAIL, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
     /* Only the crossings that are events in the mode (hyd_model_root_dirs), as
      * rk4.c and erk.c count them: without, Adams on the listing's cases 1 and 2

@@ -66,17 +66,17 @@ static int result_reserve(hyd_result *r, size_t cap)
 {
     double *p;
     if (cap <= r->cap) return 0;
-    if (cap > (size_t)-1 / (HYD_NCOL * sizeof *p)) return -1;
+    if (cap > (size_t)-1 / ((size_t)r->stride * sizeof *p)) return -1;
     /* the first rows in a buffer an earlier run handed back where one fits,
      * later ones by resizing; fresh memory comes mapped (rowbuf.h: fresh pages
      * cost more than the rows) */
     p = hyd_sim_fault() ? NULL
-        : r->data ? hyd_rowbuf_resize(r->data, cap * HYD_NCOL * sizeof *p)
-        : hyd_rowbuf_get(cap * HYD_NCOL * sizeof *p);
+        : r->data ? hyd_rowbuf_resize(r->data, cap * (size_t)r->stride * sizeof *p)
+        : hyd_rowbuf_get(cap * (size_t)r->stride * sizeof *p);
     if (!p) return -1;
     r->data = p;
     if (r->closed) {
-        p = hyd_sim_fault() ? NULL : realloc(r->xdata, cap * HYD_NXCOL * sizeof *p);
+        p = hyd_sim_fault() ? NULL : realloc(r->xdata, cap * (size_t)r->xstride * sizeof *p);
         if (!p) return -1;
         r->xdata = p;
     }
@@ -93,20 +93,21 @@ static int result_begin(hyd_result *r, const hyd_sim_opts *o)
     size_t n = hyd_sim_sample_count(o);
     if (result_reserve(r, n) == 0) return 0;
     hyd_sim_setmsg(r, "out of memory (the run's %zu output rows, %.0f MB)", n,
-                   (double)n * (HYD_NCOL + (r->closed ? HYD_NXCOL : 0)) * sizeof(double) / 1e6);
+                   (double)n * (r->stride + (r->closed ? r->xstride : 0)) * sizeof(double) / 1e6);
     return -1;
 }
 
-/* Appends one output row (state y, command u, the current mode; with r->closed,
- * ref and u also go to xdata). -1 when out of memory. */
+/* Appends one output row (state y, commands u, the current modes; with
+ * r->closed, each axis's ref and u also go to xdata). -1 when out of memory. */
 static int result_push(hyd_result *r, const hyd_model *m, const hyd_mode *mode, double t,
-                       const double *y, double u, double ref)
+                       const double *y, const double *u, const double *ref)
 {
+    int k;
     if (r->nrows == r->cap && result_reserve(r, r->cap ? 2 * r->cap : 1024)) return -1;
-    hyd_model_outputs(m, mode, t, y, u, r->data + r->nrows * HYD_NCOL);
-    if (r->closed) {
-        r->xdata[r->nrows * HYD_NXCOL + HYD_XCOL_REF] = ref;
-        r->xdata[r->nrows * HYD_NXCOL + HYD_XCOL_U] = u;
+    hyd_sys_outputs(m, mode, t, y, u, r->data + r->nrows * (size_t)r->stride);
+    for (k = 0; r->closed && k < hyd_sys_naxes(m); k++) {
+        r->xdata[r->nrows * (size_t)r->xstride + k * HYD_NXCOL + HYD_XCOL_REF] = ref[k];
+        r->xdata[r->nrows * (size_t)r->xstride + k * HYD_NXCOL + HYD_XCOL_U] = u[k];
     }
     r->nrows++;
     return 0;
@@ -221,9 +222,61 @@ static int check_signal(hyd_drive *d, const hyd_input *in, const char *name)
     return -1;
 }
 
-/* The valve command at t in the current segment, and the load force. */
+/* --- several axes: one command and one load force per axis ----------------- */
+
+/* A slot's value at t; an absent input (neither sig nor fn) is 0: a valve at
+ * neutral, no load. */
+static int slot_value(const hyd_drive *d, const hyd_drive_in *s, double t, double *v)
+{
+    if (!s->in || (!s->in->sig && !s->in->fn)) { *v = 0.0; return 0; }
+    if (s->is_const) { *v = s->value; return 0; }
+    return input_value(d, s->in, s->bnext, t, v);
+}
+
+static int slot_fail(hyd_drive *d, int i, double t)
+{
+    char what[HYD_AXIS_NAME_MAX + 32];
+    snprintf(what, sizeof what, "%s of axis %s", i < d->naxes ? "command" : "load_force",
+             hyd_sys_axis_name(d->m, i % d->naxes));
+    return drive_fail(d, 1, t, what);
+}
+
+/* Axis k is in closed loop: its input is a reference, its command the
+ * controller's held output. */
+static int ax_closed(const hyd_drive *d, int k)
+{
+    return d->o->ctl && d->o->ctl[k].update;
+}
+
+/* Each axis's command into u and load force into the run's copy of the axes. */
+static int axes_input(hyd_drive *d, double t, double *u)
+{
+    int k;
+    for (k = 0; k < d->naxes; k++) {
+        if (ax_closed(d, k)) u[k] = d->ax_u[k];
+        else if (slot_value(d, &d->ax_in[k], t, &u[k])) return slot_fail(d, k, t);
+        if (d->axload && slot_value(d, &d->ax_in[d->naxes + k], t, &d->axload->ax[k].fext))
+            return slot_fail(d, d->naxes + k, t);
+    }
+    return 0;
+}
+
+/* A new segment from d->ts: each piecewise-constant signal has one value in it. */
+static void axes_segment(hyd_drive *d)
+{
+    int i;
+    for (i = 0; i < 2 * d->naxes; i++) {
+        hyd_drive_in *s = &d->ax_in[i];
+        s->is_const = s->in && s->in->sig && hyd_signal_piecewise_constant(s->in->sig);
+        if (s->is_const) s->value = hyd_signal_eval_seg(s->in->sig, d->ts, d->ts);
+    }
+}
+
+/* The valve commands at t in the current segment (u[0] alone for a legacy
+ * model), and the load forces. */
 static int drive_input(hyd_drive *d, double t, double *u)
 {
+    if (d->naxes) return axes_input(d, t, u);
     if (drive_load(d, t)) return -1;
     if (d->o->ctl) { *u = d->u; return 0; }
     return drive_signal(d, t, u);
@@ -236,7 +289,53 @@ int hyd_drive_input(hyd_drive *d, double t, double *u)
 
 static double next_sample(const hyd_drive *d)
 {
-    return d->o->ctl ? hyd_ctl_sample_time(d->o->ctl->rate_hz, d->kc) : HUGE_VAL;
+    double t = HUGE_VAL;
+    int k;
+    if (!d->naxes) return d->o->ctl ? hyd_ctl_sample_time(d->o->ctl->rate_hz, d->kc) : HUGE_VAL;
+    for (k = 0; k < d->naxes; k++)
+        if (ax_closed(d, k) && hyd_ctl_sample_time(d->o->ctl[k].rate_hz, d->ax_kc[k]) < t)
+            t = hyd_ctl_sample_time(d->o->ctl[k].rate_hz, d->ax_kc[k]);
+    return t;
+}
+
+/* Several axes: the samples due at t (each closed axis's controller at its own
+ * rate), then the modes made consistent with the new outputs. */
+static int axes_sample(hyd_drive *d, double t, double *y)
+{
+    double s[HYD_NSTATE];
+    int k;
+    for (k = 0; k < d->naxes; k++) {
+        const hyd_controller *c = &d->o->ctl[k];
+        const hyd_model *mk = hyd_sys_axis(d->m, k);
+        hyd_vars v;
+        hyd_meas meas;
+        double ref;
+        if (!ax_closed(d, k) || hyd_ctl_sample_time(c->rate_hz, d->ax_kc[k]) > t + d->eps) continue;
+        if (slot_value(d, &d->ax_in[k], t, &ref)) return slot_fail(d, k, t);
+        hyd_sys_axis_state(d->m, k, y, s);
+        hyd_model_eval(mk, &d->mode[k], s, d->ax_u[k], &v);
+        meas.ref = ref;
+        meas.x = s[HYD_X];
+        meas.xdot = s[HYD_XDOT];
+        meas.pcap = s[HYD_PCAP];
+        meas.prod = s[HYD_PROD];
+        meas.pacc = v.pacc;
+        meas.ftotl = v.ftotl;
+        if (c->update(c->ctx, d->ax_cstate[k], t, &meas, &d->ax_u[k]) != 0 || !isfinite(d->ax_u[k])) {
+            drive_fail(d, 2, t, "controller");
+            hyd_sim_setmsg(d->r, "the controller of axis %s failed at t = %.9g s (output %g)",
+                           hyd_sys_axis_name(d->m, k), t, d->ax_u[k]);
+            return -1;
+        }
+        d->r->stats.samples++;
+        d->ax_kc[k]++;
+    }
+    {
+        double u[HYD_AXES_MAX];
+        if (axes_input(d, t, u)) return -1;
+        hyd_sys_refresh(d->m, d->mode, y, u);
+    }
+    return 0;
 }
 
 /* The controller's sample at t (state y): a new held output, then the mode made
@@ -248,7 +347,7 @@ static int drive_sample(hyd_drive *d, double t, double *y)
     hyd_meas meas;
     double ref;
     if (drive_signal(d, t, &ref)) return -1;
-    hyd_model_eval(d->m, &d->mode, y, d->u, &v);
+    hyd_model_eval(d->m, d->mode, y, d->u, &v);
     meas.ref = ref;
     meas.x = y[HYD_X];
     meas.xdot = y[HYD_XDOT];
@@ -265,11 +364,67 @@ static int drive_sample(hyd_drive *d, double t, double *y)
     }
     d->r->stats.samples++;
     d->kc++;
-    hyd_model_refresh(d->m, &d->mode, y, d->u);
+    hyd_model_refresh(d->m, d->mode, y, d->u);
     return 0;
 }
 
 /* --- the run ------------------------------------------------------------------ */
+
+void hyd_drive_atol(const hyd_model *m, const hyd_sim_opts *o, double *atol)
+{
+    int i, axis;
+    const int n = hyd_sys_nstate(m);
+    for (i = 0; i < n; i++) {
+        const int k = hyd_sys_state_of(m, i, &axis);
+        atol[i] = o->atol_at ? o->atol_at[i] : o->atol[k];
+    }
+}
+
+/* hyd_drive_begin for a model with axes: each axis's command and load. */
+static int axes_begin(hyd_drive *d, double *y)
+{
+    const hyd_model *m = d->m;
+    const hyd_sim_opts *o = d->o;
+    double u0[HYD_AXES_MAX];
+    int i, n = m->axes->n;
+    d->naxes = n;
+    d->bnext = d->lnext = HUGE_VAL;   /* the legacy input's: none */
+    for (i = 0; i < 2 * n; i++) {
+        hyd_drive_in *s = &d->ax_in[i];
+        s->in = i < n ? &d->cmd[i] : o->load ? &o->load[i - n] : NULL;
+        s->bnext = s->in ? next_break(s->in, d->eps) : HUGE_VAL;
+        if (s->in && check_signal(d, s->in, i < n ? "command" : "load_force")) return -1;
+    }
+    if (o->load) {              /* the run's own axes: their fext are the load forces */
+        d->axload = hyd_sim_fault() ? NULL : malloc(sizeof *d->axload);
+        if (!d->axload) {
+            hyd_sim_setmsg(d->r, "out of memory (the run's copy of the axes)");
+            return -1;
+        }
+        *d->axload = *m->axes;
+        d->mload = *m;
+        d->mload.axes = d->axload;
+        d->m = &d->mload;
+    }
+    for (i = 0; i < n; i++) {   /* each closed axis's controller state */
+        const hyd_controller *c = ax_closed(d, i) ? &o->ctl[i] : NULL;
+        if (c && c->state_size) {
+            d->ax_cstate[i] = hyd_sim_fault() ? NULL : calloc(1, c->state_size);
+            if (!d->ax_cstate[i]) {
+                hyd_sim_setmsg(d->r, "out of memory (the controller's state)");
+                return -1;
+            }
+        }
+        if (c && c->start && c->start(c->ctx, d->ax_cstate[i]) != 0)
+            return drive_fail(d, 2, 0.0, "controller");
+    }
+    axes_segment(d);
+    if (axes_input(d, 0.0, u0)) return -1;
+    hyd_sys_initial(d->m, u0, y, d->mode);   /* balances each axis's load at t = 0 */
+    if (o->ctl && axes_sample(d, 0.0, y)) return -1;
+    hyd_sys_root_dirs(d->m, d->mode, d->rootdir);
+    return hyd_drive_push(d, 0.0, y);
+}
 
 int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
                     const hyd_sim_opts *o, hyd_result *r, double *y)
@@ -278,8 +433,15 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     memset(d, 0, sizeof *d);
     d->m = m; d->cmd = cmd; d->o = o; d->r = r;
     d->eps = 1e-12 * o->t_end;
-    drive_segment(d);
+    d->nroot = hyd_sys_nroot(m);
+    r->stride = hyd_sys_stride(m);
+    r->xstride = HYD_NXCOL * hyd_sys_naxes(m);
     r->closed = o->ctl != NULL;
+    if (m->axes) {
+        if (result_begin(r, o)) return -1;
+        return axes_begin(d, y);
+    }
+    drive_segment(d);
     if (result_begin(r, o)) return -1;
     d->bnext = next_break(cmd, d->eps);
     d->lnext = o->load ? next_break(o->load, d->eps) : HUGE_VAL;
@@ -303,22 +465,33 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     } else if (drive_signal(d, 0.0, &u0)) {
         return -1;
     }
-    hyd_model_initial(d->m, u0, y, &d->mode);   /* balances the load at t = 0 */
+    hyd_model_initial(d->m, u0, y, d->mode);   /* balances the load at t = 0 */
     if (o->ctl && drive_sample(d, 0.0, y)) return -1;
-    hyd_model_root_dirs(d->m, &d->mode, d->rootdir);
+    hyd_model_root_dirs(d->m, d->mode, d->rootdir);
     return hyd_drive_push(d, 0.0, y);
 }
 
 void hyd_drive_end(hyd_drive *d)
 {
+    int i;
     free(d->cstate);
     d->cstate = NULL;
+    free(d->axload);
+    d->axload = NULL;
+    for (i = 0; i < HYD_AXES_MAX; i++) {
+        free(d->ax_cstate[i]);
+        d->ax_cstate[i] = NULL;
+    }
+
 }
 
 double hyd_drive_tstop(const hyd_drive *d)
 {
     const hyd_sim_opts *o = d->o;
     double t = o->t_end, ts = next_sample(d);
+    int i;
+    for (i = 0; i < 2 * d->naxes; i++)
+        if (d->ax_in[i].bnext < t - d->eps) t = d->ax_in[i].bnext;
     if (d->bnext < t - d->eps) t = d->bnext;
     if (d->lnext < t - d->eps) t = d->lnext;
     if (ts < t - d->eps) t = ts;
@@ -328,6 +501,15 @@ double hyd_drive_tstop(const hyd_drive *d)
 double hyd_drive_hmax(const hyd_drive *d)
 {
     double h = d->o->hmax;
+    int i;
+    for (i = 0; i < 2 * d->naxes; i++) {   /* a callback input, as below */
+        const hyd_input *in = d->ax_in[i].in;
+        double cap;
+        if (!in || in->sig || !in->fn || (i < d->naxes && ax_closed(d, i))) continue;
+        cap = in->max_step > 0 ? in->max_step : d->o->output_dt;
+        if (!(h > 0) || cap < h) h = cap;
+    }
+    if (d->naxes) return h;
     if (!d->cmd->sig && !d->o->ctl) {   /* a reference only counts at the samples */
         double cap = d->cmd->max_step > 0 ? d->cmd->max_step : d->o->output_dt;
         if (!(h > 0) || cap < h) h = cap;
@@ -342,12 +524,12 @@ double hyd_drive_hmax(const hyd_drive *d)
 
 int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g)
 {
-    double u;
+    double u[HYD_AXES_MAX];
     int status;
-    if (drive_input(d, t, &u)) return -1;
-    if (f && g) status = hyd_model_rhs_roots(d->m, &d->mode, y, u, f, g);
-    else if (f) status = hyd_model_rhs(d->m, &d->mode, y, u, f);
-    else status = hyd_model_roots(d->m, &d->mode, y, u, g);
+    if (drive_input(d, t, u)) return -1;
+    if (f && g) status = hyd_sys_rhs_roots(d->m, d->mode, y, u, f, g);
+    else if (f) status = hyd_sys_rhs(d->m, d->mode, y, u, f);
+    else status = hyd_sys_roots(d->m, d->mode, y, u, g);
     if (status == HYD_RHS_NO_GAS) d->no_gas = 1;
     return status;
 }
@@ -363,13 +545,15 @@ void hyd_drive_failure(hyd_drive *d, double t)
 int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
 {
     const hyd_sim_opts *o = d->o;
-    double u;
+    double u[HYD_AXES_MAX];
+    int i;
     d->ts = t;
-    drive_segment(d);
-    if (drive_input(d, t, &u)) return -1;
+    if (d->naxes) axes_segment(d);
+    else drive_segment(d);
+    if (drive_input(d, t, u)) return -1;
     if (dir) {
-        hyd_model_event(d->m, &d->mode, y, u, dir);
-        if (o->on_event) o->on_event(o->event_ctx, t, dir, &d->mode, y);
+        hyd_sys_event(d->m, d->mode, y, u, dir);
+        if (o->on_event) o->on_event(o->event_ctx, t, dir, d->mode, y);
         if (++d->r->stats.events > o->max_events) {
             d->r->t_fail = t;
             hyd_sim_setmsg(d->r, "more than max_events = %ld events (the mode chatters)",
@@ -377,23 +561,36 @@ int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
             return -1;
         }
     } else {
-        hyd_model_refresh(d->m, &d->mode, y, u);
+        hyd_sys_refresh(d->m, d->mode, y, u);
         /* only a stop passes a breakpoint: a segment restarted by an event just
          * before one must still stop there, to switch the signal's branch */
-        while (d->bnext <= t + d->eps) d->bnext = next_break(d->cmd, d->bnext);
-        while (d->lnext <= t + d->eps) d->lnext = next_break(o->load, d->lnext);
+        for (i = 0; i < 2 * d->naxes; i++)
+            while (d->ax_in[i].bnext <= t + d->eps)
+                d->ax_in[i].bnext = next_break(d->ax_in[i].in, d->ax_in[i].bnext);
+        if (!d->naxes) {
+            while (d->bnext <= t + d->eps) d->bnext = next_break(d->cmd, d->bnext);
+            while (d->lnext <= t + d->eps) d->lnext = next_break(o->load, d->lnext);
+        }
     }
-    if (o->ctl && next_sample(d) <= t + d->eps && drive_sample(d, t, y)) return -1;
-    hyd_model_root_dirs(d->m, &d->mode, d->rootdir);
+    if (o->ctl && next_sample(d) <= t + d->eps
+        && (d->naxes ? axes_sample(d, t, y) : drive_sample(d, t, y)))
+        return -1;
+    hyd_sys_root_dirs(d->m, d->mode, d->rootdir);
     return 0;
 }
 
 int hyd_drive_push(hyd_drive *d, double t, const double *y)
 {
-    double u, ref = 0.0;
-    if (drive_input(d, t, &u)) return -1;
-    if (d->o->ctl && drive_signal(d, t, &ref)) return -1;
-    if (result_push(d->r, d->m, &d->mode, t, y, u, ref) == 0) return 0;
+    double u[HYD_AXES_MAX], ref[HYD_AXES_MAX];
+    int k;
+    if (drive_input(d, t, u)) return -1;
+    ref[0] = 0.0;
+    if (d->o->ctl && !d->naxes && drive_signal(d, t, &ref[0])) return -1;
+    for (k = 0; k < d->naxes; k++) {   /* a closed axis's reference, 0 for an open one */
+        ref[k] = 0.0;
+        if (ax_closed(d, k) && slot_value(d, &d->ax_in[k], t, &ref[k])) return slot_fail(d, k, t);
+    }
+    if (result_push(d->r, d->m, d->mode, t, y, u, ref) == 0) return 0;
     d->r->t_fail = t;
     hyd_sim_setmsg(d->r, "out of memory (output rows at t = %.9g s)", t);
     return -1;

@@ -9,13 +9,24 @@
 
 #include <stddef.h>
 #include "simulate.h"
+#include "../model/axes.h"
+
+/* One input of a run with several axes (axes.h): an axis's command or load
+ * force, its next breakpoint and, for a piecewise-constant signal, its value
+ * in the current segment. */
+typedef struct hyd_drive_in {
+    const hyd_input *in;   /* NULL, or an input with neither sig nor fn: 0 */
+    double bnext;
+    int is_const;
+    double value;
+} hyd_drive_in;
 
 typedef struct hyd_drive {
     const hyd_model *m;
     const hyd_input *cmd;
     const hyd_sim_opts *o;
     hyd_result *r;
-    hyd_mode mode;
+    hyd_mode mode[HYD_AXES_MAX];   /* one per axis (axes.h); a legacy model's is mode[0] */
     double ts;             /* start of the current segment (signal left limits) */
     double eps;            /* time tolerance: 1e-12 t_end */
     double bnext;          /* the next breakpoint after the segment's start, or
@@ -30,8 +41,22 @@ typedef struct hyd_drive {
     long kc;               /* next controller sample */
     double u;              /* closed loop: the output held since the last sample */
     void *cstate;          /* closed loop: the controller's per-run state */
-    int rootdir[HYD_NROOT];   /* the directions of events in the current mode
-                               * (hyd_model_root_dirs), set at each restart */
+    int rootdir[HYD_SYS_NROOT];  /* the directions of events in the current mode
+                                  * (hyd_sys_root_dirs), set at each restart */
+    int nroot;             /* hyd_sys_nroot */
+    /* Several axes (d->m->axes): axis k's command at ax_in[k], its load force at
+     * ax_in[naxes + k]; cmd, bnext, lnext and in_const above serve a legacy
+     * model alone. axload: the run's copy of the axes, whose fext the load
+     * forces set (mload.axes points to it). */
+    int naxes;
+    hyd_drive_in ax_in[2 * HYD_AXES_MAX];
+    hyd_axes *axload;
+    /* Several axes in closed loop (o->ctl: one controller per axis, update
+     * NULL: that axis open loop): each one's next sample, held output, state. */
+    long ax_kc[HYD_AXES_MAX];
+    double ax_u[HYD_AXES_MAX];
+    void *ax_cstate[HYD_AXES_MAX];
+    void *jac_ctx;         /* several axes: what cvode.c's Jacobian needs */
     int failed;            /* 1 the command/reference failed, 2 the controller */
     int no_gas;            /* a model evaluation since the last step found no gas */
     int gas_hits;          /* steps that met the end of the gas since gas_t */
@@ -56,6 +81,10 @@ int hyd_sim_fail(hyd_result *r, int flag, double t, const char *fmt, ...);
 size_t hyd_sim_sample_count(const hyd_sim_opts *o);
 double hyd_sim_sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp);
 
+/* The absolute tolerance of each entry of m's vector (hyd_sys_nstate of them):
+ * o->atol_at's, else o->atol's by table state. */
+void hyd_drive_atol(const hyd_model *m, const hyd_sim_opts *o, double *atol);
+
 /* Sets up d, the initial state y and mode, runs the controller's first sample and
  * pushes the row at t = 0. hyd_drive_end must follow, whatever it returns. Each
  * hyd_drive_* returning int gives 0, or -1 with r->msg and r->t_fail set. */
@@ -79,7 +108,8 @@ int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g
 
 /* The valve command u at t in the current segment, as hyd_drive_eval sees it
  * (and the load force into d->m's fext): for a loop that evaluates the model
- * itself (sens.c's perturbed models). 0, or -1 (the input failed). */
+ * itself (sens.c's perturbed models). u has naxes entries (one for a legacy
+ * model). 0, or -1 (the input failed). */
 int hyd_drive_input(hyd_drive *d, double t, double *u);
 
 /* A loop failed at t (its last accepted time): where the cause is the model's

@@ -15,7 +15,7 @@
 #include <math.h>
 #include <string.h>
 
-#define N HYD_NSTATE
+#define N HYD_SYS_NSTATE
 #define SMAX 7
 
 const char *const hyd_erk_pair_names[HYD_NERK_PAIR + 1] = { "bs3", "dp5", NULL };
@@ -62,7 +62,7 @@ typedef struct erk {
     hyd_drive d;           /* mode, command, breakpoints, controller (drive.c) */
     hyd_result *r;
     const erk_pair *p;
-    int n;                 /* the system's states (hyd_model_nstate) */
+    int n;                 /* the system's states (hyd_sys_nstate) */
     double atol[N];        /* per entry of the state vector */
     double h;              /* the accepted step's */
     double y0[N], y1[N], k[SMAX][N];
@@ -178,12 +178,12 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     /* PI step control (Hairer et al., IV.2; DOPRI5's beta) */
     const double safe = 0.9, facmin = 0.2, facmax = 10.0, beta = 0.04;
     erk e;
-    double ys[N], g0[HYD_NROOT], g1[HYD_NROOT];
+    double ys[N], g0[HYD_SYS_NROOT], g1[HYD_SYS_NROOT];
     const double eps = 1e-12 * o->t_end;
     double t = 0.0, hmax, h = 0.0, lerrold = log(1e-4), expo, tstop = 0.0;
     const size_t nsamp = hyd_sim_sample_count(o);
     size_t ks = 0;
-    int dir[HYD_NROOT], restart = 1, i;
+    int dir[HYD_SYS_NROOT], restart = 1;
 
     memset(&e, 0, sizeof e);   /* entries past the system's states stay 0 */
     e.r = r;
@@ -196,8 +196,8 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     expo = 1.0 / (e.p->q + 1) - 0.75 * beta;
     /* the initial state, the controller's first sample and the row at t = 0 */
     if (hyd_drive_begin(&e.d, m, cmd, o, r, e.y0)) goto fail;
-    e.n = hyd_model_nstate(m);
-    for (i = 0; i < e.n; i++) e.atol[i] = o->atol[hyd_model_state_of(m, i)];
+    e.n = hyd_sys_nstate(m);
+    hyd_drive_atol(m, o, e.atol);
     hmax = hyd_drive_hmax(&e.d);
     ks = 1;
 
@@ -255,6 +255,7 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         hm.n = e.n;
         if (o->pair == HYD_ERK_DP5) { dp5_dense(&e); hm.r5 = e.r5; }
         ds.t0 = t; ds.h = hs; ds.at = hyd_hermite_at; ds.ctx = &hm; ds.dir = e.d.rootdir;
+        ds.nroot = e.d.nroot;
         st = hyd_explicit_cross(&e.d, &ds, g0, g1);
         if (st < 0) goto fail;
         if (st) {
@@ -278,7 +279,7 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
             t = t1;
             memcpy(e.y0, e.y1, sizeof(double) * (size_t)e.n);
             memcpy(e.k[0], e.k[e.p->s - 1], sizeof(double) * (size_t)e.n);   /* FSAL */
-            memcpy(g0, g1, sizeof g0);
+            memcpy(g0, g1, sizeof(double) * (size_t)e.d.nroot);
         }
         if (restart && hyd_explicit_restarted(&e.d, t, e.y0, nsamp, &ks)) goto fail;
         if (hyd_drive_poll(&e.d, t, r->stats.steps)) goto fail;

@@ -43,7 +43,7 @@ static int crossed(double ga, double gb, int dir)
 int hyd_explicit_any(const hyd_dense *s, const double *ga, const double *gb)
 {
     int i;
-    for (i = 0; i < HYD_NROOT; i++)
+    for (i = 0; i < s->nroot; i++)
         if (crossed(ga[i], gb[i], s->dir[i])) return 1;
     return 0;
 }
@@ -53,12 +53,12 @@ int hyd_explicit_any(const hyd_dense *s, const double *ga, const double *gb)
  * g0's zeros are replaced there. */
 static int sides(hyd_drive *d, const hyd_dense *s, double *g0)
 {
-    double y[HYD_NSTATE], gs[HYD_NROOT], tz = s->t0 + 1e-6 * s->h;
+    double y[HYD_SYS_NSTATE], gs[HYD_SYS_NROOT], tz = s->t0 + 1e-6 * s->h;
     int i;
     memset(y, 0, sizeof y);
     s->at(s->ctx, tz, y);
     if (roots(d, tz, y, gs)) return -1;
-    for (i = 0; i < HYD_NROOT; i++)
+    for (i = 0; i < d->nroot; i++)
         if (g0[i] == 0.0) g0[i] = gs[i];
     return 0;
 }
@@ -66,7 +66,7 @@ static int sides(hyd_drive *d, const hyd_dense *s, double *g0)
 int hyd_explicit_cross(hyd_drive *d, const hyd_dense *s, double *g0, const double *g1)
 {
     int i, zero = 0, any = 0;
-    for (i = 0; i < HYD_NROOT; i++) {   /* one pass: crossed(0, g) is never true */
+    for (i = 0; i < d->nroot; i++) {   /* one pass: crossed(0, g) is never true */
         zero |= g0[i] == 0.0;
         any |= crossed(g0[i], g1[i], s->dir[i]);
     }
@@ -78,17 +78,18 @@ int hyd_explicit_cross(hyd_drive *d, const hyd_dense *s, double *g0, const doubl
 int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, const double *g1,
                      double *troot, double *yr, int *dir)
 {
-    double ga[HYD_NROOT], gb[HYD_NROOT], gm[HYD_NROOT];
+    double ga[HYD_SYS_NROOT], gb[HYD_SYS_NROOT], gm[HYD_SYS_NROOT];
+    const size_t gsize = sizeof(double) * (size_t)d->nroot;
     double ta = s->t0, tb = s->t0 + s->h, alpha = 1.0;
     const double ttol = 100.0 * DBL_EPSILON * (fabs(s->t0) + s->h);
     int side = 0, sideprev = -1, it, i;
 
-    memcpy(ga, g0, sizeof ga);
-    memcpy(gb, g1, sizeof gb);
+    memcpy(ga, g0, gsize);
+    memcpy(gb, g1, gsize);
     for (it = 0; it < 200 && tb - ta > ttol; it++) {
         double tm, maxfrac = -1.0;
         int imax = 0;
-        for (i = 0; i < HYD_NROOT; i++)
+        for (i = 0; i < d->nroot; i++)
             if (crossed(ga[i], gb[i], s->dir[i])) {
                 double frac = fabs(gb[i] / (gb[i] - ga[i]));
                 if (frac > maxfrac) { maxfrac = frac; imax = i; }
@@ -107,10 +108,10 @@ int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, cons
         s->at(s->ctx, tm, yr);
         if (roots(d, tm, yr, gm)) return -1;
         sideprev = side;
-        if (hyd_explicit_any(s, ga, gm)) { tb = tm; memcpy(gb, gm, sizeof gb); side = 1; }
-        else { ta = tm; memcpy(ga, gm, sizeof ga); side = 2; }
+        if (hyd_explicit_any(s, ga, gm)) { tb = tm; memcpy(gb, gm, gsize); side = 1; }
+        else { ta = tm; memcpy(ga, gm, gsize); side = 2; }
     }
-    for (i = 0; i < HYD_NROOT; i++)
+    for (i = 0; i < d->nroot; i++)
         dir[i] = crossed(ga[i], gb[i], s->dir[i]) ? (gb[i] > ga[i] ? 1 : -1) : 0;
     *troot = tb;
     s->at(s->ctx, tb, yr);
@@ -122,9 +123,9 @@ int hyd_explicit_samples(hyd_drive *d, const hyd_dense *s, double t1, const doub
 {
     const hyd_sim_opts *o = d->o;
     while (*ks < nsamp) {
-        double tk = hyd_sim_sample_time(o, *ks, nsamp), yk[HYD_NSTATE];
+        double tk = hyd_sim_sample_time(o, *ks, nsamp), yk[HYD_SYS_NSTATE];
         if (tk > tend + d->eps || (at_restart && tk > tend - d->eps)) break;
-        if (tk >= t1 - d->eps) memcpy(yk, y1, sizeof(double) * (size_t)hyd_model_nstate(d->m));
+        if (tk >= t1 - d->eps) memcpy(yk, y1, sizeof(double) * (size_t)hyd_sys_nstate(d->m));
         else s->at(s->ctx, tk, yk);
         if (hyd_drive_push(d, tk, yk)) return -1;
         (*ks)++;

@@ -17,6 +17,7 @@ typedef struct hyd_dense {
     void (*at)(const void *ctx, double t, double *y);
     const void *ctx;
     const int *dir;
+    int nroot;             /* the switching functions: the drive's nroot (hyd_sys_nroot) */
 } hyd_dense;
 
 /* A step's dense output from its ends: the cubic Hermite of y0, f0 at t0 and

@@ -1,6 +1,7 @@
 /* linear.c: Jacobian, eigenvalues and frequency response. */
 #include "linear.h"
 #include "lapack.h"   /* loaded on first use */
+#include "../model/axes.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -33,6 +34,37 @@ void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, dou
         hyd_model_rhs(m, mode, s, u + h, fp);
         hyd_model_rhs(m, mode, s, u - h, fm);
         for (i = 0; i < n; i++) B[i] = (fp[i] - fm[i]) / (2 * h);
+    }
+}
+
+void hyd_sys_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s,
+                      const double *u, double *A, double *B)
+{
+    double sp[HYD_SYS_NSTATE], fp[HYD_SYS_NSTATE], fm[HYD_SYS_NSTATE], up[HYD_AXES_MAX];
+    const int n = hyd_sys_nstate(m), na = hyd_sys_naxes(m);
+    int i, j, axis;
+    memset(fp, 0, sizeof fp);
+    memset(fm, 0, sizeof fm);
+    memcpy(sp, s, sizeof(double) * (size_t)n);
+    for (j = 0; j < n; j++) {   /* the steps of hyd_jacobian */
+        const double scale = hyd_states[hyd_sys_state_of(m, j, &axis)].scale;
+        double h = 6e-6 * (fabs(s[j]) > scale ? fabs(s[j]) : scale);
+        sp[j] = s[j] + h;
+        hyd_sys_rhs(m, mode, sp, u, fp);
+        sp[j] = s[j] - h;
+        hyd_sys_rhs(m, mode, sp, u, fm);
+        sp[j] = s[j];
+        for (i = 0; i < n; i++) A[i * n + j] = (fp[i] - fm[i]) / (2 * h);
+    }
+    memcpy(up, u, sizeof(double) * (size_t)na);
+    for (j = 0; j < na; j++) {
+        const double h = 1e-6;
+        up[j] = u[j] + h;
+        hyd_sys_rhs(m, mode, s, up, fp);
+        up[j] = u[j] - h;
+        hyd_sys_rhs(m, mode, s, up, fm);
+        up[j] = u[j];
+        for (i = 0; i < n; i++) B[i * na + j] = (fp[i] - fm[i]) / (2 * h);
     }
 }
 

@@ -11,6 +11,13 @@
 void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, double u,
                   double *A, double *B);
 
+/* The same for a system of one axis or several (axes.h): n = hyd_sys_nstate(m)
+ * states, A n x n row-major (stride n, not HYD_NSTATE), B n x naxes row-major
+ * (column k: d(dy/dt)/du_k), at (s, u[naxes]) with the modes frozen. A legacy
+ * model gives hyd_jacobian's numbers in the compact layout. */
+void hyd_sys_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s,
+                      const double *u, double *A, double *B);
+
 /* What hyd_eig and hyd_freqresp return when LAPACK cannot be loaded (lapack.h:
  * hyd_lapack_error() says why). */
 #define HYD_NO_LAPACK (-101)

@@ -28,9 +28,10 @@ int hyd_linsol_pick(int requested, int n)
 int hyd_linsol_make(hyd_linsol_ctx *ls, const hyd_model *m, const hyd_sim_opts *o,
                     SUNContext ctx, SUNMatrix *A, SUNLinearSolver *LS, const char **what)
 {
-    const int n = hyd_model_nstate(m);
+    const int n = hyd_sys_nstate(m);
     memset(ls, 0, sizeof *ls);
-    ls->kind = hyd_linsol_pick(o->linsol, n);
+    /* several axes: dense, with cvode.c's Jacobian (the structure is one axis's) */
+    ls->kind = m->axes ? HYD_LINSOL_DENSE : hyd_linsol_pick(o->linsol, n);
     if (ls->kind == HYD_LINSOL_DENSE) {
         *what = "SUNDenseMatrix";
         *A = hyd_sim_fault() ? NULL : SUNDenseMatrix(n, n, ctx);

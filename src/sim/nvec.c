@@ -16,6 +16,7 @@
  *    of two vectors with c[0] == c[1] differently).
  * Reductions sum in index order, as the serial vector does. */
 #include "nvec.h"
+#include "../model/axes.h"
 
 #include <float.h>
 #include <math.h>
@@ -33,6 +34,7 @@ typedef struct block {
 } block;
 
 #define LEN(v) (((hyd_nvec_content *)(v)->content)->n)
+#define AXES(v) (((hyd_nvec_content *)(v)->content)->axes)
 #define DAT(v) HYD_NVEC_DATA(v)
 
 static N_Vector_ID nv_id(N_Vector v)
@@ -203,8 +205,28 @@ static realtype nv_wsqrsummask(N_Vector x, N_Vector w, N_Vector id)
 /* SUNRsqrt: 0 for a non-positive argument */
 static realtype rsqrt(realtype v) { return v <= 0.0 ? 0.0 : sqrt(v); }
 
+/* Several axes: the largest of the axes' norms, each summed as nv_wsqrsum sums
+ * a one-axis vector (its view's entries in its order). */
+static realtype axes_wrmsnorm(const hyd_axes *ax, const realtype *xd, const realtype *wd)
+{
+    realtype best = 0.0;
+    int k, i;
+    for (k = 0; k < ax->n; k++) {
+        const int *map = ax->map[k];
+        realtype s = 0.0, v;
+        for (i = 0; i < ax->ax[k].nstate; i++) {
+            realtype p = xd[map[i]] * wd[map[i]];
+            s += p * p;
+        }
+        v = rsqrt(s / (realtype)ax->ax[k].nstate);
+        if (v > best || v != v) best = v;
+    }
+    return best;
+}
+
 static realtype nv_wrmsnorm(N_Vector x, N_Vector w)
 {
+    if (AXES(x)) return axes_wrmsnorm(AXES(x), DAT(x), DAT(w));
     return rsqrt(nv_wsqrsum(x, w) / (realtype)LEN(x));
 }
 
@@ -442,6 +464,7 @@ static N_Vector make(sunindextype n, int with_data, const struct _generic_N_Vect
     if (!b) return NULL;
     b->ops = *ops;
     b->c.n = n;
+    b->c.axes = NULL;
     b->c.data = with_data ? b->data : NULL;
     b->v.content = &b->c;
     b->v.ops = &b->ops;
@@ -456,12 +479,16 @@ N_Vector hyd_nvec_new(sunindextype n, SUNContext ctx)
 
 N_Vector hyd_nvec_clone(N_Vector w)
 {
-    return make(LEN(w), 1, w->ops, w->sunctx);
+    N_Vector v = make(LEN(w), 1, w->ops, w->sunctx);
+    if (v) AXES(v) = AXES(w);
+    return v;
 }
 
 N_Vector hyd_nvec_clone_empty(N_Vector w)
 {
-    return make(LEN(w), 0, w->ops, w->sunctx);
+    N_Vector v = make(LEN(w), 0, w->ops, w->sunctx);
+    if (v) AXES(v) = AXES(w);
+    return v;
 }
 
 /* The block starts with the generic object (its first member). */

@@ -15,6 +15,12 @@
 typedef struct hyd_nvec_content {
     sunindextype n;
     realtype *data;
+    /* Several axes (axes.h, cvode.c): the WRMS norm is the largest of the axes'
+     * own, each over that axis's single-axis view (its entries and the shared
+     * ones, in its order, / its length), so every axis is held to the
+     * tolerance a one-axis run holds it to; NULL: over the vector. Clones take
+     * it from the vector cloned. */
+    const struct hyd_axes *axes;
 } hyd_nvec_content;
 
 /* A new vector of n entries (uninitialised), NULL when out of memory. The

@@ -13,7 +13,7 @@
 #include <math.h>
 #include <string.h>
 
-#define N HYD_NSTATE
+#define N HYD_SYS_NSTATE
 
 typedef struct rk {
     hyd_drive d;           /* mode, command, breakpoints, controller (drive.c) */
@@ -49,17 +49,17 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
 {
     rk k;
     double y[N], f0[N], y1[N], f1[N], ys[N], ka[N], kb[N], kc[N];
-    double g0[HYD_NROOT], g1[HYD_NROOT];
+    double g0[HYD_SYS_NROOT], g1[HYD_SYS_NROOT];
     const double dt = o->dt, eps = 1e-12 * o->t_end;
     double t = 0.0, hmax;
     const size_t nsamp = hyd_sim_sample_count(o);
     size_t ks = 0;
-    int dir[HYD_NROOT], restart = 1, i, n;
+    int dir[HYD_SYS_NROOT], restart = 1, i, n;
 
     memset(&k, 0, sizeof k);
     k.r = r;
-    n = hyd_model_nstate(m);
-    /* the model fills the system's hyd_model_nstate entries; the rest stay 0 */
+    n = hyd_sys_nstate(m);
+    /* the model fills the system's hyd_sys_nstate entries; the rest stay 0 */
     memset(y, 0, sizeof y); memset(f0, 0, sizeof f0); memset(y1, 0, sizeof y1);
     memset(f1, 0, sizeof f1); memset(ys, 0, sizeof ys); memset(ka, 0, sizeof ka);
     memset(kb, 0, sizeof kb); memset(kc, 0, sizeof kc);
@@ -110,6 +110,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         s.n = n; s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1; s.r5 = NULL;
         ds.t0 = t; ds.h = h; ds.at = hyd_hermite_at; ds.ctx = &s;
         ds.dir = k.d.rootdir;   /* the crossings that are events in this mode */
+        ds.nroot = k.d.nroot;
         st = hyd_explicit_cross(&k.d, &ds, g0, g1);
         if (st < 0) goto fail;
         if (st) {
@@ -133,7 +134,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
             t = t1;
             memcpy(y, y1, sizeof(double) * (size_t)n);
             memcpy(f0, f1, sizeof(double) * (size_t)n);
-            memcpy(g0, g1, sizeof g0);
+            memcpy(g0, g1, sizeof(double) * (size_t)k.d.nroot);
         }
         if (restart && hyd_explicit_restarted(&k.d, t, y, nsamp, &ks)) goto fail;
         if (hyd_drive_poll(&k.d, t, r->stats.steps)) goto fail;

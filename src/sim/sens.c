@@ -151,7 +151,7 @@ static int f_sens(int ns, realtype t, N_Vector y, N_Vector ydot, N_Vector *yS,
     at a;
     int j, st;
     (void)ydot; (void)tmp1; (void)tmp2;
-    a.mode = &c->d.mode;
+    a.mode = c->d.mode;
     a.y = N_VGetArrayPointer(y);
     a.t = t;
     a.dir = NULL;
@@ -172,13 +172,13 @@ static void sens_initial(sens *c, const double *y0, double u0, N_Vector *yS)
 {
     at a;
     int j;
-    a.mode = &c->d.mode;
+    a.mode = c->d.mode;
     a.y = y0;
     a.u = u0;
     a.t = 0.0;
     a.dir = NULL;
     for (j = 0; j < c->so->np; j++)
-        if (ddir(c, MAP_INITIAL, &a, NULL, j, c->n, y0, &c->d.mode, N_VGetArrayPointer(yS[j])))
+        if (ddir(c, MAP_INITIAL, &a, NULL, j, c->n, y0, c->d.mode, N_VGetArrayPointer(yS[j])))
             c->sr->nondiff++;                /* keeps 0: INITIAL switches mode there */
 }
 
@@ -193,7 +193,7 @@ static void sens_row(sens *c, const double *y, N_Vector *s)
     double *dst = c->sr->data + row * (size_t)c->sr->width, out[OUTN];
     at a;
     int j, q;
-    a.mode = &c->d.mode;
+    a.mode = c->d.mode;
     a.y = y;
     a.u = rr[HYD_COL_YCMD];
     a.t = rr[HYD_COL_T];
@@ -257,7 +257,7 @@ static int sens_jump(sens *c, double t, const double *ym, const hyd_mode *modem,
     c->sr->jumps++;
     if (dir) {
         while (k < HYD_NROOT && !dir[k]) k++;
-        if (hyd_model_rhs(c->d.m, modem, ym, a.u, fm) || hyd_model_rhs(c->d.m, &c->d.mode, y, a.u, fp)
+        if (hyd_model_rhs(c->d.m, modem, ym, a.u, fm) || hyd_model_rhs(c->d.m, c->d.mode, y, a.u, fp)
             || root_rate(c, &a, fm, k, &gdot))
             return 0;                         /* no gas there: the run fails on */
     }
@@ -270,7 +270,7 @@ static int sens_jump(sens *c, double t, const double *ym, const hyd_mode *modem,
             else c->sr->nondiff++;
         }
         for (i = 0; i < n; i++) v[i] = s[i] + (dir ? fm[i] * dtau : 0.0);
-        if (ddir(c, dir ? MAP_EVENT : MAP_REFRESH, &a, v, j, n, y, &c->d.mode, w)) {
+        if (ddir(c, dir ? MAP_EVENT : MAP_REFRESH, &a, v, j, n, y, c->d.mode, w)) {
             c->sr->nondiff++;                 /* the map's mode changes either way */
             memcpy(w, v, sizeof(double) * n);
         }
@@ -353,6 +353,11 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
 
     memset(r, 0, sizeof *r);
     memset(sr, 0, sizeof *sr);
+    if (m->axes) {   /* the perturbed models and maps are the single axis's */
+        hyd_sim_fail(r, 0, 0.0, "sensitivities of a system with several axes are not "
+                     "supported (%d axes)", m->axes->n);
+        return -1;
+    }
 #define CHECK(cond, what) do {                                   \
         if (!(cond)) {                                           \
             flag = -1;                                           \
@@ -453,7 +458,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
         if (at_root) CHECK(CVodeGetRootInfo(mem, rootdir) == 0, "CVodeGetRootInfo");
         CHECK(CVodeGetSens(mem, &tret, yS) == 0, "CVodeGetSens");
         memcpy(ym, N_VGetArrayPointer(y), sizeof(double) * n);
-        modem = c->d.mode;
+        modem = c->d.mode[0];
         DRIVE(hyd_drive_restart(&c->d, t, N_VGetArrayPointer(y), at_root ? rootdir : NULL));
         DRIVE(sens_jump(c, t, ym, &modem, N_VGetArrayPointer(y), at_root ? rootdir : NULL, yS));
         while (k < nsamp && hyd_sim_sample_time(o, k, nsamp) <= t + eps) {

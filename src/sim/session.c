@@ -114,9 +114,15 @@ static int begin(hyd_session *s, double t0)
 hyd_session *hyd_session_new(const hyd_model *m, const hyd_sim_opts *o, double t0,
                              double u0, double f0, char *err, size_t n)
 {
-    hyd_session *s = calloc(1, sizeof *s);
+    hyd_session *s;
     const char *what = "";
     int i;
+    if (m->axes) {   /* one command, one load force, one output row of HYD_NCOL */
+        snprintf(err, n, "a session (FMU) of a system with several axes is not supported "
+                 "(%d axes)", m->axes->n);
+        return NULL;
+    }
+    s = calloc(1, sizeof *s);
     if (!s) {
         snprintf(err, n, "out of memory (the session)");
         return NULL;
@@ -205,6 +211,10 @@ double hyd_session_load(const hyd_session *s) { return s->f; }
 int hyd_session_set_model(hyd_session *s, const hyd_model *m)
 {
     double fext = s->d.mload.fext;
+    if (m->axes) {
+        hyd_sim_setmsg(&s->r, "a session (FMU) of a system with several axes is not supported");
+        return -1;
+    }
     if (hyd_model_nstate(m) != s->n) {
         hyd_sim_setmsg(&s->r, "the new parameters give %d states, the session has %d "
                        "(a change of valve.order or supply.kind needs a new session)",
@@ -303,7 +313,7 @@ void hyd_session_outputs(hyd_session *s, double row[HYD_NCOL])
 {
     hyd_model m = s->d.mload;
     m.fext = s->f;
-    hyd_model_outputs(&m, &s->d.mode, s->t, N_VGetArrayPointer(s->y), s->u, row);
+    hyd_model_outputs(&m, s->d.mode, s->t, N_VGetArrayPointer(s->y), s->u, row);
 }
 
 const char *hyd_session_message(const hyd_session *s) { return s->r.msg; }

@@ -58,12 +58,23 @@ extern const char *const hyd_linsol_names[HYD_NLINSOL + 1];
 /* The solver a request gives for n states: requested itself, or auto's choice. */
 int hyd_linsol_pick(int requested, int n);
 
+/* A model with several axes (axes.h) takes one input per axis: hyd_simulate's
+ * cmd then points to hyd_sys_naxes(m) inputs, cmd[k] axis k's valve command (an
+ * input with neither sig nor fn holds that valve at neutral, 0), and o->load is
+ * NULL or points to naxes load forces likewise (neither sig nor fn: 0). o->ctl
+ * is NULL (open loop) or points to naxes controllers: an entry with update
+ * NULL leaves that axis open loop; the others close it, cmd[k] being that
+ * axis's reference, each at its own rate, measuring its own axis (pacc the
+ * shared supply's). xdata then holds each axis's ref and u (xstride). */
 typedef struct hyd_sim_opts {
     double t_end;          /* s, > 0 */
     double output_dt;      /* s, in (0, t_end] */
     int method;            /* enum hyd_method */
     double rtol;
-    double atol[HYD_NSTATE];
+    double atol[HYD_NSTATE];   /* by table index (states.h): every axis's x alike */
+    /* NULL, or one atol per entry of the system's vector (hyd_sys_nstate: a
+     * multi-axis system's "<axis>.<state>" keys), used in place of atol */
+    const double *atol_at;
     long max_steps;        /* over the whole run */
     long max_events;       /* guards against chattering between modes */
     double h0;             /* initial step at each restart; 0 = the method's choice */
@@ -96,9 +107,12 @@ typedef struct hyd_stats {
 } hyd_stats;
 
 typedef struct hyd_result {
-    double *data;          /* nrows x HYD_NCOL, row-major */
-    double *xdata;         /* closed loop: nrows x HYD_NXCOL (reference, controller
+    double *data;          /* nrows x stride, row-major */
+    double *xdata;         /* closed loop: nrows x xstride (reference, controller
                             * output: HYD_XCOL_*, columns.h); NULL in open loop */
+    int stride;            /* values per row of data: hyd_sys_stride (axes.h),
+                            * HYD_NCOL for a single-axis (legacy) model */
+    int xstride;           /* of xdata: HYD_NXCOL x naxes, axis k's at k HYD_NXCOL */
     int closed;            /* 1: a closed-loop run (xdata is kept) */
     size_t nrows, cap;
     hyd_stats stats;
