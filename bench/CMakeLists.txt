@@ -11,3 +11,7 @@ add_executable(bench_linsol ${CMAKE_CURRENT_SOURCE_DIR}/linsol.c)
 target_link_libraries(bench_linsol PRIVATE hyd_static)
 set_target_properties(bench_linsol PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 target_include_directories(bench_linsol PRIVATE ${PROJECT_SOURCE_DIR}/tests/c)   # fixtures.h
+add_executable(bench_axes ${CMAKE_CURRENT_SOURCE_DIR}/axes.c)
+target_link_libraries(bench_axes PRIVATE hyd_static)
+set_target_properties(bench_axes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+target_include_directories(bench_axes PRIVATE ${PROJECT_SOURCE_DIR}/tests/c)   # fixtures.h

@@ -8,6 +8,7 @@
 #include "pump.h"
 #include "schema.h"
 #include "supply.h"
+#include "trim.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -461,4 +462,27 @@ void hyd_sys_outputs(const hyd_model *m, const hyd_mode *mode, double t, const d
         }
     }
     row[HYD_COL_DELVOL] = tot;   /* the gas's oil: the axes' sum, or the node's state */
+}
+
+int hyd_sys_trim(const hyd_model *m, const double *x, const double *u, const int *dir,
+                 double *y, hyd_mode *mode, char *err, int nerr)
+{
+    const hyd_axes *ax = m->axes;
+    double s[HYD_NSTATE];
+    char e[400];
+    int k;
+    if (!ax) return hyd_model_trim(m, x[0], u[0], dir[0], y, mode, err, nerr);
+    /* each axis at rest on its own; the supply as axis 0's trim has it (the
+     * shared sections are equal, so every axis finds the same) */
+    for (k = 0; k < ax->n; k++) {
+        memset(s, 0, sizeof s);
+        if (hyd_model_trim(&ax->ax[k], x[k], u[k], dir[k], s, &mode[k], e, sizeof e) != 0) {
+            snprintf(err, (size_t)nerr, "axes.%s: %s", ax->name[k], e);
+            return -1;
+        }
+        scatter(ax, k, s, y);
+        if (ax->delvol_own) y[ax->map[k][HYD_DELVOL]] = 0.0;
+    }
+    sync_modes(ax, mode);
+    return 0;
 }

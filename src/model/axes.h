@@ -127,6 +127,11 @@ int hyd_sys_event(const hyd_model *m, hyd_mode *mode, double *y, const double *u
 int hyd_sys_refresh(const hyd_model *m, hyd_mode *mode, double *y, const double *u);
 void hyd_sys_outputs(const hyd_model *m, const hyd_mode *mode, double t, const double *y,
                      const double *u, double *row);
+/* Each axis's static equilibrium (trim.h) at x[k] with command u[k] and
+ * direction dir[k] into y and mode[k]; 0, or -1 with the first axis's message
+ * ("axes.<name>: ...") when one has none. */
+int hyd_sys_trim(const hyd_model *m, const double *x, const double *u, const int *dir,
+                 double *y, hyd_mode *mode, char *err, int nerr);
 /* Axis k's state in the single-axis layout (shared states gathered from axis
  * 0's block) into s, HYD_NSTATE long; for a controller's measurements, trim. */
 void hyd_sys_axis_state(const hyd_model *m, int k, const double *y, double *s);

@@ -499,6 +499,38 @@ done:
     hyd_signal_release(ref);
 }
 
+/* Trim: each axis at rest where it is asked to be, the derivatives 0 there
+ * (its own equilibrium: nothing flows from the supply); a position outside an
+ * axis's stroke is refused by that axis's name. */
+static void test_trim(void)
+{
+    hyd_params ps[2] = { table1(), table1() };
+    hyd_model m;
+    hyd_axes *ax;
+    hyd_mode mode[2];
+    double y[HYD_SYS_NSTATE], f[HYD_SYS_NSTATE], x[2] = { 4.0, 10.0 }, u[2] = { 0.0, 0.0 };
+    int dir[2] = { 1, 1 }, i, n;
+    char err[512] = "";
+    ps[1].cydia = 2.5;
+    ps[1].wload = 4000.0;
+    if (!(ax = build(&m, 2, ps))) return;
+    n = hyd_sys_nstate(&m);
+    if (!CHECK(hyd_sys_trim(&m, x, u, dir, y, mode, err, sizeof err) == 0))
+        fprintf(stderr, "  %s\n", err);
+    CHECK_INT(HYD_RHS_OK, hyd_sys_rhs(&m, mode, y, u, f));
+    CHECK_NEAR(4.0, y[hyd_sys_state_find(&m, "a0.x")], 0.0);
+    CHECK_NEAR(10.0, y[hyd_sys_state_find(&m, "a1.x")], 0.0);
+    for (i = 0; i < n; i++) {
+        int axis, k = hyd_sys_state_of(&m, i, &axis);
+        if (k == HYD_XDOT) CHECK_NEAR(0.0, f[i], 1e-9);      /* forces balance */
+        if (k == HYD_PCAP || k == HYD_PROD) CHECK_NEAR(0.0, f[i], 1e-9);
+    }
+    x[1] = 20.0;
+    CHECK(hyd_sys_trim(&m, x, u, dir, y, mode, err, sizeof err) != 0);
+    CHECK(strstr(err, "axes.a1: x = 20") != NULL);
+    free(ax);
+}
+
 int main(void)
 {
     test_identical(HYD_METHOD_BDF);
@@ -509,5 +541,6 @@ int main(void)
     test_layout();
     test_refused();
     test_closed();
+    test_trim();
     return check_summary();
 }
