@@ -346,6 +346,42 @@ static int axes_eval(const hyd_axes *ax, const hyd_mode *mode, const double *y,
     return st;
 }
 
+void hyd_sys_base_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
+                       const double *u, hyd_sys_base *b)
+{
+    const hyd_axes *ax = m->axes;
+    double s[HYD_NSTATE];
+    hyd_vars v;
+    int k;
+    b->tot = delvol_total(ax, y);
+    for (k = 0; k < ax->n; k++) {
+        gather(ax, k, y, b->tot, s);
+        hyd_model_eval(&ax->ax[k], &mode[k], s, u[k], &v);
+        b->qsup[k] = v.qsup;
+        if (k == 0) b->v0 = v;
+    }
+}
+
+int hyd_sys_rhs_axis(const hyd_model *m, const hyd_mode *mode, const double *y,
+                     const double *u, int k, const hyd_sys_base *b, const double *f0,
+                     double *dydt)
+{
+    const hyd_axes *ax = m->axes;
+    const hyd_model *mk = &ax->ax[k];
+    double s[HYD_NSTATE], f[HYD_NSTATE], qsup = 0.0;
+    hyd_vars v;
+    int i, j;
+    memcpy(dydt, f0, sizeof(double) * (size_t)ax->at[ax->n]);
+    gather(ax, k, y, b->tot, s);
+    hyd_model_eval(mk, &mode[k], s, u[k], &v);
+    hyd_model_rhs_from(mk, &mode[k], s, &v, f);
+    for (i = 0; i < mk->nstate; i++)   /* as axes_eval writes them */
+        if (k == 0 || ax->map[k][i] >= ax->at[k]) dydt[ax->map[k][i]] = f[i];
+    for (j = 0; j < ax->n; j++) qsup += j == k ? v.qsup : b->qsup[j];   /* axes_eval's order */
+    supply_rhs(ax, b->tot, &b->v0, qsup, dydt);
+    return hyd_supply_defined(&ax->ax[0].p, &ax->ax[0].d, b->tot) ? HYD_RHS_OK : HYD_RHS_NO_GAS;
+}
+
 void hyd_sys_initial(const hyd_model *m, const double *u, double *y, hyd_mode *mode)
 {
     const hyd_axes *ax = m->axes;

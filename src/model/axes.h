@@ -127,6 +127,25 @@ int hyd_sys_event(const hyd_model *m, hyd_mode *mode, double *y, const double *u
 int hyd_sys_refresh(const hyd_model *m, hyd_mode *mode, double *y, const double *u);
 void hyd_sys_outputs(const hyd_model *m, const hyd_mode *mode, double t, const double *y,
                      const double *u, double *row);
+/* For a difference-quotient Jacobian with several axes: a column of an axis's
+ * own entry (not its DELVOL, which sets every axis's PACC) changes that axis's
+ * rows and the shared ones only. hyd_sys_base_eval keeps what the others give
+ * the supply at the Jacobian's point (their supply flows, axis 0's supply
+ * variables); hyd_sys_rhs_axis then gives the derivatives at y, which differs
+ * from that point in axis k's own entries only: f0 (the derivatives at the
+ * point) with axis k's rows and the shared ones evaluated, the same numbers a
+ * whole evaluation gives, for one axis's work. */
+typedef struct hyd_sys_base {
+    double qsup[HYD_AXES_MAX];
+    double tot;              /* all axes' DELVOL */
+    hyd_vars v0;
+} hyd_sys_base;
+void hyd_sys_base_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
+                       const double *u, hyd_sys_base *b);
+int hyd_sys_rhs_axis(const hyd_model *m, const hyd_mode *mode, const double *y,
+                     const double *u, int k, const hyd_sys_base *b, const double *f0,
+                     double *dydt);
+
 /* Each axis's static equilibrium (trim.h) at x[k] with command u[k] and
  * direction dir[k] into y and mode[k]; 0, or -1 with the first axis's message
  * ("axes.<name>: ...") when one has none. */
