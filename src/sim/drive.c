@@ -159,13 +159,18 @@ static int input_value(const hyd_drive *d, const hyd_input *in, double bnext, do
 static int drive_signal(hyd_drive *d, double t, double *v)
 {
     if (d->in_const) { *v = d->in_value; return 0; }
-    if (input_value(d, d->cmd, d->bnext, t, v) == 0) return 0;
+    if (d->cmd->sig && d->in_t == t) { *v = d->in_value; return 0; }
+    if (input_value(d, d->cmd, d->bnext, t, v) == 0) {
+        if (d->cmd->sig) { d->in_t = t; d->in_value = *v; }
+        return 0;
+    }
     return drive_fail(d, 1, t, input_name(d));
 }
 
 /* A new segment from d->ts: a piecewise-constant signal input has one value in it. */
 static void drive_segment(hyd_drive *d)
 {
+    d->in_t = NAN;
     d->in_const = d->cmd->sig && hyd_signal_piecewise_constant(d->cmd->sig);
     if (d->in_const) d->in_value = hyd_signal_eval_seg(d->cmd->sig, d->ts, d->ts);
 }

@@ -36,6 +36,8 @@ typedef struct hyd_drive {
                             * signal, its value in this segment in_value (the
                             * model's every evaluation would walk its tree) */
     double in_value;
+    double in_t;           /* a signal that is not: its value in_value at in_t,
+                            * the last time asked (NAN: none in this segment) */
     hyd_model mload;       /* with o->load: the run's copy of the model, whose fext
                             * the load force sets before each evaluation (d->m) */
     long kc;               /* next controller sample */
