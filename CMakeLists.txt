@@ -32,6 +32,10 @@ endif()
 # builds against another installation (README, "Speed").
 find_package(SUNDIALS 6.0...<7.0 REQUIRED)
 message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: ${SUNDIALS_DIR}")
+# An installed hydlua and core.so keep the run path to a SUNDIALS outside the
+# system's directories (Debian's own adds none): without it they would load
+# Debian's libsundials_cvodes.so.6, the same soname, unoptimised, silently.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 find_package(Lua 5.4 REQUIRED)
 # LAPACK is not linked: src/sim/lapack.c loads it on first use (dlopen), the
 # reference BLAS + LAPACK of Debian's libblas3/liblapack3 first, so no process
