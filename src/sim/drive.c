@@ -292,6 +292,22 @@ int hyd_drive_input(hyd_drive *d, double t, double *u)
     return drive_input(d, t, u);
 }
 
+/* What a controller sees of one axis at state s (its one-axis view) with the
+ * command u held, and the reference ref. */
+static void measure(const hyd_model *m, const hyd_mode *mode, const double *s, double u,
+                    double ref, hyd_meas *meas)
+{
+    hyd_vars v;
+    hyd_model_eval(m, mode, s, u, &v);
+    meas->ref = ref;
+    meas->x = s[HYD_X];
+    meas->xdot = s[HYD_XDOT];
+    meas->pcap = s[HYD_PCAP];
+    meas->prod = s[HYD_PROD];
+    meas->pacc = v.pacc;
+    meas->ftotl = v.ftotl;
+}
+
 static double next_sample(const hyd_drive *d)
 {
     double t = HUGE_VAL;
@@ -312,20 +328,12 @@ static int axes_sample(hyd_drive *d, double t, double *y)
     for (k = 0; k < d->naxes; k++) {
         const hyd_controller *c = &d->o->ctl[k];
         const hyd_model *mk = hyd_sys_axis(d->m, k);
-        hyd_vars v;
         hyd_meas meas;
         double ref;
         if (!ax_closed(d, k) || hyd_ctl_sample_time(c->rate_hz, d->ax_kc[k]) > t + d->eps) continue;
         if (slot_value(d, &d->ax_in[k], t, &ref)) return slot_fail(d, k, t);
         hyd_sys_axis_state(d->m, k, y, s);
-        hyd_model_eval(mk, &d->mode[k], s, d->ax_u[k], &v);
-        meas.ref = ref;
-        meas.x = s[HYD_X];
-        meas.xdot = s[HYD_XDOT];
-        meas.pcap = s[HYD_PCAP];
-        meas.prod = s[HYD_PROD];
-        meas.pacc = v.pacc;
-        meas.ftotl = v.ftotl;
+        measure(mk, &d->mode[k], s, d->ax_u[k], ref, &meas);
         if (c->update(c->ctx, d->ax_cstate[k], t, &meas, &d->ax_u[k]) != 0 || !isfinite(d->ax_u[k])) {
             drive_fail(d, 2, t, "controller");
             hyd_sim_setmsg(d->r, "the controller of axis %s failed at t = %.9g s (output %g)",
@@ -348,18 +356,10 @@ static int axes_sample(hyd_drive *d, double t, double *y)
 static int drive_sample(hyd_drive *d, double t, double *y)
 {
     const hyd_controller *c = d->o->ctl;
-    hyd_vars v;
     hyd_meas meas;
     double ref;
     if (drive_signal(d, t, &ref)) return -1;
-    hyd_model_eval(d->m, d->mode, y, d->u, &v);
-    meas.ref = ref;
-    meas.x = y[HYD_X];
-    meas.xdot = y[HYD_XDOT];
-    meas.pcap = y[HYD_PCAP];
-    meas.prod = y[HYD_PROD];
-    meas.pacc = v.pacc;
-    meas.ftotl = v.ftotl;
+    measure(d->m, d->mode, y, d->u, ref, &meas);
     if (c->update(c->ctx, d->cstate, t, &meas, &d->u) != 0)
         return drive_fail(d, 2, t, "controller");
     if (!isfinite(d->u)) {

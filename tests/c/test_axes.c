@@ -242,6 +242,65 @@ static void test_drawdown(void)
     hyd_signal_release(s);
 }
 
+/* Two axes on a pump's node (pump.c): the node's continuity takes their total
+ * flow, (V/B) dPNODE/dt = QP - QR - (QSUP_0 + QSUP_1); its pressure dips
+ * further than with one axis moving; and at every row the node's own oil
+ * balance holds: the rate the node pressure changes (differenced over the
+ * 0.1 ms rows) times V/B is what the pump gives less what the relief and the
+ * axes take. */
+static void test_pump_node(void)
+{
+    hyd_params ps[2] = { table1(), table1() };
+    hyd_model m;
+    hyd_axes *ax;
+    hyd_sim_opts o;
+    hyd_result r;
+    hyd_signal *s = case1();
+    hyd_input cmds[2], none;
+    double both, one, worst = 0.0, scale = 0.0;
+    size_t i;
+    int k;
+    for (k = 0; k < 2; k++) ps[k].supply_kind = HYD_SUPPLY_PUMP;
+    memset(&none, 0, sizeof none);
+    if (!(ax = build(&m, 2, ps))) return;
+    hyd_sim_defaults(&o);
+    o.output_dt = 1e-4;
+    o.rtol = 1e-8;
+    hyd_sim_atol_for(o.rtol, o.atol);
+    cmds[0] = cmds[1] = sig_input(s);
+    CHECK(hyd_simulate(&m, cmds, &o, &r) == 0);
+    both = min_pacc(&m, &r);
+    {
+        const double c = ps[0].node_vol / ps[0].bulk;
+#define SH(i, col) r.data[(i) * (size_t)r.stride + hyd_sys_col(&m, -1, (col))]
+        for (i = 1; i + 1 < r.nrows; i++) {
+            const double dt = SH(i + 1, HYD_COL_T) - SH(i - 1, HYD_COL_T);
+            const double lhs = c * (SH(i + 1, HYD_COL_PNODE) - SH(i - 1, HYD_COL_PNODE)) / dt;
+            const double rhs = SH(i, HYD_COL_QPUMP) - SH(i, HYD_COL_QRELIEF) - SH(i, HYD_COL_QSUP);
+            const double own = r.data[i * (size_t)r.stride + hyd_sys_col(&m, 0, HYD_COL_QSUP)]
+                             + r.data[i * (size_t)r.stride + hyd_sys_col(&m, 1, HYD_COL_QSUP)];
+            CHECK_NEAR(own, SH(i, HYD_COL_QSUP), 1e-12 * (fabs(own) + 1.0));  /* the total */
+            /* smooth stretches only: a central difference across an event's corner
+             * (a valve edge, the relief cracking) is no derivative */
+            if (fabs(SH(i + 1, HYD_COL_QSUP) - 2 * SH(i, HYD_COL_QSUP) + SH(i - 1, HYD_COL_QSUP)) < 0.05
+                && fabs(SH(i + 1, HYD_COL_QRELIEF) - 2 * SH(i, HYD_COL_QRELIEF) + SH(i - 1, HYD_COL_QRELIEF)) < 0.05)
+                worst = fmax(worst, fabs(lhs - rhs));
+            scale = fmax(scale, fabs(SH(i, HYD_COL_QPUMP)));
+        }
+#undef SH
+    }
+    CHECK(scale > 10.0);
+    if (!CHECK(worst < 1e-3 * scale)) fprintf(stderr, "  node balance off by %g in^3/s\n", worst);
+    hyd_result_free(&r);
+    cmds[1] = none;
+    CHECK(hyd_simulate(&m, cmds, &o, &r) == 0);
+    one = min_pacc(&m, &r);
+    hyd_result_free(&r);
+    CHECK(both < one - 1.0);
+    free(ax);
+    hyd_signal_release(s);
+}
+
 /* ---- linearisation: the supply node couples the axes ------------------------- */
 
 /* The closest eigenvalue of (wr, wi)[0..n) to (a, b). */
@@ -537,6 +596,7 @@ int main(void)
     test_identical(HYD_METHOD_RK4);
     test_accumulator_oil();
     test_drawdown();
+    test_pump_node();
     test_coupling();
     test_layout();
     test_refused();
