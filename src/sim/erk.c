@@ -68,7 +68,26 @@ typedef struct erk {
     double y0[N], y1[N], k[SMAX][N];
     double ys[N];          /* a stage's argument */
     double r5[N];          /* dp5: h sum d_j k_j of the accepted step */
+    const hyd_axes *axes;  /* several axes: the norms are the largest of theirs */
+    double sq[N];          /* with axes: each entry's weighted square */
 } erk;
+
+/* sqrt(sum / n) of the weighted squares e->sq: over the vector, or with several
+ * axes the largest over each axis's one-axis view in its order (as CVODE's norm
+ * in nvec.c), so each axis is held to a one-axis run's tolerance. */
+static double axes_rms(const erk *e)
+{
+    const hyd_axes *ax = e->axes;
+    double best = 0.0;
+    int k, i;
+    for (k = 0; k < ax->n; k++) {
+        double sum = 0.0, v;
+        for (i = 0; i < ax->ax[k].nstate; i++) sum += e->sq[ax->map[k][i]];
+        v = sqrt(sum / ax->ax[k].nstate);
+        if (v > best || v != v) best = v;
+    }
+    return best;
+}
 
 static int rhs(erk *e, double t, const double *y, double *f)
 {
@@ -101,7 +120,7 @@ static void dp5_dense(erk *e)
  * rtol max(|y0|, |y1|) + atol; infinite when the step is not finite. Each
  * state's sum stays in a register (summed in memory stage by stage, the stores
  * and reloads cost more than the arithmetic). */
-static double error_norm(const erk *e, double rtol, double h)
+static double error_norm(erk *e, double rtol, double h)
 {
     const erk_pair *p = e->p;
     double sum = 0.0;
@@ -113,8 +132,9 @@ static double error_norm(const erk *e, double rtol, double h)
         for (j = 0; j < p->s; j++) est += p->e[j] * e->k[j][i];
         q = h * est / w;
         sum += q * q;
+        e->sq[i] = q * q;
     }
-    sum = sqrt(sum / e->n);
+    sum = e->axes ? axes_rms(e) : sqrt(sum / e->n);
     return isfinite(sum) ? sum : HUGE_VAL;
 }
 
@@ -131,6 +151,18 @@ static int initial_step(erk *e, double t, double rtol, double hlim, double *h)
         d1 += (e->k[0][i] / w) * (e->k[0][i] / w);
     }
     d0 = sqrt(d0 / e->n); d1 = sqrt(d1 / e->n);
+    if (e->axes) {   /* the axes' own, as error_norm */
+        for (i = 0; i < e->n; i++) {
+            const double w = rtol * fabs(e->y0[i]) + e->atol[i];
+            e->sq[i] = (e->y0[i] / w) * (e->y0[i] / w);
+        }
+        d0 = axes_rms(e);
+        for (i = 0; i < e->n; i++) {
+            const double w = rtol * fabs(e->y0[i]) + e->atol[i];
+            e->sq[i] = (e->k[0][i] / w) * (e->k[0][i] / w);
+        }
+        d1 = axes_rms(e);
+    }
     h0 = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : 0.01 * d0 / d1;
     if (h0 > hlim) h0 = hlim;
     memcpy(yt, e->y0, sizeof(double) * (size_t)e->n);
@@ -142,8 +174,9 @@ static int initial_step(erk *e, double t, double rtol, double hlim, double *h)
         const double w = rtol * fabs(e->y0[i]) + e->atol[i];
         const double df = (ft[i] - e->k[0][i]) / w;
         d2 += df * df;
+        e->sq[i] = df * df;
     }
-    d2 = st == 0 ? sqrt(d2 / e->n) / h0 : HUGE_VAL;   /* no gas there: go small */
+    d2 = st == 0 ? (e->axes ? axes_rms(e) : sqrt(d2 / e->n)) / h0 : HUGE_VAL;   /* no gas: small */
     if (fmax(d1, d2) <= 1e-15) h1 = fmax(1e-6, 1e-3 * h0);
     else h1 = pow(0.01 / fmax(d1, d2), 1.0 / (e->p->q + 1));
     *h = fmin(100.0 * h0, h1);
@@ -197,6 +230,7 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
     /* the initial state, the controller's first sample and the row at t = 0 */
     if (hyd_drive_begin(&e.d, m, cmd, o, r, e.y0)) goto fail;
     e.n = hyd_sys_nstate(m);
+    e.axes = hyd_sys_naxes(m) > 1 ? m->axes : NULL;
     hyd_drive_atol(m, o, e.atol);
     hmax = hyd_drive_hmax(&e.d);
     ks = 1;

@@ -594,6 +594,8 @@ int main(void)
 {
     test_identical(HYD_METHOD_BDF);
     test_identical(HYD_METHOD_RK4);
+    test_identical(HYD_METHOD_ADAMS);
+    test_identical(HYD_METHOD_ERK);
     test_accumulator_oil();
     test_drawdown();
     test_pump_node();
