@@ -54,10 +54,24 @@ if(NOT EXISTS ${HYD_REF_LAPACK})
 endif()
 find_package(Threads REQUIRED)   # src/sim/sweep.c's worker pool
 # Levenberg-Marquardt (src/sim/lsq.c, hyd.fit) and NLopt (src/sim/optim.c,
-# hyd.optimize): Debian's libcminpack-dev and libnlopt-dev, found by pkg-config.
+# hyd.optimize): Debian's libcminpack-dev and libnlopt-dev, found by pkg-config
+# for their headers. Not linked: src/sim/dynlib.c loads each on first use (each
+# library mapped costs every process start-up time), by the soname of the one
+# found (libcminpack.so.1, libnlopt.so.0), which these cache entries can change.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
-pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+pkg_check_modules(CMINPACK REQUIRED cminpack)
+pkg_check_modules(NLOPT REQUIRED nlopt)
+foreach(lib CMINPACK NLOPT)
+  string(TOLOWER ${lib} name)
+  find_library(HYD_${lib}_FILE NAMES ${name} HINTS ${${lib}_LIBRARY_DIRS} REQUIRED)
+  get_filename_component(real ${HYD_${lib}_FILE} REALPATH)
+  get_filename_component(real ${real} NAME)
+  string(REGEX MATCH "^lib[^/]*\\.so\\.[0-9]+" soname "${real}")
+  if(NOT soname)
+    set(soname lib${name}.so)
+  endif()
+  set(HYD_${lib}_LIB ${soname} CACHE STRING "the ${name} library hyd loads on first use (dlopen)")
+endforeach()
 # The number formatter's digits (src/model/numtext_digits.cc): Debian's
 # header-only Dragonbox (libdragonbox-dev), compiled without exceptions or RTTI:
 # it needs no C++ runtime at all, so neither hydlua, hyd/core.so nor the FMU maps
@@ -120,9 +134,11 @@ set_source_files_properties(${HYD_LUA_SOURCES} PROPERTIES
 set(HYD_LINK_LIBS
   SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
   SUNDIALS::sunlinsoldense ${HYD_KLU_LIBS} ${HYD_NUMTEXT_LIBS}
-  Threads::Threads ${CMAKE_DL_LIBS} m
-  PkgConfig::CMINPACK PkgConfig::NLOPT)
+  Threads::Threads ${CMAKE_DL_LIBS} m)
 target_link_libraries(hyd_objs PUBLIC ${HYD_LINK_LIBS})
+target_include_directories(hyd_objs PRIVATE ${CMINPACK_INCLUDE_DIRS} ${NLOPT_INCLUDE_DIRS})
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/dynlib.c PROPERTIES
+  COMPILE_DEFINITIONS "HYD_CMINPACK_LIB=\"${HYD_CMINPACK_LIB}\";HYD_NLOPT_LIB=\"${HYD_NLOPT_LIB}\"")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/model/numtext_digits.cc PROPERTIES
   COMPILE_OPTIONS "-fno-exceptions;-fno-rtti")
 # klu.h, which sunlinsol_klu.h includes, is in SuiteSparse's directory
@@ -134,7 +150,8 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/lapack.c PROPERTIES
 # Static archive of the same objects for the C tests: they pull only what
 # they use, so a model test needs no Lua symbols.
 add_library(hyd_static STATIC $<TARGET_OBJECTS:hyd_objs>)
-target_include_directories(hyd_static PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hyd_static PUBLIC ${PROJECT_SOURCE_DIR}/src
+  ${CMINPACK_INCLUDE_DIRS} ${NLOPT_INCLUDE_DIRS})
 target_link_libraries(hyd_static PUBLIC ${HYD_LINK_LIBS})
 
 # The Lua C module hyd.core -> build/hyd/core.so. Not linked to liblua: the

@@ -9,6 +9,7 @@ cd "$(dirname "$0")"
 # lua-check: luacheck, run by ctest over the Lua sources (tests/luacheck.sh);
 # luarocks: .ci/run's `luarocks make` of hydlua-scm-1.rockspec (tests/luarocks.sh)
 # libcminpack-dev, libnlopt-dev: hyd.fit's Levenberg-Marquardt, hyd.optimize's NLopt
+#   (their headers; the libraries are loaded when first used, src/sim/dynlib.c)
 # libxml2-dev, unzip: the FMU test harness (tests/fmu/test_fmu.c) reads an exported FMU
 # g++, libdragonbox-dev: the number formatter's shortest digits (src/model/numtext_digits.cc)
 # libsuitesparse-dev: KLU, behind SUNDIALS' sunlinsol_klu (solver.linear_solver = "sparse", src/sim/linsol.c)

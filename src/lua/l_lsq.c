@@ -183,6 +183,7 @@ static int lsq_run(lua_State *L)
     hydL_interrupt_begin(L);
     hyd_lsq(&pr, x, fvec, fjac, cov, &r);
     if (hydL_interrupt_end(L) && !r.failed) return luaL_error(L, "hyd.fit: interrupted");
+    if (r.unavailable) return luaL_error(L, "hyd.fit: %s", r.msg);   /* no cminpack */
     if (r.failed) {
         lua_rawgeti(L, LUA_REGISTRYINDEX, c.err);
         luaL_unref(L, LUA_REGISTRYINDEX, c.err);

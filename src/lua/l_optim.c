@@ -191,6 +191,7 @@ static int optimize(lua_State *L)
     hyd_optimize(&p, x0, &r);
     if (hydL_interrupt_end(L) && !r.failed)
         return luaL_error(L, "%s: interrupted", what);
+    if (r.unavailable) return luaL_error(L, "%s: %s", what, r.msg);   /* no NLopt */
     if (r.failed) {
         char who[48];
         if (c.failed_k < 0) snprintf(who, sizeof who, "f");

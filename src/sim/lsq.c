@@ -2,9 +2,9 @@
  * covar1. The bounds transform (lsq.h) is applied here, between lmder's u and the
  * callback's p. */
 #include "lsq.h"
+#include "dynlib.h"
 #include "interrupt.h"
 
-#include <cminpack.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -52,8 +52,10 @@ static int lm_fcn(void *data, int m, int n, const double *u, double *fvec, doubl
 
 int hyd_lsq_covariance(int m, int n, const double *fjac, double ssr, double *cov)
 {
+    const hyd_cminpack *mp = hyd_cminpack_get();
     double *a, *scale, *rdiag, *acnorm, *wa;
     int *ipvt, i, j, rank;
+    if (!mp) return -1;
     a = malloc(((size_t)m * n + 4 * (size_t)n) * sizeof *a);
     ipvt = malloc((size_t)n * sizeof *ipvt);
     if (!a || !ipvt) { free(a); free(ipvt); return -1; }
@@ -64,9 +66,9 @@ int hyd_lsq_covariance(int m, int n, const double *fjac, double ssr, double *cov
         scale[j] = s > 0 ? 1 / sqrt(s) : 1;
         for (i = 0; i < m; i++) a[i + (size_t)j * m] = fjac[i + (size_t)j * m] * scale[j];
     }
-    qrfac(m, n, a, m, 1, ipvt, n, rdiag, acnorm, wa);
+    mp->qrfac(m, n, a, m, 1, ipvt, n, rdiag, acnorm, wa);
     for (j = 0; j < n; j++) a[j + (size_t)j * m] = rdiag[j];   /* R's diagonal, as lmder does */
-    rank = covar1(m, n, ssr, a, m, ipvt, 1e-12, wa);
+    rank = mp->covar1(m, n, ssr, a, m, ipvt, 1e-12, wa);
     if (rank == 0) rank = n;
     /* covar1 leaves the symmetric covariance of the scaled problem in a's first n
      * rows; undo the column scaling. m == rank leaves no residual variance. */
@@ -98,11 +100,18 @@ int hyd_lsq(const hyd_lsq_problem *pr, double *p, double *fvec, double *fjac, do
 {
     int m = pr->m, n = pr->n, j, *ipvt;
     double *u, *diag, *qtf, *wa, *pp, ssr = 0;
+    const hyd_cminpack *mp;
     lm_ctx c;
     memset(r, 0, sizeof *r);
     r->ssr = NAN;
     if (n < 1 || m < n) {
         snprintf(r->msg, sizeof r->msg, "%d residuals for %d unknowns: need at least as many", m, n);
+        return -1;
+    }
+    mp = hyd_cminpack_get();
+    if (!mp) {
+        r->unavailable = 1;
+        snprintf(r->msg, sizeof r->msg, "%s", hyd_cminpack_error());
         return -1;
     }
     u = malloc((7 * (size_t)n + (size_t)m) * sizeof *u);
@@ -120,7 +129,7 @@ int hyd_lsq(const hyd_lsq_problem *pr, double *p, double *fvec, double *fjac, do
     c.pr = pr; c.r = r; c.p = pp;
     /* mode 1: lmder scales u by the Jacobian's column norms; nprint 1: a progress
      * call per iteration */
-    r->info = lmder(lm_fcn, &c, m, n, u, fvec, fjac, m, pr->ftol, pr->xtol, pr->gtol,
+    r->info = mp->lmder(lm_fcn, &c, m, n, u, fvec, fjac, m, pr->ftol, pr->xtol, pr->gtol,
                     pr->max_evals, diag, 1, 100.0, 1, &r->nfev, &r->njev, ipvt, qtf,
                     wa, wa + n, wa + 2 * n, wa + 3 * n);
     to_p(pr, u, p);
@@ -142,7 +151,7 @@ int hyd_lsq(const hyd_lsq_problem *pr, double *p, double *fvec, double *fjac, do
     r->ssr = ssr;
     r->rank = hyd_lsq_covariance(m, n, fjac, ssr, cov);
     if (r->rank < 0) {
-        snprintf(r->msg, sizeof r->msg, "out of memory");
+        snprintf(r->msg, sizeof r->msg, "out of memory");   /* cminpack is loaded by now */
         return -1;
     }
     r->ok = r->info >= 1 && r->info <= 4;

@@ -1,6 +1,7 @@
 /* lsq.h: bounded nonlinear least squares by Levenberg-Marquardt (cminpack's
  * lmder, MINPACK-1) over residuals and a Jacobian given by a callback, with the
- * covariance of the estimate. Knows cminpack, not Lua; never prints. A callback
+ * covariance of the estimate. Knows cminpack (loaded on first use: dynlib.h), not
+ * Lua; never prints. A callback
  * that fails stops lmder through its own return value (negative iflag), never by
  * a longjmp; the interrupt flag (interrupt.h) stops it the same way.
  *
@@ -39,7 +40,8 @@ typedef struct hyd_lsq_result {
     int rank;                /* of the Jacobian at the estimate (n: full) */
     int failed;              /* 1: a callback failed */
     int interrupted;
-    char msg[160];
+    int unavailable;         /* 1: cminpack could not be loaded (dynlib.h; msg says why) */
+    char msg[256];
 } hyd_lsq_result;
 
 /* Minimises sum fvec_i^2 from p (in: the start, strictly inside the bounds; out:
@@ -52,7 +54,8 @@ int hyd_lsq(const hyd_lsq_problem *pr, double *p, double *fvec, double *fjac, do
 
 /* cov[n n] = s^2 (J^T J)^-1 of the m x n Jacobian fjac (column-major, kept) with
  * s^2 = ssr / (m - rank); the columns are scaled to unit norm first, so the rank
- * test compares like with like. Returns the rank, or -1 when out of memory. */
+ * test compares like with like. Returns the rank, or -1 when out of memory or
+ * when cminpack cannot be loaded (hyd_cminpack_error()). */
 int hyd_lsq_covariance(int m, int n, const double *fjac, double ssr, double *cov);
 
 #endif

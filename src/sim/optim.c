@@ -3,10 +3,10 @@
  * failed callback into nlopt_force_stop (NLopt then returns NLOPT_FORCED_STOP and
  * frees what it holds); nothing ever jumps across NLopt's frames. */
 #include "optim.h"
+#include "dynlib.h"
 #include "interrupt.h"
 
 #include <math.h>
-#include <nlopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +15,7 @@ const char *const hyd_opt_method_names[HYD_OPT_NMETHOD] = { "neldermead", "bobyq
 
 typedef struct {
     const hyd_opt_problem *p;
+    const hyd_nlopt *nl;     /* NLopt's routines (dynlib.h) */
     nlopt_opt opt;
     hyd_opt_result *r;
     int k;                   /* a constraint's index */
@@ -24,7 +25,7 @@ typedef struct {
 static double stop(tramp *t, int interrupted)
 {
     if (interrupted) t->r->interrupted = 1; else t->r->failed = 1;
-    nlopt_force_stop(t->opt);
+    t->nl->force_stop(t->opt);
     return HUGE_VAL;
 }
 
@@ -85,22 +86,28 @@ int hyd_optimize(const hyd_opt_problem *p, double *x, hyd_opt_result *r)
         snprintf(r->msg, sizeof r->msg, "%s", code_text(r->code));
         return -1;
     }
+    t.nl = hyd_nlopt_get();
+    if (!t.nl) {
+        r->unavailable = 1;
+        snprintf(r->msg, sizeof r->msg, "%s", hyd_nlopt_error());
+        return -1;
+    }
     t.p = p; t.r = r; t.k = -1;
-    t.opt = nlopt_create(algs[p->method], (unsigned)p->n);
+    t.opt = t.nl->create(algs[p->method], (unsigned)p->n);
     if (!t.opt) {
         r->code = NLOPT_OUT_OF_MEMORY;
         snprintf(r->msg, sizeof r->msg, "out of memory (nlopt_create)");
         return -1;
     }
-    res = nlopt_set_lower_bounds(t.opt, p->lo);
-    if (res > 0) res = nlopt_set_upper_bounds(t.opt, p->hi);
-    if (res > 0) res = nlopt_set_min_objective(t.opt, objective, &t);
-    if (res > 0) res = nlopt_set_maxeval(t.opt, p->max_evals > 0x7fffffffL ? 0x7fffffff
+    res = t.nl->set_lower_bounds(t.opt, p->lo);
+    if (res > 0) res = t.nl->set_upper_bounds(t.opt, p->hi);
+    if (res > 0) res = t.nl->set_min_objective(t.opt, objective, &t);
+    if (res > 0) res = t.nl->set_maxeval(t.opt, p->max_evals > 0x7fffffffL ? 0x7fffffff
                                                 : (int)p->max_evals);
-    if (res > 0 && p->xtol_rel > 0) res = nlopt_set_xtol_rel(t.opt, p->xtol_rel);
-    if (res > 0 && p->ftol_rel > 0) res = nlopt_set_ftol_rel(t.opt, p->ftol_rel);
-    if (res > 0 && p->ftol_abs > 0) res = nlopt_set_ftol_abs(t.opt, p->ftol_abs);
-    if (res > 0 && p->step) res = nlopt_set_initial_step(t.opt, p->step);
+    if (res > 0 && p->xtol_rel > 0) res = t.nl->set_xtol_rel(t.opt, p->xtol_rel);
+    if (res > 0 && p->ftol_rel > 0) res = t.nl->set_ftol_rel(t.opt, p->ftol_rel);
+    if (res > 0 && p->ftol_abs > 0) res = t.nl->set_ftol_abs(t.opt, p->ftol_abs);
+    if (res > 0 && p->step) res = t.nl->set_initial_step(t.opt, p->step);
     if (res > 0 && p->ncons > 0) {
         ct = calloc((size_t)p->ncons, sizeof *ct);
         if (!ct) res = NLOPT_OUT_OF_MEMORY;
@@ -108,10 +115,10 @@ int hyd_optimize(const hyd_opt_problem *p, double *x, hyd_opt_result *r)
     for (k = 0; res > 0 && k < p->ncons; k++) {
         ct[k] = t;
         ct[k].k = k;
-        res = nlopt_add_inequality_constraint(t.opt, constraint, &ct[k], p->cons_tol);
+        res = t.nl->add_inequality_constraint(t.opt, constraint, &ct[k], p->cons_tol);
     }
-    if (res > 0) res = nlopt_optimize(t.opt, x, &f);
-    nlopt_destroy(t.opt);
+    if (res > 0) res = t.nl->optimize(t.opt, x, &f);
+    t.nl->destroy(t.opt);
     free(ct);
     r->code = (int)res;
     r->f = f;

@@ -1,6 +1,6 @@
 /* optim.h: derivative-free minimisation over NLopt (Nelder-Mead, BOBYQA, COBYLA
- * with inequality constraints) of an objective given as a callback. Knows NLopt,
- * not Lua; never prints. A callback that fails (returns nonzero) stops NLopt with
+ * with inequality constraints) of an objective given as a callback. Knows NLopt
+ * (loaded on first use: dynlib.h), not Lua; never prints. A callback that fails (returns nonzero) stops NLopt with
  * nlopt_force_stop: the failure unwinds through NLopt's own return, never by a
  * longjmp, and the caller reports what the callback recorded. The interrupt flag
  * (interrupt.h) stops it the same way. */
@@ -36,7 +36,8 @@ typedef struct hyd_opt_result {
     int failed;              /* 1: a callback failed (its own message is the caller's) */
     int interrupted;         /* 1: the interrupt flag stopped it */
     int ok;                  /* 1: NLopt reports success (a tolerance or max_evals met) */
-    char msg[160];           /* what stopped it, in words */
+    int unavailable;         /* 1: NLopt could not be loaded (dynlib.h; msg says why) */
+    char msg[256];           /* what stopped it, in words */
 } hyd_opt_result;
 
 /* Minimises p->f from x (in: the start, out: the best point found). Returns 0 when
