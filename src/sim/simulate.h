@@ -54,7 +54,7 @@ extern const char *const hyd_erk_pair_names[HYD_NERK_PAIR + 1];
 enum hyd_linsol { HYD_LINSOL_AUTO = 0, HYD_LINSOL_DENSE, HYD_LINSOL_BAND, HYD_LINSOL_SPARSE,
                   HYD_NLINSOL };
 extern const char *const hyd_linsol_names[HYD_NLINSOL + 1];
-#define HYD_LINSOL_AUTO_MIN 40
+#define HYD_LINSOL_AUTO_MIN 24
 /* The solver a request gives for n states: requested itself, or auto's choice. */
 int hyd_linsol_pick(int requested, int n);
 
