@@ -373,20 +373,15 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     ALLOC(CVodeInit(mem, f_rhs, 0.0, y), CV_MEM_FAIL, "CVodeInit");
     CHECK(CVodeSetUserData(mem, &d) == 0, "CVodeSetUserData");
     ALLOC(CVodeSVtolerances(mem, o->rtol, atol), CV_MEM_FAIL, "CVodeSVtolerances");
-    if (m->axes && o->linsol != HYD_LINSOL_AUTO && o->linsol != HYD_LINSOL_DENSE) {
-        /* the band and sparse structure (pattern.c) is a single axis's */
-        hyd_sim_setmsg(r, "solver.linear_solver = \"%s\" with several axes is not supported "
-                       "(\"dense\" or \"auto\")", hyd_linsol_names[o->linsol]);
-        flag = -1;
-        goto fail;
-    }
     if (hyd_linsol_make(&lsol, m, o, ctx, &A, &LS, &oom_what)) { flag = CV_MEM_FAIL; goto oom; }
     oom_what = "SUNMatClone";
     if (pool_matrix(&pool, A)) { flag = CV_MEM_FAIL; goto oom; }
     ALLOC(CVodeSetLinearSolver(mem, LS, A), CVLS_MEM_FAIL, "CVodeSetLinearSolver");
     with_ls = 1;
     CHECK(hyd_linsol_attach(&lsol, mem, &d) == 0, "CVodeSetJacFn");
-    if (hyd_sys_naxes(m) > 1) {   /* each axis's columns as a one-axis run has them */
+    /* dense: each axis's columns as a one-axis run has them (band and sparse have
+     * their own coloured differences, linsol.c) */
+    if (hyd_sys_naxes(m) > 1 && lsol.kind == HYD_LINSOL_DENSE) {
         ax_ctx.mem = mem;
         d.jac_ctx = &ax_ctx;
         CHECK(CVodeSetJacFn(mem, f_jac) == 0, "CVodeSetJacFn");

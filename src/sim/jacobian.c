@@ -4,6 +4,7 @@
  * wants it (tens of states and more). */
 #include "jacobian.h"
 #include "drive.h"   /* hyd_sim_fault */
+#include "../model/axes.h"
 #include "../model/pattern.h"
 
 #include <float.h>
@@ -20,8 +21,8 @@ void hyd_jac_free(hyd_jac *jc)
 static int count(const hyd_jac *jc, int j) { return jc->colptr[j + 1] - jc->colptr[j]; }
 
 /* Greedy colouring, columns by decreasing count: column j takes the first
- * colour that no column sharing a row with it has. The pattern is symmetric
- * (pattern.h), so column i's rows are row i's columns. */
+ * colour that no column sharing a row with it has (a row's columns: the
+ * compressed rows rowptr/colind). */
 static void colour(hyd_jac *jc, int *color, int *order, int *mark)
 {
     const int n = jc->n;
@@ -38,8 +39,8 @@ static void colour(hyd_jac *jc, int *color, int *order, int *mark)
         j = order[a];
         for (k = jc->colptr[j]; k < jc->colptr[j + 1]; k++) {
             const int i = jc->rowind[k];
-            for (b = jc->colptr[i]; b < jc->colptr[i + 1]; b++)
-                if (color[jc->rowind[b]] >= 0) mark[color[jc->rowind[b]]] = j;
+            for (b = jc->rowptr[i]; b < jc->rowptr[i + 1]; b++)
+                if (color[jc->colind[b]] >= 0) mark[color[jc->colind[b]]] = j;
         }
         for (c = 0; mark[c] == j; c++) {}
         color[j] = c;
@@ -71,8 +72,12 @@ static int bfs(const hyd_jac *jc, int s, unsigned char *placed, int *q, int at, 
         while (head < lvl_end) {
             const int v = q[head++], from = end;
             int k, a, b;
-            for (k = jc->colptr[v]; k < jc->colptr[v + 1]; k++) {
+            for (k = jc->colptr[v]; k < jc->colptr[v + 1]; k++) {   /* v's rows and */
                 const int w = jc->rowind[k];
+                if (!placed[w]) { placed[w] = 1; q[end++] = w; }
+            }
+            for (k = jc->rowptr[v]; k < jc->rowptr[v + 1]; k++) {   /* v's columns */
+                const int w = jc->colind[k];
                 if (!placed[w]) { placed[w] = 1; q[end++] = w; }
             }
             for (a = from + 1; a < end; a++) {   /* this vertex's new ones by count */
@@ -163,7 +168,7 @@ static void order(hyd_jac *jc, int *tmp, unsigned char *placed)
 
 int hyd_jac_init(hyd_jac *jc, const hyd_model *m)
 {
-    const int n = hyd_model_nstate(m);
+    const int n = hyd_sys_nstate(m);
     unsigned char *dep;
     int *tmp, i, j, k, nnz = 0;
     char *block;
@@ -174,7 +179,7 @@ int hyd_jac_init(hyd_jac *jc, const hyd_model *m)
     hyd_model_pattern(m, dep);
     for (k = 0; k < n * n; k++) nnz += dep[k] != 0;
     block = hyd_sim_fault() ? NULL
-          : malloc((size_t)nnz * sizeof(double) + (size_t)(nnz + 5 * n + 2) * sizeof(int));
+          : malloc((size_t)nnz * sizeof(double) + (size_t)(2 * nnz + 6 * n + 3) * sizeof(int));
     if (!block) { free(dep); return -1; }
     jc->n = n;
     jc->nnz = nnz;
@@ -185,12 +190,20 @@ int hyd_jac_init(hyd_jac *jc, const hyd_model *m)
     jc->cols = jc->cstart + n + 1;
     jc->perm = jc->cols + n;
     jc->iperm = jc->perm + n;
+    jc->rowptr = jc->iperm + n;
+    jc->colind = jc->rowptr + n + 1;
     for (k = 0, j = 0; j < n; j++) {
         jc->colptr[j] = k;
         for (i = 0; i < n; i++)
             if (dep[(size_t)j * n + i]) jc->rowind[k++] = i;
     }
     jc->colptr[n] = k;
+    for (k = 0, i = 0; i < n; i++) {
+        jc->rowptr[i] = k;
+        for (j = 0; j < n; j++)
+            if (dep[(size_t)j * n + i]) jc->colind[k++] = j;
+    }
+    jc->rowptr[n] = k;
     memset(jc->vals, 0, (size_t)nnz * sizeof(double));
     colour(jc, tmp, tmp + n, tmp + 2 * n);
     order(jc, tmp, dep);

@@ -10,6 +10,7 @@
 typedef struct hyd_jac {
     int n, nnz;
     int *colptr, *rowind;   /* the pattern, compressed columns (n + 1, nnz), rows ascending */
+    int *rowptr, *colind;   /* ... and compressed rows, columns ascending */
     int ncolor;             /* columns of one colour share no row: one RHS evaluation each */
     int *cstart, *cols;     /* colour c's columns: cols[cstart[c] .. cstart[c + 1]) */
     int *perm, *iperm;      /* the band's order: position k holds state perm[k], iperm[i] is

@@ -30,8 +30,7 @@ int hyd_linsol_make(hyd_linsol_ctx *ls, const hyd_model *m, const hyd_sim_opts *
 {
     const int n = hyd_sys_nstate(m);
     memset(ls, 0, sizeof *ls);
-    /* several axes: dense, with cvode.c's Jacobian (the structure is one axis's) */
-    ls->kind = m->axes ? HYD_LINSOL_DENSE : hyd_linsol_pick(o->linsol, n);
+    ls->kind = hyd_linsol_pick(o->linsol, n);
     if (ls->kind == HYD_LINSOL_DENSE) {
         *what = "SUNDenseMatrix";
         *A = hyd_sim_fault() ? NULL : SUNDenseMatrix(n, n, ctx);
@@ -94,8 +93,7 @@ static int jac_fn(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud,
     int st, j, k;
     if (CVodeGetErrWeights(ls->mem, tmp3) != 0) return -1;
     CVodeGetCurrentStep(ls->mem, &h);
-    for (fnorm = 0.0, j = 0; j < n; j++) fnorm += (f0[j] * ewt[j]) * (f0[j] * ewt[j]);
-    fnorm = sqrt(fnorm / n);
+    fnorm = N_VWrmsNorm(fy, tmp3);   /* several axes: the largest axis's (nvec.h) */
     mininc = fnorm != 0.0 ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
     ytmp = N_VGetArrayPointer(tmp1);
     memcpy(ytmp, yd, (size_t)n * sizeof *ytmp);

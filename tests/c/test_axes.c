@@ -39,6 +39,9 @@ static void opts(hyd_sim_opts *o, int method)
     hyd_sim_defaults(o);
     o->method = method;
     o->dt = 1e-4;   /* rk4 */
+    /* the dense LU with cvode.c's one-axis increments (auto takes KLU from 24
+     * states: six axes' 36; within tolerance, not bit for bit one axis's) */
+    o->linsol = HYD_LINSOL_DENSE;
 }
 
 /* The largest |difference| of column src between axis k of a multi-axis run

@@ -4,7 +4,8 @@
  * central differences), the colouring and the band ordering are valid, the
  * coloured differences are the column-by-column ones, the band LU solves as the
  * dense one does, and runs with dense, band and sparse agree within the
- * solver's tolerance (and "auto" is dense, bit for bit, on the paper's system). */
+ * solver's tolerance, one axis or several (and "auto" is dense, bit for bit, on
+ * the paper's system). */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -12,6 +13,7 @@
 
 #include "check.h"
 #include "fixtures.h"
+#include "model/axes.h"
 #include "model/model.h"
 #include "model/pattern.h"
 #include "model/supply.h"
@@ -36,40 +38,47 @@ static hyd_params lines(unsigned mask, int nseg)
 
 static double scale_of(const hyd_model *m, int i)
 {
-    return hyd_states[hyd_model_state_of(m, i)].scale;
+    int axis;
+    return hyd_states[hyd_sys_state_of(m, i, &axis)].scale;
 }
 
 /* A state away from rest: INITIAL's, each entry moved by up to 20 % of its
- * scale (a fixed pseudo-random sequence), the spool open by yv. */
+ * scale (a fixed pseudo-random sequence), each axis's spool open by yv. */
 static void state_near(const hyd_model *m, double yv, unsigned *seed, double *y)
 {
-    hyd_mode mode;
-    int i;
-    hyd_model_initial(m, 0.0, y, &mode);
-    for (i = 0; i < hyd_model_nstate(m); i++) {
+    hyd_mode mode[HYD_AXES_MAX];
+    const double u[HYD_AXES_MAX] = { 0 };
+    int i, a;
+    hyd_sys_initial(m, u, y, mode);
+    for (i = 0; i < hyd_sys_nstate(m); i++) {
         *seed = *seed * 1103515245u + 12345u;
         y[i] += 0.2 * scale_of(m, i) * ((double)(*seed >> 8 & 0xffff) / 32768.0 - 1.0);
     }
-    y[HYD_YV] = yv;
-    y[HYD_X] = 8.0;
+    for (a = 0; a < hyd_sys_naxes(m); a++) {
+        y[hyd_sys_state_at(m, a, HYD_YV)] = a % 2 ? -yv : yv;
+        y[hyd_sys_state_at(m, a, HYD_X)] = 8.0;
+    }
 }
 
-/* Checks that dep covers the central-difference Jacobian of m in mode at y;
- * counts the nonzeros found between a non-line state and a line's (*cross). */
+/* Checks that dep covers the central-difference Jacobian of m in mode (one per
+ * axis) at y; counts the nonzeros found between a non-line state and a line's
+ * (*cross), and those of one axis's derivative in another's state other than
+ * its DELVOL (which sets the accumulator's pressure) (*axes). */
 static void covers(const hyd_model *m, const unsigned char *dep, const hyd_mode *mode,
-                   const double *y0, const char *what, long *cross)
+                   const double *y0, const char *what, long *cross, long *axes)
 {
-    const int n = hyd_model_nstate(m);
-    double y[HYD_NSTATE], fp[HYD_NSTATE], fm[HYD_NSTATE];
+    const int n = hyd_sys_nstate(m);
+    const double u[HYD_AXES_MAX] = { 0 };
+    double *y = malloc((size_t)n * 3 * sizeof *y), *fp = y + n, *fm = y + 2 * n;
     double *jn = malloc((size_t)n * n * sizeof *jn), *rowmax = calloc((size_t)n, sizeof *rowmax);
     int i, j, missing = 0;
     memcpy(y, y0, (size_t)n * sizeof *y);
     for (j = 0; j < n; j++) {   /* d(y_i / s_i) / d(y_j / s_j): units cancel */
         const double h = 1e-6 * fmax(fabs(y[j]), scale_of(m, j));
         y[j] = y0[j] + h;
-        hyd_model_rhs(m, mode, y, 0.0, fp);
+        hyd_sys_rhs(m, mode, y, u, fp);
         y[j] = y0[j] - h;
-        hyd_model_rhs(m, mode, y, 0.0, fm);
+        hyd_sys_rhs(m, mode, y, u, fm);
         y[j] = y0[j];
         for (i = 0; i < n; i++) {
             const double v = (fp[i] - fm[i]) / (2 * h) * scale_of(m, j) / scale_of(m, i);
@@ -80,81 +89,120 @@ static void covers(const hyd_model *m, const unsigned char *dep, const hyd_mode 
     for (j = 0; j < n; j++)
         for (i = 0; i < n; i++) {
             const double v = fabs(jn[(size_t)j * n + i]);
+            int ai, aj;
+            const int ki = hyd_sys_state_of(m, i, &ai), kj = hyd_sys_state_of(m, j, &aj);
             if (!(v > 1e-9 * rowmax[i] && v > 0)) continue;
-            if ((hyd_model_state_of(m, i) >= HYD_LINE0) != (hyd_model_state_of(m, j) >= HYD_LINE0))
-                ++*cross;
+            if ((ki >= HYD_LINE0) != (kj >= HYD_LINE0)) ++*cross;
+            if (ai >= 0 && aj >= 0 && ai != aj && kj != HYD_DELVOL) ++*axes;
             if (!dep[(size_t)j * n + i] && missing++ < 5)
                 fprintf(stderr, "  %s: d f[%d] / d y[%d] = %g is outside the pattern\n", what, i,
                         j, jn[(size_t)j * n + i]);
         }
     CHECK_INT(0, missing);
+    free(y);
     free(jn);
     free(rowmax);
 }
 
+typedef struct test_sys {
+    const char *what;
+    int naxes;              /* 0: a legacy model of p[0] */
+    hyd_params p[3];
+} test_sys;
+
 /* The pattern covers the Jacobian in every mode we can set: each spool region
  * (or each set of open edges of a lapped valve), stuck or moving, relief and
- * compensator states, at a few states each; symmetric, with the diagonal. */
+ * compensator states, at a few states each; with the diagonal. Legacy systems
+ * and several axes (each its own DELVOL on the accumulator, or a shared pump
+ * node). */
 static void test_pattern(void)
 {
-    struct { const char *what; hyd_params p; } sys[6];
-    int s, nsys = 0;
-    sys[nsys].what = "4 lines x 3";  sys[nsys++].p = lines(0xf, 3);
-    sys[nsys].what = "4 lines x 1";  sys[nsys++].p = lines(0xf, 1);
+    static test_sys sys[9];
+    static const char *const names[] = { "a0", "a1", "a2" };
+    int s, nsys = 0, k;
+    sys[nsys].what = "4 lines x 3";  sys[nsys++].p[0] = lines(0xf, 3);
+    sys[nsys].what = "4 lines x 1";  sys[nsys++].p[0] = lines(0xf, 1);
     sys[nsys].what = "supply x 5, rod x 2, order-2 spool";
-    sys[nsys].p = lines(1u << HYD_LINE_SUPPLY, 5);
-    sys[nsys].p.line[HYD_LINE_ROD] = lines(1u << HYD_LINE_ROD, 2).line[HYD_LINE_ROD];
-    sys[nsys].p.vorder = 2; sys[nsys].p.wn_hz = 80; sys[nsys++].p.zeta = 0.7;
+    sys[nsys].p[0] = lines(1u << HYD_LINE_SUPPLY, 5);
+    sys[nsys].p[0].line[HYD_LINE_ROD] = lines(1u << HYD_LINE_ROD, 2).line[HYD_LINE_ROD];
+    sys[nsys].p[0].vorder = 2; sys[nsys].p[0].wn_hz = 80; sys[nsys++].p[0].zeta = 0.7;
     sys[nsys].what = "compensated pump, cap x 4, return x 2";
-    sys[nsys].p = lines(1u << HYD_LINE_CAP, 4);
-    sys[nsys].p.line[HYD_LINE_RETURN] = lines(1u << HYD_LINE_RETURN, 2).line[HYD_LINE_RETURN];
-    sys[nsys].p.supply_kind = HYD_SUPPLY_PUMP;
-    sys[nsys].p.comp_p = 2900; sys[nsys].p.comp_band = 200; sys[nsys++].p.comp_tau = 0.01;
+    sys[nsys].p[0] = lines(1u << HYD_LINE_CAP, 4);
+    sys[nsys].p[0].line[HYD_LINE_RETURN] = lines(1u << HYD_LINE_RETURN, 2).line[HYD_LINE_RETURN];
+    sys[nsys].p[0].supply_kind = HYD_SUPPLY_PUMP;
+    sys[nsys].p[0].comp_p = 2900; sys[nsys].p[0].comp_band = 200; sys[nsys++].p[0].comp_tau = 0.01;
     sys[nsys].what = "lapped valve, 4 lines x 2";
-    sys[nsys].p = lines(0xf, 2);
-    sys[nsys].p.lap[HYD_EDGE_PA] = 0.02; sys[nsys].p.lap[HYD_EDGE_PB] = -0.01;
-    sys[nsys].p.lap[HYD_EDGE_AT] = 0.0; sys[nsys].p.lap[HYD_EDGE_BT] = -0.03;
-    sys[nsys++].p.lap_given = 1;
+    sys[nsys].p[0] = lines(0xf, 2);
+    sys[nsys].p[0].lap[HYD_EDGE_PA] = 0.02; sys[nsys].p[0].lap[HYD_EDGE_PB] = -0.01;
+    sys[nsys].p[0].lap[HYD_EDGE_AT] = 0.0; sys[nsys].p[0].lap[HYD_EDGE_BT] = -0.03;
+    sys[nsys++].p[0].lap_given = 1;
+    sys[nsys].what = "3 axes on the accumulator, lines x 2, 1, none";
+    sys[nsys].naxes = 3;
+    sys[nsys].p[0] = lines(0xf, 2); sys[nsys].p[1] = lines(0x5, 1); sys[nsys++].p[2] = table1();
+    sys[nsys].what = "2 axes on a compensated pump, lines x 2";
+    sys[nsys].naxes = 2;
+    sys[nsys].p[0] = sys[3].p[0];
+    sys[nsys].p[0].line[HYD_LINE_SUPPLY] = lines(1u << HYD_LINE_SUPPLY, 2).line[HYD_LINE_SUPPLY];
+    sys[nsys].p[1] = sys[nsys].p[0];
+    sys[nsys++].p[1].line[HYD_LINE_CAP] = table1().line[HYD_LINE_CAP];   /* none */
+    sys[nsys].what = "2 axes on a pump with its accumulator on the node";
+    sys[nsys].naxes = 2;
+    sys[nsys].p[0] = lines(0x3, 2);
+    sys[nsys].p[0].supply_kind = HYD_SUPPLY_PUMP;
+    sys[nsys].p[0].pump_acc = 1;
+    sys[nsys].p[1] = sys[nsys].p[0];
+    nsys++;
     for (s = 0; s < nsys; s++) {
         hyd_model m;
-        char err[256];
+        hyd_axes *ax = NULL;
+        char err[512];
         unsigned char *dep;
         unsigned seed = 7;
-        long cross = 0;
-        int n, i, j, region, stuck, edges, pt, relief;
-        if (!CHECK(hyd_model_init(&m, &sys[s].p, err, sizeof err) == 0)) {
+        long cross = 0, across = 0;
+        int n, i, region, stuck, edges, pt, relief, lapped = 0;
+        if (sys[s].naxes > 0) {
+            ax = malloc(sizeof *ax);
+            k = hyd_model_init_axes(&m, ax, sys[s].naxes, sys[s].p, names, err, sizeof err);
+        } else {
+            k = hyd_model_init(&m, &sys[s].p[0], err, sizeof err);
+        }
+        if (!CHECK(k == 0)) {
             fprintf(stderr, "  %s: %s\n", sys[s].what, err);
+            free(ax);
             continue;
         }
-        n = hyd_model_nstate(&m);
+        for (k = 0; k < hyd_sys_naxes(&m); k++) lapped |= hyd_sys_axis(&m, k)->lapped;
+        n = hyd_sys_nstate(&m);
         dep = malloc((size_t)n * n);
         hyd_model_pattern(&m, dep);
-        for (i = 0; i < n; i++) {
-            CHECK(dep[(size_t)i * n + i]);
-            for (j = 0; j < n; j++) CHECK(dep[(size_t)j * n + i] == dep[(size_t)i * n + j]);
-        }
+        for (i = 0; i < n; i++) CHECK(dep[(size_t)i * n + i]);
         for (pt = 0; pt < 3; pt++) {
-            double y[HYD_NSTATE];
-            state_near(&m, pt == 0 ? 0.3 : pt == 1 ? -0.3 : 0.05, &seed, y);
+            double y[HYD_SYS_NSTATE];
             for (region = -1; region <= 1; region++)
                 for (stuck = 0; stuck <= 1; stuck++)
-                    for (edges = 0; edges < (m.lapped ? 1 << HYD_NEDGE : 1); edges++)
+                    for (edges = 0; edges < (lapped ? 1 << HYD_NEDGE : 1); edges++)
                         for (relief = 0; relief <= 1; relief++) {
-                            hyd_mode mode;
-                            hyd_model_initial(&m, 0.0, y, &mode);   /* y: only the mode */
+                            hyd_mode mode[HYD_AXES_MAX];
+                            const double u[HYD_AXES_MAX] = { 0 };
+                            hyd_sys_initial(&m, u, y, mode);
                             state_near(&m, pt == 0 ? 0.3 : pt == 1 ? -0.3 : 0.05, &seed, y);
-                            mode.region = region;
-                            mode.stuck = stuck;
-                            mode.fasf = -m.p.fcol;
-                            mode.edges = edges;
-                            mode.relief = relief;
-                            mode.comp = region;
-                            covers(&m, dep, &mode, y, sys[s].what, &cross);
+                            for (k = 0; k < hyd_sys_naxes(&m); k++) {
+                                mode[k].region = k % 2 ? -region : region;
+                                mode[k].stuck = stuck;
+                                mode[k].fasf = -hyd_sys_axis(&m, k)->p.fcol;
+                                mode[k].edges = edges;
+                                mode[k].relief = relief;
+                                mode[k].comp = region;
+                            }
+                            covers(&m, dep, mode, y, sys[s].what, &cross, &across);
                         }
         }
         /* the check sees the couplings between the lines and the rest */
         if (!CHECK(cross > 0)) fprintf(stderr, "  %s: no line coupling seen\n", sys[s].what);
+        /* several axes: they meet in the supply only (DELVOL, the pump's node) */
+        CHECK_INT(0, across);
         free(dep);
+        free(ax);
     }
 }
 
@@ -351,6 +399,63 @@ static void test_runs(void)
     hyd_signal_release(cmds[1]);
 }
 
+/* Several axes on the accumulator (two with lines, one without; different
+ * commands): band and sparse give dense's run within the tolerance, event for
+ * event, every axis's x and pcap. */
+static void test_runs_axes(void)
+{
+    static const char *const names[] = { "a0", "a1", "a2" };
+    hyd_params p[3];
+    hyd_model m;
+    hyd_axes *ax = malloc(sizeof *ax);
+    hyd_signal *c1 = case1(), *c2 = case2();
+    hyd_input in[3];
+    hyd_sim_opts o;
+    hyd_result r[HYD_NLINSOL];
+    char err[512];
+    int ls, a;
+    p[0] = lines(0xf, 4);
+    p[1] = lines(0x5, 8);
+    p[2] = table1();
+    in[0] = sig_input(c1);
+    in[1] = sig_input(c2);
+    in[2] = sig_input(c1);
+    if (!CHECK(ax && hyd_model_init_axes(&m, ax, 3, p, names, err, sizeof err) == 0)) {
+        fprintf(stderr, "  %s\n", err);
+        free(ax);
+        return;
+    }
+    CHECK(hyd_sys_nstate(&m) >= HYD_LINSOL_AUTO_MIN);
+    hyd_sim_defaults(&o);
+    o.t_end = 1.2;
+    for (ls = HYD_LINSOL_DENSE; ls < HYD_NLINSOL; ls++) {
+        size_t k;
+        double dx = 0, dp = 0;
+        o.linsol = ls;
+        if (!CHECK_INT(0, hyd_simulate(&m, in, &o, &r[ls]))) fprintf(stderr, "  %s\n", r[ls].msg);
+        if (ls == HYD_LINSOL_DENSE) continue;
+        /* the same events but at most one: dense's run meets axis a0's lower
+         * stroke limit 0.5 ms after it breaks free there (x a fraction of atol
+         * below ALL after a loose step: docs/MODEL.md 5.5), the others do not */
+        CHECK(labs(r[HYD_LINSOL_DENSE].stats.events - r[ls].stats.events) <= 1);
+        CHECK(r[ls].stats.lin_rhs_evals < r[HYD_LINSOL_DENSE].stats.lin_rhs_evals);
+        for (a = 0; a < 3; a++)
+            for (k = 0; k < r[ls].nrows && k < r[HYD_LINSOL_DENSE].nrows; k++) {
+                const double *u = r[ls].data + k * (size_t)r[ls].stride;
+                const double *v = r[HYD_LINSOL_DENSE].data + k * (size_t)r[HYD_LINSOL_DENSE].stride;
+                dx = fmax(dx, fabs(u[hyd_sys_col(&m, a, HYD_COL_X)] - v[hyd_sys_col(&m, a, HYD_COL_X)]));
+                dp = fmax(dp, fabs(u[hyd_sys_col(&m, a, HYD_COL_PCAP)]
+                                   - v[hyd_sys_col(&m, a, HYD_COL_PCAP)]));
+            }
+        if (!CHECK(dx < 1e-4 && dp < 1.0))
+            fprintf(stderr, "  3 axes, %s: |dx| %g in, |dpcap| %g psi\n", hyd_linsol_names[ls], dx, dp);
+    }
+    for (ls = HYD_LINSOL_DENSE; ls < HYD_NLINSOL; ls++) hyd_result_free(&r[ls]);
+    hyd_signal_release(c1);
+    hyd_signal_release(c2);
+    free(ax);
+}
+
 /* "auto": dense for the paper's system (bit for bit), band or sparse for the
  * large one, exactly as asked for by name. */
 static void test_auto(void)
@@ -390,6 +495,7 @@ int main(void)
     test_fd();
     test_band_lu();
     test_runs();
+    test_runs_axes();
     test_auto();
     return check_summary();
 }
