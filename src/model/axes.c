@@ -402,24 +402,9 @@ void hyd_sys_initial(const hyd_model *m, const double *u, double *y, hyd_mode *m
     sync_modes(ax, mode);
 }
 
-int hyd_sys_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
-                const double *u, double *dydt)
+int hyd_axes_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
+                  const double *u, double *dydt, double *g)
 {
-    if (!m->axes) return hyd_model_rhs(m, mode, y, u[0], dydt);
-    return axes_eval(m->axes, mode, y, u, dydt, NULL);
-}
-
-int hyd_sys_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
-                  const double *u, double *g)
-{
-    if (!m->axes) return hyd_model_roots(m, mode, y, u[0], g);
-    return axes_eval(m->axes, mode, y, u, NULL, g);
-}
-
-int hyd_sys_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
-                      const double *u, double *dydt, double *g)
-{
-    if (!m->axes) return hyd_model_rhs_roots(m, mode, y, u[0], dydt, g);
     return axes_eval(m->axes, mode, y, u, dydt, g);
 }
 

@@ -115,12 +115,30 @@ int hyd_sys_col(const hyd_model *m, int axis, int src);
  * modes, u an array of naxes valve commands; the load forces are each axis
  * model's fext (ax->ax[k].fext; the legacy model's m->fext). */
 void hyd_sys_initial(const hyd_model *m, const double *u, double *y, hyd_mode *mode);
-int hyd_sys_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
-                const double *u, double *dydt);
-int hyd_sys_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
-                  const double *u, double *g);
-int hyd_sys_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
-                      const double *u, double *dydt, double *g);
+/* The several axes' derivatives and/or switching functions (either may be
+ * NULL): what hyd_sys_rhs, _roots and _rhs_roots call for a model with axes. */
+int hyd_axes_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
+                  const double *u, double *dydt, double *g);
+/* Inline: a one-axis run's every evaluation passes here (callgrind: the call
+ * cost RK4 on case 1 half a percent). */
+static inline int hyd_sys_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
+                              const double *u, double *dydt)
+{
+    if (!m->axes) return hyd_model_rhs(m, mode, y, u[0], dydt);
+    return hyd_axes_eval(m, mode, y, u, dydt, NULL);
+}
+static inline int hyd_sys_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
+                                const double *u, double *g)
+{
+    if (!m->axes) return hyd_model_roots(m, mode, y, u[0], g);
+    return hyd_axes_eval(m, mode, y, u, NULL, g);
+}
+static inline int hyd_sys_rhs_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
+                                    const double *u, double *dydt, double *g)
+{
+    if (!m->axes) return hyd_model_rhs_roots(m, mode, y, u[0], dydt, g);
+    return hyd_axes_eval(m, mode, y, u, dydt, g);
+}
 void hyd_sys_root_dirs(const hyd_model *m, const hyd_mode *mode, int *dir);
 int hyd_sys_event(const hyd_model *m, hyd_mode *mode, double *y, const double *u,
                   const int *dir);

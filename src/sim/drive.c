@@ -253,8 +253,16 @@ static int ax_closed(const hyd_drive *d, int k)
     return d->o->ctl && d->o->ctl[k].update;
 }
 
+/* Out of line: a one-axis run's every evaluation asks drive_input, which the
+ * compiler then inlines (callgrind: RK4 on case 1 paid 2 % for the call). */
+#if defined(__GNUC__)
+#define NOINLINE __attribute__((noinline))
+#else
+#define NOINLINE
+#endif
+
 /* Each axis's command into u and load force into the run's copy of the axes. */
-static int axes_input(hyd_drive *d, double t, double *u)
+NOINLINE static int axes_input(hyd_drive *d, double t, double *u)
 {
     int k;
     for (k = 0; k < d->naxes; k++) {
@@ -278,8 +286,12 @@ static void axes_segment(hyd_drive *d)
 }
 
 /* The valve commands at t in the current segment (u[0] alone for a legacy
- * model), and the load forces. */
-static int drive_input(hyd_drive *d, double t, double *u)
+ * model), and the load forces. Inlined into every evaluation, as it was before
+ * the axes (callgrind: a call cost RK4 on case 1 2 %). */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline int drive_input(hyd_drive *d, double t, double *u)
 {
     if (d->naxes) return axes_input(d, t, u);
     if (drive_load(d, t)) return -1;
@@ -308,15 +320,20 @@ static void measure(const hyd_model *m, const hyd_mode *mode, const double *s, d
     meas->ftotl = v.ftotl;
 }
 
-static double next_sample(const hyd_drive *d)
+NOINLINE static double axes_next_sample(const hyd_drive *d)
 {
     double t = HUGE_VAL;
     int k;
-    if (!d->naxes) return d->o->ctl ? hyd_ctl_sample_time(d->o->ctl->rate_hz, d->kc) : HUGE_VAL;
     for (k = 0; k < d->naxes; k++)
         if (ax_closed(d, k) && hyd_ctl_sample_time(d->o->ctl[k].rate_hz, d->ax_kc[k]) < t)
             t = hyd_ctl_sample_time(d->o->ctl[k].rate_hz, d->ax_kc[k]);
     return t;
+}
+
+static double next_sample(const hyd_drive *d)
+{
+    if (d->naxes) return axes_next_sample(d);
+    return d->o->ctl ? hyd_ctl_sample_time(d->o->ctl->rate_hz, d->kc) : HUGE_VAL;
 }
 
 /* Several axes: the samples due at t (each closed axis's controller at its own

@@ -8,6 +8,7 @@
 #define HYD_DRIVE_H
 
 #include <stddef.h>
+#include <string.h>
 #include "simulate.h"
 #include "../model/axes.h"
 
@@ -82,6 +83,14 @@ int hyd_sim_fail(hyd_result *r, int flag, double t, const char *fmt, ...);
 /* Output samples: k * output_dt for k = 0, 1, ..., and t_end when it is off that grid. */
 size_t hyd_sim_sample_count(const hyd_sim_opts *o);
 double hyd_sim_sample_time(const hyd_sim_opts *o, size_t k, size_t nsamp);
+
+/* Copies a system's switching functions (the explicit loops do at every step):
+ * a one-axis system's HYD_NROOT at a constant size, which the compiler inlines. */
+static inline void hyd_drive_gcopy(const hyd_drive *d, double *dst, const double *src)
+{
+    if (d->nroot == HYD_NROOT) memcpy(dst, src, sizeof(double) * HYD_NROOT);
+    else memcpy(dst, src, sizeof(double) * (size_t)d->nroot);
+}
 
 /* The absolute tolerance of each entry of m's vector (hyd_sys_nstate of them):
  * o->atol_at's, else o->atol's by table state. */

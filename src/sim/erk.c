@@ -313,7 +313,7 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
             t = t1;
             memcpy(e.y0, e.y1, sizeof(double) * (size_t)e.n);
             memcpy(e.k[0], e.k[e.p->s - 1], sizeof(double) * (size_t)e.n);   /* FSAL */
-            memcpy(g0, g1, sizeof(double) * (size_t)e.d.nroot);
+            hyd_drive_gcopy(&e.d, g0, g1);
         }
         if (restart && hyd_explicit_restarted(&e.d, t, e.y0, nsamp, &ks)) goto fail;
         if (hyd_drive_poll(&e.d, t, r->stats.steps)) goto fail;

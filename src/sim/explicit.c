@@ -55,7 +55,7 @@ static int sides(hyd_drive *d, const hyd_dense *s, double *g0)
 {
     double y[HYD_SYS_NSTATE], gs[HYD_SYS_NROOT], tz = s->t0 + 1e-6 * s->h;
     int i;
-    memset(y, 0, sizeof y);
+    memset(y, 0, sizeof(double) * (size_t)hyd_sys_nstate(d->m));
     s->at(s->ctx, tz, y);
     if (roots(d, tz, y, gs)) return -1;
     for (i = 0; i < d->nroot; i++)
@@ -79,13 +79,12 @@ int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, cons
                      double *troot, double *yr, int *dir)
 {
     double ga[HYD_SYS_NROOT], gb[HYD_SYS_NROOT], gm[HYD_SYS_NROOT];
-    const size_t gsize = sizeof(double) * (size_t)d->nroot;
     double ta = s->t0, tb = s->t0 + s->h, alpha = 1.0;
     const double ttol = 100.0 * DBL_EPSILON * (fabs(s->t0) + s->h);
     int side = 0, sideprev = -1, it, i;
 
-    memcpy(ga, g0, gsize);
-    memcpy(gb, g1, gsize);
+    hyd_drive_gcopy(d, ga, g0);
+    hyd_drive_gcopy(d, gb, g1);
     for (it = 0; it < 200 && tb - ta > ttol; it++) {
         double tm, maxfrac = -1.0;
         int imax = 0;
@@ -108,8 +107,8 @@ int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, cons
         s->at(s->ctx, tm, yr);
         if (roots(d, tm, yr, gm)) return -1;
         sideprev = side;
-        if (hyd_explicit_any(s, ga, gm)) { tb = tm; memcpy(gb, gm, gsize); side = 1; }
-        else { ta = tm; memcpy(ga, gm, gsize); side = 2; }
+        if (hyd_explicit_any(s, ga, gm)) { tb = tm; hyd_drive_gcopy(d, gb, gm); side = 1; }
+        else { ta = tm; hyd_drive_gcopy(d, ga, gm); side = 2; }
     }
     for (i = 0; i < d->nroot; i++)
         dir[i] = crossed(ga[i], gb[i], s->dir[i]) ? (gb[i] > ga[i] ? 1 : -1) : 0;

@@ -207,6 +207,9 @@ static realtype rsqrt(realtype v) { return v <= 0.0 ? 0.0 : sqrt(v); }
 
 /* Several axes: the largest of the axes' norms, each summed as nv_wsqrsum sums
  * a one-axis vector (its view's entries in its order). */
+#if defined(__GNUC__)
+__attribute__((noinline))   /* out of a one-axis run's way (callgrind) */
+#endif
 static realtype axes_wrmsnorm(const hyd_axes *ax, const realtype *xd, const realtype *wd)
 {
     realtype best = 0.0;

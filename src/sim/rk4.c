@@ -134,7 +134,7 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
             t = t1;
             memcpy(y, y1, sizeof(double) * (size_t)n);
             memcpy(f0, f1, sizeof(double) * (size_t)n);
-            memcpy(g0, g1, sizeof(double) * (size_t)k.d.nroot);
+            hyd_drive_gcopy(&k.d, g0, g1);
         }
         if (restart && hyd_explicit_restarted(&k.d, t, y, nsamp, &ks)) goto fail;
         if (hyd_drive_poll(&k.d, t, r->stats.steps)) goto fail;
