@@ -40,14 +40,14 @@ end
 
 -- What the run options share (sys:simulate, hyd.sweep, hyd.montecarlo).
 local RUN = {
-  command = { "hyd.Input", "servovalve command, fraction of full opening (a signal, number or function(t); open loop)" },
+  command = { "hyd.Input|table<string, hyd.Input>", "servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)" },
   reference = { "hyd.Input", "closed loop: the position reference (with controller)" },
   controller = { "hyd.PID|hyd.LuaController", "closed loop: hyd.controller.pid{...} or a Lua controller table" },
   t_end = { "number", "end time, s (default 1)" },
   output_dt = { "number", "sample interval, s (default t_end / 1000)" },
   solver = { "hyd.SolverOptions", "integrator and tolerances" },
-  load_force = { "hyd.Input", "external force on the rod, lbf (N in SI), + along +x" },
-  load_torque = { "hyd.Input", "rotary actuator: external torque, lbf in (N m in SI), + along +theta" },
+  load_force = { "hyd.Input|table<string, hyd.Input>", "external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)" },
+  load_torque = { "hyd.Input|table<string, hyd.Input>", "rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)" },
 }
 local RUN_PARAMS = { "hyd.Params", "the parameter set varied (default hyd.presets.tm101644())" }
 local STUDY = {
@@ -270,6 +270,18 @@ local function params(schema)
   put("---@class hyd.Params")
   put("---@field units? \"si\"|\"in-lbf\" the units of every field (default \"in-lbf\")")
   for _, s in ipairs(schema.sections) do put("---@field %s hyd.Params.%s", s, s) end
+  put("---@field axes? table<string, hyd.Params.Axis>|hyd.Params.Axis[] several axes on one supply: each axis's own sections, the shared ones at the top (lua/hyd/axes.lua)")
+  put("")
+  put("---One axis of a set with axes: the sections each axis has of its own (motor only for a rotary one).")
+  put("---@class hyd.Params.Axis")
+  put("---@field name? string the axis's name in the list form (it prefixes its columns: name.x)")
+  local seen = {}
+  for _, f in ipairs(schema.params) do
+    if not f.shared and not seen[f.section] then
+      seen[f.section] = true
+      put("---@field %s%s hyd.Params.%s", f.section, f.section == "motor" and "?" or "", f.section)
+    end
+  end
   put("")
   local last
   -- a dotted key "sub.leaf" is a field of the sub-table section.sub (piping.supply =
@@ -330,10 +342,11 @@ local function params(schema)
 end
 
 local function columns()
-  put("---An output column (src/model/columns.c); when it appears in brackets.")
+  put("---An output column (src/model/columns.c); when it appears and its scope in a run with")
+  put("---axes (axis: \"<axis>.<name>\"; shared: plain; total: both) in brackets.")
   put("---@alias hyd.Column")
   for _, c in ipairs(hyd.column_table) do
-    put("---| %s # %s [%s] (%s)", quote(c.name), text(c.meaning), c.unit, c.when)
+    put("---| %s # %s [%s] (%s; %s)", quote(c.name), text(c.meaning), c.unit, c.when, c.scope)
   end
   put("")
   put("---A continuous state (src/model/states.c).")

@@ -280,12 +280,21 @@ function System:params() end
 function System:units() end
 
 ---What the INITIAL section derives (areas, Kv, initial pressures, gas volume, ...).
----@return hyd.Derived
-function System:derived() end
+---A system with axes: that axis's, or with no axis a table of them by axis name.
+---@param axis? string
+---@return hyd.Derived|table<string, hyd.Derived>
+function System:derived(axis) end
 
----The parameters as the core holds them, by C field name.
----@return table<string, number>
-function System:core_params() end
+---The parameters as the core holds them, by C field name (a system with axes: that
+---axis's, or with no axis a table of them by axis name).
+---@param axis? string
+---@return table<string, number>|table<string, table<string, number>>
+function System:core_params(axis) end
+
+---The axis names of a system built from a set with `axes`, in the order of its
+---columns and states; {} for a system without axes.
+---@return string[]
+function System:axes() end
 
 ---The state at rest at an operating point.
 ---@param opts hyd.TrimOptions
@@ -633,24 +642,26 @@ function hyd.units.column_unit(name, system) end
 ---@class hyd.Linear
 ---@field states hyd.State[]
 ---@field A number[][]
----@field B number[]
+---@field B number[]|number[][] a system with axes: rows of one input per axis (lin.axes: their names; lin.inputs: "<axis>.ycmd")
 ---@field C number[][]
----@field D number[]
----@field outputs string[]
+---@field D number[]|number[][]
+---@field outputs string[] x xdot pcap prod (a system with axes: each axis's, "aileron.x", ...)
 ---@field op table<string, number> the operating point
 ---@field poles { re: number, im: number }[]
----@field modes { wn: number, hz: number, zeta: number, re: number, im: number }[]
----@field real_poles { pole: number, tau: number }[]
----@field velocity_gain number xdot per unit command at low frequency
+---@field modes { wn: number, hz: number, zeta: number, re: number, im: number, axes: table<string, number>?, coupled: string[]? }[] axes: each axis's participation share and the supply's; coupled: the axes taking part (>= 5 % each) when two or more do
+---@field real_poles { pole: number, tau: number, axes: table<string, number>?, coupled: string[]? }[]
+---@field velocity_gain number|table<string, number> xdot per unit command at low frequency (by axis for a system with axes)
 ---@field paper_assumptions boolean
 ---@field paper table|nil eqs. 23-26 (wn, zeta, gain, flow_gain, ...) with paper_assumptions
 ---@field units "in-lbf"|"si"
 local Linear = {}
 
----Per output per unit command: mag_db and phase_deg at each frequency.
+---Per output per unit command: mag_db and phase_deg at each frequency (a system
+---with axes: per unit of axis's command, default the first axis's).
 ---@param freqs_hz number[]
+---@param axis? string
 ---@return table
-function Linear:bode(freqs_hz) end
+function Linear:bode(freqs_hz, axis) end
 
 ---Increasing frequencies (Hz), a log grid dense around each mode.
 ---@param f0? number
@@ -766,6 +777,18 @@ hyd.figures = {}
 ---@param which? integer|string
 ---@return hyd.PlotLayout
 function hyd.figures.tm101644(which) end
+
+---The layout for a run of a system with axes: every axis's command, position and
+---velocity, the shared supply's pressure and total flow, each axis's supply flow.
+---@param names string[]|hyd.Run the axis names, or a run (its "<axis>.x" columns name them)
+---@param command? string the command's words, for the title
+---@return hyd.PlotLayout
+function hyd.figures.axes(names, command) end
+
+---The axis names of a run of a system with axes (from its "<axis>.x" columns); {} otherwise.
+---@param run hyd.Run
+---@return string[]
+function hyd.figures.axes_of(run) end
 
 ---What the case scripts share.
 ---@class hyd.scenario
@@ -1012,7 +1035,22 @@ function hyd.paths.controller_unit(path, si) end
 ---@return string|nil
 function hyd.paths.check_controller(names, controller, what) end
 
----Sets p[section][key] = v (valve.tau and valve.bandwidth_hz replace each other).
+---The section and key of a parameter path's field ("axes.aileron.actuator.bore":
+---"actuator", "bore").
+---@param path string
+---@return string section
+---@return string key
+function hyd.paths.field_of(path) end
+
+---The value of the field at path in p, nil when absent ("axes.<axis>.<section>.<key>"
+---reads that axis's field).
+---@param p hyd.Params
+---@param path string
+---@return any
+function hyd.paths.get_param(p, path) end
+
+---Sets p[section][key] = v (valve.tau and valve.bandwidth_hz replace each other);
+---"axes.<axis>.<section>.<key>" sets that axis's field (an axis p has not raises).
 ---@param p hyd.Params
 ---@param path string
 ---@param v any

@@ -20,6 +20,17 @@
 ---@field load hyd.Params.load
 ---@field limits hyd.Params.limits
 ---@field constants hyd.Params.constants
+---@field axes? table<string, hyd.Params.Axis>|hyd.Params.Axis[] several axes on one supply: each axis's own sections, the shared ones at the top (lua/hyd/axes.lua)
+
+---One axis of a set with axes: the sections each axis has of its own (motor only for a rotary one).
+---@class hyd.Params.Axis
+---@field name? string the axis's name in the list form (it prefixes its columns: name.x)
+---@field valve hyd.Params.valve
+---@field piping hyd.Params.piping
+---@field actuator hyd.Params.actuator
+---@field motor? hyd.Params.motor
+---@field load hyd.Params.load
+---@field limits hyd.Params.limits
 
 ---Parameter section valve (src/model/schema.c).
 ---@class hyd.Params.valve
@@ -261,57 +272,58 @@
 ---@field ipcap number initial cap-side pressure [psig] (IPCAP = POILCG - IPROD)
 ---@field x0 number initial position: IX clamped to [ALL, AUL] [in] (X = LIMINT(XDOT, IX, ALL, AUL))
 
----An output column (src/model/columns.c); when it appears in brackets.
+---An output column (src/model/columns.c); when it appears and its scope in a run with
+---axes (axis: "<axis>.<name>"; shared: plain; total: both) in brackets.
 ---@alias hyd.Column
----| "t" # time [s] (always)
----| "ycmd" # valve command, fraction of full opening (YCMD) [-] (always)
----| "yv" # spool position, fraction of full opening (YV) [-] (always)
----| "yvdot" # spool velocity dYV/dt, fraction of full opening per s (eq. 10, valve.c) [1/s] (always)
----| "y" # spool opening beyond the deadband (Y = DEAD(-DBAND, DBAND, YV)); with valve.lap's four edges the supply edges' net opening, P->A less P->B [-] (always)
----| "x" # piston position (X) [in] (always)
----| "xdot" # piston velocity (XDOT) [in/s] (always)
----| "xddot" # piston acceleration (XDDOT) [in/s^2] (always)
----| "xg" # piston acceleration in g (XDDOT / ACCG) [g] (always)
----| "pcap" # cap-side pressure, gauge (PCAP) [psig] (always)
----| "prod" # rod-side pressure, gauge (PROD) [psig] (always)
----| "pacc" # accumulator pressure, gauge (PACC) [psig] (always)
----| "qcap" # cap-side flow, positive into the chamber (QCAP) [in^3/s] (always)
----| "qrod" # rod-side flow, positive into the chamber (-QROD of the listing) [in^3/s] (always)
----| "qsup" # supply flow, positive out of the accumulator (QSUP) [in^3/s] (always)
----| "qret" # return flow, positive into the tank (QRET) [in^3/s] (always)
----| "qcapg" # qcap in gal/min [gpm] (always)
----| "qrodg" # qrod in gal/min [gpm] (always)
----| "qsupg" # qsup in gal/min [gpm] (always)
----| "qretg" # qret in gal/min [gpm] (always)
----| "qcap_lpm" # qcap in L/min (SI runs) [L/min] (si)
----| "qrod_lpm" # qrod in L/min (SI runs) [L/min] (si)
----| "qsup_lpm" # qsup in L/min (SI runs) [L/min] (si)
----| "qret_lpm" # qret in L/min (SI runs) [L/min] (si)
----| "ql" # leakage flow across the piston, cap to rod (QL) [in^3/s] (always)
----| "pnode" # pump's pressure-line node, gauge (PNODE; = pacc for the other supplies) [psig] (always)
----| "qpump" # pump delivery into the node (0 unless supply.kind = "pump") [in^3/s] (always)
----| "qrelief" # relief valve flow, node to return [in^3/s] (always)
----| "qpumpg" # qpump in gal/min [gpm] (always)
----| "qreliefg" # qrelief in gal/min [gpm] (always)
----| "pdisp" # pump displacement, fraction of full (1 without a compensator, 0 without a pump) [-] (always)
----| "stuck" # 1 while the piston is stuck (STUCK) [-] (always)
----| "delvol" # oil delivered by the accumulator (DELVOL); per axis: the oil it drew [in^3] (always)
----| "ftotl" # net force on the piston without Coulomb friction (FTOTL) [lbf] (always)
----| "fcf" # friction force (FCF) [lbf] (always)
----| "fload" # external load force on the rod, + along +x (the run's load_force) [lbf] (always)
----| "fspring" # spring force on the rod, -load.spring_rate (x - load.spring_x0) [lbf] (always)
----| "fdamp" # damper force on the rod, -load.damping xdot [lbf] (always)
----| "fstop" # compliant end stop's contact force, + along +x (0 off contact) [lbf] (always)
----| "psrvp" # pressure at the valve's supply port (PSRVP) [psig] (lines)
----| "psrvt" # pressure at the valve's return port (PSRVT) [psig] (lines)
----| "psrva" # pressure at the valve's rod-side port (PSRVA) [psig] (lines)
----| "psrvb" # pressure at the valve's cap-side port (PSRVB) [psig] (lines)
----| "theta" # rotary: shaft angle (the X state) [rad] (rotary)
----| "omega" # rotary: shaft speed (the XDOT state) [rad/s] (rotary)
----| "rpm" # rotary: shaft speed in rev/min, omega 60/(2 pi) [rpm] (rotary)
----| "torque" # rotary: hydraulic torque D (pcap - prod), ports A and B [lbf in] (rotary)
----| "ref" # closed loop: the position reference [in] (closed_loop)
----| "u" # closed loop: the controller's output, the valve command it holds (equals ycmd) [-] (closed_loop)
+---| "t" # time [s] (always; shared)
+---| "ycmd" # valve command, fraction of full opening (YCMD) [-] (always; axis)
+---| "yv" # spool position, fraction of full opening (YV) [-] (always; axis)
+---| "yvdot" # spool velocity dYV/dt, fraction of full opening per s (eq. 10, valve.c) [1/s] (always; axis)
+---| "y" # spool opening beyond the deadband (Y = DEAD(-DBAND, DBAND, YV)); with valve.lap's four edges the supply edges' net opening, P->A less P->B [-] (always; axis)
+---| "x" # piston position (X) [in] (always; axis)
+---| "xdot" # piston velocity (XDOT) [in/s] (always; axis)
+---| "xddot" # piston acceleration (XDDOT) [in/s^2] (always; axis)
+---| "xg" # piston acceleration in g (XDDOT / ACCG) [g] (always; axis)
+---| "pcap" # cap-side pressure, gauge (PCAP) [psig] (always; axis)
+---| "prod" # rod-side pressure, gauge (PROD) [psig] (always; axis)
+---| "pacc" # accumulator pressure, gauge (PACC) [psig] (always; shared)
+---| "qcap" # cap-side flow, positive into the chamber (QCAP) [in^3/s] (always; axis)
+---| "qrod" # rod-side flow, positive into the chamber (-QROD of the listing) [in^3/s] (always; axis)
+---| "qsup" # supply flow, positive out of the accumulator (QSUP) [in^3/s] (always; total)
+---| "qret" # return flow, positive into the tank (QRET) [in^3/s] (always; total)
+---| "qcapg" # qcap in gal/min [gpm] (always; axis)
+---| "qrodg" # qrod in gal/min [gpm] (always; axis)
+---| "qsupg" # qsup in gal/min [gpm] (always; total)
+---| "qretg" # qret in gal/min [gpm] (always; total)
+---| "qcap_lpm" # qcap in L/min (SI runs) [L/min] (si; axis)
+---| "qrod_lpm" # qrod in L/min (SI runs) [L/min] (si; axis)
+---| "qsup_lpm" # qsup in L/min (SI runs) [L/min] (si; total)
+---| "qret_lpm" # qret in L/min (SI runs) [L/min] (si; total)
+---| "ql" # leakage flow across the piston, cap to rod (QL) [in^3/s] (always; axis)
+---| "pnode" # pump's pressure-line node, gauge (PNODE; = pacc for the other supplies) [psig] (always; shared)
+---| "qpump" # pump delivery into the node (0 unless supply.kind = "pump") [in^3/s] (always; shared)
+---| "qrelief" # relief valve flow, node to return [in^3/s] (always; shared)
+---| "qpumpg" # qpump in gal/min [gpm] (always; shared)
+---| "qreliefg" # qrelief in gal/min [gpm] (always; shared)
+---| "pdisp" # pump displacement, fraction of full (1 without a compensator, 0 without a pump) [-] (always; shared)
+---| "stuck" # 1 while the piston is stuck (STUCK) [-] (always; axis)
+---| "delvol" # oil delivered by the accumulator (DELVOL); per axis: the oil it drew [in^3] (always; total)
+---| "ftotl" # net force on the piston without Coulomb friction (FTOTL) [lbf] (always; axis)
+---| "fcf" # friction force (FCF) [lbf] (always; axis)
+---| "fload" # external load force on the rod, + along +x (the run's load_force) [lbf] (always; axis)
+---| "fspring" # spring force on the rod, -load.spring_rate (x - load.spring_x0) [lbf] (always; axis)
+---| "fdamp" # damper force on the rod, -load.damping xdot [lbf] (always; axis)
+---| "fstop" # compliant end stop's contact force, + along +x (0 off contact) [lbf] (always; axis)
+---| "psrvp" # pressure at the valve's supply port (PSRVP) [psig] (lines; axis)
+---| "psrvt" # pressure at the valve's return port (PSRVT) [psig] (lines; axis)
+---| "psrva" # pressure at the valve's rod-side port (PSRVA) [psig] (lines; axis)
+---| "psrvb" # pressure at the valve's cap-side port (PSRVB) [psig] (lines; axis)
+---| "theta" # rotary: shaft angle (the X state) [rad] (rotary; axis)
+---| "omega" # rotary: shaft speed (the XDOT state) [rad/s] (rotary; axis)
+---| "rpm" # rotary: shaft speed in rev/min, omega 60/(2 pi) [rpm] (rotary; axis)
+---| "torque" # rotary: hydraulic torque D (pcap - prod), ports A and B [lbf in] (rotary; axis)
+---| "ref" # closed loop: the position reference [in] (closed_loop; axis)
+---| "u" # closed loop: the controller's output, the valve command it holds (equals ycmd) [-] (closed_loop; axis)
 
 ---A continuous state (src/model/states.c).
 ---@alias hyd.State
@@ -595,25 +607,25 @@
 
 ---The options of sys:simulate{...} (keys from its checker).
 ---@class (exact) hyd.SimulateOptions
----@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
 ---@field reference? hyd.Input closed loop: the position reference (with controller)
 ---@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
 ---@field t_end? number end time, s (default 1)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field solver? hyd.SolverOptions integrator and tolerances
----@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
----@field load_torque? hyd.Input rotary actuator: external torque, lbf in (N m in SI), + along +theta
+---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
+---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
 
 ---The options of sys:sensitivity{...} (keys from its checker).
 ---@class (exact) hyd.SensitivityOptions
----@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
 ---@field params hyd.ParamPath[] the parameters, by path ("fluid.bulk_modulus", ...)
 ---@field columns? hyd.Column[] the columns differentiated (default: the system's states)
 ---@field t_end? number end time, s (default 1)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field solver? hyd.SolverOptions integrator and tolerances
----@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
----@field load_torque? hyd.Input rotary actuator: external torque, lbf in (N m in SI), + along +theta
+---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
+---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
 ---@field reference? nil refused: a closed loop has no sensitivities yet
 ---@field controller? nil refused: a closed loop has no sensitivities yet
 
@@ -622,9 +634,9 @@
 ---@field params? hyd.Params the parameter set (default hyd.presets.tm101644())
 ---@field paths hyd.ParamPath[] the parameters differentiated
 ---@field x? number[] their values, put into params (default: params' own)
----@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
----@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
----@field load_torque? hyd.Input rotary actuator: external torque, lbf in (N m in SI), + along +theta
+---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
+---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
+---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
 ---@field t_end? number end time, s (default: the last of times)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field solver? hyd.SolverOptions integrator and tolerances
@@ -726,9 +738,9 @@
 ---The options of hyd.sweep{...} (keys from its checker).
 ---@class (exact) hyd.SweepOptions
 ---@field chunk? integer parameter sets handed to the C core at a time
----@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
 ---@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
----@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
+---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field outputs? table<string, string> name = reduction spec: "max:xg", "ptp:xg:0.8:1", "final:x", "at:0.5:x", "stat:steps", ...
 ---@field params? hyd.Params the parameter set varied (default hyd.presets.tm101644())
@@ -744,10 +756,10 @@
 ---The options of hyd.montecarlo{...} (keys from its checker).
 ---@class (exact) hyd.MonteCarloOptions
 ---@field chunk? integer parameter sets handed to the C core at a time
----@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
 ---@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
 ---@field draw? table<hyd.ParamPath, hyd.Dist> [path] = hyd.dist.uniform(lo, hi), .normal, .lognormal, .choice
----@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
+---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field outputs? table<string, string> name = reduction spec: "max:xg", "ptp:xg:0.8:1", "final:x", "at:0.5:x", "stat:steps", ...
 ---@field params? hyd.Params the parameter set varied (default hyd.presets.tm101644())
@@ -762,7 +774,7 @@
 
 ---The options of hyd.optimize{...} (keys from its checker).
 ---@class (exact) hyd.OptimizeOptions
----@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
 ---@field constraint_tol? number constraint tolerance (default 0)
 ---@field constraints? function[] cobyla: g(x) (or g(run, x)), feasible where g <= 0
 ---@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
@@ -771,7 +783,7 @@
 ---@field ftol_abs? number absolute tolerance on f
 ---@field hi? number[] upper bounds
 ---@field lo? number[] lower bounds
----@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
+---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
 ---@field max_evals? integer evaluation budget (default 1000)
 ---@field method? "neldermead"|"bobyqa"|"cobyla" NLopt's algorithm (default "neldermead")
 ---@field output_dt? number sample interval, s (default t_end / 1000)
@@ -786,14 +798,14 @@
 
 ---The options of hyd.fit{...} (keys from its checker).
 ---@class (exact) hyd.FitOptions
----@field command? hyd.Input servovalve command, fraction of full opening (a signal, number or function(t); open loop)
+---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
 ---@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
 ---@field data hyd.Run|string the measurements: a run, or a CSV path with a time column t
 ---@field estimate table<hyd.ParamPath|string, number[]> [path] = { lo, hi }: the estimated parameters or gains
 ---@field fd_step? number relative step of the central differences (default 1e-4)
 ---@field ftol? number lmder's ftol (default 1e-10)
 ---@field jacobian? "sensitivity"|"fd" the Jacobian: CVODES sensitivities or central differences (default: the first that applies)
----@field load_force? hyd.Input external force on the rod, lbf (N in SI), + along +x
+---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
 ---@field match table<string, number> [column] = weight (1/sigma of its noise)
 ---@field max_evals? integer residual evaluations (default 200)
 ---@field output_dt? number sample interval, s (default t_end / 1000)

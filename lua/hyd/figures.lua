@@ -56,4 +56,42 @@ function M.tm101644(which)
   return { title = title, panels = panels }
 end
 
+-- figures.axes(names [, command]) -> a layout for a run of a system with axes
+-- (lua/hyd/axes.lua): every axis's position and velocity, the shared supply's
+-- pressure with the total flow out of it, and each axis's own supply flow. names:
+-- the axis names, or a run (its "<axis>.x" columns name them).
+function M.axes_of(run)
+  local names = {}
+  for _, c in ipairs(run:columns()) do
+    local a = c:match("^(.+)%.x$")
+    if a then names[#names + 1] = a end
+  end
+  return names
+end
+
+function M.axes(names, command)
+  if type(names) == "userdata" or (type(names) == "table" and names.columns) then
+    names = M.axes_of(names)
+  elseif type(names) ~= "table" then
+    error("hyd.figures.axes: expected a list of axis names or a run, got " .. type(names), 2)
+  end
+  local function each(col)
+    local t = {}
+    for i, a in ipairs(names) do t[i] = a .. "." .. col end
+    return t
+  end
+  local suffix = command and (" for " .. command) or ""
+  return {
+    title = "Several Axes on One Supply" .. suffix,
+    panels = {
+      { title = "(a) Servovalve Commands and Actuator Positions Versus Time", left = each("ycmd"),
+        right = each("x") },
+      { title = "(b) Actuator Velocities Versus Time", left = each("xdot") },
+      { title = "(c) Supply Pressure (PACC) and Total Supply Flow (QSUPG) Versus Time", left = { "pacc" },
+        right = { "qsupg" } },
+      { title = "(d) Each Axis's Supply Flow Versus Time", left = each("qsupg") },
+    },
+  }
+end
+
 return M

@@ -148,7 +148,7 @@ end
 local function value_at(p, ctl, path)
   local s, k = path:match("^([^.]+)%.(.+)$")
   if s == "controller" then return ctl and ctl[k] end
-  return type(p[s]) == "table" and p[s][k] or nil
+  return paths.get_param(p, path)   -- "axes.aileron.actuator.bore" reads that axis
 end
 
 local function fit(o)
@@ -158,6 +158,10 @@ local function fit(o)
   local hyd = require("hyd")
   local sweep = require("hyd.sweep")
   local base = o.params or hyd.presets.tm101644()
+  if type(base) == "table" and base.axes ~= nil then
+    error("hyd.fit: params with axes (several axes on one supply): fitting them is not supported yet "
+      .. "(its Jacobian runs through hyd.sweep's C workers, which take single-axis sets)", 0)
+  end
   if type(base) ~= "table" then error("hyd.fit: params must be a parameter table, got " .. type(base), 0) end
   local si = base.units == "si"
 

@@ -66,6 +66,10 @@ function M.export(p, path, opts)
     end
   end
   local sys = require("hyd").system(p)   -- every field checked, an SI set converted
+  if #sys:axes() > 0 then
+    error("hyd.fmu.export: a set with axes (several axes on one supply): an FMU holds one axis "
+      .. "(ycmd, load_force); export each axis's set", 2)
+  end
   local ip = sys:params()                -- the in-lbf set the system was built from
   return core.fmu_export(ip, path, name, opts.inputs or M.default_inputs,
     opts.outputs or M.default_outputs(ip), opts.parameters or M.default_parameters(ip), tol,

@@ -27,13 +27,31 @@ function hyd.system(p)
   return sys
 end
 
+-- Several axes on one supply (lua/hyd/axes.lua): one complete single-axis set per
+-- axis, each checked as a set without axes is, and the names, to the core.
+local function make_axes_system(p, units)
+  local axes = require("hyd.axes")
+  local ip = units == "si" and hyd.units.params_from_si(p) or params.copy(p)
+  ip.units = nil
+  local names, sets, i, raw = axes.check(ip)
+  if not names then
+    if units == "si" and i then
+      local si_names, si_sets = axes.expand(p)
+      sets = axes.rename(hyd.units.si_message(raw, si_sets[i]), si_names[i])
+    end
+    error("hyd.system: " .. sets, 3)
+  end
+  return core.system(sets, units or "in-lbf", names, ip)
+end
+
 function make_system(p)
   local units = type(p) == "table" and p.units
+  if units and units ~= "si" and units ~= "in-lbf" then
+    error(string.format("hyd.system: units = %s: expected \"si\" or \"in-lbf\"",
+      type(units) == "string" and string.format("%q", units) or tostring(units)), 3)
+  end
+  if type(p) == "table" and p.axes ~= nil then return make_axes_system(p, units) end
   if units then
-    if units ~= "si" and units ~= "in-lbf" then
-      error(string.format("hyd.system: units = %s: expected \"si\" or \"in-lbf\"",
-        type(units) == "string" and string.format("%q", units) or tostring(units)), 3)
-    end
     local ip = units == "si" and hyd.units.params_from_si(p) or params.copy(p)
     ip.units = nil
     local ok, msg = params.validate(ip)
@@ -90,8 +108,14 @@ end
 
 -- run:plot(path [, layout [, opts]]): the run drawn with hyd.plot; the paper's
 -- five-panel layout when none is given. Returns the path, or nil and a message.
+-- A run of a system with axes gets hyd.figures.axes's layout.
 function core.Run.plot(run, path, layout, opts)
-  return require("hyd.plot").run(run, path, layout or require("hyd.figures").tm101644(), opts)
+  local figures = require("hyd.figures")
+  if not layout then
+    local axes = figures.axes_of(run)
+    layout = #axes > 0 and figures.axes(axes) or figures.tm101644()
+  end
+  return require("hyd.plot").run(run, path, layout, opts)
 end
 
 -- Loaded on first use, so a script pays only for what it uses (each module is

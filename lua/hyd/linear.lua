@@ -101,6 +101,15 @@ function M.linearize(sys, opts, make_system)
   if opts.paper_assumptions ~= nil and type(opts.paper_assumptions) ~= "boolean" then
     error("linearize: paper_assumptions must be a boolean, got " .. type(opts.paper_assumptions), 2)
   end
+  if #sys:axes() > 0 then   -- several axes on one supply: lua/hyd/linear_axes.lua
+    if opts.paper_assumptions then
+      error("linearize: paper_assumptions (section 2.5's one actuator on a constant supply) is "
+        .. "for a system without axes", 2)
+    end
+    local ok, j = pcall(sys._jacobian, sys, { x = opts.x, ycmd = opts.ycmd, direction = opts.direction })
+    if not ok then error((tostring(j):gsub("^[^:]*:%d+: ", "")), 2) end
+    return setmetatable(require("hyd.linear_axes").linearize(sys, opts, j, modes_of), Linear)
+  end
   local target = sys
   if opts.paper_assumptions then
     -- the same parameters (sys:params() is the core's inch-lbf set), in sys's units
@@ -143,8 +152,10 @@ local function unwrap(deg)
   return deg
 end
 
--- lin:bode(freqs_hz) -> { f_hz = {...}, x = { mag_db = {...}, phase_deg = {...} }, ... }
-function Linear:bode(freqs)
+-- lin:bode(freqs_hz [, axis]) -> { f_hz = {...}, x = { mag_db = {...}, phase_deg = {...} }, ... }
+-- A system with axes has one input per axis: axis names it (default the first),
+-- and the outputs are every axis's ("aileron.x", ...).
+function Linear:bode(freqs, axis)
   if type(freqs) ~= "table" or #freqs == 0 then error("bode: expected an array of frequencies in Hz", 2) end
   local w = {}
   for i, f in ipairs(freqs) do
@@ -154,7 +165,9 @@ function Linear:bode(freqs)
     if i > 1 and f <= freqs[i - 1] then error("bode: frequencies must increase", 2) end
     w[i] = 2 * math.pi * f
   end
-  local resp = core.freqresp(self.A, self.B, self.C, w)
+  local B = self.B
+  if self.axes then B = require("hyd.linear_axes").input_column(self, axis) end
+  local resp = core.freqresp(self.A, B, self.C, w)
   local out = { f_hz = table.move(freqs, 1, #freqs, 1, {}) }
   for r, name in ipairs(self.outputs) do
     local mag, ph = {}, {}

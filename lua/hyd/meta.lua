@@ -36,6 +36,15 @@ M.format = "hydlua run metadata 1"
 -- the signal's expression; a function is not reproducible.
 local function input(v)
   if v == nil or type(v) == "number" then return v, true end
+  if type(v) == "table" then   -- a system with axes: one input by axis name
+    local t, ok = {}, true
+    for k, x in pairs(v) do
+      local r
+      t[k], r = input(x)
+      ok = ok and r
+    end
+    return t, ok
+  end
   if type(v) == "function" then return "function", false end
   local s = tostring(v)
   if s:match("^function") or s:match("^hyd%.Fn") or s:find("fn(", 1, true) then return s, false end
@@ -59,12 +68,24 @@ function M.describe_options(opts)
   end
   d.t_end, d.output_dt = opts.t_end, opts.output_dt
   d.solver = plain(opts.solver)
+  local function pid_of(c)
+    if type(c) == "userdata" and pcall(function() return c.kp end) and c.kp ~= nil then
+      local t = { pid = {} }
+      for _, f in ipairs(core.pid_keys) do t.pid[f] = c[f] end
+      return t
+    end
+  end
   local c = opts.controller
   if c ~= nil then
-    if type(c) == "userdata" and pcall(function() return c.kp end) and c.kp ~= nil then
-      d.controller = { pid = {} }
-      for _, f in ipairs(core.pid_keys) do d.controller.pid[f] = c[f] end
-    else
+    d.controller = pid_of(c)
+    if not d.controller and type(c) == "table" and c.update == nil then
+      -- a system with axes: a controller by axis name
+      d.controller = {}
+      for k, v in pairs(c) do
+        d.controller[k] = pid_of(v)
+        if not d.controller[k] then d.controller, ok = "lua controller", false; break end
+      end
+    elseif not d.controller then
       d.controller, ok = "lua controller", false
     end
   end
@@ -129,6 +150,11 @@ end
 -- An expression of hyd.signal's constructors (tostring(sig)), evaluated with those
 -- names only.
 local function signal_of(expr, what)
+  if type(expr) == "table" then   -- by axis name
+    local t = {}
+    for k, e in pairs(expr) do t[k] = signal_of(e, what .. "." .. k) end
+    return t
+  end
   if type(expr) ~= "string" then return expr end
   local env = setmetatable({}, { __index = require("hyd.signal") })
   local f, err = load("return " .. expr, "=" .. what, "t", env)
@@ -149,6 +175,9 @@ function M.reproduce(m)
   for _, k in ipairs { "command", "reference", "load_force" } do opts[k] = signal_of(s[k], k) end
   if type(s.controller) == "table" and s.controller.pid then
     opts.controller = hyd.controller.pid(s.controller.pid)
+  elseif type(s.controller) == "table" then   -- by axis name
+    opts.controller = {}
+    for k, c in pairs(s.controller) do opts.controller[k] = hyd.controller.pid(c.pid) end
   end
   return hyd.system(m.params):simulate(opts)
 end

@@ -62,13 +62,36 @@ local KEYWORD = {}
 for w in ("and break do else elseif end false for function goto if in local nil not or repeat "
     .. "return then true until while"):gmatch("%a+") do KEYWORD[w] = true end
 
-function M.param_lines(p, ind, L)
-  local si = p.units == "si"
+-- A set with axes (lua/hyd/axes.lua): the shared sections, then axes = { ... } with
+-- each axis's own sections, in the form it was given (by name, or a list with names).
+-- only: the sections to write (nil: all); si: the units' comments in SI.
+local function axes_lines(p, ind, L, si)
+  local per_axis = require("hyd.axes").per_axis
+  local list, keys = #p.axes > 0, {}
+  for k in pairs(p.axes) do keys[#keys + 1] = k end
+  table.sort(keys, function(a, b)
+    if list then return a < b end
+    return tostring(a) < tostring(b)
+  end)
+  L[#L + 1] = ind .. "axes = {"
+  for _, k in ipairs(keys) do
+    L[#L + 1] = list and ind .. "  {" or fmt("%s  %s = {", ind, k)
+    M.param_lines(p.axes[k], ind .. "    ", L, per_axis, si)
+    L[#L + 1] = ind .. "  },"
+  end
+  L[#L + 1] = ind .. "},"
+end
+
+function M.param_lines(p, ind, L, only, si)
+  if si == nil then si = p.units == "si" end
   for _, k in ipairs(META) do
     if p[k] ~= nil then L[#L + 1] = fmt("%s%s = %s,", ind, k, value_text(p[k])) end
   end
+  local multi = only == nil and type(p.axes) == "table"
+  if multi then only = {} for _, s in ipairs(require("hyd.axes").shared_sections) do only[s] = true end end
   local section, sub   -- the section and sub-table (piping.supply = { ... }) open
   for _, row in ipairs(params.schema) do
+    if (only and not only[row.section]) or p[row.section] == nil then goto next end
     local v = params.get(p, row.section, row.key)
     local s, leaf = row.key:match("^([^.]+)%.(.+)$")
     if sub and (row.section ~= section or s ~= sub) then
@@ -93,9 +116,11 @@ function M.param_lines(p, ind, L)
       L[#L + 1] = fmt("%s  %s%s = %s,  -- [%s]%s: %s", ind, sub and "  " or "", leaf or row.key,
         text, si and row.si_unit or row.unit, listing, row.meaning)
     end
+    ::next::
   end
   if sub then L[#L + 1] = ind .. "  }," end
   if section then L[#L + 1] = ind .. "}," end
+  if multi then axes_lines(p, ind, L, si) end
   return L
 end
 
@@ -212,8 +237,8 @@ local function parse(src)
     return t
   end
   local value
-  -- prefix: nil at the top, the section's name one level down, false deeper (the
-  -- lines of the top two levels are kept, for messages).
+  -- prefix: nil at the top, else the path of the table ("valve", "axes.aileron.valve",
+  -- "axes.1"): every field's line is kept by its path, for messages.
   local function tbl(prefix)
     take("{")
     local t, n = {}, 0
@@ -230,17 +255,18 @@ local function parse(src)
       if key ~= nil then
         take("=")
         if t[key] ~= nil then bad(tk[3], "field '%s' given twice", key) end
-        if prefix ~= false then lines[prefix and (prefix .. "." .. key) or key] = tk[3] end
-        local sub = false
-        if prefix == nil then sub = key end
-        t[key] = value(sub)
+        local path = prefix and (prefix .. "." .. key) or key
+        lines[path] = tk[3]
+        t[key] = value(path)
       else
         if tk[1] ~= "{" and tk[1] ~= "string" and tk[1] ~= "number" and tk[1] ~= "-"
             and not (tk[1] == "name" and (tk[2] == "true" or tk[2] == "false")) then
           bad(tk[3], "expected a field name near '%s'", tk[2])
         end
         n = n + 1
-        t[n] = value(false)
+        local path = prefix and (prefix .. "." .. n) or tostring(n)
+        lines[path] = tk[3]
+        t[n] = value(path)
       end
       local sep = peek()[1]
       if sep == "," or sep == ";" then pos = pos + 1
@@ -295,10 +321,27 @@ function M.load(path)
   if not p then return nil, lines end
   local msg = problem(p)
   if msg then
-    -- the line of the first field the message names
+    -- the line of the first field the message names (or of the nearest table
+    -- around it); a list of axes is named by the axes' names ("axes.aileron")
+    if type(p.axes) == "table" then
+      local named = {}   -- not added to lines while pairs() walks it
+      for i, a in ipairs(p.axes) do
+        if type(a) == "table" and type(a.name) == "string" then
+          local from = "axes." .. i
+          for k, l in pairs(lines) do
+            if k == from or k:sub(1, #from + 1) == from .. "." then
+              named["axes." .. a.name .. k:sub(#from + 1)] = l
+            end
+          end
+        end
+      end
+      for k, l in pairs(named) do lines[k] = l end
+    end
     local line = 1
-    for name in msg:gmatch("[%a_]+%.[%a_][%w_]*") do
-      if lines[name] then line = lines[name]; break end
+    for name in msg:gmatch("[%a_][%w_]*%.[%a_][%w_%.]*") do
+      name = name:gsub("%.$", "")
+      while name:find(".", 1, true) and not lines[name] do name = name:gsub("%.[^.]*$", "") end
+      if lines[name] and name:find(".", 1, true) then line = lines[name]; break end
     end
     if line == 1 then
       local first = msg:match("^[%a ]-([%a_]+)")

@@ -148,6 +148,12 @@ end
 -- rule (hyd.core.check_params), in the order of the C table.
 function check(p)
   if type(p) ~= "table" then fail("parameters must be a table, got " .. type(p)) end
+  if p.axes ~= nil then
+    -- several axes on one supply: each axis's complete set checked (lua/hyd/axes.lua)
+    local names, msg = require("hyd.axes").check(p)
+    if not names then fail(msg) end
+    return p
+  end
   for k, v in pairs(p) do
     if META[k] then
       if type(v) ~= META[k] then fail(string.format("%s = %s: expected a %s", k, show(v), META[k])) end

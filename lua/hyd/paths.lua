@@ -18,6 +18,8 @@ local function show(v)
   return tostring(v)
 end
 
+local axis_kind
+
 --- "controller" for a controller path, "param" for a parameter path, or nil and
 --- the message for an unknown one ("<what>: unknown parameter ...; did you mean ...").
 function M.kind(path, what)
@@ -31,9 +33,27 @@ function M.kind(path, what)
       .. "option of hyd.controller.pid: %s%s)", what, show(path), table.concat(core.pid_keys, ", "),
       params.suggest(k or "", core.pid_keys))
   end
+  if s == "axes" then return axis_kind(path, what) end
   if s and params.field(s, k) then return "param" end
   return nil, string.format("%s: unknown parameter %s (expected section.key from hyd.params.schema%s)",
     what, show(path), params.suggest_path(path))
+end
+
+--- "param" for a per-axis parameter path "axes.<axis>.<section>.<key>" (a set with
+--- axes, lua/hyd/axes.lua; whether the axis exists is the set's to say: M.set_param),
+--- or nil and the message.
+function axis_kind(path, what)
+  local axes = require("hyd.axes")
+  local name, s, k = path:match("^axes%.([^.]+)%.([^.]+)%.(.+)$")
+  if name and axes.per_axis[s] and params.field(s, k) then return "param" end
+  if name and params.field(s, k) then
+    return nil, string.format("%s: %s: %s is shared by every axis (one supply): its path is %s.%s", what,
+      show(path), s, s, k)
+  end
+  local near = name and s and params.suggest_path(s .. "." .. k) or ""
+  return nil, string.format("%s: unknown parameter %s (expected axes.<axis>.<section>.<key> with a "
+    .. "per-axis section: %s%s)", what, show(path), table.concat(axes.axis_sections, ", "),
+    (near:gsub("did you mean ", "did you mean axes." .. tostring(name) .. ".")))
 end
 
 --- The unit of a controller path's values: the gains per unit of the set's
@@ -57,11 +77,30 @@ end
 
 --- Sets p[section][key] = v; valve.tau and valve.bandwidth_hz replace each other
 --- (a set gives exactly one of them), as hyd.merge does.
+--- A per-axis path "axes.aileron.actuator.bore" sets the field of that axis; an
+--- axis the set does not have raises, naming the set's axes.
 function M.set_param(p, path, v)
-  local s, k = path:match("^([^.]+)%.(.+)$")
-  params.set(p, s, k, v)     -- a dotted key in its sub-table (piping.supply.length)
+  local holder, s, k = require("hyd.axes").locate(p, path)
+  if not holder then error(s, 0) end
+  params.set(holder, s, k, v)     -- a dotted key in its sub-table (piping.supply.length)
   local row = params.field(s, k)
-  if row and row.alt then p[s][row.alt] = nil end
+  if row and row.alt then holder[s][row.alt] = nil end
+end
+
+--- The section and key of a parameter path's field: "valve.tau" -> valve, tau;
+--- "axes.aileron.actuator.bore" -> actuator, bore.
+function M.field_of(path)
+  local s, k = path:match("^axes%.[^.]+%.([^.]+)%.(.+)$")
+  if s then return s, k end
+  return path:match("^([^.]+)%.(.+)$")
+end
+
+--- The value of the field at path in p (nil when absent; a per-axis path reads
+--- that axis's field).
+function M.get_param(p, path)
+  local holder, s, k = require("hyd.axes").locate(p, path)
+  if not holder then return nil end
+  return params.get(holder, s, k)
 end
 
 --- The PID controller with the values of the controller paths among names put in:

@@ -675,6 +675,12 @@ local function run_design(o, what, design, meta)
   local base = o.params
   if base == nil then base = require("hyd.presets").tm101644() end
   if type(base) ~= "table" then bad("%s: params must be a parameter table, got %s", what, type(base)) end
+  if base.axes ~= nil then
+    -- the sweep's C workers take single-axis sets; hyd.optimize runs each point
+    -- through hyd.system and takes axes.<axis>.<section>.<key> paths
+    bad("%s: params with axes (several axes on one supply): a study over them is not supported "
+      .. "yet; loop over hyd.system(hyd.paths.params(p, paths, values)), or use hyd.optimize", what)
+  end
   -- A study on an SI set (units = "si") takes its varied values in SI, and its
   -- runs report in SI as those of hyd.system on the set would: each row's set is
   -- converted once, as hyd.system converts it, and the C core shows the columns
@@ -708,12 +714,12 @@ local function run_design(o, what, design, meta)
   local vary_ctl = false
   for _, name in ipairs(design.names) do
     columns[#columns + 1] = name
-    local sec, key = name:match("^([^.]+)%.(.+)$")
-    if sec == "controller" then
+    if name:match("^controller%.") then
       units[name] = hyd_paths.controller_unit(name, si)
       vary_ctl = true
     else
-      units[name] = si and U().param_unit(sec, key, "si") or UNIT[name]
+      local sec, key = hyd_paths.field_of(name)   -- "axes.aileron.actuator.bore": actuator, bore
+      units[name] = si and U().param_unit(sec, key, "si") or UNIT[sec .. "." .. key]
     end
     taken[name] = true
   end

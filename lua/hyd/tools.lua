@@ -74,6 +74,42 @@ local function put(c, section, key, value)
   sec[key] = params.copy(value)
 end
 
+-- overrides.axes (lua/hyd/axes.lua) merged axis by axis into c: an axis c has (by
+-- name, in either form) takes the axis's overrides section by section; a new one
+-- starts from the per-axis sections of c's top level (a single-axis set used as
+-- the template: hyd.merge(hyd.presets.tm101644(), { axes = { aileron = {...} } })),
+-- which then leave the top level.
+local function merge_axes(c, ov)
+  local axes = require("hyd.axes")
+  if type(ov) ~= "table" then
+    c.axes = ov   -- validation names it
+    return
+  end
+  local template
+  if c.axes == nil then
+    template = {}
+    for s in pairs(axes.per_axis) do template[s], c[s] = c[s], nil end
+    c.axes = {}
+  end
+  local list = #ov > 0
+  for k, a in pairs(ov) do
+    local name = list and type(a) == "table" and a.name or k
+    local target = axes.find(c, name)
+    if type(a) ~= "table" then
+      c.axes[k] = a   -- validation names it
+    else
+      if not target then
+        target = params.copy(template or {})
+        if list then c.axes[#c.axes + 1] = target else c.axes[k] = target end
+      end
+      for sk, sv in pairs(a) do
+        if type(sv) ~= "table" then target[sk] = sv   -- an axis's name (or a bad value)
+        else for kk, vv in pairs(sv) do put(target, sk, kk, vv) end end
+      end
+    end
+  end
+end
+
 function M.merge(p, overrides)
   if type(p) ~= "table" then
     error("hyd.merge: params must be a table, got " .. type(p), 2)
@@ -85,7 +121,13 @@ function M.merge(p, overrides)
   for k, v in pairs(overrides or {}) do
     local section, key = nil, nil
     if type(k) == "string" then section, key = k:match("^([^.]+)%.(.+)$") end
-    if section then
+    if k == "axes" then
+      merge_axes(c, v)
+    elseif section == "axes" then
+      local holder, s, kk = require("hyd.axes").locate(c, k)
+      if not holder then error("hyd.merge: " .. s, 2) end
+      put(holder, s, kk, v)
+    elseif section then
       put(c, section, key, v)
     elseif type(v) == "table" then
       if c[k] ~= nil and type(c[k]) ~= "table" then
@@ -103,7 +145,8 @@ function M.merge(p, overrides)
   -- The schema decides which keys exist; validate reports unknown keys before
   -- any value problem, with its "did you mean".
   local ok, msg = params.validate(c)
-  if not ok and (msg:match("^unknown parameter") or msg:match(": expected a table of parameters$")
+  if not ok and (msg:match("^unknown parameter") or msg:match("^unknown section")
+      or msg:match(": expected a table of parameters$")
       or msg:match(": expected a string$")) then
     error("hyd.merge: " .. msg, 2)
   end
@@ -118,12 +161,25 @@ function M.describe(p, file)
     error("hyd.describe: file must be an open file or false, got " .. type(file), 2)
   end
   local rows, w = {}, { #"parameter", #"value", #"unit", #"listing" }
-  for _, row in ipairs(params.schema) do
-    local v = params.get(p, row.section, row.key)
-    local unit = p.units == "si" and row.si_unit or row.unit
-    local cells = { row.path, v == nil and "(unset)" or show(v), unit, row.listing, row.meaning }
-    for i = 1, 4 do w[i] = math.max(w[i], #cells[i]) end
-    rows[#rows + 1] = cells
+  -- a set with axes: the shared fields, then each axis's as axes.<name>.<path>
+  local axes = require("hyd.axes")
+  local names = axes.names(p)
+  local function add(holder, prefix, per_axis)
+    for _, row in ipairs(params.schema) do
+      if per_axis == nil or (axes.per_axis[row.section] or false) == per_axis then
+        local v = params.get(holder, row.section, row.key)
+        local unit = p.units == "si" and row.si_unit or row.unit
+        local cells = { prefix .. row.path, v == nil and "(unset)" or show(v), unit, row.listing, row.meaning }
+        for i = 1, 4 do w[i] = math.max(w[i], #cells[i]) end
+        rows[#rows + 1] = cells
+      end
+    end
+  end
+  if names then
+    add(p, "", false)
+    for _, name in ipairs(names) do add(axes.find(p, name), "axes." .. name .. ".", true) end
+  else
+    add(p, "")
   end
   local out = {}
   local title = "hyd parameters"

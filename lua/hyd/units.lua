@@ -175,13 +175,23 @@ M._inverse = inverse
 -- divided (dir = -1, exactly inverting the multiplication) by its factor.
 -- Anything else (strings, unknown keys, non-numbers) is copied untouched, for
 -- hyd.params.validate to judge.
+-- A set with axes (lua/hyd/axes.lua): each axis's sections too, by the top level's
+-- constants (shared by every axis).
 local function convert_set(p, dir)
   local out = require("hyd.params").copy(p)
   local params = require("hyd.params")
-  for _, row in ipairs(schema()) do
-    local v = params.get(out, row[1], row[2])
-    local f = type(v) == "number" and factor_of(row, p)
-    if f and f ~= 1 then params.set(out, row[1], row[2], dir > 0 and v * f or inverse(v, f)) end
+  local function convert(holder)
+    for _, row in ipairs(schema()) do
+      local v = params.get(holder, row[1], row[2])
+      local f = type(v) == "number" and factor_of(row, p)
+      if f and f ~= 1 then params.set(holder, row[1], row[2], dir > 0 and v * f or inverse(v, f)) end
+    end
+  end
+  convert(out)
+  if type(out.axes) == "table" then
+    for _, axis in pairs(out.axes) do
+      if type(axis) == "table" then convert(axis) end
+    end
   end
   return out
 end

@@ -2,8 +2,9 @@
  * states.c) handed to Lua, and the look-up the bindings share:
  *   core.columns        every column a run can have, in the order runs show them
  *   core.units          column name -> unit in the core's inch-lbf units
- *   core.column_table   { name, unit, si_unit, si_factor, when, meaning } per column
- *                       (when: "always", "si", "closed_loop" or "rotary")
+ *   core.column_table   { name, unit, si_unit, si_factor, when, scope, meaning } per
+ *                       column (when: "always", "si", "closed_loop", "rotary" or "lines";
+ *                       scope in a run with axes: "axis", "shared" or "total")
  *   core.states         { name, unit, si_unit, si_factor, scale, meaning } per state
  *   core.si_factors     the exact factors of src/model/units.h (m_per_in, n_per_lbf,
  *                       pa_per_psi, m3_per_in3), which lua/hyd/units.lua builds on
@@ -17,6 +18,7 @@
 #include "../model/units.h"
 
 static const char *const when_names[] = { "always", "si", "closed_loop", "rotary", "lines" };
+static const char *const scope_names[] = { "axis", "shared", "total" };   /* enum hyd_col_scope */
 
 
 
@@ -51,6 +53,9 @@ static void push_columns(lua_State *L, int t)
         hydL_setstr(L, "si_unit", h->si_unit);
         hydL_setnum(L, "si_factor", h->si_factor);
         hydL_setstr(L, "when", when_names[h->when]);
+        /* a run with axes: "axis" columns per axis (aileron.x), "shared" ones once
+         * (pacc), "total" ones both: the sum plain (qsup), each axis's own prefixed */
+        hydL_setstr(L, "scope", scope_names[h->scope]);
         hydL_setstr(L, "meaning", h->meaning);
         lua_rawseti(L, -2, c + 1);
     }

@@ -21,6 +21,7 @@ run_box *hydL_run_push(lua_State *L, hyd_signal *sig)
 {
     run_box *run = lua_newuserdatauv(L, sizeof *run, 1);
     memset(run, 0, sizeof *run);
+    run->col = run->col_own;
     run->sig = sig;
     luaL_setmetatable(L, HYD_RUN_MT);
     return run;
@@ -39,22 +40,64 @@ int hydL_run_traceback(lua_State *L)
 /* The columns the run shows: the rows of the column table (src/model/columns.c)
  * that a run of its kind has, in SI with run->si. This is the one place a run's
  * values are converted: cell() multiplies by the scale set here. */
+/* Column h of the table as a run shows it, the value at offset src of a row of
+ * data (or of xdata: a closed loop's ref and u). */
+static void col_set(const run_box *run, run_col *rc, const hyd_column *h, const char *name, int src)
+{
+    rc->name = name;
+    rc->unit = run->si ? h->si_unit : h->unit;
+    rc->src = h->src < HYD_NCOL ? src : RUN_XSRC + src;
+    rc->scale = run->si ? h->si_factor : 1.0;
+}
+
 static void run_columns_init(run_box *run)
 {
     int c;
+    if (run->xcol) return;     /* a run with axes: hydL_run_axes_columns made them */
+    run->col = run->col_own;
     run->ncol = 0;
     for (c = 0; c < HYD_NCOLUMN; c++) {
         const hyd_column *h = &hyd_columns[c];
-        run_col *rc;
         if (!hyd_column_shown(h, run->si, run->r.closed, run->rotary)) continue;
-        rc = &run->col[run->ncol++];
-        rc->name = h->name;
-        rc->unit = run->si ? h->si_unit : h->unit;
-        rc->src = h->src;
-        rc->scale = run->si ? h->si_factor : 1.0;
+        col_set(run, &run->col[run->ncol++], h, h->name,
+                h->src < HYD_NCOL ? h->src : h->src - HYD_NCOL);
     }
 }
 
+void hydL_run_axes_columns(lua_State *L, run_box *run, const hyd_model *m)
+{
+    const int n = hyd_sys_naxes(m), max = HYD_NCOLUMN * (1 + n);
+    const size_t width = HYD_AXIS_NAME_MAX + 16;   /* "<axis>.<column>" */
+    int c, k, nc = 0;
+    run->xcol = malloc(sizeof *run->xcol * (size_t)max);
+    run->xnames = malloc(width * (size_t)max);
+    if (!run->xcol || !run->xnames) luaL_error(L, "not enough memory");   /* close frees */
+    /* the shared and total columns first, plain: one supply for every axis */
+    for (c = 0; c < HYD_NCOLUMN; c++) {
+        const hyd_column *h = &hyd_columns[c];
+        if (h->scope == HYD_SCOPE_AXIS || h->src >= HYD_NCOL) continue;
+        if (!hyd_column_shown(h, run->si, run->r.closed, 0)) continue;
+        col_set(run, &run->xcol[nc++], h, h->name, hyd_sys_col(m, -1, h->src));
+    }
+    for (k = 0; k < n; k++) {
+        const hyd_model *a = hyd_sys_axis(m, k);
+        const int kind = (a->p.kind == HYD_ACT_ROTARY ? HYD_KIND_ROTARY : 0)
+                       | (a->nline ? HYD_KIND_LINES : 0);
+        for (c = 0; c < HYD_NCOLUMN; c++) {
+            const hyd_column *h = &hyd_columns[c];
+            char *name = run->xnames + width * (size_t)nc;
+            if (h->scope == HYD_SCOPE_SHARED) continue;
+            if (!hyd_column_shown(h, run->si, run->r.closed, kind)) continue;
+            snprintf(name, width, "%s.%s", hyd_sys_axis_name(m, k), h->name);
+            col_set(run, &run->xcol[nc++], h, name, h->src < HYD_NCOL
+                    ? hyd_sys_col(m, k, h->src) : k * HYD_NXCOL + (h->src - HYD_NCOL));
+        }
+    }
+    run->col = run->xcol;
+    run->ncol = nc;
+}
+
+/* The user value holds the fields of the run: stats, status, message. */
 /* The rows live in C memory the collector cannot see (344 kB for a 1000-sample
  * run, against a userdata of 1 kB): without this, a loop of runs dropped
  * without run:close() let tens of MB pile up before a cycle (issue 12 item 9).
@@ -73,7 +116,8 @@ static char run_pending_key;   /* registry: KB accounted since the last full col
 
 static void run_account(lua_State *L, const run_box *run)
 {
-    size_t per_row = (HYD_NCOL + (run->r.closed ? HYD_NXCOL : 0)) * sizeof(double);
+    size_t per_row = ((size_t)run->r.stride + (run->r.closed ? (size_t)run->r.xstride : 0))
+                   * sizeof(double);
     size_t kb = run->r.cap * per_row / 1024;
     lua_Integer pending;
     if (kb == 0 || !lua_gc(L, LUA_GCISRUNNING)) return;
@@ -129,7 +173,8 @@ void hydL_run_finish(lua_State *L, run_box *run, double t_end)
     if (run->r.status == HYD_STATUS_INTERRUPTED) {
         size_t n = run->r.nrows;
         lua_pushfstring(L, "interrupted at t = %f s (%d rows kept)",
-                        (lua_Number)(n ? run->r.data[(n - 1) * HYD_NCOL + HYD_COL_T] : 0.0),
+                        (lua_Number)(n ? run->r.data[(n - 1) * (size_t)run->r.stride + HYD_COL_T]
+                                     : 0.0),
                         (int)n);
         lua_setfield(L, -2, "message");
     } else if (run->r.status != 0) {
@@ -168,6 +213,17 @@ static int col_index(lua_State *L, const run_box *run, int idx, const char *fn)
     for (c = 0; c < col_count(run); c++)
         if (strcmp(name, col_at(run, c)->name) == 0) return c;
     c = hyd_column_find(name);
+    if (c >= 0 && run->xcol && hyd_columns[c].scope != HYD_SCOPE_SHARED) {
+        const char *eg = NULL;   /* the first axis's column of that name */
+        size_t n = strlen(name);
+        for (int k = 0; k < run->ncol && !eg; k++) {
+            const char *cn = run->col[k].name, *dot = strchr(cn, '.');
+            if (dot && strlen(dot + 1) == n && strcmp(dot + 1, name) == 0) eg = cn;
+        }
+        if (eg)
+            return luaL_error(L, "run:%s: unknown column '%s' (a run with axes names each "
+                              "axis's own, '%s', ...; see run:columns())", fn, name, eg);
+    }
     if (c >= 0)      /* a column of the table that this kind of run does not have */
         return luaL_error(L, "run:%s: unknown column '%s' (it appears only in %s runs; "
                           "see run:columns())", fn, name, hyd_column_when_name(&hyd_columns[c]));
@@ -178,8 +234,9 @@ static int col_index(lua_State *L, const run_box *run, int idx, const char *fn)
 static double cell(const run_box *run, size_t row, int col)
 {
     const run_col *c = col_at(run, col);
-    double v = c->src < HYD_NCOL ? run->r.data[row * HYD_NCOL + c->src]
-             : c->src < RUN_SENS_SRC ? run->r.xdata[row * HYD_NXCOL + (c->src - HYD_NCOL)]
+    double v = c->src < RUN_XSRC ? run->r.data[row * (size_t)run->r.stride + (size_t)c->src]
+             : c->src < RUN_SENS_SRC ? run->r.xdata[row * (size_t)run->r.xstride
+                                                    + (size_t)(c->src - RUN_XSRC)]
              : run->sens.data[row * (size_t)run->sens.width + (size_t)(c->src - RUN_SENS_SRC)];
     return v * c->scale;
 }
@@ -351,6 +408,17 @@ static int run_close(lua_State *L)
     run->sig = NULL;
     hyd_signal_release(run->load);
     run->load = NULL;
+    if (run->sigs)
+        for (int k = 0; k < run->nsigs; k++) hyd_signal_release(run->sigs[k]);
+    free(run->sigs);
+    run->sigs = NULL;
+    run->nsigs = 0;
+    free(run->xcol);
+    free(run->xnames);
+    run->xcol = NULL;
+    run->xnames = NULL;
+    run->col = run->col_own;
+    run->ncol = 0;
     hyd_sens_result_free(&run->sens);
     free(run->scol);
     free(run->snames);

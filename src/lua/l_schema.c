@@ -12,6 +12,7 @@
 
 #include "binding.h"
 #include "../model/schema.h"
+#include "../model/axes.h"
 
 /* Pushes t[section][key], or nil; never raises (a section that is no table has no
  * fields). A dotted key "sub.leaf" is t[section][sub][leaf] (a sub-table, such
@@ -364,6 +365,9 @@ static int schema_table(lua_State *L)
         hydL_setstr(L, "rule", hyd_rule_name(f->rule));
         hydL_setstr(L, "rule_text", hyd_param_rule_text(f, buf, sizeof buf));
         hydL_setstr(L, "alt", f->alt);
+        /* one supply for every axis (axes.h): its sections sit at a set's top level */
+        lua_pushboolean(L, hyd_axes_shared_section(f->section));
+        lua_setfield(L, -2, "shared");
         lua_pushboolean(L, f->alt != NULL || f->choices != NULL || strchr(f->key, '.') != NULL
                         || f->store == HYD_STORE_CURVE);
         lua_setfield(L, -2, "optional");

@@ -192,6 +192,9 @@ static int system_sensitivity(lua_State *L)
     run_box *run;
     rotary = m->p.kind == HYD_ACT_ROTARY;
 
+    if (m->axes)
+        return luaL_error(L, "sensitivity: a system with axes (several axes on one supply) is not "
+                          "supported yet: CVODES' sensitivities run a system of one axis");
     luaL_checktype(L, 2, LUA_TTABLE);
     hydL_opts_check_keys(L, 2, "sensitivity", sens_keys);
     hydL_opts_read_run(L, 2, "sensitivity", &o);

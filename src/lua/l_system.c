@@ -4,6 +4,7 @@
  * same check hyd.params.validate makes, so the core is its own last guard. */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,11 +14,14 @@
 #include "binding.h"
 #include "l_controller.h"
 #include "l_run.h"
+#include "l_axes.h"
 #include "../model/units.h"
 #include "../sim/simulate.h"
 #include "../sim/linear.h"
 #include "../model/trim.h"
 
+/* A system with axes keeps its hyd_axes storage right after the box, in the same
+ * userdata (m.axes points to it; a userdata never moves). */
 typedef struct {
     hyd_model m;
     int open;
@@ -41,6 +45,46 @@ const hyd_model *hydL_system_model(lua_State *L, int idx, int *si)
 /* core.system(params [, "in-lbf" | "si"]): params already validated by
  * lua/hyd/params.lua, in the core's inch-lbf units (hyd.system converts an SI set
  * first). The table is kept in the user value so sys:params() can give it back. */
+/* core.system(sets, units, names [, whole]): several axes on one supply
+ * (src/model/axes.h). sets[k] is axis k's complete single-axis set (inch-lbf, the
+ * shared sections copied in: lua/hyd/axes.lua), names[k] its name, and whole the
+ * set with axes, kept for sys:params(). */
+static int system_new_axes(lua_State *L, int si)
+{
+    const int n = (int)luaL_len(L, 1);
+    const char *names[HYD_AXES_MAX];
+    hyd_params *p;
+    system_box *b;
+    char err[512];
+    int k;
+    luaL_checktype(L, 3, LUA_TTABLE);
+    if (n < 1 || n > HYD_AXES_MAX || luaL_len(L, 3) != n)
+        return luaL_error(L, "hyd.system: expected 1 to %d axes with a name each, got %d sets "
+                          "and %d names", HYD_AXES_MAX, n, (int)luaL_len(L, 3));
+    p = lua_newuserdatauv(L, sizeof *p * (size_t)n, 0);   /* collected whatever raises */
+    for (k = 0; k < n; k++) {
+        int top = lua_gettop(L);
+        if (lua_rawgeti(L, 3, k + 1) != LUA_TSTRING)
+            return luaL_error(L, "hyd.system: axis %d's name must be a string", k + 1);
+        names[k] = lua_tostring(L, -1);     /* the names table (argument 3) keeps it */
+        if (lua_rawgeti(L, 1, k + 1) != LUA_TTABLE)
+            return luaL_error(L, "hyd.system: axis %s's parameters must be a table", names[k]);
+        if (hydL_params_check(L, lua_gettop(L), &p[k]) != 0)
+            return luaL_error(L, "hyd.system: axis %s: %s", names[k], lua_tostring(L, -1));
+        lua_settop(L, top);
+    }
+    b = lua_newuserdatauv(L, sizeof *b + sizeof(hyd_axes), 1);
+    memset(b, 0, sizeof *b + sizeof(hyd_axes));
+    b->si = si;
+    luaL_setmetatable(L, HYD_SYSTEM_MT);
+    if (hyd_model_init_axes(&b->m, (hyd_axes *)(void *)(b + 1), n, p, names, err, sizeof err) != 0)
+        return luaL_error(L, "hyd.system: %s", err);
+    lua_pushvalue(L, lua_istable(L, 4) ? 4 : 1);
+    lua_setiuservalue(L, -2, 1);
+    b->open = 1;
+    return 1;
+}
+
 static int system_new(lua_State *L)
 {
     static const char *const unit_names[] = { "in-lbf", "si", NULL };
@@ -51,6 +95,7 @@ static int system_new(lua_State *L)
     luaL_checktype(L, 1, LUA_TTABLE);
     /* core.system(params [, units]): params in inch-lbf; "si" makes its runs SI */
     si = luaL_checkoption(L, 2, "in-lbf", unit_names);
+    if (!lua_isnoneornil(L, 3)) return system_new_axes(L, si);
     lua_settop(L, 1);
     if (hydL_params_check(L, 1, &p) != 0)
         return luaL_error(L, "hyd.system: %s", lua_tostring(L, -1));
@@ -93,6 +138,7 @@ static int system_simulate(lua_State *L)
     int ok, closed, src, ictl, iload;
     const int rotary = b->m.p.kind == HYD_ACT_ROTARY;
 
+    if (b->m.axes) return hydL_axes_simulate(L, &b->m, b->si);
     luaL_checktype(L, 2, LUA_TTABLE);
     hydL_opts_check_keys(L, 2, "simulate", sim_keys);
     hydL_opts_read_run(L, 2, "simulate", &o);
@@ -197,12 +243,48 @@ static int system_params(lua_State *L)
 
 /* sys:derived(): what the INITIAL section derives (the schema's table of derived
  * quantities, src/model/schema.c), and the time constant tau, in inch-lbf. */
+static void push_derived(lua_State *L, const hyd_model *m)
+{
+    hydL_derived_push(L, &m->d);
+    lua_pushnumber(L, m->p.tau);
+    lua_setfield(L, -2, "tau");
+}
+
+/* The axis of a system with axes that method `what` names at idx: its index, or
+ * -1 for none given (nil). Raises for a name the system has not. */
+static int axis_arg(lua_State *L, const system_box *b, int idx, const char *what)
+{
+    int k;
+    if (lua_isnoneornil(L, idx)) return -1;
+    if (!b->m.axes) return luaL_error(L, "sys:%s: the system has no axes (call it without one)", what);
+    k = hyd_sys_axis_find(&b->m, luaL_checkstring(L, idx));
+    if (k < 0) {
+        const char *names[HYD_AXES_MAX];
+        char w[32];
+        int j, n = hyd_sys_naxes(&b->m);
+        for (j = 0; j < n; j++) names[j] = hyd_sys_axis_name(&b->m, j);
+        snprintf(w, sizeof w, "sys:%s", what);
+        hydL_opts_push_unknown(L, idx, w, "axis", names, (size_t)n);
+        return lua_error(L);
+    }
+    return k;
+}
+
+/* A system with axes: sys:derived("aileron") is that axis's, sys:derived() a
+ * table of them by axis name (likewise core_params). */
 static int system_derived(lua_State *L)
 {
     system_box *b = system_check(L, 1);
-    hydL_derived_push(L, &b->m.d);
-    lua_pushnumber(L, b->m.p.tau);
-    lua_setfield(L, -2, "tau");
+    int k = axis_arg(L, b, 2, "derived"), n = hyd_sys_naxes(&b->m);
+    if (!b->m.axes) push_derived(L, &b->m);
+    else if (k >= 0) push_derived(L, hyd_sys_axis(&b->m, k));
+    else {
+        lua_createtable(L, 0, n);
+        for (k = 0; k < n; k++) {
+            push_derived(L, hyd_sys_axis(&b->m, k));
+            lua_setfield(L, -2, hyd_sys_axis_name(&b->m, k));
+        }
+    }
     return 1;
 }
 
@@ -211,8 +293,22 @@ static int system_derived(lua_State *L)
 static int system_core_params(lua_State *L)
 {
     system_box *b = system_check(L, 1);
-    hydL_params_push(L, &b->m.p);
+    int k = axis_arg(L, b, 2, "core_params"), n = hyd_sys_naxes(&b->m);
+    if (!b->m.axes) hydL_params_push(L, &b->m.p);
+    else if (k >= 0) hydL_params_push(L, &hyd_sys_axis(&b->m, k)->p);
+    else {
+        lua_createtable(L, 0, n);
+        for (k = 0; k < n; k++) {
+            hydL_params_push(L, &hyd_sys_axis(&b->m, k)->p);
+            lua_setfield(L, -2, hyd_sys_axis_name(&b->m, k));
+        }
+    }
     return 1;
+}
+
+static int system_axes(lua_State *L)
+{
+    return hydL_axes_names(L, &system_check(L, 1)->m);
 }
 
 /* The SI factor of the state vector's entry i for system b (1 for an inch-lbf system): trim and
@@ -274,6 +370,7 @@ static int system_trim(lua_State *L)
     system_box *b = system_check(L, 1);
     double s[HYD_NSTATE] = { 0 }, u;
     hyd_mode mode;
+    if (b->m.axes) return hydL_axes_trim(L, &b->m, b->si);
     trim_args(L, 2, "trim", b, s, &mode, &u);
     push_state(L, b, s, u);
     return 1;
@@ -289,6 +386,7 @@ static int system_jacobian(lua_State *L)
     double s[HYD_NSTATE] = { 0 }, u, A[HYD_NSTATE * HYD_NSTATE], B[HYD_NSTATE];
     hyd_mode mode;
     int i, j, n = hyd_model_nstate(&b->m);   /* A's first n rows and columns */
+    if (b->m.axes) return hydL_axes_jacobian(L, &b->m, b->si);
     trim_args(L, 2, "linearize", b, s, &mode, &u);
     hyd_jacobian(&b->m, &mode, s, u, A, B);
     for (i = 0; i < n; i++) {
@@ -347,6 +445,7 @@ static const luaL_Reg system_methods[] = {
     { "units", system_units },
     { "derived", system_derived },
     { "core_params", system_core_params },
+    { "axes", system_axes },
     { "trim", system_trim },
     { "_jacobian", system_jacobian },
     { "close", system_close },
@@ -373,5 +472,10 @@ int hydL_system_open(lua_State *L)
     lua_pop(L, 1);
     lua_pushcfunction(L, system_new);
     lua_setfield(L, -2, "system");
+    /* the limits of a system with axes (axes.h), for lua/hyd/axes.lua's checks */
+    lua_pushinteger(L, HYD_AXES_MAX);
+    lua_setfield(L, -2, "max_axes");
+    lua_pushinteger(L, HYD_AXIS_NAME_MAX - 1);
+    lua_setfield(L, -2, "axis_name_max");
     return 0;
 }
