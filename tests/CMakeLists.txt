@@ -85,7 +85,7 @@ endforeach()
 # Scripts users copy that are no paper case: the same check, one by one.
 # identify and tune_pid fail (non-zero exit) unless their fit/tuning shows what
 # issue 16 asks: every true value inside its 95 % interval; overshoot <= 2 %, lower ISE.
-foreach(name horizontal_load pump_relief rotary identify tune_pid long_line)
+foreach(name horizontal_load pump_relief rotary identify tune_pid long_line three_axes)
   add_test(NAME case.${name}
     COMMAND ${CMAKE_COMMAND}
       -DHYDLUA=$<TARGET_FILE:hydlua> -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/${name}.lua -DNAME=${name}
