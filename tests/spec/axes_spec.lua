@@ -60,10 +60,17 @@ describe("N identical axes with the same command on an ideal supply", function()
       -- the shared supply delivers the sum of the axes' flows
       assert.is.rel_near(n * single:max("qsup"), run:max("qsup"), 1e-9)
       -- error-controlled steps too: the norm is the largest of the axes' one-axis
-      -- norms, the Jacobian's increments one-axis ones (docs/MODEL.md section 14)
-      local bdf = sys:simulate{ command = all(n, CASE1), t_end = 1, output_dt = 1e-3 }
+      -- norms, the Jacobian's increments one-axis ones (docs/MODEL.md section 14),
+      -- with the one-axis run's dense LU (linear_solver = "auto" takes band or
+      -- sparse for 24 states and more: other roundings, the same solution to the
+      -- solver's tolerance)
+      local bdf = sys:simulate{ command = all(n, CASE1), t_end = 1, output_dt = 1e-3,
+        solver = { linear_solver = "dense" } }
       d = max_dx(bdf, n, single_bdf)
       assert.is_true(d <= 1e-9, string.format("bdf: max |dx| = %.3g in", d))
+      local auto = sys:simulate{ command = all(n, CASE1), t_end = 1, output_dt = 1e-3 }
+      d = max_dx(auto, n, single_bdf)
+      assert.is_true(d <= 1e-4, string.format("bdf, auto: max |dx| = %.3g in", d))
     end)
   end
 end)
