@@ -292,7 +292,7 @@ static void sync_modes(const hyd_axes *ax, hyd_mode *mode)
  * evaluated once with the sum, axis 0's variables v0 giving the supply's: dPNODE,
  * or with the accumulator on the node its (shared) DELVOL. The accumulator's
  * own DELVOL entries are each axis's oil (eq. 16 per axis). */
-static void supply_rhs(const hyd_axes *ax, double tot, const hyd_vars *v0, double qsup,
+static void supply_rhs(const hyd_axes *ax, double tot, const hyd_sys_node *v0, double qsup,
                        double *dydt)
 {
     const hyd_model *m0 = &ax->ax[0];
@@ -309,6 +309,14 @@ static void supply_rhs(const hyd_axes *ax, double tot, const hyd_vars *v0, doubl
     if (!ax->delvol_own) dydt[HYD_DELVOL] = qacc;
 }
 
+/* What the node's continuity takes from axis 0's evaluation. */
+static void node_of(const hyd_vars *v, hyd_sys_node *n)
+{
+    n->qpump = v->qpump;
+    n->qrelief = v->qrelief;
+    n->pacc = v->pacc;
+}
+
 /* Derivatives (dydt) and/or switching functions (g) of all axes. */
 static int axes_eval(const hyd_axes *ax, const hyd_mode *mode, const double *y,
                      const double *u, double *dydt, double *g)
@@ -316,23 +324,29 @@ static int axes_eval(const hyd_axes *ax, const hyd_mode *mode, const double *y,
     const hyd_model *m0 = &ax->ax[0];
     const double tot = delvol_total(ax, y);
     double s[HYD_NSTATE], f[HYD_NSTATE], qsup = 0.0;
-    hyd_vars v, v0;
+    hyd_vars v;
+    hyd_sys_node v0 = { 0.0, 0.0, 0.0 };   /* axis 0's, below */
     int k, i, st;
-    v0.qpump = v0.qrelief = v0.pacc = 0.0;   /* axis 0's, below */
     for (k = 0; k < ax->n; k++) {
         const hyd_model *mk = &ax->ax[k];
-        gather(ax, k, y, tot, s);
-        hyd_model_eval(mk, &mode[k], s, u[k], &v);
+        /* axis 0's block is its view when its DELVOL is the supply's (one axis,
+         * or the node's gas): evaluated in place, as a one-axis system */
+        const int in_place = k == 0 && (ax->n == 1 || !ax->delvol_own);
+        const double *sk = in_place ? y : s;
+        if (!in_place) gather(ax, k, y, tot, s);
+        hyd_model_eval(mk, &mode[k], sk, u[k], &v);
         qsup += v.qsup;
-        if (k == 0) v0 = v;
-        if (dydt) {   /* axis k's own entries (axis 0's block holds the shared ones) */
-            hyd_model_rhs_from(mk, &mode[k], s, &v, f);
+        if (k == 0) node_of(&v, &v0);
+        if (in_place && dydt) {
+            hyd_model_rhs_from(mk, &mode[k], sk, &v, dydt);
+        } else if (dydt) {   /* axis k's own entries (axis 0's block holds the shared ones) */
+            hyd_model_rhs_from(mk, &mode[k], sk, &v, f);
             for (i = 0; i < mk->nstate; i++)
                 if (k == 0 || ax->map[k][i] >= ax->at[k]) dydt[ax->map[k][i]] = f[i];
         }
         if (g) {
             double *gk = g + k * HYD_NROOT;
-            hyd_model_roots_from(mk, &mode[k], s, &v, gk);
+            hyd_model_roots_from(mk, &mode[k], sk, &v, gk);
             /* the supply's roots are axis 0's */
             if (k > 0) gk[HYD_ROOT_RELIEF] = gk[HYD_ROOT_COMP_LO] = gk[HYD_ROOT_COMP_HI] = 1.0;
         }
@@ -358,7 +372,7 @@ void hyd_sys_base_eval(const hyd_model *m, const hyd_mode *mode, const double *y
         gather(ax, k, y, b->tot, s);
         hyd_model_eval(&ax->ax[k], &mode[k], s, u[k], &v);
         b->qsup[k] = v.qsup;
-        if (k == 0) b->v0 = v;
+        if (k == 0) node_of(&v, &b->v0);
     }
 }
 

@@ -153,10 +153,12 @@ void hyd_sys_outputs(const hyd_model *m, const hyd_mode *mode, double t, const d
  * from that point in axis k's own entries only: f0 (the derivatives at the
  * point) with axis k's rows and the shared ones evaluated, the same numbers a
  * whole evaluation gives, for one axis's work. */
+/* The supply's variables of axis 0's evaluation the node's continuity takes. */
+typedef struct hyd_sys_node { double qpump, qrelief, pacc; } hyd_sys_node;
 typedef struct hyd_sys_base {
     double qsup[HYD_AXES_MAX];
     double tot;              /* all axes' DELVOL */
-    hyd_vars v0;
+    hyd_sys_node v0;
 } hyd_sys_base;
 void hyd_sys_base_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
                        const double *u, hyd_sys_base *b);
