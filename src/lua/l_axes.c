@@ -110,6 +110,93 @@ static int read_input(lua_State *L, int t, const char *what, const hyd_model *m,
     return got;
 }
 
+/* Pushes a shallow copy of the table at idx. */
+static void push_copy(lua_State *L, int idx)
+{
+    int dst;
+    idx = lua_absindex(L, idx);
+    lua_newtable(L);
+    dst = lua_gettop(L);
+    lua_pushnil(L);
+    while (lua_next(L, idx)) {
+        lua_pushvalue(L, -2);
+        lua_insert(L, -2);
+        lua_settable(L, dst);
+    }
+}
+
+/* solver.atol's per-entry keys ("aileron.x", "aileron.delvol"): the option table at
+ * 2 is replaced by a copy whose solver.atol keeps the state table's keys (x: every
+ * axis's) only, for hydL_opts_read_run, and the per-entry ones are pushed as a
+ * table at 3 (nil when there are none). */
+static void split_atol(lua_State *L)
+{
+    int sol = 3, at = 4, named = 5, copy = 6, any;
+    if (lua_getfield(L, 2, "solver") != LUA_TTABLE || lua_getfield(L, sol, "atol") != LUA_TTABLE) {
+        lua_settop(L, 2);
+        lua_pushnil(L);
+        return;
+    }
+    lua_newtable(L);                      /* named */
+    lua_newtable(L);                      /* copy: the table's keys */
+    lua_pushnil(L);
+    while (lua_next(L, at)) {
+        const char *k = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
+        lua_pushvalue(L, -2);
+        lua_insert(L, -2);
+        lua_settable(L, k && strchr(k, '.') ? named : copy);
+    }
+    lua_pushnil(L);
+    any = lua_next(L, named);
+    lua_settop(L, copy);
+    if (!any) {
+        lua_settop(L, 2);
+        lua_pushnil(L);
+        return;
+    }
+    push_copy(L, sol);                    /* 7: solver with the filtered atol */
+    lua_pushvalue(L, copy);
+    lua_setfield(L, 7, "atol");
+    push_copy(L, 2);                      /* 8: the options with that solver */
+    lua_pushvalue(L, 7);
+    lua_setfield(L, 8, "solver");
+    lua_replace(L, 2);
+    lua_pushvalue(L, named);
+    lua_replace(L, 3);
+    lua_settop(L, 3);
+}
+
+/* Fills atol_at (hyd_sys_nstate entries) from o's by-table tolerances and the
+ * per-entry table at idx ("aileron.x" = 1e-9); raises for a name the system has not. */
+static void read_atol_at(lua_State *L, int idx, const hyd_model *m, const hyd_sim_opts *o,
+                         double *atol_at)
+{
+    const int ny = hyd_sys_nstate(m);
+    int i, axis;
+    for (i = 0; i < ny; i++) atol_at[i] = o->atol[hyd_sys_state_of(m, i, &axis)];
+    lua_pushnil(L);
+    while (lua_next(L, idx)) {
+        const char *k = lua_tostring(L, -2);
+        double v = lua_tonumber(L, -1);
+        i = hyd_sys_state_find(m, k);
+        if (i < 0) {
+            char names[HYD_SYS_NSTATE][HYD_AXIS_NAME_MAX + 16];
+            const char *list[HYD_SYS_NSTATE];
+            for (int j = 0; j < ny; j++) {
+                hyd_sys_state_name(m, j, names[j], (int)sizeof names[j]);
+                list[j] = names[j];
+            }
+            hydL_opts_push_unknown(L, lua_gettop(L) - 1, "simulate: solver.atol", "state", list,
+                                   (size_t)ny);
+            lua_error(L);
+        }
+        if (lua_type(L, -1) != LUA_TNUMBER || !(v > 0) || !isfinite(v))
+            luaL_error(L, "simulate: solver.atol[\"%s\"] must be a finite number > 0", k);
+        atol_at[i] = v;
+        lua_pop(L, 1);
+    }
+}
+
 int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
 {
     const int n = hyd_sys_naxes(m);
@@ -121,8 +208,15 @@ int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
 
     luaL_checktype(L, 2, LUA_TTABLE);
     hydL_opts_check_keys(L, 2, "simulate", sim_keys);
-    hydL_opts_read_run(L, 2, "simulate", &o);
     lua_settop(L, 2);
+    split_atol(L);                       /* 3: solver.atol's per-entry keys, or nil */
+    hydL_opts_read_run(L, 2, "simulate", &o);
+    if (!lua_isnil(L, 3)) {
+        double *atol_at = lua_newuserdatauv(L, sizeof(double) * (size_t)hyd_sys_nstate(m), 0);
+        read_atol_at(L, 3, m, &o, atol_at);
+        lua_replace(L, 3);               /* stays at 3, alive for the run */
+        o.atol_at = atol_at;
+    }
     push_by_axis(L, 2, "command", m, 0);
     icmd = lua_gettop(L);
     /* closed loop: controller = { aileron = pid, ... } (one controller itself for a

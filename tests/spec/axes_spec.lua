@@ -174,6 +174,24 @@ describe("per-axis inputs and columns", function()
     helpers.raises("command.a1", sys.simulate, sys, { command = { a1 = "fast" } })
   end)
 
+  it("take solver.atol by state name, one axis's entries as <axis>.<state>", function()
+    local function steps(atol)
+      local run = sys:simulate{ command = { a1 = CASE1 }, t_end = 0.5, output_dt = 1e-2, solver = { atol = atol } }
+      assert.equal("ok", run.status)
+      return run.stats.steps
+    end
+    -- a2 idle: a1's x tolerance alone is every axis's x tolerance, a2's alone none
+    assert.equal(steps { x = 1e-12 }, steps { ["a1.x"] = 1e-12 })
+    assert.are_not.equal(steps {}, steps { ["a1.x"] = 1e-12 })
+    assert.equal(steps {}, steps { ["a2.x"] = 1e-12 })
+    helpers.raises("simulate: solver.atol: unknown state 'a3.x'", sys.simulate, sys,
+      { command = { a1 = CASE1 }, solver = { atol = { ["a3.x"] = 1e-9 } } })
+    helpers.raises("did you mean a1.x?", sys.simulate, sys,
+      { command = { a1 = CASE1 }, solver = { atol = { ["a1.xx"] = 1e-9 } } })
+    helpers.raises('solver.atol["a1.x"] must be a finite number > 0', sys.simulate, sys,
+      { command = { a1 = CASE1 }, solver = { atol = { ["a1.x"] = -1 } } })
+  end)
+
   it("takes a single value for a system of one axis, and load_force by axis", function()
     local one = hyd.system(n_axes(P, 1))
     local run = one:simulate{ command = CASE1, load_force = -500, t_end = 0.3, output_dt = 1e-2 }
