@@ -37,35 +37,40 @@ void hyd_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s, dou
     }
 }
 
+/* Column j of a central difference in x (a state, or an input: x points into
+ * sp or up, which the RHS reads) with step h: (f(x + h) - f(x - h)) / 2h into
+ * out[i * stride + j]. */
+static void central(const hyd_model *m, const hyd_mode *mode, const double *sp,
+                    const double *up, double *x, double h, double *fp, double *fm,
+                    double *out, int stride, int j)
+{
+    const double x0 = *x;
+    const int n = hyd_sys_nstate(m);
+    int i;
+    *x = x0 + h;
+    hyd_sys_rhs(m, mode, sp, up, fp);
+    *x = x0 - h;
+    hyd_sys_rhs(m, mode, sp, up, fm);
+    *x = x0;
+    for (i = 0; i < n; i++) out[i * stride + j] = (fp[i] - fm[i]) / (2 * h);
+}
+
 void hyd_sys_jacobian(const hyd_model *m, const hyd_mode *mode, const double *s,
                       const double *u, double *A, double *B)
 {
     double sp[HYD_SYS_NSTATE], fp[HYD_SYS_NSTATE], fm[HYD_SYS_NSTATE], up[HYD_AXES_MAX];
     const int n = hyd_sys_nstate(m), na = hyd_sys_naxes(m);
-    int i, j, axis;
+    int j, axis;
     memset(fp, 0, sizeof fp);
     memset(fm, 0, sizeof fm);
     memcpy(sp, s, sizeof(double) * (size_t)n);
+    memcpy(up, u, sizeof(double) * (size_t)na);
     for (j = 0; j < n; j++) {   /* the steps of hyd_jacobian */
         const double scale = hyd_states[hyd_sys_state_of(m, j, &axis)].scale;
-        double h = 6e-6 * (fabs(s[j]) > scale ? fabs(s[j]) : scale);
-        sp[j] = s[j] + h;
-        hyd_sys_rhs(m, mode, sp, u, fp);
-        sp[j] = s[j] - h;
-        hyd_sys_rhs(m, mode, sp, u, fm);
-        sp[j] = s[j];
-        for (i = 0; i < n; i++) A[i * n + j] = (fp[i] - fm[i]) / (2 * h);
+        central(m, mode, sp, up, &sp[j], 6e-6 * (fabs(s[j]) > scale ? fabs(s[j]) : scale),
+                fp, fm, A, n, j);
     }
-    memcpy(up, u, sizeof(double) * (size_t)na);
-    for (j = 0; j < na; j++) {
-        const double h = 1e-6;
-        up[j] = u[j] + h;
-        hyd_sys_rhs(m, mode, s, up, fp);
-        up[j] = u[j] - h;
-        hyd_sys_rhs(m, mode, s, up, fm);
-        up[j] = u[j];
-        for (i = 0; i < n; i++) B[i * na + j] = (fp[i] - fm[i]) / (2 * h);
-    }
+    for (j = 0; j < na; j++) central(m, mode, sp, up, &up[j], 1e-6, fp, fm, B, na, j);
 }
 
 int hyd_eig(int n, const double *A, double *wr, double *wi)
