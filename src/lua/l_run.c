@@ -230,15 +230,29 @@ static int col_index(lua_State *L, const run_box *run, int idx, const char *fn)
     return luaL_error(L, "run:%s: unknown column '%s' (see run:columns())", fn, name);
 }
 
-/* Column col (an index into run->col) of row: the stored value times its scale. */
-static double cell(const run_box *run, size_t row, int col)
+/* Where column col (an index into run->col) is stored: row r's value is
+ * first[r * *stride] (times the column's scale). */
+static const double *col_store(const run_box *run, int col, size_t *stride)
 {
     const run_col *c = col_at(run, col);
-    double v = c->src < RUN_XSRC ? run->r.data[row * (size_t)run->r.stride + (size_t)c->src]
-             : c->src < RUN_SENS_SRC ? run->r.xdata[row * (size_t)run->r.xstride
-                                                    + (size_t)(c->src - RUN_XSRC)]
-             : run->sens.data[row * (size_t)run->sens.width + (size_t)(c->src - RUN_SENS_SRC)];
-    return v * c->scale;
+    if (c->src < RUN_XSRC) {
+        *stride = (size_t)run->r.stride;
+        return run->r.data + c->src;
+    }
+    if (c->src < RUN_SENS_SRC) {
+        *stride = (size_t)run->r.xstride;
+        return run->r.xdata + (c->src - RUN_XSRC);
+    }
+    *stride = (size_t)run->sens.width;
+    return run->sens.data + (c->src - RUN_SENS_SRC);
+}
+
+/* Column col of row: the stored value times its scale. */
+static double cell(const run_box *run, size_t row, int col)
+{
+    size_t stride;
+    const double *first = col_store(run, col, &stride);
+    return first[row * stride] * col_at(run, col)->scale;
 }
 
 static int run_columns(lua_State *L)
@@ -325,9 +339,12 @@ static int run_len(lua_State *L)
     return 1;
 }
 
-/* write_csv's last value of a column and its text (len 0: none yet). */
+/* write_csv's column: where it is stored, and its last value and that value's
+ * text (len 0: none yet). */
 typedef struct {
-    double v;
+    const double *first;
+    size_t stride;
+    double scale, v;
     unsigned char len;
     char text[HYD_NUMTEXT_SIZE];
 } csv_cell;
@@ -373,11 +390,15 @@ static int run_write_csv(lua_State *L)
          * stdio call per 4 KB instead of two per number */
         char block[4096];
         size_t used = 0;
+        int k;
+        for (k = 0; k < ncols; k++) {   /* cell() without its look-ups per cell */
+            last[k].first = col_store(run, cols[k], &last[k].stride);
+            last[k].scale = col_at(run, cols[k])->scale;
+        }
         for (i = 0; i < run->r.nrows; i++) {
-            int k;
             for (k = 0; k < ncols; k++) {
-                double v = cell(run, i, cols[k]);
                 csv_cell *c = &last[k];
+                double v = c->first[i * c->stride] * c->scale;
                 if (used > sizeof block - HYD_NUMTEXT_SIZE - 2) {
                     fwrite(block, 1, used, w.f);
                     used = 0;

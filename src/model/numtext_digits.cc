@@ -22,15 +22,17 @@ extern "C" int hyd_numtext_digits(double v, char digits[HYD_DIGITS_SIZE], int *p
     std::uint64_t s = d.significand;   // no trailing zeros (the default policy removes them)
     char tmp[24], *e = tmp + sizeof tmp;
     int n;
-    // from the last digit back: 8 at a time in 32-bit arithmetic, then two by two
+    // from the last digit back: 8 at a time (two halves of 4, each two pairs: three
+    // independent divisions), then two by two
     while (s >= 100000000) {
         std::uint32_t lo = static_cast<std::uint32_t>(s % 100000000);
+        std::uint32_t a = lo / 10000, b = lo % 10000;
         s /= 100000000;
-        for (int k = 0; k < 4; k++) {
-            e -= 2;
-            std::memcpy(e, pairs + 2 * (lo % 100), 2);
-            lo /= 100;
-        }
+        e -= 8;
+        std::memcpy(e, pairs + 2 * (a / 100), 2);
+        std::memcpy(e + 2, pairs + 2 * (a % 100), 2);
+        std::memcpy(e + 4, pairs + 2 * (b / 100), 2);
+        std::memcpy(e + 6, pairs + 2 * (b % 100), 2);
     }
     std::uint32_t h = static_cast<std::uint32_t>(s);
     while (h >= 100) {
