@@ -4,6 +4,7 @@
  * cap chambers took (volume, compression, leakage); two axes draw it down
  * further than either alone; the supply couples the axes' linear modes; bad
  * construction is refused by name. Counts come from the tables, never typed. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@
 #include "fixtures.h"
 #include "model/axes.h"
 #include "model/supply.h"
+#include "sim/drive.h"      /* hyd_sim_fault_at: fault injection */
 #include "sim/linear.h"
 
 static const char *const NAMES[HYD_AXES_MAX] = {
@@ -593,6 +595,61 @@ static void test_trim(void)
     free(ax);
 }
 
+/* Out of memory at each allocation a run of several axes makes (its copy of the
+ * axes for the load forces, each controller's state, the rows, the solver's):
+ * the run fails with the words "out of memory (", no crash, its rows finite. */
+static void test_oom(int method)
+{
+    hyd_params ps[2] = { table1(), table1() };
+    hyd_model m;
+    hyd_axes *ax;
+    hyd_sim_opts o;
+    hyd_result r;
+    hyd_pid_cfg cfg;
+    hyd_controller cs[2];
+    hyd_signal *ref = hyd_signal_const(6.0), *f = hyd_signal_const(-100.0);
+    hyd_input ins[2], loads[2];
+    long n, i;
+    if (!(ax = build(&m, 2, ps))) goto done;
+    hyd_pid_defaults(&cfg);
+    cfg.kp = 0.5;
+    hyd_pid_controller(&cfg, &cs[0]);
+    memset(&cs[1], 0, sizeof cs[1]);   /* axis a1 open loop */
+    ins[0] = sig_input(ref);
+    ins[1] = sig_input(ref);           /* its valve command: full opening, clipped at 1 */
+    loads[0] = loads[1] = sig_input(f);
+    hyd_sim_defaults(&o);
+    o.method = method;
+    o.dt = 1e-3;
+    o.t_end = 0.05;
+    o.ctl = cs;
+    o.load = loads;
+    hyd_sim_fault_at = LONG_MAX;
+    hyd_sim_fault_n = 0;
+    CHECK(hyd_simulate(&m, ins, &o, &r) == 0);
+    n = hyd_sim_fault_n;
+    hyd_sim_fault_at = 0;
+    hyd_result_free(&r);
+    CHECK(n >= 3);   /* the rows, the axes' copy, the controller's state at least */
+    for (i = 1; i <= n; i++) {
+        size_t j;
+        int finite = 1;
+        hyd_sim_fault_at = i;
+        hyd_sim_fault_n = 0;
+        if (!CHECK(hyd_simulate(&m, ins, &o, &r) != 0 && strncmp(r.msg, "out of memory (", 15) == 0))
+            fprintf(stderr, "  method %d, allocation %ld of %ld: status %d, %s\n", method, i, n,
+                    r.status, r.msg);
+        for (j = 0; j < r.nrows * (size_t)r.stride; j++) finite &= isfinite(r.data[j]) != 0;
+        CHECK(finite);
+        hyd_result_free(&r);
+    }
+    hyd_sim_fault_at = 0;
+done:
+    free(ax);
+    hyd_signal_release(ref);
+    hyd_signal_release(f);
+}
+
 int main(void)
 {
     test_identical(HYD_METHOD_BDF);
@@ -607,5 +664,7 @@ int main(void)
     test_refused();
     test_closed();
     test_trim();
+    test_oom(HYD_METHOD_BDF);
+    test_oom(HYD_METHOD_RK4);
     return check_summary();
 }
