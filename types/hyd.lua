@@ -629,7 +629,7 @@ function hyd.units.param_unit(section, key, system) end
 ---@return string
 function hyd.units.si_message(msg, p) end
 
----A column's unit in either system, and the factor an SI run shows it with.
+---A column's unit in either system, and the factor an SI run shows it with ("<axis>.<column>" too).
 ---@param name hyd.Column|string
 ---@param system? "si"
 ---@return string unit

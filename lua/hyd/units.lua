@@ -242,6 +242,9 @@ for _, c in ipairs(core.column_table) do COLUMN[c.name] = c end
 -- its stored value is shown with, from the C table.
 function M.column_unit(name, system)
   local c = COLUMN[name]
+  -- a run with axes: "<axis>.<column>" of a per-axis or total column
+  local own = not c and type(name) == "string" and COLUMN[name:match("^[%a_][%w_]*%.(.+)$") or ""]
+  if own and own.scope ~= "shared" then c = own end
   if not c then error(string.format("hyd.units.column_unit: unknown column %s (see hyd.columns)", tostring(name)), 2) end
   if system == nil or system == "in-lbf" then return c.unit, 1 end
   if system ~= "si" then error("hyd.units.column_unit: system must be \"si\" or \"in-lbf\", got " .. tostring(system), 2) end

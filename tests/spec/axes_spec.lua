@@ -156,6 +156,8 @@ describe("per-axis inputs and columns", function()
     end
     assert.equal("t", cols[1])
     assert.equal("in", run:unit("a1.x"))
+    assert.equal("m", (hyd.units.column_unit("a1.x", "si")))
+    helpers.raises("unknown column a1.pacc", hyd.units.column_unit, "a1.pacc")
     helpers.raises("'a1.x'", run.get, run, "x")
     local path = helpers.tmpdir() .. "/axes.csv"
     assert.is_true(run:write_csv(path, { "t", "a1.x", "pacc" }))
