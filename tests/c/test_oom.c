@@ -8,10 +8,12 @@
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
 #include "fixtures.h"
+#include "model/axes.h"
 #include "model/model.h"
 #include "sim/controller.h"
 #include "sim/drive.h"
@@ -120,6 +122,21 @@ static void test_runs(void)
     fail_each("bdf band", &m, &in, &o, 12 + 33 + 1 + 2);
     o.linsol = HYD_LINSOL_SPARSE;
     fail_each("bdf sparse", &m, &in, &o, 12 + 33 + 1 + 2);
+    {   /* and on two axes of that system (the structure is the system's) */
+        static const char *const names[] = { "a0", "a1" };
+        hyd_params pa[2];
+        hyd_input ins[2];
+        hyd_model m2;
+        hyd_axes *ax = malloc(sizeof *ax);
+        pa[0] = pa[1] = p;
+        ins[0] = ins[1] = in;
+        if (CHECK(ax && hyd_model_init_axes(&m2, ax, 2, pa, names, err, sizeof err) == 0)) {
+            fail_each("bdf sparse, two axes", &m2, ins, &o, 12 + 33 + 1 + 2);
+            o.linsol = HYD_LINSOL_BAND;
+            fail_each("bdf band, two axes", &m2, ins, &o, 12 + 33 + 1 + 2);
+        }
+        free(ax);
+    }
     CHECK_INT(0, hyd_cvode_pool_misses);
     hyd_signal_release(cmd);
 }
