@@ -166,13 +166,20 @@ local function parse_output(name, spec, t_end, fn, kind)
   end
   local function column(c)
     local row = COLUMN[c]
+    -- a set with axes: "<axis>.<column>" (the core checks axis and scope)
+    local axis, rest
+    if type(c) == "string" then axis, rest = c:match("^([%a_][%w_]*)%.(.+)$") end
+    if not row and kind.axes and kind.axes[axis] then row = COLUMN[rest] end
     if not row then bad("%s: unknown column %s (see hyd.columns)", what, show(c)) end
     if (row.when == "si" and not kind.si) or (row.when == "closed_loop" and not kind.closed) then
       bad("%s: column %s appears only in %s runs", what, show(c), row.when == "si" and "SI" or "closed-loop")
     end
     return c
   end
-  local function unit(c) return kind.si and COLUMN[c].si_unit or COLUMN[c].unit end
+  local function unit(c)
+    local row = COLUMN[c] or COLUMN[c:match("^[^.]+%.(.+)$")]
+    return kind.si and row.si_unit or row.unit
+  end
   if op == "stat" then
     if #p ~= 2 or not STAT[p[2]] then
       bad("%s: expected stat:NAME with NAME one of %s", what, table.concat(core.stat_names, " "))
@@ -662,6 +669,11 @@ local function core_set(p, si)
     ip = U().params_from_si(p)
     ip.units = nil
   end
+  if ip.axes ~= nil then   -- the axes' complete sets, in the axes' order (lua/hyd/axes.lua)
+    local names, sets = require("hyd.axes").check(ip)
+    if not names then return nil, sets end
+    return sets
+  end
   local valid, msg = params.validate(ip)
   if not valid then return nil, si and U().si_message(msg, p) or msg end
   return ip
@@ -675,11 +687,16 @@ local function run_design(o, what, design, meta)
   local base = o.params
   if base == nil then base = require("hyd.presets").tm101644() end
   if type(base) ~= "table" then bad("%s: params must be a parameter table, got %s", what, type(base)) end
-  if base.axes ~= nil then
-    -- the sweep's C workers take single-axis sets; hyd.optimize runs each point
-    -- through hyd.system and takes axes.<axis>.<section>.<key> paths
-    bad("%s: params with axes (several axes on one supply): a study over them is not supported "
-      .. "yet; loop over hyd.system(hyd.paths.params(p, paths, values)), or use hyd.optimize", what)
+  -- several axes on one supply (lua/hyd/axes.lua): each row's set goes to the core
+  -- as its axes' complete sets; open loop on signal commands by axis name
+  local axis_names = require("hyd.axes").names(base)
+  if base.axes ~= nil and not axis_names then
+    local ok, msg = params.validate(base)
+    bad("%s: params: %s", what, ok and "bad axes" or msg)
+  end
+  if axis_names and (o.controller ~= nil or o.load_force ~= nil or type(o.command) ~= "table") then
+    bad("%s: a study of a set with axes runs open loop: command = { <axis> = signal or number, ... } "
+      .. "(no controller, no load_force yet)", what)
   end
   -- A study on an SI set (units = "si") takes its varied values in SI, and its
   -- runs report in SI as those of hyd.system on the set would: each row's set is
@@ -724,6 +741,10 @@ local function run_design(o, what, design, meta)
     taken[name] = true
   end
   local kind = { si = si, closed = o.controller ~= nil }
+  if axis_names then
+    kind.axes = {}
+    for _, a in ipairs(axis_names) do kind.axes[a] = true end
+  end
   for k, name in ipairs(out_names) do
     if RESERVED[name] or taken[name] then bad("%s: outputs.%s: the name is taken by a column", what, name) end
     taken[name] = true
@@ -743,7 +764,7 @@ local function run_design(o, what, design, meta)
 
   local copts = { command = o.command, reference = o.reference, controller = o.controller, load_force = o.load_force,
                   t_end = o.t_end, output_dt = o.output_dt, solver = o.solver,
-                  outputs = reductions, workers = workers, units = si and "si" or nil }
+                  outputs = reductions, workers = workers, units = si and "si" or nil, axes = axis_names }
   local rows, elapsed, used, note = {}, 0.0, 1, nil
   local printed = 0   -- tenths of progress lines printed (progress = true, no terminal)
   local start = 1

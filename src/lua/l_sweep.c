@@ -2,6 +2,8 @@
  * reads every parameter set and option on the calling thread, runs the sets on
  * the thread pool of src/sim/sweep.c and returns one result table per set.
  * lua/hyd/sweep.lua expands the design, validates each set and builds the rows.
+ * A study of a set with axes (opts.axes: the names) has each set as the list of
+ * its axes' complete sets, laid out per job by hyd_model_init_axes.
  * Also core.cpu_count(), core.clock() and core.stat_names. */
 #include <math.h>
 #include <stdio.h>
@@ -23,6 +25,8 @@
  * the load force's. An error anywhere before the end leaves the release to __gc. */
 typedef struct {
     hyd_signal *sig, *load;
+    hyd_signal *xsig[HYD_AXES_MAX];   /* a study of a set with axes: each axis's command */
+    int nxsig;
     hyd_sweep_job *jobs;     /* their kept series (keep = {...}) */
     size_t njobs;
 } sweep_guard;
@@ -42,6 +46,7 @@ static int guard_gc(lua_State *L)
     hyd_signal_release(g->sig);
     hyd_signal_release(g->load);
     g->sig = g->load = NULL;
+    while (g->nxsig > 0) hyd_signal_release(g->xsig[--g->nxsig]);
     free_series(g);
     return 0;
 }
@@ -50,7 +55,7 @@ static int guard_gc(lua_State *L)
 
 static const char *const sweep_keys[] = { "command", "reference", "controller", "t_end",
     "output_dt", "solver",
-    "outputs", "workers", "progress", "units", "load_force", "keep", "controllers", NULL };
+    "outputs", "workers", "progress", "units", "load_force", "keep", "controllers", "axes", NULL };
 /* --- reductions --------------------------------------------------------------- */
 
 static const char *const op_names[] = { "max", "min", "absmax", "ptp", "mean", "rms",
@@ -68,12 +73,46 @@ static int find_name(const char *s, const char *const *names, int n)
  * parses them from "max:xg:t0:t1"; checked again here. A column is one the runs
  * show (si: the sets' runs are SI; closed: a closed loop), reduced in the units
  * the run shows it in (the column table's factor). */
+/* The axis of a study of a set with axes that output column col names
+ * ("aileron.x": its index, *rest the column) or -1 (a shared or total column,
+ * plain); raises for a name that is neither. */
+static int output_axis(lua_State *L, const char *col, int naxes, const char *const *names,
+                       const char **rest, int k)
+{
+    const char *dot = strchr(col, '.');
+    int a, c;
+    *rest = col;
+    if (!dot) {
+        c = hyd_column_find(col);
+        if (c >= 0 && hyd_columns[c].scope == HYD_SCOPE_AXIS)
+            luaL_error(L, "hyd.sweep: outputs[%d]: column '%s' is each axis's: name it "
+                       "<axis>.%s (%s.%s)", k + 1, col, col, names[0], col);
+        return -1;
+    }
+    for (a = 0; a < naxes; a++)
+        if ((size_t)(dot - col) == strlen(names[a]) && strncmp(col, names[a], (size_t)(dot - col)) == 0)
+            break;
+    if (a == naxes)
+        luaL_error(L, "hyd.sweep: outputs[%d]: '%s': no axis named '%.*s'", k + 1, col,
+                   (int)(dot - col), col);
+    c = hyd_column_find(dot + 1);
+    if (c >= 0 && hyd_columns[c].scope == HYD_SCOPE_SHARED)
+        luaL_error(L, "hyd.sweep: outputs[%d]: '%s': %s is the supply's, shared: name it %s",
+                   k + 1, col, dot + 1, dot + 1);
+    *rest = dot + 1;
+    return a;
+}
+
+/* axis (a study of a set with axes: naxes > 0, names): each output's axis, -1 for
+ * a shared one; its col is the column's src until the first model lays them out. */
 static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, int si,
-                                   int closed, size_t *n)
+                                   int closed, size_t *n, int naxes, const char *const *names,
+                                   int **axis)
 {
     hyd_reduction *red;
     size_t k, nred;
     int ty = lua_getfield(L, t, "outputs");
+    *axis = NULL;
     if (ty == LUA_TNIL) { lua_pop(L, 1); *n = 0; return NULL; }
     if (ty != LUA_TTABLE)
         luaL_error(L, "hyd.sweep: outputs must be an array of reductions, got %s",
@@ -81,11 +120,14 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
     nred = (size_t)luaL_len(L, -1);
     red = lua_newuserdatauv(L, (nred ? nred : 1) * sizeof *red, 0);  /* collected by GC */
     lua_insert(L, -2);
+    *axis = lua_newuserdatauv(L, (nred ? nred : 1) * sizeof **axis, 0);
+    lua_insert(L, -3);
     for (k = 0; k < nred; k++) {
         hyd_reduction *d = &red[k];
         const char *op, *col;
         int has0, has1;
         memset(d, 0, sizeof *d);
+        (*axis)[k] = -1;
         if (lua_rawgeti(L, -1, (lua_Integer)k + 1) != LUA_TTABLE)
             luaL_error(L, "hyd.sweep: outputs[%d] must be a table", (int)k + 1);
         lua_getfield(L, -1, "op");
@@ -105,9 +147,10 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
             char what[48];
             const hyd_column *h;
             snprintf(what, sizeof what, "hyd.sweep: outputs[%d]", (int)k + 1);
+            (*axis)[k] = naxes ? output_axis(L, col, naxes, names, &col, (int)k) : -1;
             /* a study may run motors: their columns are allowed (0 for a cylinder's) */
             h = &hyd_columns[hydL_columns_find(L, col, si, closed, HYD_KIND_ROTARY | HYD_KIND_LINES, what)];
-            d->col = h->src;
+            d->col = h->src < HYD_NCOL ? h->src : HYD_SWEEP_XCOL + (h->src - HYD_NCOL);
             d->scale = si ? h->si_factor : 1.0;
         }
         lua_pop(L, 2);
@@ -154,7 +197,7 @@ static hyd_reduction *read_keep(lua_State *L, int t, int si, int closed, size_t 
         if (!col) luaL_error(L, "hyd.sweep: keep[%d] must be a column name", (int)k + 1);
         h = &hyd_columns[hydL_columns_find(L, col, si, closed, HYD_KIND_ROTARY | HYD_KIND_LINES, "hyd.sweep: keep")];
         memset(&keep[k], 0, sizeof keep[k]);
-        keep[k].col = h->src;
+        keep[k].col = h->src < HYD_NCOL ? h->src : HYD_SWEEP_XCOL + (h->src - HYD_NCOL);
         keep[k].scale = si ? h->si_factor : 1.0;
         lua_pop(L, 1);
     }
@@ -308,9 +351,12 @@ static int sweep_run(lua_State *L)
     progress_ctx pc;
     const char *note = NULL;
     static const char *const unit_names[] = { "in-lbf", "si" };
-    int workers = 1, ictl, ictls = 0, si, closed, gi;
+    int workers = 1, ictl, ictls = 0, si, closed, gi, naxes = 0, *red_axis;
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
+    const char *anames[HYD_AXES_MAX];
+    hyd_input ins[HYD_AXES_MAX];
+    hyd_axes *axst = NULL;
 
     luaL_checktype(L, 1, LUA_TTABLE);
     luaL_checktype(L, 2, LUA_TTABLE);
@@ -328,7 +374,25 @@ static int sweep_run(lua_State *L)
     lua_pop(L, 1);
     closed = lua_getfield(L, 2, "controller") != LUA_TNIL;
     lua_pop(L, 1);
-    red = read_outputs(L, 2, &o, si, closed, &nred);
+    /* axes = { names }: every set is a list of the axes' complete sets (a study of a
+     * set with axes, lua/hyd/axes.lua), run open loop on signal commands by axis name */
+    if (lua_getfield(L, 2, "axes") == LUA_TTABLE) {
+        naxes = (int)luaL_len(L, -1);
+        if (naxes < 1 || naxes > HYD_AXES_MAX)
+            luaL_error(L, "hyd.sweep: axes must list 1 to %d names", HYD_AXES_MAX);
+        for (k = 0; k < (size_t)naxes; k++) {
+            lua_rawgeti(L, -1, (lua_Integer)k + 1);
+            anames[k] = lua_tostring(L, -1);   /* the options table keeps it */
+            if (!anames[k]) luaL_error(L, "hyd.sweep: axes[%d] must be a name", (int)k + 1);
+            lua_pop(L, 1);
+        }
+        if (closed || lua_getfield(L, 2, "load_force") != LUA_TNIL)
+            luaL_error(L, "hyd.sweep: a study of a set with axes runs open loop on its commands "
+                       "(no controller, no load_force yet)");
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    red = read_outputs(L, 2, &o, si, closed, &nred, naxes, anames, &red_axis);
     keep = read_keep(L, 2, si, closed, &nkeep);
     if (hydL_opts_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
         if (w != floor(w) || w < 1 || w > 1024)
@@ -386,11 +450,41 @@ static int sweep_run(lua_State *L)
 
     g = lua_newuserdatauv(L, sizeof *g, 1);   /* its user value: jobs, kept alive for __gc */
     gi = lua_gettop(L);
-    g->sig = g->load = NULL;
-    g->jobs = NULL;
-    g->njobs = 0;
+    memset(g, 0, sizeof *g);
     luaL_setmetatable(L, SWEEP_GUARD_MT);
-    {
+    memset(&c, 0, sizeof c);
+    memset(&in, 0, sizeof in);
+    c.fn = LUA_NOREF;
+    if (naxes) {
+        /* command = { aileron = sig, ... }: signals or numbers (the workers evaluate
+         * them), an axis left out at neutral; each owned by the guard */
+        int t, a;
+        memset(ins, 0, sizeof ins);
+        if (lua_getfield(L, 2, "command") != LUA_TTABLE)
+            luaL_error(L, "hyd.sweep: command must be a table by axis name for a set with axes, "
+                       "got %s", luaL_typename(L, -1));
+        t = lua_gettop(L);
+        lua_pushnil(L);
+        while (lua_next(L, t)) {
+            lua_pop(L, 1);
+            for (a = 0; a < naxes; a++)
+                if (lua_type(L, -1) == LUA_TSTRING && strcmp(lua_tostring(L, -1), anames[a]) == 0) break;
+            if (a == naxes) {
+                hydL_opts_push_unknown(L, lua_gettop(L), "hyd.sweep: command", "axis", anames,
+                                       (size_t)naxes);
+                lua_error(L);
+            }
+        }
+        for (a = 0; a < naxes; a++) {
+            cmd_ctx xc;
+            if (lua_getfield(L, t, anames[a]) == LUA_TNIL) continue;   /* stays: anchored */
+            if (lua_type(L, -1) != LUA_TNUMBER && !luaL_testudata(L, -1, HYD_SIGNAL_MT))
+                luaL_error(L, "hyd.sweep: command.%s: a study of a set with axes takes signals "
+                           "or numbers, got %s", anames[a], luaL_typename(L, -1));
+            hydL_cmd_read(L, -1, "command", &xc, &ins[a]);
+            g->xsig[g->nxsig++] = xc.sig;
+        }
+    } else {
         const char *what = cc ? "reference" : "command";
         /* the value stays on the stack, anchored (a hyd.Fn's breakpoints are in it) */
         if (lua_getfield(L, 2, what) == LUA_TNIL)
@@ -400,7 +494,7 @@ static int sweep_run(lua_State *L)
         if (cc) hydL_cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
     }
     g->sig = c.sig;
-    if (!c.sig) {
+    if (!c.sig && !naxes) {
         workers = 1;
         note = "the command is a Lua function, which only the calling thread may call: "
                "the runs went one by one on that thread";
@@ -422,12 +516,41 @@ static int sweep_run(lua_State *L)
     njobs = (size_t)luaL_len(L, 1);
     jobs = lua_newuserdatauv(L, (njobs ? njobs : 1) * sizeof *jobs, 0);
     values = lua_newuserdatauv(L, (njobs * nred > 0 ? njobs * nred : 1) * sizeof *values, 0);
+    if (naxes) {   /* each job's axes' storage; on the stack (collected) while the jobs run */
+        axst = lua_newuserdatauv(L, (njobs ? njobs : 1) * sizeof *axst, 0);
+        lua_insert(L, -3);
+    }
     for (k = 0; k < njobs; k++) {
         hyd_sweep_job *j = &jobs[k];
         hyd_params p;
         char err[256];
         memset(j, 0, sizeof *j);
         j->values = values + k * nred;
+        if (naxes) {
+            /* the row's axes' sets, read as one set each is; then laid out as one system */
+            hyd_params *ps = lua_newuserdatauv(L, sizeof *ps * (size_t)naxes, 0);
+            int a, top = lua_gettop(L);
+            lua_rawgeti(L, 1, (lua_Integer)k + 1);
+            for (a = 0; a < naxes && !j->skip; a++) {
+                lua_pushcfunction(L, read_one);
+                lua_pushlightuserdata(L, &ps[a]);
+                if (lua_istable(L, top + 1)) lua_rawgeti(L, top + 1, a + 1); else lua_pushnil(L);
+                if (lua_pcall(L, 2, 0, 0) != LUA_OK) {
+                    const char *m = lua_tostring(L, -1);
+                    snprintf(j->msg, sizeof j->msg, "axes.%s: %s", anames[a],
+                             m ? m : "hyd.system: unreadable parameters");
+                    j->skip = 1;
+                }
+            }
+            if (!j->skip && hyd_model_init_axes(&j->m, &axst[k], naxes, ps, anames, err,
+                                                sizeof err) != 0) {
+                snprintf(j->msg, sizeof j->msg, "hyd.system: %.480s", err);
+                j->skip = 1;
+            }
+            lua_settop(L, top - 1);
+            if (j->skip) j->status = -1;
+            continue;
+        }
         lua_pushcfunction(L, read_one);
         lua_pushlightuserdata(L, &p);
         lua_rawgeti(L, 1, (lua_Integer)k + 1);
@@ -450,9 +573,15 @@ static int sweep_run(lua_State *L)
     g->jobs = jobs;
     g->njobs = njobs;
     if (ictls) read_controllers(L, ictls, cc, jobs, njobs);
+    if (naxes) {   /* the outputs' places in a row: the same layout in every job */
+        for (k = 0; k < njobs && jobs[k].skip; k++) {}
+        for (size_t r = 0; k < njobs && r < nred; r++)
+            if (red[r].op != HYD_RED_STAT && red[r].col < HYD_NCOL)
+                red[r].col = hyd_sys_col(&jobs[k].m, red_axis[r], red[r].col);
+    }
 
     memset(&s, 0, sizeof s);
-    s.cmd = &in;
+    s.cmd = naxes ? ins : &in;
     s.opts = &o;
     s.red = red;
     s.nred = nred;
@@ -465,7 +594,7 @@ static int sweep_run(lua_State *L)
     s.progress_ctx = &pc;
     s.interval = 0.5;
     hydL_interrupt_begin(L);
-    if (c.sig && !(o.load && !lc.sig) && !(cc && !cc->is_pid)) {
+    if ((c.sig || naxes) && !(o.load && !lc.sig) && !(cc && !cc->is_pid)) {
         hyd_sweep_run(&s);
     } else {
         /* A Lua function: one run after another here, each error in its own row. */
@@ -501,6 +630,7 @@ static int sweep_run(lua_State *L)
     hyd_signal_release(g->sig);
     hyd_signal_release(g->load);
     g->sig = c.sig = g->load = lc.sig = NULL;
+    while (g->nxsig > 0) hyd_signal_release(g->xsig[--g->nxsig]);
     /* A signal stopped the workers (or the calling thread's loop, whose Lua
      * function may have caught it as an error in one row): the study is not
      * whole, so the script gets an error, not rows. */

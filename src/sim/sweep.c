@@ -26,12 +26,13 @@ double hyd_sweep_clock(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Stored column col of row: data, or (HYD_NCOL + HYD_XCOL_*) a closed loop's xdata. */
+/* Stored value col of row: data (r->stride values a row: a system with axes has a
+ * block per axis), or (HYD_SWEEP_XCOL + offset) a closed loop's xdata. */
 static double cell(const hyd_result *r, size_t row, int col)
 {
-    if (col >= HYD_NCOL)
-        return r->xdata ? r->xdata[row * HYD_NXCOL + (col - HYD_NCOL)] : NAN;
-    return r->data[row * HYD_NCOL + col];
+    if (col >= HYD_SWEEP_XCOL)
+        return r->xdata ? r->xdata[row * (size_t)r->xstride + (size_t)(col - HYD_SWEEP_XCOL)] : NAN;
+    return r->data[row * (size_t)r->stride + (size_t)col];
 }
 
 /* Reduction d's sample at row: the value as the run shows it (l_run.c's cell). */

@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include "simulate.h"
 #include "interrupt.h"
+#include "../model/axes.h"
 
 /* What one output column of a sweep reduces a run to. */
 enum hyd_reduce_op {
@@ -40,10 +41,15 @@ enum hyd_stat {
 };
 extern const char *const hyd_stat_names[HYD_NSTAT];
 
+/* hyd_reduction.col of a closed loop's xdata values: past any row of data. */
+#define HYD_SWEEP_XCOL (HYD_NCOL * (1 + HYD_AXES_MAX))
+
 typedef struct hyd_reduction {
     int op;           /* enum hyd_reduce_op */
-    int col;          /* a stored column (HYD_COL_*, or HYD_NCOL + HYD_XCOL_* of a
-                       * closed loop: columns.h), or enum hyd_stat for HYD_RED_STAT */
+    int col;          /* where the value sits in a stored row: its offset in data
+                       * (HYD_COL_*; a system with axes: hyd_sys_col's), or
+                       * HYD_SWEEP_XCOL + its offset in a closed loop's xdata
+                       * (HYD_XCOL_*: columns.h); or enum hyd_stat for HYD_RED_STAT */
     double scale;     /* each sample counts as stored value x scale: the factor of
                        * the column as the run shows it (1, or its SI factor) */
     int window;       /* 1: only samples with t0 <= t <= t1 count */

@@ -302,9 +302,45 @@ describe("studies of a set with axes", function()
     assert.equal(2.0, res.params.axes[1].actuator.bore)
   end)
 
-  it("hyd.sweep, hyd.fit and the FMU export refuse them by name", function()
-    helpers.raises("params with axes", hyd.sweep, { params = p, vary = { ["axes.a1.actuator.bore"] = { 1.5, 2 } },
-      command = CASE1, t_end = 0.1, outputs = { x = "max:a1.x" } })
+  it("hyd.sweep and hyd.montecarlo vary axes.* paths, each row what sys:simulate gives", function()
+    local st = hyd.sweep{ params = p, vary = { ["axes.a2.actuator.bore"] = { 1.5, 2.5 }, ["accumulator.volume"] = { 1, 5 } },
+      command = { a1 = CASE1, a2 = CASE1 }, t_end = 1, output_dt = 1e-3, workers = 2,
+      outputs = { x2 = "max:a2.x", pmin = "min:pacc", q = "max:qsup", q2 = "max:a2.qsup", steps = "stat:steps" } }
+    assert.equal(4, #st)
+    for _, r in ipairs(st.rows) do
+      assert.equal("ok", r.status)
+      local q = hyd.merge(p, { ["axes.a2.actuator.bore"] = r["axes.a2.actuator.bore"],
+        ["accumulator.volume"] = r["accumulator.volume"] })
+      local run = hyd.system(q):simulate{ command = { a1 = CASE1, a2 = CASE1 }, t_end = 1, output_dt = 1e-3 }
+      assert.equal(run:max("a2.x"), r.x2)
+      assert.equal(run:min("pacc"), r.pmin)
+      assert.equal(run:max("qsup"), r.q)
+      assert.equal(run:max("a2.qsup"), r.q2)
+      assert.equal(run.stats.steps, r.steps)
+    end
+    assert.equal("in", st:unit("x2"))
+    -- a row the rules refuse fails by itself, named by its axis's path
+    local bad = hyd.sweep{ params = p, vary = { ["axes.a2.actuator.rod"] = { 1, 2.5 } }, command = { a1 = CASE1 },
+      t_end = 0.1, outputs = { x = "max:a1.x" } }
+    assert.equal("ok", bad.rows[1].status)
+    assert.truthy(bad.rows[2].message:find("axes.a2.actuator.rod = 2.5", 1, true))
+    local mc = hyd.montecarlo{ params = p, samples = 3, draw = { ["axes.a1.actuator.coulomb"] = hyd.dist.uniform(40, 60) },
+      command = { a1 = CASE1 }, t_end = 0.5, outputs = { x = "max:a1.x" } }
+    assert.equal(3, #mc)
+    for _, r in ipairs(mc.rows) do assert.equal("ok", r.status) end
+    local function refused(frag, o)
+      o.params, o.t_end = p, 0.1
+      o.vary = o.vary or { ["axes.a2.actuator.bore"] = { 1.5 } }
+      helpers.raises(frag, hyd.sweep, o)
+    end
+    refused("column 'x' is each axis's", { command = { a1 = CASE1 }, outputs = { x = "max:x" } })
+    refused("pacc is the supply's", { command = { a1 = CASE1 }, outputs = { x = "max:a1.pacc" } })
+    refused("unknown column \"a3.x\"", { command = { a1 = CASE1 }, outputs = { x = "max:a3.x" } })
+    refused("unknown axis 'b1'; did you mean a1?", { command = { b1 = CASE1 }, outputs = { x = "max:a1.x" } })
+    refused("runs open loop", { command = CASE1, outputs = { x = "max:a1.x" } })
+  end)
+
+  it("hyd.fit and the FMU export refuse them by name", function()
     helpers.raises("params with axes", hyd.fit, { params = p, data = "none.csv", match = { x = 1 },
       estimate = { ["axes.a1.actuator.coulomb"] = { 5, 74 } } })
     helpers.raises("an FMU holds one axis", hyd.fmu.export, p, helpers.tmpdir() .. "/x.fmu")
