@@ -210,8 +210,9 @@ else()
 endif()
 
 # The source tree's modules compiled by luac (Debian's lua5.4), each under its own
-# path as chunk name: hydlua in this build tree loads a module from its bytecode
-# when that is at least as new as the source (src/lua/hydlua.c, search_bytecode),
+# path as chunk name and stamped with its time (touch -r): hydlua in this build
+# tree loads a module from its bytecode while the source still has that time
+# (src/lua/hydlua.c, search_bytecode),
 # which spares a short script most of what requiring hyd costs it.
 find_program(HYD_LUAC NAMES luac5.4 luac)
 set(HYD_LUAC_DIR ${CMAKE_BINARY_DIR}/luac)
@@ -224,6 +225,7 @@ if(HYD_LUAC)
     add_custom_command(OUTPUT ${out}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${HYD_LUAC_DIR}/hyd
       COMMAND ${HYD_LUAC} -o ${out} ${src}
+      COMMAND touch -r ${src} ${out}
       DEPENDS ${src} VERBATIM)
     list(APPEND HYD_LUAC_OUTPUTS ${out})
   endforeach()

@@ -94,16 +94,17 @@ static void push_lua_dir(lua_State *L, const char *argv0)
 /* --- the build's bytecode of the source tree's modules ----------------------
  * The build compiles the modules of lua/hyd with luac (HYD_LUAC_DIR, CMakeLists.txt) under
  * the file's own path as chunk name, so messages and tracebacks read as from the
- * source. A module that package.path finds in the source tree loads from that
- * bytecode when it is at least as new as the source: parsing is most of what
- * requiring the pure-Lua half costs a short script. An edit takes effect at once
- * (the source is then newer until the next build), and anything else (no bytecode,
- * another path, a chunk this liblua refuses) falls through to Lua's own searcher. */
+ * source, and stamped with the source's modification time. A module that
+ * package.path finds in the source tree loads from that bytecode while the
+ * source still has that time: parsing is most of what requiring the pure-Lua
+ * half costs a short script. An edit takes effect at once (any change of the
+ * source's time, forward or back, until the next build), and anything else (no
+ * bytecode, another path, a chunk this liblua refuses) falls through to Lua's own
+ * searcher. */
 #ifdef HYD_LUAC_DIR
-static int newer_or_same(const struct stat *a, const struct stat *b)
+static int same_mtime(const struct stat *a, const struct stat *b)
 {
-  return a->st_mtim.tv_sec > b->st_mtim.tv_sec
-         || (a->st_mtim.tv_sec == b->st_mtim.tv_sec && a->st_mtim.tv_nsec >= b->st_mtim.tv_nsec);
+  return a->st_mtim.tv_sec == b->st_mtim.tv_sec && a->st_mtim.tv_nsec == b->st_mtim.tv_nsec;
 }
 
 /* package.searchers entry, before Lua's: the loader and the source's path, or nothing. */
@@ -127,7 +128,7 @@ static int search_bytecode(lua_State *L)
   if (ns < 4 || strcmp(src + ns - 4, ".lua") != 0) return 0;
   n = snprintf(bc, sizeof bc, "%s/%.*sc", HYD_LUAC_DIR, (int)(ns - nd - 1), src + nd + 1);
   if (n < 0 || (size_t)n >= sizeof bc || stat(src, &ss) != 0 || stat(bc, &sb) != 0
-      || !newer_or_same(&sb, &ss))
+      || !same_mtime(&sb, &ss))
     return 0;
   if (luaL_loadfilex(L, bc, "b") != LUA_OK) return 0;
   lua_pushvalue(L, -2);   /* the source's path: the loader's second argument, as Lua's */

@@ -1,8 +1,9 @@
 -- bytecode_spec.lua: hydlua of the build tree loads hyd's modules from the build's
 -- bytecode (src/lua/hydlua.c, search_bytecode; CMakeLists.txt compiles it with
 -- luac): what it loads is exactly the current source compiled, under the source's
--- own chunk name, and a module whose bytecode is older than its source, or that
--- is not hyd's, is left to Lua's searcher.
+-- own chunk name, and a module whose bytecode's time is not its source's (an edit,
+-- or a file put back with an older time), or that is not hyd's, is left to Lua's
+-- searcher.
 local helpers = require("helpers")
 local lfs = require("lfs")
 
@@ -56,17 +57,24 @@ describe("hydlua's bytecode of the source tree", function()
     for _, name in ipairs(names) do assert.are.equal("same", got[name], name) end
   end)
 
-  it("leaves other modules, and a module whose bytecode is older than its source, to Lua", function()
+  it("leaves other modules, and a module whose bytecode's time is not its source's, to Lua", function()
     if not have then return pending("no build/luac (no luac5.4) or another hydlua") end
     local bc = luac_dir .. "/figures.luac"
-    local src_mtime = assert(lfs.attributes(helpers.path("lua/hyd/figures.lua"), "modification"))
-    assert(lfs.touch(bc, src_mtime - 10, src_mtime - 10))
-    local ok, got = pcall(probe, { "hyd.figures", "hyd.signal", "lfs", "helpers" })
-    assert(lfs.touch(bc))   -- now: newer than the source again, as the build left it
-    assert(ok, got)
-    assert.are.equal("none", got["hyd.figures"])
-    assert.are.equal("same", got["hyd.signal"])
-    assert.are.equal("none", got["lfs"])
-    assert.are.equal("none", got["helpers"])
+    local src = helpers.path("lua/hyd/figures.lua")
+    local got = {}
+    for _, when in ipairs { "-d@1000000000", "-d@4000000000" } do   -- older, newer
+      assert(helpers.run({ "touch", when, bc }).code == 0)
+      local ok, res = pcall(probe, { "hyd.figures", "hyd.signal", "lfs", "helpers" })
+      assert(ok, res)
+      got[when] = res
+    end
+    assert(helpers.run({ "touch", "-r", src, bc }).code == 0)   -- as the build left it
+    for _, res in pairs(got) do
+      assert.are.equal("none", res["hyd.figures"])
+      assert.are.equal("same", res["hyd.signal"])
+      assert.are.equal("none", res["lfs"])
+      assert.are.equal("none", res["helpers"])
+    end
+    assert.are.equal("same", probe({ "hyd.figures" })["hyd.figures"])
   end)
 end)
