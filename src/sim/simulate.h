@@ -48,9 +48,9 @@ extern const char *const hyd_erk_pair_names[HYD_NERK_PAIR + 1];
  * (the model's, src/model/pattern.c), the Jacobian by coloured finite
  * differences (one right-hand side per colour), LU within the band of a
  * reordered state vector or KLU; "auto", dense below HYD_LINSOL_AUTO_MIN states
- * (every system of the paper: their runs stay bit for bit), band from there
- * (bench/linsol.c measured the crossover). Names indexed by the enum,
- * NULL-terminated. */
+ * (every system of the paper: their runs stay bit for bit), sparse from there
+ * (bench/linsol.c and callgrind measured the crossover, ~22 states). Names
+ * indexed by the enum, NULL-terminated. */
 enum hyd_linsol { HYD_LINSOL_AUTO = 0, HYD_LINSOL_DENSE, HYD_LINSOL_BAND, HYD_LINSOL_SPARSE,
                   HYD_NLINSOL };
 extern const char *const hyd_linsol_names[HYD_NLINSOL + 1];
