@@ -27,7 +27,8 @@ print("luarocks.sh: hyd " .. hyd.version .. " from " .. arg[1])'
 (cd / && lua5.4 -e "arg = { '$tree' }" -e "$check")
 (cd / && "$tree/bin/hydlua" -e 'local hyd = require "hyd"; assert(hyd.version)')
 # the FMU's binary installed beside the rock, and hyd.fmu.export finding it there
-(cd / && "$tree/bin/hydlua" --fmu "$tree/a.fmu" >/dev/null && unzip -l "$tree/a.fmu" | grep -q 'binaries/linux64/')
+# (grep reads the whole listing: grep -q's early exit gave unzip SIGPIPE, 141 under pipefail)
+(cd / && "$tree/bin/hydlua" --fmu "$tree/a.fmu" >/dev/null && unzip -l "$tree/a.fmu" | grep 'binaries/linux64/' >/dev/null)
 # the LuaLS definitions in the rock's directory (README, "Editor support")
 rockdir=$(luarocks --lua-version 5.4 show --tree "$tree" --rock-dir hydlua)
 for f in hyd.lua hyd_tables.lua; do

@@ -46,11 +46,14 @@ end
 local luac_dir = helpers.root .. "/build/luac/hyd"
 
 describe("hydlua's bytecode of the source tree", function()
+  -- Only in the suite that hydlua runs (hyd.core preloaded): both suites probe the
+  -- same child hydlua, and the second case retimes the shared build/luac file, so
+  -- ctest -j2 running spec.lua5.4 beside spec.hydlua raced on it.
   local have = lfs.attributes(luac_dir, "mode") == "directory"
-      and helpers.HYDLUA == helpers.root .. "/build/hydlua"
+      and helpers.HYDLUA == helpers.root .. "/build/hydlua" and package.preload["hyd.core"] ~= nil
 
   it("loads every hyd module from bytecode identical to its source, under the source's name", function()
-    if not have then return pending("no build/luac (no luac5.4) or another hydlua") end
+    if not have then return pending("no build/luac (no luac5.4), another hydlua, or not the hydlua suite") end
     local names = modules()
     assert.is_true(#names > 0)
     local got = probe(names)
@@ -58,7 +61,7 @@ describe("hydlua's bytecode of the source tree", function()
   end)
 
   it("leaves other modules, and a module whose bytecode's time is not its source's, to Lua", function()
-    if not have then return pending("no build/luac (no luac5.4) or another hydlua") end
+    if not have then return pending("no build/luac (no luac5.4), another hydlua, or not the hydlua suite") end
     local bc = luac_dir .. "/figures.luac"
     local src = helpers.path("lua/hyd/figures.lua")
     local got = {}
