@@ -158,11 +158,15 @@ local function fit(o)
   local hyd = require("hyd")
   local sweep = require("hyd.sweep")
   local base = o.params or hyd.presets.tm101644()
-  if type(base) == "table" and base.axes ~= nil then
-    error("hyd.fit: params with axes (several axes on one supply): fitting them is not supported yet "
-      .. "(its Jacobian runs through hyd.sweep's C workers, which take single-axis sets)", 0)
-  end
   if type(base) ~= "table" then error("hyd.fit: params must be a parameter table, got " .. type(base), 0) end
+  -- several axes on one supply: channels "<axis>.<column>" (shared ones plain), the
+  -- runs on core.sweep's workers as its studies of such sets go (open loop)
+  local axis_names
+  if base.axes ~= nil then
+    local names_or_nil, why = require("hyd.axes").check(base)
+    if not names_or_nil then error("hyd.fit: params: " .. tostring(why), 0) end
+    axis_names = names_or_nil
+  end
   local si = base.units == "si"
 
   -- the inputs: given, or those of the data's run
@@ -212,8 +216,15 @@ local function fit(o)
   local column = {}
   for _, c in ipairs(core.column_table) do column[c.name] = c end
   local weight = {}
+  local is_axis = {}
+  for _, a in ipairs(axis_names or {}) do is_axis[a] = true end
+  local function known(c)   -- "aileron.x" of a set with axes: that axis's column
+    local a, rest = c:match("^([^.]+)%.(.+)$")
+    if a and is_axis[a] then return column[rest] ~= nil and column[rest].scope ~= "shared" end
+    return column[c] ~= nil and not (axis_names and column[c].scope == "axis")
+  end
   for _, c in ipairs(channels) do
-    if not column[c] or c == "t" then
+    if not known(c) or c == "t" then
       error(fmt("hyd.fit: match: unknown column %s (see hyd.columns%s)", show(c),
         params_mod.suggest(c, core.columns)), 0)
     end
@@ -275,7 +286,7 @@ local function fit(o)
   for _, c in ipairs(channels) do keep[#keep + 1] = c end
   local copts = { command = inputs.command, reference = inputs.reference, controller = inputs.controller,
     load_force = inputs.load_force, t_end = t_end, output_dt = output_dt, solver = inputs.solver,
-    keep = keep, workers = o.workers or core.cpu_count(), units = si and "si" or nil }
+    keep = keep, workers = o.workers or core.cpu_count(), units = si and "si" or nil, axes = axis_names }
   local vary_ctl = false
   for _, path in ipairs(names) do if path:match("^controller%.") then vary_ctl = true end end
 
@@ -353,6 +364,7 @@ local function fit(o)
   local has_sens, sens = pcall(require, "hyd.sensitivity")
   local why_not   -- why sensitivities cannot serve this fit
   if not has_sens then why_not = "hyd.sensitivity is not available"
+  elseif axis_names then why_not = "sensitivities take one axis, this fit's params have axes"
   elseif inputs.controller ~= nil then why_not = "sensitivities are open loop, this fit is a closed loop"
   elseif type(inputs.solver) == "table" and inputs.solver.method ~= nil and inputs.solver.method ~= "bdf"
       and inputs.solver.method ~= "adams" then

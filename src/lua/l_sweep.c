@@ -77,7 +77,7 @@ static int find_name(const char *s, const char *const *names, int n)
  * ("aileron.x": its index, *rest the column) or -1 (a shared or total column,
  * plain); raises for a name that is neither. */
 static int output_axis(lua_State *L, const char *col, int naxes, const char *const *names,
-                       const char **rest, int k)
+                       const char **rest, const char *what)
 {
     const char *dot = strchr(col, '.');
     int a, c;
@@ -85,20 +85,19 @@ static int output_axis(lua_State *L, const char *col, int naxes, const char *con
     if (!dot) {
         c = hyd_column_find(col);
         if (c >= 0 && hyd_columns[c].scope == HYD_SCOPE_AXIS)
-            luaL_error(L, "hyd.sweep: outputs[%d]: column '%s' is each axis's: name it "
-                       "<axis>.%s (%s.%s)", k + 1, col, col, names[0], col);
+            luaL_error(L, "%s: column '%s' is each axis's: name it <axis>.%s (%s.%s)", what,
+                       col, col, names[0], col);
         return -1;
     }
     for (a = 0; a < naxes; a++)
         if ((size_t)(dot - col) == strlen(names[a]) && strncmp(col, names[a], (size_t)(dot - col)) == 0)
             break;
     if (a == naxes)
-        luaL_error(L, "hyd.sweep: outputs[%d]: '%s': no axis named '%.*s'", k + 1, col,
-                   (int)(dot - col), col);
+        luaL_error(L, "%s: '%s': no axis named '%.*s'", what, col, (int)(dot - col), col);
     c = hyd_column_find(dot + 1);
     if (c >= 0 && hyd_columns[c].scope == HYD_SCOPE_SHARED)
-        luaL_error(L, "hyd.sweep: outputs[%d]: '%s': %s is the supply's, shared: name it %s",
-                   k + 1, col, dot + 1, dot + 1);
+        luaL_error(L, "%s: '%s': %s is the supply's, shared: name it %s", what, col, dot + 1,
+                   dot + 1);
     *rest = dot + 1;
     return a;
 }
@@ -147,7 +146,7 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
             char what[48];
             const hyd_column *h;
             snprintf(what, sizeof what, "hyd.sweep: outputs[%d]", (int)k + 1);
-            (*axis)[k] = naxes ? output_axis(L, col, naxes, names, &col, (int)k) : -1;
+            (*axis)[k] = naxes ? output_axis(L, col, naxes, names, &col, what) : -1;
             /* a study may run motors: their columns are allowed (0 for a cylinder's) */
             h = &hyd_columns[hydL_columns_find(L, col, si, closed, HYD_KIND_ROTARY | HYD_KIND_LINES, what)];
             d->col = h->src < HYD_NCOL ? h->src : HYD_SWEEP_XCOL + (h->src - HYD_NCOL);
@@ -176,12 +175,17 @@ static hyd_reduction *read_outputs(lua_State *L, int t, const hyd_sim_opts *o, i
 }
 
 /* keep = { "t", "x", ... }: columns kept whole (hyd.fit's trajectories), in the
- * units the run shows them in. The reductions' userdata stays on the stack. */
-static hyd_reduction *read_keep(lua_State *L, int t, int si, int closed, size_t *n)
+ * units the run shows them in; for a study of a set with axes (naxes > 0) named
+ * as its outputs are ("aileron.x", "pacc"), each one's axis in (*axis)[k] (-1
+ * shared), its col the column's src until the first model lays them out. The
+ * reductions' and the axes' userdata stay on the stack. */
+static hyd_reduction *read_keep(lua_State *L, int t, int si, int closed, size_t *n, int naxes,
+                                const char *const *names, int **axis)
 {
     hyd_reduction *keep;
     size_t k, nk;
     int ty = lua_getfield(L, t, "keep");
+    *axis = NULL;
     if (ty == LUA_TNIL) { lua_pop(L, 1); *n = 0; return NULL; }
     if (ty != LUA_TTABLE)
         luaL_error(L, "hyd.sweep: keep must be an array of column names, got %s",
@@ -189,13 +193,18 @@ static hyd_reduction *read_keep(lua_State *L, int t, int si, int closed, size_t 
     nk = (size_t)luaL_len(L, -1);
     keep = lua_newuserdatauv(L, (nk ? nk : 1) * sizeof *keep, 0);
     lua_insert(L, -2);
+    *axis = lua_newuserdatauv(L, (nk ? nk : 1) * sizeof **axis, 0);
+    lua_insert(L, -2);
     for (k = 0; k < nk; k++) {
         const hyd_column *h;
         const char *col;
+        char what[48];
         lua_rawgeti(L, -1, (lua_Integer)k + 1);
         col = lua_tostring(L, -1);
         if (!col) luaL_error(L, "hyd.sweep: keep[%d] must be a column name", (int)k + 1);
-        h = &hyd_columns[hydL_columns_find(L, col, si, closed, HYD_KIND_ROTARY | HYD_KIND_LINES, "hyd.sweep: keep")];
+        snprintf(what, sizeof what, "hyd.sweep: keep[%d]", (int)k + 1);
+        (*axis)[k] = naxes ? output_axis(L, col, naxes, names, &col, what) : -1;
+        h = &hyd_columns[hydL_columns_find(L, col, si, closed, HYD_KIND_ROTARY | HYD_KIND_LINES, what)];
         memset(&keep[k], 0, sizeof keep[k]);
         keep[k].col = h->src < HYD_NCOL ? h->src : HYD_SWEEP_XCOL + (h->src - HYD_NCOL);
         keep[k].scale = si ? h->si_factor : 1.0;
@@ -351,7 +360,7 @@ static int sweep_run(lua_State *L)
     progress_ctx pc;
     const char *note = NULL;
     static const char *const unit_names[] = { "in-lbf", "si" };
-    int workers = 1, ictl, ictls = 0, si, closed, gi, naxes = 0, *red_axis;
+    int workers = 1, ictl, ictls = 0, si, closed, gi, naxes = 0, *red_axis, *keep_axis;
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
     const char *anames[HYD_AXES_MAX];
@@ -393,7 +402,7 @@ static int sweep_run(lua_State *L)
     }
     lua_pop(L, 1);
     red = read_outputs(L, 2, &o, si, closed, &nred, naxes, anames, &red_axis);
-    keep = read_keep(L, 2, si, closed, &nkeep);
+    keep = read_keep(L, 2, si, closed, &nkeep, naxes, anames, &keep_axis);
     if (hydL_opts_num(L, 2, "hyd.sweep", "workers", 0, &w)) {
         if (w != floor(w) || w < 1 || w > 1024)
             luaL_error(L, "hyd.sweep: workers must be an integer in [1, 1024], got %f",
@@ -578,6 +587,8 @@ static int sweep_run(lua_State *L)
         for (size_t r = 0; k < njobs && r < nred; r++)
             if (red[r].op != HYD_RED_STAT && red[r].col < HYD_NCOL)
                 red[r].col = hyd_sys_col(&jobs[k].m, red_axis[r], red[r].col);
+        for (size_t r = 0; k < njobs && r < nkeep; r++)
+            if (keep[r].col < HYD_NCOL) keep[r].col = hyd_sys_col(&jobs[k].m, keep_axis[r], keep[r].col);
     }
 
     memset(&s, 0, sizeof s);

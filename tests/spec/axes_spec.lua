@@ -340,9 +340,41 @@ describe("studies of a set with axes", function()
     refused("runs open loop", { command = CASE1, outputs = { x = "max:a1.x" } })
   end)
 
-  it("hyd.fit and the FMU export refuse them by name", function()
-    helpers.raises("params with axes", hyd.fit, { params = p, data = "none.csv", match = { x = 1 },
-      estimate = { ["axes.a1.actuator.coulomb"] = { 5, 74 } } })
+  it("hyd.fit estimates per-axis and shared parameters from noise-free data, by differences", function()
+    local function set(coulomb, bulk, flow)
+      return hyd.merge(P, { fluid = { bulk_modulus = bulk }, axes = {
+        { name = "a", valve = { rated_flow = flow } },
+        { name = "b", actuator = { bore = 2.5, rod = 1.25, coulomb = coulomb } } } })
+    end
+    local cmd = { a = 0.3 * (S.step(0.1) - S.step(0.4)), b = -0.2 * (S.step(0.15) - S.step(0.45)) }
+    local truth = { ["axes.b.actuator.coulomb"] = 62, ["fluid.bulk_modulus"] = 140000,
+      ["axes.a.valve.rated_flow"] = 36 }
+    local data = hyd.system(set(62, 140000, 36)):simulate{ command = cmd, t_end = 0.6, output_dt = 2e-3,
+      solver = { rtol = 1e-9 } }
+    local o = { params = set(40, 100000, 30), data = data, progress = false,
+      match = { ["a.x"] = 100, ["b.x"] = 100, ["a.pcap"] = 0.01, pacc = 0.01 },
+      estimate = { ["axes.b.actuator.coulomb"] = { 10, 74 }, ["fluid.bulk_modulus"] = { 5e4, 3e5 },
+        ["axes.a.valve.rated_flow"] = { 20, 60 } } }
+    local f = hyd.fit(o)
+    assert.equal("ok", f.status)
+    assert.equal("fd", f.jacobian)
+    assert.truthy(f.jacobian_note:find("sensitivities take one axis", 1, true))
+    for path, v in pairs(truth) do assert.is.near(v, f.estimates[path], 1e-6 * v) end
+    assert.is_true(f.rms["b.x"] < 1e-6 * data:max("b.x"))
+    -- channels: "<axis>.<column>", shared ones plain
+    local function bad(frag, match)
+      o.match = match
+      helpers.raises(frag, hyd.fit, o)
+    end
+    bad("match: unknown column \"x\"", { x = 1 })
+    bad("match: unknown column \"c.x\"", { ["c.x"] = 1 })
+    bad("match: unknown column \"a.pacc\"", { ["a.pacc"] = 1 })
+    o.match = { ["a.x"] = 1 }
+    o.jacobian = "sensitivity"
+    helpers.raises("jacobian = \"sensitivity\": sensitivities take one axis", hyd.fit, o)
+  end)
+
+  it("the FMU export and sensitivities refuse them by name", function()
     helpers.raises("an FMU holds one axis", hyd.fmu.export, p, helpers.tmpdir() .. "/x.fmu")
     local sys = hyd.system(p)
     helpers.raises("sensitivity: a system with axes", sys.sensitivity, sys, { command = { a1 = CASE1 },
