@@ -41,8 +41,8 @@ end
 -- What the run options share (sys:simulate, hyd.sweep, hyd.montecarlo).
 local RUN = {
   command = { "hyd.Input|table<string, hyd.Input>", "servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)" },
-  reference = { "hyd.Input", "closed loop: the position reference (with controller)" },
-  controller = { "hyd.PID|hyd.LuaController", "closed loop: hyd.controller.pid{...} or a Lua controller table" },
+  reference = { "hyd.Input|table<string, hyd.Input>", "closed loop: the position reference (with controller; by axis name for a system with axes)" },
+  controller = { "hyd.PID|hyd.LuaController|table<string, hyd.PID|hyd.LuaController>", "closed loop: hyd.controller.pid{...} or a Lua controller table (a system with axes: a table by axis name, the others on their command)" },
   t_end = { "number", "end time, s (default 1)" },
   output_dt = { "number", "sample interval, s (default t_end / 1000)" },
   solver = { "hyd.SolverOptions", "integrator and tolerances" },

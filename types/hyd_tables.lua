@@ -608,8 +608,8 @@
 ---The options of sys:simulate{...} (keys from its checker).
 ---@class (exact) hyd.SimulateOptions
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
----@field reference? hyd.Input closed loop: the position reference (with controller)
----@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
+---@field reference? hyd.Input|table<string, hyd.Input> closed loop: the position reference (with controller; by axis name for a system with axes)
+---@field controller? hyd.PID|hyd.LuaController|table<string, hyd.PID|hyd.LuaController> closed loop: hyd.controller.pid{...} or a Lua controller table (a system with axes: a table by axis name, the others on their command)
 ---@field t_end? number end time, s (default 1)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field solver? hyd.SolverOptions integrator and tolerances
@@ -739,13 +739,13 @@
 ---@class (exact) hyd.SweepOptions
 ---@field chunk? integer parameter sets handed to the C core at a time
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
----@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
+---@field controller? hyd.PID|hyd.LuaController|table<string, hyd.PID|hyd.LuaController> closed loop: hyd.controller.pid{...} or a Lua controller table (a system with axes: a table by axis name, the others on their command)
 ---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field outputs? table<string, string> name = reduction spec: "max:xg", "ptp:xg:0.8:1", "final:x", "at:0.5:x", "stat:steps", ...
 ---@field params? hyd.Params the parameter set varied (default hyd.presets.tm101644())
 ---@field progress? boolean progress lines on stderr (default: when it is a terminal)
----@field reference? hyd.Input closed loop: the position reference (with controller)
+---@field reference? hyd.Input|table<string, hyd.Input> closed loop: the position reference (with controller; by axis name for a system with axes)
 ---@field shard? integer[] { K, N }: run only rows i with (i - 1) % N == K - 1
 ---@field solver? hyd.SolverOptions integrator and tolerances
 ---@field t_end? number end time, s (default 1)
@@ -757,14 +757,14 @@
 ---@class (exact) hyd.MonteCarloOptions
 ---@field chunk? integer parameter sets handed to the C core at a time
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
----@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
+---@field controller? hyd.PID|hyd.LuaController|table<string, hyd.PID|hyd.LuaController> closed loop: hyd.controller.pid{...} or a Lua controller table (a system with axes: a table by axis name, the others on their command)
 ---@field draw? table<hyd.ParamPath, hyd.Dist> [path] = hyd.dist.uniform(lo, hi), .normal, .lognormal, .choice
 ---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field outputs? table<string, string> name = reduction spec: "max:xg", "ptp:xg:0.8:1", "final:x", "at:0.5:x", "stat:steps", ...
 ---@field params? hyd.Params the parameter set varied (default hyd.presets.tm101644())
 ---@field progress? boolean progress lines on stderr (default: when it is a terminal)
----@field reference? hyd.Input closed loop: the position reference (with controller)
+---@field reference? hyd.Input|table<string, hyd.Input> closed loop: the position reference (with controller; by axis name for a system with axes)
 ---@field samples integer number of samples
 ---@field seed? integer generator seed (default 1)
 ---@field shard? integer[] { K, N }: run only rows i with (i - 1) % N == K - 1
@@ -777,7 +777,7 @@
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
 ---@field constraint_tol? number constraint tolerance (default 0)
 ---@field constraints? function[] cobyla: g(x) (or g(run, x)), feasible where g <= 0
----@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
+---@field controller? hyd.PID|hyd.LuaController|table<string, hyd.PID|hyd.LuaController> closed loop: hyd.controller.pid{...} or a Lua controller table (a system with axes: a table by axis name, the others on their command)
 ---@field f function the objective: f(x) -> number, or in the study form f(run, x)
 ---@field ftol? number relative tolerance on f
 ---@field ftol_abs? number absolute tolerance on f
@@ -789,7 +789,7 @@
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field params? hyd.Params the parameter set varied (default hyd.presets.tm101644())
 ---@field paths? string[] study form: what x is ("valve.bandwidth_hz", "controller.kp", ...)
----@field reference? hyd.Input closed loop: the position reference (with controller)
+---@field reference? hyd.Input|table<string, hyd.Input> closed loop: the position reference (with controller; by axis name for a system with axes)
 ---@field solver? hyd.SolverOptions integrator and tolerances
 ---@field step? number[] initial steps
 ---@field t_end? number end time, s (default 1)
@@ -799,7 +799,7 @@
 ---The options of hyd.fit{...} (keys from its checker).
 ---@class (exact) hyd.FitOptions
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
----@field controller? hyd.PID|hyd.LuaController closed loop: hyd.controller.pid{...} or a Lua controller table
+---@field controller? hyd.PID|hyd.LuaController|table<string, hyd.PID|hyd.LuaController> closed loop: hyd.controller.pid{...} or a Lua controller table (a system with axes: a table by axis name, the others on their command)
 ---@field data hyd.Run|string the measurements: a run, or a CSV path with a time column t
 ---@field estimate table<hyd.ParamPath|string, number[]> [path] = { lo, hi }: the estimated parameters or gains
 ---@field fd_step? number relative step of the central differences (default 1e-4)
@@ -811,7 +811,7 @@
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field params? hyd.Params the start (nominal) set (default hyd.presets.tm101644())
 ---@field progress? boolean a line per iteration on stderr (default: when it is a terminal)
----@field reference? hyd.Input closed loop: the position reference (with controller)
+---@field reference? hyd.Input|table<string, hyd.Input> closed loop: the position reference (with controller; by axis name for a system with axes)
 ---@field solver? hyd.SolverOptions integrator and tolerances
 ---@field t_end? number end time, s (default 1)
 ---@field t_window? number[] { t0, t1 }: the data samples used (default all)

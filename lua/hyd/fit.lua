@@ -160,7 +160,7 @@ local function fit(o)
   local base = o.params or hyd.presets.tm101644()
   if type(base) ~= "table" then error("hyd.fit: params must be a parameter table, got " .. type(base), 0) end
   -- several axes on one supply: channels "<axis>.<column>" (shared ones plain), the
-  -- runs on core.sweep's workers as its studies of such sets go (open loop)
+  -- runs on core.sweep's workers as its studies of such sets go (inputs by axis name)
   local axis_names
   if base.axes ~= nil then
     local names_or_nil, why = require("hyd.axes").check(base)

@@ -688,15 +688,12 @@ local function run_design(o, what, design, meta)
   if base == nil then base = require("hyd.presets").tm101644() end
   if type(base) ~= "table" then bad("%s: params must be a parameter table, got %s", what, type(base)) end
   -- several axes on one supply (lua/hyd/axes.lua): each row's set goes to the core
-  -- as its axes' complete sets; open loop on signal commands by axis name
+  -- as its axes' complete sets; command, reference, controller and load_force by
+  -- axis name, which the core reads as sys:simulate reads them
   local axis_names = require("hyd.axes").names(base)
   if base.axes ~= nil and not axis_names then
     local ok, msg = params.validate(base)
     bad("%s: params: %s", what, ok and "bad axes" or msg)
-  end
-  if axis_names and (o.controller ~= nil or o.load_force ~= nil or type(o.command) ~= "table") then
-    bad("%s: a study of a set with axes runs open loop: command = { <axis> = signal or number, ... } "
-      .. "(no controller, no load_force yet)", what)
   end
   -- A study on an SI set (units = "si") takes its varied values in SI, and its
   -- runs report in SI as those of hyd.system on the set would: each row's set is
@@ -726,6 +723,14 @@ local function run_design(o, what, design, meta)
   local out_names, out_specs = named_list(o.outputs or {}, what .. ": outputs")
   local reductions, columns, units = {}, { "i" }, { i = "-", status = "-", message = "-" }
   local taken = {}
+  if axis_names then
+    for _, name in ipairs(design.names) do
+      if name:match("^controller%.") then
+        bad("%s: vary %s: a study of a set with axes keeps its controllers (one per axis by name)", what,
+          show(name))
+      end
+    end
+  end
   local msg = hyd_paths.check_controller(design.names, o.controller, what)
   if msg then bad("%s", msg) end
   local vary_ctl = false

@@ -3,7 +3,8 @@
  * per-axis input is a table by axis name, { aileron = sig, elevator = 0.2 } (a
  * single value for a system of one axis); an axis without a command holds its
  * valve at neutral, one without a load has none. Unknown axis names are refused
- * with a "did you mean". Columns and state names carry the axis name as a prefix
+ * with a "did you mean"; hydL_axes_read reads them for sys:simulate and for the
+ * studies (l_sweep.c). Columns and state names carry the axis name as a prefix
  * ("aileron.x"); the shared ones (pacc, delvol, the total qsup) none. */
 #include <math.h>
 #include <stdio.h>
@@ -27,7 +28,8 @@ static const char *const sim_keys[] = { "command", "reference", "controller", "t
  * single value given to every axis when spread (an operating point's x), else
  * only for a one-axis system; nil when absent. Raises for a value that is neither,
  * and for a key naming no axis (with the nearest name). */
-static void push_by_axis(lua_State *L, int t, const char *what, const hyd_model *m, int spread)
+static void push_by_axis(lua_State *L, int t, const char *who, const char *what, const hyd_model *m,
+                         int spread)
 {
     const int n = hyd_sys_naxes(m);
     const char *names[HYD_AXES_MAX];
@@ -38,8 +40,8 @@ static void push_by_axis(lua_State *L, int t, const char *what, const hyd_model 
     if (lua_isnil(L, v)) return;
     if (lua_type(L, v) != LUA_TTABLE) {    /* a signal, number or function */
         if (n > 1 && !spread)
-            luaL_error(L, "simulate: %s = %s: a system of %d axes takes a table by axis name "
-                       "({ %s = ..., %s = ... }); an axis left out %s", what, luaL_typename(L, v),
+            luaL_error(L, "%s: %s = %s: a system of %d axes takes a table by axis name "
+                       "({ %s = ..., %s = ... }); an axis left out %s", who, what, luaL_typename(L, v),
                        n, names[0], names[1], strcmp(what, "command") == 0
                        ? "holds its valve at neutral" : "has none");
         lua_createtable(L, 0, n);
@@ -55,25 +57,12 @@ static void push_by_axis(lua_State *L, int t, const char *what, const hyd_model 
         lua_pop(L, 1);
         if (lua_type(L, -1) != LUA_TSTRING || hyd_sys_axis_find(m, lua_tostring(L, -1)) < 0) {
             char w[64];
-            snprintf(w, sizeof w, "simulate: %s", what);
+            snprintf(w, sizeof w, "%s: %s", who, what);
             hydL_opts_push_unknown(L, lua_gettop(L), w, "axis", names, (size_t)n);
             lua_error(L);
         }
     }
 }
-
-/* The per-axis inputs of a run: commands (or references) and loads, their
- * contexts (in a userdata on the stack, collected whatever raises) and inputs for
- * the driver; the controllers of a closed loop (an axis without one: update NULL,
- * open loop on its command). */
-typedef struct axes_inputs {
-    cmd_ctx c[HYD_AXES_MAX], lc[HYD_AXES_MAX];
-    hyd_input in[HYD_AXES_MAX], lin[HYD_AXES_MAX];
-    int has_load;
-    ctl_ctx cc[HYD_AXES_MAX];
-    hyd_controller ctl[HYD_AXES_MAX];
-    int closed[HYD_AXES_MAX];
-} axes_inputs;
 
 /* 1 when the value at idx is one controller (a hyd.PID, or a Lua controller table
  * with its update function), not a table of them by axis name. */
@@ -89,9 +78,9 @@ static int is_controller(lua_State *L, int idx)
 
 /* Reads axis k's entry of the table at t (nil: none) into c/in under the name
  * "<what>.<axis>" (kept on the stack for the run's messages), and parks a signal
- * in run->sigs[slot] so that the run owns it from there on. */
+ * in sigs[slot] so that the caller (a run, a study's guard) owns it from there on. */
 static int read_input(lua_State *L, int t, const char *what, const hyd_model *m, int k,
-                      double si_factor, cmd_ctx *c, hyd_input *in, run_box *run, int slot)
+                      double si_factor, cmd_ctx *c, hyd_input *in, hyd_signal **sigs, int slot)
 {
     const char *name;
     int got;
@@ -106,7 +95,7 @@ static int read_input(lua_State *L, int t, const char *what, const hyd_model *m,
     name = lua_pushfstring(L, "%s.%s", what, hyd_sys_axis_name(m, k));
     lua_insert(L, -2);   /* the name stays below the value, alive for the run */
     got = hydL_load_read_as(L, -1, name, si_factor, c, in);
-    run->sigs[slot] = c->sig;   /* may be NULL (a function) */
+    sigs[slot] = c->sig;   /* may be NULL (a function) */
     return got;
 }
 
@@ -197,57 +186,45 @@ static void read_atol_at(lua_State *L, int idx, const hyd_model *m, const hyd_si
     }
 }
 
-int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
+hydL_axes_inputs *hydL_axes_read(lua_State *L, int t, const char *who, const hyd_model *m, int si,
+                                 hyd_sim_opts *o, hyd_signal **sigs)
 {
     const int n = hyd_sys_naxes(m);
-    hyd_sim_opts o;
-    axes_inputs *ai;
-    run_box *run;
-    int icmd, ictl, iref, iforce, itorque, irun, k, ok = 1, closed = 0;
-    const char *err = NULL;
+    hydL_axes_inputs *ai;
+    int icmd, ictl, iref, iforce, itorque, k, closed = 0;
 
-    luaL_checktype(L, 2, LUA_TTABLE);
-    hydL_opts_check_keys(L, 2, "simulate", sim_keys);
-    lua_settop(L, 2);
-    split_atol(L);                       /* 3: solver.atol's per-entry keys, or nil */
-    hydL_opts_read_run(L, 2, "simulate", &o);
-    if (!lua_isnil(L, 3)) {
-        double *atol_at = lua_newuserdatauv(L, sizeof(double) * (size_t)hyd_sys_nstate(m), 0);
-        read_atol_at(L, 3, m, &o, atol_at);
-        lua_replace(L, 3);               /* stays at 3, alive for the run */
-        o.atol_at = atol_at;
-    }
-    push_by_axis(L, 2, "command", m, 0);
+    push_by_axis(L, t, who, "command", m, 0);
     icmd = lua_gettop(L);
     /* closed loop: controller = { aileron = pid, ... } (one controller itself for a
      * system of one axis), reference likewise; the other axes run on their command */
-    lua_getfield(L, 2, "controller");
+    lua_getfield(L, t, "controller");
     ictl = lua_gettop(L);
     if (!lua_isnil(L, ictl) && is_controller(L, ictl)) {
         if (n > 1)
-            luaL_error(L, "simulate: controller: a system of %d axes takes a table of controllers "
-                       "by axis name ({ %s = pid, ... })", n, hyd_sys_axis_name(m, 0));
+            luaL_error(L, "%s: controller: a system of %d axes takes a table of controllers "
+                       "by axis name ({ %s = pid, ... })", who, n, hyd_sys_axis_name(m, 0));
         lua_createtable(L, 0, 1);          /* one axis: its controller */
         lua_pushvalue(L, ictl);
         lua_setfield(L, -2, hyd_sys_axis_name(m, 0));
         lua_replace(L, ictl);
     } else if (!lua_isnil(L, ictl) && !lua_istable(L, ictl))
-        luaL_error(L, "simulate: controller must be a table of controllers by axis name, got %s",
-                   luaL_typename(L, ictl));
+        luaL_error(L, "%s: controller must be a table of controllers by axis name, got %s",
+                   who, luaL_typename(L, ictl));
     if (!lua_isnil(L, ictl)) {            /* its keys must be axes */
         lua_pushnil(L);
         while (lua_next(L, ictl)) {
             lua_pop(L, 1);
             if (lua_type(L, -1) != LUA_TSTRING || hyd_sys_axis_find(m, lua_tostring(L, -1)) < 0) {
                 const char *names[HYD_AXES_MAX];
+                char w[64];
                 for (k = 0; k < n; k++) names[k] = hyd_sys_axis_name(m, k);
-                hydL_opts_push_unknown(L, lua_gettop(L), "simulate: controller", "axis", names,
-                                       (size_t)n);
+                snprintf(w, sizeof w, "%s: controller", who);
+                hydL_opts_push_unknown(L, lua_gettop(L), w, "axis", names, (size_t)n);
                 lua_error(L);
             }
         }
     }
-    push_by_axis(L, 2, "reference", m, 0);
+    push_by_axis(L, t, who, "reference", m, 0);
     iref = lua_gettop(L);
     for (k = 0; k < n; k++) {
         const char *a = hyd_sys_axis_name(m, k);
@@ -256,45 +233,40 @@ int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
         if (!lua_isnil(L, iref)) { has_ref = lua_getfield(L, iref, a) != LUA_TNIL; lua_pop(L, 1); }
         if (!lua_isnil(L, icmd)) { has_cmd = lua_getfield(L, icmd, a) != LUA_TNIL; lua_pop(L, 1); }
         if (has_ctl && has_cmd)
-            luaL_error(L, "simulate: axis %s: give either command.%s (open loop) or reference.%s and "
-                       "controller.%s (closed loop), not both", a, a, a, a);
+            luaL_error(L, "%s: axis %s: give either command.%s (open loop) or reference.%s and "
+                       "controller.%s (closed loop), not both", who, a, a, a, a);
         if (has_ctl && !has_ref)
-            luaL_error(L, "simulate: controller.%s needs reference.%s (the position to follow)", a, a);
+            luaL_error(L, "%s: controller.%s needs reference.%s (the position to follow)", who, a, a);
         if (has_ref && !has_ctl)
-            luaL_error(L, "simulate: reference.%s needs controller.%s (closed loop); an open loop "
-                       "takes command.%s", a, a, a);
+            luaL_error(L, "%s: reference.%s needs controller.%s (closed loop); an open loop "
+                       "takes command.%s", who, a, a, a);
         closed |= has_ctl;
     }
     if (lua_isnil(L, icmd) && !closed)
-        luaL_error(L, "simulate: command is required (a table by axis name: { %s = sig, ... }; an "
-                   "axis left out holds its valve at neutral)", hyd_sys_axis_name(m, 0));
-    push_by_axis(L, 2, "load_force", m, 0);
+        luaL_error(L, "%s: command is required (a table by axis name: { %s = sig, ... }; an "
+                   "axis left out holds its valve at neutral)", who, hyd_sys_axis_name(m, 0));
+    push_by_axis(L, t, who, "load_force", m, 0);
     iforce = lua_gettop(L);
-    push_by_axis(L, 2, "load_torque", m, 0);
+    push_by_axis(L, t, who, "load_torque", m, 0);
     itorque = lua_gettop(L);
     /* a motor's load is a torque, a cylinder's a force */
     for (k = 0; k < n; k++) {
         const int rotary = hyd_sys_axis(m, k)->p.kind == HYD_ACT_ROTARY;
         const int wrong = rotary ? iforce : itorque;
         if (!lua_isnil(L, wrong) && lua_getfield(L, wrong, hyd_sys_axis_name(m, k)) != LUA_TNIL)
-            luaL_error(L, rotary ? "simulate: load_force.%s: axis %s is rotary (actuator.kind = "
-                       "\"rotary\"): it takes load_torque" : "simulate: load_torque.%s: axis %s is "
-                       "a linear actuator: it takes load_force", hyd_sys_axis_name(m, k),
+            luaL_error(L, rotary ? "%s: load_force.%s: axis %s is rotary (actuator.kind = "
+                       "\"rotary\"): it takes load_torque" : "%s: load_torque.%s: axis %s is "
+                       "a linear actuator: it takes load_force", who, hyd_sys_axis_name(m, k),
                        hyd_sys_axis_name(m, k));
         lua_settop(L, itorque);
     }
 
-    luaL_checkstack(L, 5 * n + 8, "simulate: too many axes");   /* each input's name and value */
+    luaL_checkstack(L, 5 * n + 8, "too many axes");   /* each input's name and value */
     ai = lua_newuserdatauv(L, sizeof *ai, 0);
     memset(ai, 0, sizeof *ai);
-    /* The run exists (closed) before any signal is taken: from here on its __gc
-     * releases what it owns, whatever raises. */
-    run = hydL_run_push(L, NULL);
-    irun = lua_gettop(L);
-    run->si = si;
-    run->sigs = calloc((size_t)(2 * n), sizeof *run->sigs);
-    if (!run->sigs) luaL_error(L, "not enough memory");
-    run->nsigs = 2 * n;
+    ai->n = n;
+    ai->m = m;
+    ai->ictl = ictl;
     for (k = 0; k < n; k++) {
         const int rotary = hyd_sys_axis(m, k)->p.kind == HYD_ACT_ROTARY;
         const double lf = si ? (rotary ? HYD_N_PER_LBF * HYD_M_PER_IN : HYD_N_PER_LBF) : 0;
@@ -308,47 +280,106 @@ int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
             cc->L = L;
             hyd_columns_scale(si, cc->scale);
             hydL_ctl_read(L, lua_gettop(L), cc, &ai->ctl[k]);
-            if (o.t_end * ai->ctl[k].rate_hz > 1e7)
-                luaL_error(L, "simulate: t_end * controller.%s's rate_hz = %f samples is more than 1e7",
-                           hyd_sys_axis_name(m, k), (lua_Number)(o.t_end * ai->ctl[k].rate_hz));
+            if (o->t_end * ai->ctl[k].rate_hz > 1e7)
+                luaL_error(L, "%s: t_end * controller.%s's rate_hz = %f samples is more than 1e7",
+                           who, hyd_sys_axis_name(m, k), (lua_Number)(o->t_end * ai->ctl[k].rate_hz));
             ai->closed[k] = 1;       /* its input: the reference, a position in the core's in */
             read_input(L, iref, "reference", m, k, si ? cc->scale[HYD_COL_X] : 0, &ai->c[k],
-                       &ai->in[k], run, k);
+                       &ai->in[k], sigs, k);
         } else {
-            read_input(L, icmd, "command", m, k, 0, &ai->c[k], &ai->in[k], run, k);
+            read_input(L, icmd, "command", m, k, 0, &ai->c[k], &ai->in[k], sigs, k);
         }
         ai->has_load |= read_input(L, rotary ? itorque : iforce, rotary ? "load_torque"
-                                   : "load_force", m, k, lf, &ai->lc[k], &ai->lin[k], run, n + k);
+                                   : "load_force", m, k, lf, &ai->lc[k], &ai->lin[k], sigs, n + k);
     }
-    if (ai->has_load) o.load = ai->lin;
-    if (closed) o.ctl = ai->ctl;
-    for (k = 0; k < n; k++) {    /* the Lua functions (an axis left out has none) */
+    if (ai->has_load) o->load = ai->lin;
+    if (closed) o->ctl = ai->ctl;
+    return ai;
+}
+
+int hydL_axes_lua(const hydL_axes_inputs *ai)
+{
+    int k;
+    for (k = 0; k < ai->n; k++)
+        if (ai->in[k].fn || ai->lin[k].fn || (ai->closed[k] && !ai->cc[k].is_pid)) return 1;
+    return 0;
+}
+
+void hydL_axes_ref(lua_State *L, hydL_axes_inputs *ai)
+{
+    int k;
+    for (k = 0; k < ai->n; k++) {    /* the Lua functions (an axis left out has none) */
+        ai->c[k].err[0] = ai->lc[k].err[0] = ai->cc[k].err[0] = '\0';
         if (ai->in[k].fn) hydL_cmd_ref(L, &ai->c[k]);
         if (ai->lin[k].fn) hydL_cmd_ref(L, &ai->lc[k]);
         if (ai->closed[k]) {
-            lua_getfield(L, ictl, hyd_sys_axis_name(m, k));
+            lua_getfield(L, ai->ictl, hyd_sys_axis_name(ai->m, k));
             hydL_ctl_ref(L, lua_gettop(L), &ai->cc[k]);
             lua_pop(L, 1);
         }
     }
-    hydL_interrupt_begin(L);
-    hyd_simulate(m, ai->in, &o, &run->r);
-    for (k = 0; k < n; k++) {
+}
+
+void hydL_axes_unref(lua_State *L, hydL_axes_inputs *ai)
+{
+    int k;
+    for (k = 0; k < ai->n; k++) {
         hydL_cmd_unref(L, &ai->c[k]);
         hydL_cmd_unref(L, &ai->lc[k]);
         if (ai->closed[k]) hydL_ctl_unref(L, &ai->cc[k]);
     }
+}
+
+const char *hydL_axes_error(const hydL_axes_inputs *ai)
+{
+    int k;
+    for (k = 0; k < ai->n; k++) {
+        if (ai->c[k].err[0]) return ai->c[k].err;
+        if (ai->lc[k].err[0]) return ai->lc[k].err;
+        if (ai->cc[k].err[0]) return ai->cc[k].err;
+    }
+    return NULL;
+}
+
+int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
+{
+    const int n = hyd_sys_naxes(m);
+    hyd_sim_opts o;
+    hydL_axes_inputs *ai;
+    run_box *run;
+    int irun, k;
+    const char *err;
+
+    luaL_checktype(L, 2, LUA_TTABLE);
+    hydL_opts_check_keys(L, 2, "simulate", sim_keys);
+    lua_settop(L, 2);
+    split_atol(L);                       /* 3: solver.atol's per-entry keys, or nil */
+    hydL_opts_read_run(L, 2, "simulate", &o);
+    if (!lua_isnil(L, 3)) {
+        double *atol_at = lua_newuserdatauv(L, sizeof(double) * (size_t)hyd_sys_nstate(m), 0);
+        read_atol_at(L, 3, m, &o, atol_at);
+        lua_replace(L, 3);               /* stays at 3, alive for the run */
+        o.atol_at = atol_at;
+    }
+    /* The run exists (closed) before any signal is taken: from here on its __gc
+     * releases what it owns, whatever raises. */
+    run = hydL_run_push(L, NULL);
+    irun = lua_gettop(L);
+    run->si = si;
+    run->sigs = calloc((size_t)(2 * n), sizeof *run->sigs);
+    if (!run->sigs) luaL_error(L, "not enough memory");
+    run->nsigs = 2 * n;
+    ai = hydL_axes_read(L, 2, "simulate", m, si, &o, run->sigs);
+    hydL_axes_ref(L, ai);
+    hydL_interrupt_begin(L);
+    hyd_simulate(m, ai->in, &o, &run->r);
+    hydL_axes_unref(L, ai);
     if (hydL_interrupt_end(L)) {
         run->r.status = HYD_STATUS_INTERRUPTED;
         for (k = 0; k < n; k++) ai->c[k].err[0] = ai->lc[k].err[0] = ai->cc[k].err[0] = '\0';
     }
-    for (k = 0; k < n && ok; k++) {
-        if (ai->c[k].err[0]) err = ai->c[k].err;
-        else if (ai->lc[k].err[0]) err = ai->lc[k].err;
-        else if (ai->cc[k].err[0]) err = ai->cc[k].err;
-        ok = err == NULL;
-    }
-    if (!ok) {
+    err = hydL_axes_error(ai);
+    if (err) {
         hyd_result_free(&run->r);
         return luaL_error(L, "simulate: %s", err);
     }
@@ -377,7 +408,7 @@ static void read_per_axis(lua_State *L, int t, const char *what, const char *key
     char w[80];
     snprintf(w, sizeof w, "%s: %s", what, key);
     lua_settop(L, t);
-    push_by_axis(L, t, key, m, 1);
+    push_by_axis(L, t, what, key, m, 1);
     ty = lua_type(L, -1);
     for (k = 0; k < n; k++) {
         v[k] = dflt;

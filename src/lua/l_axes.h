@@ -6,11 +6,41 @@
 #define HYD_L_AXES_H
 
 #include <lua.h>
+#include "binding.h"
+#include "l_controller.h"
 #include "../model/axes.h"
 
 int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si);
 int hydL_axes_trim(lua_State *L, const hyd_model *m, int si);
 int hydL_axes_jacobian(lua_State *L, const hyd_model *m, int si);
+/* The per-axis inputs of a run: commands (or references) and loads, their
+ * contexts and inputs for the driver; the controllers of a closed loop (an axis
+ * without one: update NULL, open loop on its command). */
+typedef struct hydL_axes_inputs {
+    cmd_ctx c[HYD_AXES_MAX], lc[HYD_AXES_MAX];
+    hyd_input in[HYD_AXES_MAX], lin[HYD_AXES_MAX];
+    int has_load, n, ictl;           /* ictl: the controllers' table on the stack */
+    const hyd_model *m;              /* whose axis names they are */
+    ctl_ctx cc[HYD_AXES_MAX];
+    hyd_controller ctl[HYD_AXES_MAX];
+    int closed[HYD_AXES_MAX];
+} hydL_axes_inputs;
+
+/* Reads command, reference, controller, load_force and load_torque of the option
+ * table at t (absolute) by m's axis names, as sys:simulate takes them (messages
+ * start with who), into a userdata it pushes with the inputs' names and values:
+ * all must stay on the stack while the runs go. Sets o->load and o->ctl; the
+ * signals taken go to sigs[0 .. 2 naxes - 1], which the caller releases. */
+hydL_axes_inputs *hydL_axes_read(lua_State *L, int t, const char *who, const hyd_model *m, int si,
+                                 hyd_sim_opts *o, hyd_signal **sigs);
+/* 1 when an input or controller is Lua's: only the calling thread may run them. */
+int hydL_axes_lua(const hydL_axes_inputs *ai);
+/* Before each run: clears the messages, references the Lua functions and gives each
+ * Lua controller a fresh state; after it, unref. */
+void hydL_axes_ref(lua_State *L, hydL_axes_inputs *ai);
+void hydL_axes_unref(lua_State *L, hydL_axes_inputs *ai);
+/* The first axis's failure message of the last run, or NULL. */
+const char *hydL_axes_error(const hydL_axes_inputs *ai);
 /* The axis names in order ({} for a system built without axes). */
 int hydL_axes_names(lua_State *L, const hyd_model *m);
 

@@ -17,6 +17,7 @@
 #include "binding.h"
 #include "l_controller.h"
 #include "l_run.h"
+#include "l_axes.h"
 #include "../sim/sweep.h"
 
 #define SWEEP_GUARD_MT "hyd.SweepGuard"
@@ -25,7 +26,7 @@
  * the load force's. An error anywhere before the end leaves the release to __gc. */
 typedef struct {
     hyd_signal *sig, *load;
-    hyd_signal *xsig[HYD_AXES_MAX];   /* a study of a set with axes: each axis's command */
+    hyd_signal *xsig[2 * HYD_AXES_MAX];   /* a set with axes: each axis's command, load */
     int nxsig;
     hyd_sweep_job *jobs;     /* their kept series (keep = {...}) */
     size_t njobs;
@@ -364,7 +365,7 @@ static int sweep_run(lua_State *L)
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
     const char *anames[HYD_AXES_MAX];
-    hyd_input ins[HYD_AXES_MAX];
+    hydL_axes_inputs *ai = NULL;
     hyd_axes *axst = NULL;
 
     luaL_checktype(L, 1, LUA_TTABLE);
@@ -384,7 +385,7 @@ static int sweep_run(lua_State *L)
     closed = lua_getfield(L, 2, "controller") != LUA_TNIL;
     lua_pop(L, 1);
     /* axes = { names }: every set is a list of the axes' complete sets (a study of a
-     * set with axes, lua/hyd/axes.lua), run open loop on signal commands by axis name */
+     * set with axes, lua/hyd/axes.lua), its inputs by axis name as sys:simulate's */
     if (lua_getfield(L, 2, "axes") == LUA_TTABLE) {
         naxes = (int)luaL_len(L, -1);
         if (naxes < 1 || naxes > HYD_AXES_MAX)
@@ -395,10 +396,6 @@ static int sweep_run(lua_State *L)
             if (!anames[k]) luaL_error(L, "hyd.sweep: axes[%d] must be a name", (int)k + 1);
             lua_pop(L, 1);
         }
-        if (closed || lua_getfield(L, 2, "load_force") != LUA_TNIL)
-            luaL_error(L, "hyd.sweep: a study of a set with axes runs open loop on its commands "
-                       "(no controller, no load_force yet)");
-        lua_pop(L, 1);
     }
     lua_pop(L, 1);
     red = read_outputs(L, 2, &o, si, closed, &nred, naxes, anames, &red_axis);
@@ -432,7 +429,9 @@ static int sweep_run(lua_State *L)
      * are handed on in the runs' units, as sys:simulate does. */
     lua_getfield(L, 2, "controller");
     ictl = lua_gettop(L);
-    if (!lua_isnil(L, ictl)) {
+    if (naxes) {
+        /* by axis name: read with the first row's axes (hydL_axes_read), below */
+    } else if (!lua_isnil(L, ictl)) {
         if (lua_getfield(L, 2, "command") != LUA_TNIL)
             luaL_error(L, "hyd.sweep: give either command (open loop) or reference and "
                        "controller (closed loop), not both");
@@ -464,36 +463,7 @@ static int sweep_run(lua_State *L)
     memset(&c, 0, sizeof c);
     memset(&in, 0, sizeof in);
     c.fn = LUA_NOREF;
-    if (naxes) {
-        /* command = { aileron = sig, ... }: signals or numbers (the workers evaluate
-         * them), an axis left out at neutral; each owned by the guard */
-        int t, a;
-        memset(ins, 0, sizeof ins);
-        if (lua_getfield(L, 2, "command") != LUA_TTABLE)
-            luaL_error(L, "hyd.sweep: command must be a table by axis name for a set with axes, "
-                       "got %s", luaL_typename(L, -1));
-        t = lua_gettop(L);
-        lua_pushnil(L);
-        while (lua_next(L, t)) {
-            lua_pop(L, 1);
-            for (a = 0; a < naxes; a++)
-                if (lua_type(L, -1) == LUA_TSTRING && strcmp(lua_tostring(L, -1), anames[a]) == 0) break;
-            if (a == naxes) {
-                hydL_opts_push_unknown(L, lua_gettop(L), "hyd.sweep: command", "axis", anames,
-                                       (size_t)naxes);
-                lua_error(L);
-            }
-        }
-        for (a = 0; a < naxes; a++) {
-            cmd_ctx xc;
-            if (lua_getfield(L, t, anames[a]) == LUA_TNIL) continue;   /* stays: anchored */
-            if (lua_type(L, -1) != LUA_TNUMBER && !luaL_testudata(L, -1, HYD_SIGNAL_MT))
-                luaL_error(L, "hyd.sweep: command.%s: a study of a set with axes takes signals "
-                           "or numbers, got %s", anames[a], luaL_typename(L, -1));
-            hydL_cmd_read(L, -1, "command", &xc, &ins[a]);
-            g->xsig[g->nxsig++] = xc.sig;
-        }
-    } else {
+    if (!naxes) {
         const char *what = cc ? "reference" : "command";
         /* the value stays on the stack, anchored (a hyd.Fn's breakpoints are in it) */
         if (lua_getfield(L, 2, what) == LUA_TNIL)
@@ -511,7 +481,7 @@ static int sweep_run(lua_State *L)
     /* load_force, as sys:simulate reads it (l_load.c); it stays on the stack */
     memset(&lc, 0, sizeof lc);
     lua_getfield(L, 2, "load_force");
-    if (hydL_load_read(L, -1, si, &lc, &lin)) {
+    if (!naxes && hydL_load_read(L, -1, si, &lc, &lin)) {
         g->load = lc.sig;
         o.load = &lin;
         if (!lc.sig) {
@@ -581,18 +551,35 @@ static int sweep_run(lua_State *L)
     lua_setiuservalue(L, gi, 1);
     g->jobs = jobs;
     g->njobs = njobs;
+    if (ictls && naxes)
+        luaL_error(L, "hyd.sweep: controllers (one hyd.PID per set) take one axis: a study of "
+                   "a set with axes keeps its controllers");
     if (ictls) read_controllers(L, ictls, cc, jobs, njobs);
     if (naxes) {   /* the outputs' places in a row: the same layout in every job */
         for (k = 0; k < njobs && jobs[k].skip; k++) {}
+        /* the inputs by axis name, read as sys:simulate reads them, with the first
+         * row's axes (every row has the same names); their signals go to the guard */
+        if (k < njobs) {
+            g->nxsig = 2 * naxes;
+            ai = hydL_axes_read(L, 2, "hyd.sweep", &jobs[k].m, si, &o, g->xsig);
+            if (hydL_axes_lua(ai)) {
+                workers = 1;
+                note = "a command, load or controller is written in Lua, which only the calling "
+                       "thread may call: the runs went one by one on that thread";
+            }
+        }
         for (size_t r = 0; k < njobs && r < nred; r++)
             if (red[r].op != HYD_RED_STAT && red[r].col < HYD_NCOL)
                 red[r].col = hyd_sys_col(&jobs[k].m, red_axis[r], red[r].col);
+            else if (red[r].op != HYD_RED_STAT && red_axis[r] > 0)   /* its ref, u */
+                red[r].col += red_axis[r] * HYD_NXCOL;
         for (size_t r = 0; k < njobs && r < nkeep; r++)
             if (keep[r].col < HYD_NCOL) keep[r].col = hyd_sys_col(&jobs[k].m, keep_axis[r], keep[r].col);
+            else if (keep_axis[r] > 0) keep[r].col += keep_axis[r] * HYD_NXCOL;
     }
 
     memset(&s, 0, sizeof s);
-    s.cmd = naxes ? ins : &in;
+    s.cmd = ai ? ai->in : &in;
     s.opts = &o;
     s.red = red;
     s.nred = nred;
@@ -605,26 +592,30 @@ static int sweep_run(lua_State *L)
     s.progress_ctx = &pc;
     s.interval = 0.5;
     hydL_interrupt_begin(L);
-    if ((c.sig || naxes) && !(o.load && !lc.sig) && !(cc && !cc->is_pid)) {
+    if (naxes ? !ai || !hydL_axes_lua(ai) : c.sig && !(o.load && !lc.sig) && !(cc && !cc->is_pid)) {
         hyd_sweep_run(&s);
     } else {
         /* A Lua function: one run after another here, each error in its own row. */
         double t0 = hyd_sweep_clock(), last = t0;
         size_t done = 0, total = 0;
-        hydL_cmd_ref(L, &c);
-        if (o.load) hydL_cmd_ref(L, &lc);
+        if (!naxes) hydL_cmd_ref(L, &c);
+        if (o.load && !naxes) hydL_cmd_ref(L, &lc);
         for (k = 0; k < njobs; k++) total += !jobs[k].skip;
         for (k = 0; k < njobs && !hyd_interrupted(); k++) {
             if (jobs[k].skip) continue;
+            const char *e;
             c.err[0] = lc.err[0] = '\0';
             if (cc) { cc->err[0] = '\0'; hydL_ctl_ref(L, ictl, cc); }   /* a fresh state */
+            if (ai) hydL_axes_ref(L, ai);
             hyd_sweep_job_run(&s, &jobs[k]);
             if (cc) hydL_ctl_unref(L, cc);
-            if (c.err[0] || lc.err[0] || (cc && cc->err[0])) {
+            if (ai) hydL_axes_unref(L, ai);
+            e = ai ? hydL_axes_error(ai) : c.err[0] ? c.err : lc.err[0] ? lc.err
+                : cc && cc->err[0] ? cc->err : NULL;
+            if (e) {
                 jobs[k].status = -1;
                 jobs[k].skip = 1;             /* report the message as it stands */
-                snprintf(jobs[k].msg, sizeof jobs[k].msg, "simulate: %.480s",
-                         c.err[0] ? c.err : lc.err[0] ? lc.err : cc->err);
+                snprintf(jobs[k].msg, sizeof jobs[k].msg, "simulate: %.480s", e);
             }
             done++;
             if (s.progress && hyd_sweep_clock() - last >= s.interval) {
@@ -633,7 +624,7 @@ static int sweep_run(lua_State *L)
             }
         }
         hydL_cmd_unref(L, &c);
-        if (o.load) hydL_cmd_unref(L, &lc);
+        if (o.load && !naxes) hydL_cmd_unref(L, &lc);
         s.workers_used = 1;
         s.elapsed = hyd_sweep_clock() - t0;
         if (s.progress) s.progress(&pc, total, total, s.elapsed);

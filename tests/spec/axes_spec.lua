@@ -337,7 +337,72 @@ describe("studies of a set with axes", function()
     refused("pacc is the supply's", { command = { a1 = CASE1 }, outputs = { x = "max:a1.pacc" } })
     refused("unknown column \"a3.x\"", { command = { a1 = CASE1 }, outputs = { x = "max:a3.x" } })
     refused("unknown axis 'b1'; did you mean a1?", { command = { b1 = CASE1 }, outputs = { x = "max:a1.x" } })
-    refused("runs open loop", { command = CASE1, outputs = { x = "max:a1.x" } })
+    refused("a system of 2 axes takes a table by axis name", { command = CASE1, outputs = { x = "max:a1.x" } })
+  end)
+
+  it("a study runs per-axis controllers and loads exactly as sys:simulate runs them", function()
+    local pid, ref = hyd.controller.pid{ kp = 2, ki = 0.5 }, 0.5 + 6 * S.step(0.1)
+    local function same(o, outputs, vary)
+      local study = { params = p, vary = vary, t_end = 0.6, output_dt = 1e-3, workers = 2, outputs = outputs }
+      local sim = { t_end = 0.6, output_dt = 1e-3 }
+      for k, v in pairs(o) do study[k], sim[k] = v, v end
+      local st = hyd.sweep(study)
+      local path = next(vary)
+      for _, r in ipairs(st.rows) do
+        assert.equal("ok", r.status, r.message)
+        local run = hyd.system(hyd.merge(p, { [path] = r[path] })):simulate(sim)
+        for name, spec in pairs(outputs) do
+          local op, col = spec:match("^(%a+):(.+)$")
+          assert.equal(run[op](run, col), r[name])
+        end
+      end
+      return st
+    end
+    -- a1 on its PID, a2 on a command; the rows differ (a2's bore moves the supply)
+    local st = same({ controller = { a1 = pid }, reference = { a1 = ref }, command = { a2 = CASE1 } },
+      { x1 = "max:a1.x", u1 = "max:a1.u", r1 = "max:a1.ref", x2 = "max:a2.x", p = "min:pacc" },
+      { ["axes.a2.actuator.bore"] = { 1.5, 2.5 } })
+    assert.is_true(st.rows[1].p ~= st.rows[2].p)
+    assert.is_nil(st.note)   -- the PID ran on the workers
+    -- a per-axis load, a signal on one axis and a number on the other
+    local lf = same({ command = { a1 = CASE1, a2 = CASE1 }, load_force = { a1 = 500 * S.step(0.3), a2 = -300 } },
+      { x1 = "max:a1.x", x2 = "max:a2.x", pc = "max:a2.pcap" }, { ["axes.a1.actuator.coulomb"] = { 40, 60 } })
+    local free = hyd.system(p):simulate{ command = { a1 = CASE1, a2 = CASE1 }, t_end = 0.6, output_dt = 1e-3 }
+    assert.is_true(math.abs(free:max("a2.pcap") - lf.rows[1].pc) > 1)   -- the load did act
+    -- a Lua function runs on the calling thread only, with the same values
+    local lst = same({ command = { a1 = function(t) return t < 0.3 and 0.2 or 0 end } },
+      { x1 = "max:a1.x" }, { ["axes.a1.actuator.coulomb"] = { 40, 60 } })
+    assert.truthy(lst.note:find("calling thread", 1, true))
+    local mc = hyd.montecarlo{ params = p, samples = 2, draw = { ["axes.a1.actuator.coulomb"] = hyd.dist.uniform(40, 60) },
+      controller = { a1 = pid }, reference = { a1 = ref }, load_force = { a2 = 200 }, command = { a2 = CASE1 },
+      t_end = 0.3, outputs = { x = "max:a1.x" } }
+    for _, r in ipairs(mc.rows) do assert.equal("ok", r.status) end
+    local function refused(frag, o)
+      o.params, o.t_end = p, 0.1
+      o.vary = o.vary or { ["axes.a2.actuator.bore"] = { 1.5 } }
+      o.outputs = { x = "max:a1.x" }
+      helpers.raises(frag, hyd.sweep, o)
+    end
+    -- hyd.fit runs on core.sweep: a closed-loop axis with a loaded neighbour fits too
+    local function set(c) return hyd.merge(P, { axes = { { name = "a1", actuator = { coulomb = c } }, { name = "a2" } } }) end
+    local inputs = { controller = { a1 = pid }, reference = { a1 = ref }, command = { a2 = CASE1 }, load_force = { a2 = 100 } }
+    local data = hyd.system(set(62)):simulate{ controller = inputs.controller, reference = inputs.reference,
+      command = inputs.command, load_force = inputs.load_force, t_end = 0.5, output_dt = 2e-3 }
+    local fo = { params = set(45), data = data, progress = false, match = { ["a1.x"] = 100, ["a2.x"] = 100 },
+      estimate = { ["axes.a1.actuator.coulomb"] = { 10, 74 } } }
+    for k, v in pairs(inputs) do fo[k] = v end
+    local f = hyd.fit(fo)
+    assert.equal("ok", f.status)
+    assert.is.near(62, f.estimates["axes.a1.actuator.coulomb"], 1e-3 * 62)
+    refused("hyd.sweep: controller: unknown axis 'b1'; did you mean a1?",
+      { controller = { b1 = pid }, reference = { b1 = ref } })
+    refused("hyd.sweep: reference: unknown axis 'b1'; did you mean a1?",
+      { controller = { a1 = pid }, reference = { a1 = ref, b1 = ref } })
+    refused("hyd.sweep: load_force: unknown axis 'b1'; did you mean a1?",
+      { command = { a1 = CASE1 }, load_force = { b1 = 1 } })
+    refused("controller.a1 needs reference.a1", { controller = { a1 = pid }, command = { a2 = CASE1 } })
+    refused("keeps its controllers", { controller = { a1 = pid }, reference = { a1 = ref },
+      vary = { ["controller.kp"] = { 1, 2 } } })
   end)
 
   it("hyd.fit estimates per-axis and shared parameters from noise-free data, by differences", function()
