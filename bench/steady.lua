@@ -16,11 +16,11 @@ for i, c in ipairs(hyd.presets.tm101644_cases()) do
     local opts = { command = c.command, t_end = c.t_end, output_dt = out == "ends" and c.t_end or 1e-3 }
     local times, run = {}, nil
     for k = 1, n do
-      run = nil
-      collectgarbage()
+      collectgarbage()   -- every run before the last one is garbage by now
       local t0 = os.clock()
-      run = sys:simulate(opts)
+      local r = sys:simulate(opts)
       times[k] = (os.clock() - t0) * 1e3
+      run = r
     end
     assert(run.status == "ok", run.message)
     table.sort(times)
