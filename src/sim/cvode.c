@@ -9,8 +9,6 @@
 #include "sparse.h"
 #include "nvec.h"
 
-#include <float.h>
-#include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,64 +28,6 @@ static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
 static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 {
     return hyd_drive_eval(ud, t, HYD_NVEC_DATA(y), NULL, g);
-}
-
-/* --- several axes ------------------------------------------------------------
- * Each axis is held to the tolerance a one-axis run would hold it to: the
- * WRMS norm is the largest of the axes' own (nvec.h, content.axes), and the
- * Jacobian is CVODE's difference quotient (cvLsDenseDQJac) with each column's
- * increment the one a one-axis run takes for that entry (the minimum
- * increment 1000 |h| uround n fnorm / w with that axis's length n), so N
- * identical axes step as one axis does, bit for bit; a column of one axis's
- * own entry evaluates that axis alone (hyd_sys_rhs_axis: the others' rows
- * would come out the same), so a Jacobian costs O(N) axes' work, not O(N^2). */
-typedef struct axes_ctx {
-    void *mem;
-} axes_ctx;
-
-static int f_jac(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_Vector tmp1,
-                 N_Vector tmp2, N_Vector tmp3)
-{
-    hyd_drive *d = ud;
-    const axes_ctx *e = d->jac_ctx;
-    const hyd_axes *ax = d->m->axes;
-    realtype *yd = HYD_NVEC_DATA(y), *f0 = HYD_NVEC_DATA(fy), *ft = HYD_NVEC_DATA(tmp1);
-    const realtype *w = HYD_NVEC_DATA(tmp2);
-    const realtype srur = sqrt(DBL_EPSILON);
-    realtype h, fnorm, u[HYD_AXES_MAX];
-    hyd_sys_base base;
-    const int n = hyd_sys_nstate(d->m);
-    int i, j, st;
-    (void)tmp3;
-    if (CVodeGetCurrentStep(e->mem, &h) != 0 || CVodeGetErrWeights(e->mem, tmp2) != 0) return -1;
-    if (hyd_drive_input(d, t, u)) return -1;
-    hyd_sys_base_eval(d->m, d->mode, yd, u, &base);
-    fnorm = N_VWrmsNorm(fy, tmp2);
-    for (j = 0; j < n; j++) {
-        int axis;
-        const int k = hyd_sys_state_of(d->m, j, &axis);
-        const realtype yj = yd[j];
-        realtype inc, inv, *col = SUNDenseMatrix_Column(J, j);
-        inc = fnorm != 0.0 ? 1000.0 * fabs(h) * DBL_EPSILON * ax->ax[axis < 0 ? 0 : axis].nstate
-                             * fnorm : 1.0;
-        inc = inc / w[j];
-        if (srur * fabs(yj) > inc) inc = srur * fabs(yj);
-        yd[j] += inc;
-        /* an axis's own entry moves its rows and the supply's only (axes.h); its
-         * DELVOL and the shared states move every axis */
-        if (axis >= 0 && k != HYD_DELVOL) {
-            st = hyd_sys_rhs_axis(d->m, d->mode, yd, u, axis, &base, f0, ft);
-            if (st == HYD_RHS_NO_GAS) d->no_gas = 1;
-        } else {
-            st = hyd_drive_eval(d, t, yd, ft, NULL);
-        }
-        d->r->stats.lin_rhs_evals++;
-        yd[j] = yj;
-        if (st != 0) return st;
-        inv = 1.0 / inc;
-        for (i = 0; i < n; i++) col[i] = inv * (ft[i] - f0[i]);
-    }
-    return 0;
 }
 
 /* --- the vectors CVODE makes ------------------------------------------------
@@ -311,7 +251,6 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     int rootdir[HYD_SYS_NROOT];
     int flag;
     const int n = hyd_sys_nstate(m);   /* the system's states (axes.h) */
-    axes_ctx ax_ctx;
     const char *oom_what = "";
     vpool pool;
     hyd_linsol_ctx lsol;
@@ -379,13 +318,6 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     ALLOC(CVodeSetLinearSolver(mem, LS, A), CVLS_MEM_FAIL, "CVodeSetLinearSolver");
     with_ls = 1;
     CHECK(hyd_linsol_attach(&lsol, mem, &d) == 0, "CVodeSetJacFn");
-    /* dense: each axis's columns as a one-axis run has them (band and sparse have
-     * their own coloured differences, linsol.c) */
-    if (hyd_sys_naxes(m) > 1 && lsol.kind == HYD_LINSOL_DENSE) {
-        ax_ctx.mem = mem;
-        d.jac_ctx = &ax_ctx;
-        CHECK(CVodeSetJacFn(mem, f_jac) == 0, "CVodeSetJacFn");
-    }
     ALLOC(CVodeRootInit(mem, d.nroot, f_roots), CV_MEM_FAIL, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
     /* Only the crossings that are events in the mode (hyd_model_root_dirs), as

@@ -59,12 +59,11 @@ typedef struct hyd_drive {
     long ax_kc[HYD_AXES_MAX];
     double ax_u[HYD_AXES_MAX];
     void *ax_cstate[HYD_AXES_MAX];
-    void *jac_ctx;         /* several axes: what cvode.c's Jacobian needs */
     int failed;            /* 1 the command/reference failed, 2 the controller */
     int no_gas;            /* a model evaluation since the last step found no gas */
     int gas_hits;          /* steps that met the end of the gas since gas_t */
     double gas_t;
-    void *jac;             /* cvode.c's band or sparse Jacobian (linsol.c), else NULL */
+    void *jac;             /* cvode.c's linear solver context (linsol.c): its Jacobians' */
 } hyd_drive;
 
 /* The run's message, printf-style (the one place that writes r->msg). */

@@ -3,6 +3,7 @@
 #include "linsol.h"
 #include "band.h"
 #include "dense.h"
+#include "nvec.h"
 #include "sparse.h"
 
 #include <float.h>
@@ -116,12 +117,69 @@ static int jac_fn(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud,
     return 0;
 }
 
+/* --- several axes on the dense solver ------------------------------------------
+ * Each axis is held to the tolerance a one-axis run would hold it to: the
+ * WRMS norm is the largest of the axes' own (nvec.h, content.axes), and the
+ * Jacobian is CVODE's difference quotient (cvLsDenseDQJac) with each column's
+ * increment the one a one-axis run takes for that entry (the minimum
+ * increment 1000 |h| uround n fnorm / w with that axis's length n), so N
+ * identical axes step as one axis does, bit for bit; a column of one axis's
+ * own entry evaluates that axis alone (hyd_sys_rhs_axis: the others' rows
+ * would come out the same), so a Jacobian costs O(N) axes' work, not O(N^2). */
+static int axes_jac_fn(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_Vector tmp1,
+                 N_Vector tmp2, N_Vector tmp3)
+{
+    hyd_drive *d = ud;
+    const hyd_linsol_ctx *ls = d->jac;
+    const hyd_axes *ax = d->m->axes;
+    realtype *yd = HYD_NVEC_DATA(y), *f0 = HYD_NVEC_DATA(fy), *ft = HYD_NVEC_DATA(tmp1);
+    const realtype *w = HYD_NVEC_DATA(tmp2);
+    const realtype srur = sqrt(DBL_EPSILON);
+    realtype h, fnorm, u[HYD_AXES_MAX];
+    hyd_sys_base base;
+    const int n = hyd_sys_nstate(d->m);
+    int i, j, st;
+    (void)tmp3;
+    if (CVodeGetCurrentStep(ls->mem, &h) != 0 || CVodeGetErrWeights(ls->mem, tmp2) != 0) return -1;
+    if (hyd_drive_input(d, t, u)) return -1;
+    hyd_sys_base_eval(d->m, d->mode, yd, u, &base);
+    fnorm = N_VWrmsNorm(fy, tmp2);
+    for (j = 0; j < n; j++) {
+        int axis;
+        const int k = hyd_sys_state_of(d->m, j, &axis);
+        const realtype yj = yd[j];
+        realtype inc, inv, *col = SUNDenseMatrix_Column(J, j);
+        inc = fnorm != 0.0 ? 1000.0 * fabs(h) * DBL_EPSILON * ax->ax[axis < 0 ? 0 : axis].nstate
+                             * fnorm : 1.0;
+        inc = inc / w[j];
+        if (srur * fabs(yj) > inc) inc = srur * fabs(yj);
+        yd[j] += inc;
+        /* an axis's own entry moves its rows and the supply's only (axes.h); its
+         * DELVOL and the shared states move every axis */
+        if (axis >= 0 && k != HYD_DELVOL) {
+            st = hyd_sys_rhs_axis(d->m, d->mode, yd, u, axis, &base, f0, ft);
+            if (st == HYD_RHS_NO_GAS) d->no_gas = 1;
+        } else {
+            st = hyd_drive_eval(d, t, yd, ft, NULL);
+        }
+        d->r->stats.lin_rhs_evals++;
+        yd[j] = yj;
+        if (st != 0) return st;
+        inv = 1.0 / inc;
+        for (i = 0; i < n; i++) col[i] = inv * (ft[i] - f0[i]);
+    }
+    return 0;
+}
+
 int hyd_linsol_attach(hyd_linsol_ctx *ls, void *mem, hyd_drive *d)
 {
     ls->mem = mem;
     ls->d = d;
     d->jac = ls;
-    return ls->kind == HYD_LINSOL_DENSE ? 0 : CVodeSetJacFn(mem, jac_fn);
+    if (ls->kind != HYD_LINSOL_DENSE) return CVodeSetJacFn(mem, jac_fn);
+    /* dense: CVODE's own difference quotient for one axis; several axes take each
+     * axis's columns as a one-axis run has them */
+    return hyd_sys_naxes(d->m) > 1 ? CVodeSetJacFn(mem, axes_jac_fn) : 0;
 }
 
 void hyd_linsol_free(hyd_linsol_ctx *ls)

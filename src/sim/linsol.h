@@ -27,8 +27,10 @@ typedef struct hyd_linsol_ctx {
  * follow, whatever it returns. */
 int hyd_linsol_make(hyd_linsol_ctx *ls, const hyd_model *m, const hyd_sim_opts *o,
                     SUNContext ctx, SUNMatrix *A, SUNLinearSolver *LS, const char **what);
-/* After CVodeSetLinearSolver: band and sparse give CVODE their Jacobian (the
- * run's hyd_drive d is CVODE's user data and must carry ls: d->jac). */
+/* After CVodeSetLinearSolver: the Jacobian CVODE takes (band and sparse: their
+ * coloured differences; dense with several axes: each axis's columns as a one-axis
+ * run has them; one axis dense: CVODE's own). The run's hyd_drive d is CVODE's
+ * user data and carries ls (d->jac). */
 int hyd_linsol_attach(hyd_linsol_ctx *ls, void *mem, hyd_drive *d);
 void hyd_linsol_free(hyd_linsol_ctx *ls);
 
