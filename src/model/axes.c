@@ -149,6 +149,20 @@ int hyd_sys_nstate(const hyd_model *m)
 
 int hyd_sys_nroot(const hyd_model *m) { return HYD_NROOT * hyd_sys_naxes(m); }
 
+int hyd_sys_live_roots(const hyd_model *m, int *idx)
+{
+    int k, r, n = 0;
+    for (k = 0; k < hyd_sys_naxes(m); k++)
+        for (r = 0; r < HYD_NROOT; r++) {
+            /* the supply's roots are axis 0's (1 in the other blocks: hyd_sys_roots) */
+            const int supply = r == HYD_ROOT_RELIEF || r == HYD_ROOT_COMP_LO
+                || r == HYD_ROOT_COMP_HI;
+            if ((k == 0 || !supply) && hyd_model_root_live(hyd_sys_axis(m, k), r))
+                idx[n++] = k * HYD_NROOT + r;
+        }
+    return n;
+}
+
 int hyd_sys_stride(const hyd_model *m)
 {
     return m->axes ? (1 + m->axes->n) * HYD_NCOL : HYD_NCOL;

@@ -86,6 +86,10 @@ const hyd_param_field *hyd_axes_shared_field(const hyd_params *a, const hyd_para
 int hyd_sys_naxes(const hyd_model *m);           /* 1 for a legacy model */
 int hyd_sys_nstate(const hyd_model *m);
 int hyd_sys_nroot(const hyd_model *m);           /* HYD_NROOT x naxes */
+/* The system's live switching functions (hyd_model_root_live of each axis; the
+ * supply's only in axis 0's block): their indices, ascending, into idx (room for
+ * hyd_sys_nroot); returns how many. Every other one is 1 in every mode. */
+int hyd_sys_live_roots(const hyd_model *m, int *idx);
 int hyd_sys_stride(const hyd_model *m);          /* stored values per output row */
 /* Axis k's single-axis model (the model itself for a legacy one). */
 const hyd_model *hyd_sys_axis(const hyd_model *m, int k);

@@ -482,6 +482,24 @@ static void roots_of(const hyd_model *m, const hyd_mode *mode, const double *s,
     }
 }
 
+int hyd_model_root_live(const hyd_model *m, int k)
+{
+    /* each test is the condition under which roots_of above sets g[k] to 1.0
+     * whatever the mode and state (tests/c/test_roots.c holds them to it) */
+    const int sqrt_law = m->p.laminar_dp <= 0;
+    if (k < 0 || k >= HYD_NROOT) return 0;
+    if (k >= HYD_ROOT_EDGE_DP) return m->lapped && sqrt_law;
+    if (k >= HYD_ROOT_OPEN) return m->lapped;
+    switch (k) {
+    case HYD_ROOT_RATE_LO: case HYD_ROOT_RATE_HI: return m->p.rate_limit > 0;
+    case HYD_ROOT_RELIEF: return m->p.supply_kind == HYD_SUPPLY_PUMP;
+    case HYD_ROOT_COMP_LO: case HYD_ROOT_COMP_HI: return hyd_model_state_at(m, HYD_PDISP) >= 0;
+    case HYD_ROOT_DB_LO: case HYD_ROOT_DB_HI: return !m->lapped;
+    case HYD_ROOT_EDGE_A: case HYD_ROOT_EDGE_B: return !m->lapped && sqrt_law;
+    default: return 1;   /* FIA and the limited states' bounds */
+    }
+}
+
 void hyd_model_root_dirs(const hyd_model *m, const hyd_mode *mode, int *dir)
 {
     int k;

@@ -144,6 +144,15 @@ int hyd_model_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,
 int hyd_model_roots(const hyd_model *m, const hyd_mode *mode, const double *y,
                     double ycmd, double *g);
 
+/* 1 when switching function k can take a value other than 1 in some mode and
+ * state of m, 0 when roots_of gives it 1 whatever they are (a part m does not
+ * have: the rate limit, the pump's relief or compensator, the four-edge valve's
+ * edges, or the listing valve's deadband and edges on a four-edge one). A solver
+ * that searches only the live ones finds the same crossings: a constant never
+ * changes sign. CVODE's root search, unoptimised in Debian's build, costs in
+ * proportion to their number at every step. */
+int hyd_model_root_live(const hyd_model *m, int k);
+
 /* The direction in which a crossing of each switching function is an event in
  * this mode: +1 rising only, -1 falling only, 0 both (CVODE's rootdir). A free
  * limited state meets its bound as x - lo (hi - x) falls; a held one is released

@@ -27,7 +27,7 @@ static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
 
 static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 {
-    return hyd_drive_eval(ud, t, HYD_NVEC_DATA(y), NULL, g);
+    return hyd_drive_live_roots(ud, t, HYD_NVEC_DATA(y), g);
 }
 
 /* --- the vectors CVODE makes ------------------------------------------------
@@ -248,7 +248,7 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     const double eps = 1e-12 * o->t_end;
     const size_t nsamp = hyd_sim_sample_count(o);
     size_t k = 0;
-    int rootdir[HYD_SYS_NROOT];
+    int rootdir[HYD_SYS_NROOT], livedir[HYD_SYS_NROOT];
     int flag;
     const int n = hyd_sys_nstate(m);   /* the system's states (axes.h) */
     const char *oom_what = "";
@@ -318,12 +318,15 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
     ALLOC(CVodeSetLinearSolver(mem, LS, A), CVLS_MEM_FAIL, "CVodeSetLinearSolver");
     with_ls = 1;
     CHECK(hyd_linsol_attach(&lsol, mem, &d) == 0, "CVodeSetJacFn");
-    ALLOC(CVodeRootInit(mem, d.nroot, f_roots), CV_MEM_FAIL, "CVodeRootInit");
+    /* the live switching functions only (hyd_sys_live_roots): the others are
+     * constants, and CVODE's search costs in proportion to how many it has */
+    ALLOC(CVodeRootInit(mem, d.nlive, f_roots), CV_MEM_FAIL, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
     /* Only the crossings that are events in the mode (hyd_model_root_dirs), as
      * rk4.c and erk.c count them: without, Adams on the listing's cases 1 and 2
      * took a dip back up through a stop just after breakaway for an event. */
-    CHECK(CVodeSetRootDirection(mem, d.rootdir) == 0, "CVodeSetRootDirection");
+    hyd_drive_live_dirs(&d, livedir);
+    CHECK(CVodeSetRootDirection(mem, livedir) == 0, "CVodeSetRootDirection");
     CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
     if (hyd_drive_hmax(&d) > 0)
         CHECK(CVodeSetMaxStep(mem, hyd_drive_hmax(&d)) == 0, "CVodeSetMaxStep");
@@ -367,7 +370,10 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
             if (at_root || at_stop) break;
         }
         t = at_root ? tret : tstop;
-        if (at_root) CHECK(CVodeGetRootInfo(mem, rootdir) == 0, "CVodeGetRootInfo");
+        if (at_root) {
+            CHECK(CVodeGetRootInfo(mem, livedir) == 0, "CVodeGetRootInfo");
+            hyd_drive_full_dirs(&d, livedir, rootdir);
+        }
         /* the event or the breakpoint's refresh, and the controller's sample */
         DRIVE(hyd_drive_restart(&d, t, HYD_NVEC_DATA(y), at_root ? rootdir : NULL));
         /* the sample at the restart time, after the event */
@@ -380,7 +386,8 @@ int hyd_cvode_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *
         r->stats.restarts++;
         CHECK(CVodeReInit(mem, t, y) == 0, "CVodeReInit");
         /* the crossings that are events in the new mode (hyd_model_root_dirs) */
-        CHECK(CVodeSetRootDirection(mem, d.rootdir) == 0, "CVodeSetRootDirection");
+        hyd_drive_live_dirs(&d, livedir);
+        CHECK(CVodeSetRootDirection(mem, livedir) == 0, "CVodeSetRootDirection");
     }
     add_stats(mem, with_ls, &r->stats);
     flag = 0;

@@ -456,6 +456,7 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
     d->m = m; d->cmd = cmd; d->o = o; d->r = r;
     d->eps = 1e-12 * o->t_end;
     d->nroot = hyd_sys_nroot(m);
+    d->nlive = hyd_sys_live_roots(m, d->live);
     r->stride = hyd_sys_stride(m);
     r->xstride = HYD_NXCOL * hyd_sys_naxes(m);
     r->closed = o->ctl != NULL;
@@ -554,6 +555,27 @@ int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g
     else status = hyd_sys_roots(d->m, d->mode, y, u, g);
     if (status == HYD_RHS_NO_GAS) d->no_gas = 1;
     return status;
+}
+
+int hyd_drive_live_roots(hyd_drive *d, double t, const double *y, double *g)
+{
+    double all[HYD_SYS_NROOT];
+    int i, status = hyd_drive_eval(d, t, y, NULL, all);
+    for (i = 0; i < d->nlive; i++) g[i] = all[d->live[i]];
+    return status;
+}
+
+void hyd_drive_live_dirs(const hyd_drive *d, int *dir)
+{
+    int i;
+    for (i = 0; i < d->nlive; i++) dir[i] = d->rootdir[d->live[i]];
+}
+
+void hyd_drive_full_dirs(const hyd_drive *d, const int *live, int *dir)
+{
+    int i;
+    memset(dir, 0, sizeof(int) * (size_t)d->nroot);
+    for (i = 0; i < d->nlive; i++) dir[d->live[i]] = live[i];
 }
 
 void hyd_drive_failure(hyd_drive *d, double t)

@@ -47,6 +47,8 @@ typedef struct hyd_drive {
     int rootdir[HYD_SYS_NROOT];  /* the directions of events in the current mode
                                   * (hyd_sys_root_dirs), set at each restart */
     int nroot;             /* hyd_sys_nroot */
+    int nlive;             /* the live ones (hyd_sys_live_roots), which the CVODE */
+    int live[HYD_SYS_NROOT];  /* loops give CVODE: their indices */
     /* Several axes (d->m->axes): axis k's command at ax_in[k], its load force at
      * ax_in[naxes + k]; cmd, bnext, lnext and in_const above serve a legacy
      * model alone. axload: the run's copy of the axes, whose fext the load
@@ -121,6 +123,15 @@ int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g
  * itself (sens.c's perturbed models). u has naxes entries (one for a legacy
  * model). 0, or -1 (the input failed). */
 int hyd_drive_input(hyd_drive *d, double t, double *u);
+
+/* CVODE's switching functions: only the d->nlive live ones (d->live), whose
+ * values hyd_drive_live_roots gives, in order, at (t, y) (hyd_drive_eval's
+ * status); hyd_drive_live_dirs their event directions in the current mode, and
+ * hyd_drive_full_dirs a root info of theirs (CVodeGetRootInfo) as the
+ * system's, which hyd_drive_restart takes. */
+int hyd_drive_live_roots(hyd_drive *d, double t, const double *y, double *g);
+void hyd_drive_live_dirs(const hyd_drive *d, int *dir);
+void hyd_drive_full_dirs(const hyd_drive *d, const int *live, int *dir);
 
 /* A loop failed at t (its last accepted time): where the cause is the model's
  * (no gas left), the run's message says so, the same words for every method. */

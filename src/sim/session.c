@@ -63,9 +63,18 @@ static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
     return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), NULL);
 }
 
+/* the live switching functions only, as cvode.c gives CVODE (hyd_sys_live_roots) */
 static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 {
-    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), NULL, g);
+    return hyd_drive_live_roots(ud, t, N_VGetArrayPointer(y), g);
+}
+
+/* the crossings that are events in the current mode (hyd_model_root_dirs) */
+static int set_dirs(hyd_session *s)
+{
+    int dir[HYD_NROOT];
+    hyd_drive_live_dirs(&s->d, dir);
+    return CVodeSetRootDirection(s->mem, dir);
 }
 
 /* CVODE's counters restart at each CVodeReInit: folded into the totals first. */
@@ -158,11 +167,9 @@ hyd_session *hyd_session_new(const hyd_model *m, const hyd_sim_opts *o, double t
     NEW(s->A, SUNDenseMatrix(s->n, s->n, s->ctx));
     NEW(s->LS, SUNLinSol_Dense(s->y, s->A, s->ctx));
     OK(CVodeSetLinearSolver(s->mem, s->LS, s->A));
-    OK(CVodeRootInit(s->mem, HYD_NROOT, f_roots));
+    OK(CVodeRootInit(s->mem, s->d.nlive, f_roots));
     CVodeSetNoInactiveRootWarn(s->mem);
-    /* the crossings that are events in the mode (hyd_model_root_dirs), given
-     * again after every restart, as cvode.c does */
-    OK(CVodeSetRootDirection(s->mem, s->d.rootdir));
+    OK(set_dirs(s));   /* and again after every restart, as cvode.c does */
     if (o->hmax > 0) OK(CVodeSetMaxStep(s->mem, o->hmax));
     if (o->max_order > 0) OK(CVodeSetMaxOrd(s->mem, o->max_order));
     if (o->h0 > 0) OK(CVodeSetInitStep(s->mem, o->h0));
@@ -239,7 +246,7 @@ static int restart(hyd_session *s)
     fold_stats(s);
     s->r.stats.restarts++;
     if (CVodeReInit(s->mem, s->t, s->y) < 0) return fail(s, s->t, NULL, "CVodeReInit");
-    if (CVodeSetRootDirection(s->mem, s->d.rootdir) < 0)
+    if (set_dirs(s) < 0)
         return fail(s, s->t, NULL, "CVodeSetRootDirection");
     s->dirty = 0;
     return 0;
@@ -271,15 +278,16 @@ int hyd_session_advance(hyd_session *s, double tout)
         }
         if (hyd_drive_poll(&s->d, tret, ++steps)) return fail(s, s->t, NULL, "the step");
         if (flag == CV_ROOT_RETURN) {
-            int dir[HYD_NROOT];
-            if (CVodeGetRootInfo(s->mem, dir) < 0) return fail(s, tret, NULL, "CVodeGetRootInfo");
+            int live[HYD_NROOT], dir[HYD_NROOT];
+            if (CVodeGetRootInfo(s->mem, live) < 0) return fail(s, tret, NULL, "CVodeGetRootInfo");
+            hyd_drive_full_dirs(&s->d, live, dir);
             s->t = tret;
             if (hyd_drive_restart(&s->d, tret, N_VGetArrayPointer(s->y), dir) != 0)
                 return fail(s, tret, NULL, "the event");
             fold_stats(s);
             s->r.stats.restarts++;
             if (CVodeReInit(s->mem, tret, s->y) < 0) return fail(s, tret, NULL, "CVodeReInit");
-            if (CVodeSetRootDirection(s->mem, s->d.rootdir) < 0)
+            if (set_dirs(s) < 0)
                 return fail(s, tret, NULL, "CVodeSetRootDirection");
             if (tret >= tout - eps) break;
             if (CVodeSetStopTime(s->mem, tout) < 0) return fail(s, tret, NULL, "CVodeSetStopTime");
@@ -302,7 +310,7 @@ int hyd_session_reset(hyd_session *s, double t0)
     s->o.max_events = s->max_events;
     if (begin(s, t0)) return -1;
     if (CVodeReInit(s->mem, t0, s->y) < 0) return fail(s, t0, NULL, "CVodeReInit");
-    if (CVodeSetRootDirection(s->mem, s->d.rootdir) < 0)
+    if (set_dirs(s) < 0)
         return fail(s, t0, NULL, "CVodeSetRootDirection");
     return 0;
 }
