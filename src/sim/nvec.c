@@ -33,9 +33,12 @@ typedef struct block {
     realtype data[];
 } block;
 
-#define LEN(v) (((hyd_nvec_content *)(v)->content)->n)
-#define AXES(v) (((hyd_nvec_content *)(v)->content)->axes)
-#define DAT(v) HYD_NVEC_DATA(v)
+/* A vector made here is a block (make), so its content sits at a fixed offset
+ * from the object: one load for the length or the data, not two. */
+#define CON(v) (&((block *)(v))->c)
+#define LEN(v) (CON(v)->n)
+#define AXES(v) (CON(v)->axes)
+#define DAT(v) (CON(v)->data)
 
 static N_Vector_ID nv_id(N_Vector v)
 {
@@ -60,42 +63,79 @@ static sunindextype nv_length(N_Vector v) { return LEN(v); }
 
 /* --- the standard operations ------------------------------------------------ */
 
-static void axpy(realtype a, N_Vector x, N_Vector y)   /* y += a x */
+/* The kernels: two entries a pass, both computed before either is stored, so z
+ * may be x or y (CVODE passes the same vector or distinct ones, never a partial
+ * overlap) and GCC pairs the two into one SSE2 product and sum, which round as
+ * the two scalar ones do (no contraction into an FMA: -std=c99 keeps
+ * -ffp-contract=off). For n = 7, 3 passes and one entry. */
+
+/* z = a x + y */
+static void k_axpy(sunindextype n, realtype a, const realtype *x, const realtype *y, realtype *z)
 {
-    sunindextype i, n = LEN(x);
-    const realtype *xd = DAT(x);
-    realtype *yd = DAT(y);
-    for (i = 0; i < n; i++) yd[i] += a * xd[i];
+    sunindextype i;
+    for (i = 0; i + 1 < n; i += 2) {
+        const realtype z0 = a * x[i] + y[i], z1 = a * x[i + 1] + y[i + 1];
+        z[i] = z0;
+        z[i + 1] = z1;
+    }
+    if (i < n) z[i] = a * x[i] + y[i];
 }
 
+/* z = a x + b y */
+static void k_lin(sunindextype n, realtype a, const realtype *x, realtype b, const realtype *y,
+                  realtype *z)
+{
+    sunindextype i;
+    for (i = 0; i + 1 < n; i += 2) {
+        const realtype z0 = a * x[i] + b * y[i], z1 = a * x[i + 1] + b * y[i + 1];
+        z[i] = z0;
+        z[i + 1] = z1;
+    }
+    if (i < n) z[i] = a * x[i] + b * y[i];
+}
+
+/* z = a (x + y), or with sub, a (x - y) */
+static void k_sum_scaled(sunindextype n, realtype a, const realtype *x, int sub, const realtype *y,
+                         realtype *z)
+{
+    sunindextype i;
+    if (sub)
+        for (i = 0; i < n; i++) z[i] = a * (x[i] - y[i]);
+    else
+        for (i = 0; i < n; i++) z[i] = a * (x[i] + y[i]);
+}
+
+/* z = c x */
+static void k_scale(sunindextype n, realtype c, const realtype *x, realtype *z)
+{
+    sunindextype i;
+    for (i = 0; i + 1 < n; i += 2) {
+        const realtype z0 = c * x[i], z1 = c * x[i + 1];
+        z[i] = z0;
+        z[i + 1] = z1;
+    }
+    if (i < n) z[i] = c * x[i];
+}
+
+static void axpy(realtype a, N_Vector x, N_Vector y)   /* y += a x */
+{
+    k_axpy(LEN(x), a, DAT(x), DAT(y), DAT(y));
+}
+
+/* SUNDIALS' serial N_VLinearSum has eleven cases; they give the bits of three
+ * formulas. With b == 1, every case it takes (y += a x, x + y, y - x, a x + y)
+ * is a x + y: 1 x is x, -1 x is -x and u + -v is u - v, zeros' signs included.
+ * Otherwise a == 1 (x + b y, x - y), a == -1 (b y - x) and b == -1 (a x - y)
+ * are a x + b y too, except a == -1 == b, which it takes as -y - x where
+ * a (x + y) would give -0 for x = -y. What is left: a == b: a (x + y);
+ * a == -b: a (x - y) (a == 1, b == -1 included: 1 (x - y) is x - y). */
 static void nv_linearsum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z)
 {
-    sunindextype i, n = LEN(x);
-    const realtype *xd = DAT(x), *yd = DAT(y);
-    realtype *zd = DAT(z);
-    if (b == 1.0 && z == y) { axpy(a, x, y); return; }
-    if (a == 1.0 && z == x) { axpy(b, y, x); return; }
-    if (a == 1.0 && b == 1.0) {
-        for (i = 0; i < n; i++) zd[i] = xd[i] + yd[i];
-    } else if (a == 1.0 && b == -1.0) {
-        for (i = 0; i < n; i++) zd[i] = xd[i] - yd[i];
-    } else if (a == -1.0 && b == 1.0) {
-        for (i = 0; i < n; i++) zd[i] = yd[i] - xd[i];
-    } else if (a == 1.0) {
-        for (i = 0; i < n; i++) zd[i] = b * yd[i] + xd[i];
-    } else if (b == 1.0) {
-        for (i = 0; i < n; i++) zd[i] = a * xd[i] + yd[i];
-    } else if (a == -1.0) {
-        for (i = 0; i < n; i++) zd[i] = b * yd[i] - xd[i];
-    } else if (b == -1.0) {
-        for (i = 0; i < n; i++) zd[i] = a * xd[i] - yd[i];
-    } else if (a == b) {
-        for (i = 0; i < n; i++) zd[i] = a * (xd[i] + yd[i]);
-    } else if (a == -b) {
-        for (i = 0; i < n; i++) zd[i] = a * (xd[i] - yd[i]);
-    } else {
-        for (i = 0; i < n; i++) zd[i] = a * xd[i] + b * yd[i];
-    }
+    const sunindextype n = LEN(x);
+    if (b == 1.0) k_axpy(n, a, DAT(x), DAT(y), DAT(z));
+    else if (a == b && a != -1.0) k_sum_scaled(n, a, DAT(x), 0, DAT(y), DAT(z));
+    else if (a == -b) k_sum_scaled(n, a, DAT(x), 1, DAT(y), DAT(z));
+    else k_lin(n, a, DAT(x), b, DAT(y), DAT(z));
 }
 
 static void nv_const(realtype c, N_Vector z)
@@ -124,14 +164,11 @@ static void nv_div(N_Vector x, N_Vector y, N_Vector z)
 /* c x: a copy for c == 1, a negation for c == -1, as the products round. */
 static void nv_scale(realtype c, N_Vector x, N_Vector z)
 {
-    sunindextype i, n = LEN(x);
-    const realtype *xd = DAT(x);
-    realtype *zd = DAT(z);
     if (c == 1.0) {
-        if (z != x) memcpy(zd, xd, (size_t)n * sizeof *zd);
+        if (z != x) memcpy(DAT(z), DAT(x), (size_t)LEN(x) * sizeof(realtype));
         return;
     }
-    for (i = 0; i < n; i++) zd[i] = c * xd[i];
+    k_scale(LEN(x), c, DAT(x), DAT(z));
 }
 
 static void nv_abs(N_Vector x, N_Vector z)

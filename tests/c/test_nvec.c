@@ -224,10 +224,45 @@ static void test_clones(void)
     CHECK(hyd_nvec_new(-1, ctx) == NULL);
 }
 
+/* The kernels take two entries a pass and the last one alone: every length
+ * from 1 to 9, even and odd, gives the serial vector's bits (z == y, z == x,
+ * distinct) for the linear sum's and the scale's cases. */
+static void test_lengths(void)
+{
+    int n, i, j, bad = 0;
+    for (n = 1; n <= 9; n++) {
+        N_Vector xh = hyd_nvec_new(n, ctx), yh = hyd_nvec_new(n, ctx), zh = hyd_nvec_new(n, ctx);
+        N_Vector xs = N_VNew_Serial(n, ctx), ys = N_VNew_Serial(n, ctx), zs = N_VNew_Serial(n, ctx);
+        for (i = 0; i < NCOEF; i++)
+            for (j = 0; j < NCOEF; j++) {
+                int k, alias;
+                for (alias = 0; alias < 3; alias++) {
+                    N_Vector dh = alias == 0 ? zh : alias == 1 ? yh : xh;
+                    N_Vector ds = alias == 0 ? zs : alias == 1 ? ys : xs;
+                    for (k = 0; k < n; k++) {
+                        HYD_NVEC_DATA(xh)[k] = NV_Ith_S(xs, k) = rnd();
+                        HYD_NVEC_DATA(yh)[k] = NV_Ith_S(ys, k) = k % 2 ? rnd() : -HYD_NVEC_DATA(xh)[k];
+                    }
+                    N_VLinearSum(coefs[i], xh, coefs[j], yh, dh);
+                    N_VLinearSum(coefs[i], xs, coefs[j], ys, ds);
+                    bad += memcmp(HYD_NVEC_DATA(dh), N_VGetArrayPointer(ds), (size_t)n * sizeof(double)) != 0;
+                    N_VScale(coefs[i], dh, alias ? dh : zh);
+                    N_VScale(coefs[i], ds, alias ? ds : zs);
+                    bad += memcmp(HYD_NVEC_DATA(alias ? dh : zh), N_VGetArrayPointer(alias ? ds : zs),
+                                  (size_t)n * sizeof(double)) != 0;
+                }
+            }
+        N_VDestroy(xh); N_VDestroy(yh); N_VDestroy(zh);
+        N_VDestroy(xs); N_VDestroy(ys); N_VDestroy(zs);
+    }
+    CHECK_INT(0, bad);
+}
+
 int main(void)
 {
     if (SUNContext_Create(NULL, &ctx) != 0) return 1;
     test_linearsum();
+    test_lengths();
     test_elementwise();
     test_fused();
     test_clones();
