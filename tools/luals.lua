@@ -74,8 +74,8 @@ local function option_classes(sys, run, lin, st)
     { "hyd.SimulateOptions", "sys:simulate{...}", function(o) return sys:simulate(o) end, RUN },
     { "hyd.SensitivityOptions", "sys:sensitivity{...}", function(o) return sys:sensitivity(o) end,
       with(RUN, {
-        params = { "hyd.ParamPath[]", "the parameters, by path (\"fluid.bulk_modulus\", ...)", true },
-        columns = { "hyd.Column[]", "the columns differentiated (default: the system's states)" },
+        params = { "hyd.ParamPath[]", "the parameters, by path (\"fluid.bulk_modulus\", ...; a system with axes: \"axes.<axis>.<section>.<key>\" per axis, the supply's sections plain)", true },
+        columns = { "hyd.Column[]", "the columns differentiated (default: the system's states; a system with axes: \"aileron.x\", \"pacc\")" },
         reference = { "nil", "refused: a closed loop has no sensitivities yet" },
         controller = { "nil", "refused: a closed loop has no sensitivities yet" },
       }) },

@@ -266,7 +266,8 @@ local System = {}
 function System:simulate(opts) end
 
 ---A run of simulate's options plus forward sensitivities (CVODES): the columns
----`d(<col>)/d(<section.key>)` and `run.sensitivity` (docs/MODEL.md section 12).
+---`d(<col>)/d(<section.key>)` and `run.sensitivity` (docs/MODEL.md section 12); a
+---system with axes: `d(aileron.x)/d(axes.aileron.valve.rated_flow)`, `d(pacc)/d(fluid.bulk_modulus)`.
 ---@param opts hyd.SensitivityOptions
 ---@return hyd.Run
 function System:sensitivity(opts) end

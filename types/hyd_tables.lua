@@ -619,8 +619,8 @@
 ---The options of sys:sensitivity{...} (keys from its checker).
 ---@class (exact) hyd.SensitivityOptions
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
----@field params hyd.ParamPath[] the parameters, by path ("fluid.bulk_modulus", ...)
----@field columns? hyd.Column[] the columns differentiated (default: the system's states)
+---@field params hyd.ParamPath[] the parameters, by path ("fluid.bulk_modulus", ...; a system with axes: "axes.<axis>.<section>.<key>" per axis, the supply's sections plain)
+---@field columns? hyd.Column[] the columns differentiated (default: the system's states; a system with axes: "aileron.x", "pacc")
 ---@field t_end? number end time, s (default 1)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field solver? hyd.SolverOptions integrator and tolerances

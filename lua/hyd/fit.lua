@@ -364,7 +364,6 @@ local function fit(o)
   local has_sens, sens = pcall(require, "hyd.sensitivity")
   local why_not   -- why sensitivities cannot serve this fit
   if not has_sens then why_not = "hyd.sensitivity is not available"
-  elseif axis_names then why_not = "sensitivities take one axis, this fit's params have axes"
   elseif inputs.controller ~= nil then why_not = "sensitivities are open loop, this fit is a closed loop"
   elseif type(inputs.solver) == "table" and inputs.solver.method ~= nil and inputs.solver.method ~= "bdf"
       and inputs.solver.method ~= "adams" then

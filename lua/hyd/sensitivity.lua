@@ -10,6 +10,9 @@
 --   J.y[k], J.jac[k][j] = d y[k] / d x[j], J.cols[j][k] (the same, by parameter),
 --   J.rows[k] = { column =, t = }, J.run, J.status, J.message
 --
+-- A set with axes takes its paths as the studies name them ("axes.aileron.valve.
+-- rated_flow", "fluid.bulk_modulus"), columns "aileron.x" / "pacc" and its inputs by
+-- axis name, as sys:sensitivity does.
 -- Values are those run:at gives: exact at multiples of output_dt, linear between.
 -- A failed or interrupted run comes back with its status and message and without
 -- y, jac or cols; misuse raises, naming the field.

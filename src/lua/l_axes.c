@@ -157,8 +157,8 @@ static void split_atol(lua_State *L)
 
 /* Fills atol_at (hyd_sys_nstate entries) from o's by-table tolerances and the
  * per-entry table at idx ("aileron.x" = 1e-9); raises for a name the system has not. */
-static void read_atol_at(lua_State *L, int idx, const hyd_model *m, const hyd_sim_opts *o,
-                         double *atol_at)
+static void read_atol_at(lua_State *L, int idx, const char *who, const hyd_model *m,
+                         const hyd_sim_opts *o, double *atol_at)
 {
     const int ny = hyd_sys_nstate(m);
     int i, axis;
@@ -175,12 +175,13 @@ static void read_atol_at(lua_State *L, int idx, const hyd_model *m, const hyd_si
                 hyd_sys_state_name(m, j, names[j], (int)sizeof names[j]);
                 list[j] = names[j];
             }
-            hydL_opts_push_unknown(L, lua_gettop(L) - 1, "simulate: solver.atol", "state", list,
-                                   (size_t)ny);
+            char w[64];
+            snprintf(w, sizeof w, "%s: solver.atol", who);
+            hydL_opts_push_unknown(L, lua_gettop(L) - 1, w, "state", list, (size_t)ny);
             lua_error(L);
         }
         if (lua_type(L, -1) != LUA_TNUMBER || !(v > 0) || !isfinite(v))
-            luaL_error(L, "simulate: solver.atol[\"%s\"] must be a finite number > 0", k);
+            luaL_error(L, "%s: solver.atol[\"%s\"] must be a finite number > 0", who, k);
         atol_at[i] = v;
         lua_pop(L, 1);
     }
@@ -341,6 +342,19 @@ const char *hydL_axes_error(const hydL_axes_inputs *ai)
     return NULL;
 }
 
+void hydL_axes_read_run(lua_State *L, const char *who, const hyd_model *m, hyd_sim_opts *o)
+{
+    lua_settop(L, 2);
+    split_atol(L);                       /* 3: solver.atol's per-entry keys, or nil */
+    hydL_opts_read_run(L, 2, who, o);
+    if (!lua_isnil(L, 3)) {
+        double *atol_at = lua_newuserdatauv(L, sizeof(double) * (size_t)hyd_sys_nstate(m), 0);
+        read_atol_at(L, 3, who, m, o, atol_at);
+        lua_replace(L, 3);               /* stays at 3, alive for the run */
+        o->atol_at = atol_at;
+    }
+}
+
 int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
 {
     const int n = hyd_sys_naxes(m);
@@ -352,15 +366,7 @@ int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
 
     luaL_checktype(L, 2, LUA_TTABLE);
     hydL_opts_check_keys(L, 2, "simulate", sim_keys);
-    lua_settop(L, 2);
-    split_atol(L);                       /* 3: solver.atol's per-entry keys, or nil */
-    hydL_opts_read_run(L, 2, "simulate", &o);
-    if (!lua_isnil(L, 3)) {
-        double *atol_at = lua_newuserdatauv(L, sizeof(double) * (size_t)hyd_sys_nstate(m), 0);
-        read_atol_at(L, 3, m, &o, atol_at);
-        lua_replace(L, 3);               /* stays at 3, alive for the run */
-        o.atol_at = atol_at;
-    }
+    hydL_axes_read_run(L, "simulate", m, &o);
     /* The run exists (closed) before any signal is taken: from here on its __gc
      * releases what it owns, whatever raises. */
     run = hydL_run_push(L, NULL);

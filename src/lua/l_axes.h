@@ -33,6 +33,11 @@ typedef struct hydL_axes_inputs {
  * signals taken go to sigs[0 .. 2 naxes - 1], which the caller releases. */
 hydL_axes_inputs *hydL_axes_read(lua_State *L, int t, const char *who, const hyd_model *m, int si,
                                  hyd_sim_opts *o, hyd_signal **sigs);
+/* The run's options of the option table at 2 (hydL_opts_read_run, messages
+ * starting with who) with solver.atol's per-entry keys ("aileron.x" = 1e-9) into
+ * o->atol_at: the stack is cut to 2 and that array (or nil) left at 3, where it
+ * must stay while the run goes. May raise. */
+void hydL_axes_read_run(lua_State *L, const char *who, const hyd_model *m, hyd_sim_opts *o);
 /* 1 when an input or controller is Lua's: only the calling thread may run them. */
 int hydL_axes_lua(const hydL_axes_inputs *ai);
 /* Before each run: clears the messages, references the Lua functions and gives each

@@ -2,7 +2,10 @@
  * plus the columns d(col)/d(section.key), forward sensitivities from CVODES
  * (src/sim/sens.c). Reads and checks the options (unknown keys, parameter
  * paths, columns, the method) before anything is allocated, then hands the
- * sensitivities to the run (l_run.c shows them after the model's columns). */
+ * sensitivities to the run (l_run.c shows them after the model's columns).
+ * A system with several axes names a per-axis parameter by its axis,
+ * "axes.aileron.valve.rated_flow", a shared one (the supply's sections) plainly,
+ * and its columns as its runs do ("aileron.x", "pacc"). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,6 +15,7 @@
 #include <lua.h>
 
 #include "binding.h"
+#include "l_axes.h"
 #include "l_run.h"
 #include "../model/schema.h"
 #include "../model/units.h"
@@ -20,19 +24,102 @@
 static const char *const sens_keys[] = { "command", "params", "columns", "t_end",
     "output_dt", "solver", "load_force", "load_torque", "reference", "controller", NULL };
 
-/* params = { "section.key", ... }: each a continuous parameter of the system. */
-static void read_params(lua_State *L, int t, const hyd_model *m, hyd_sens_opts *so)
+/* The parameter paths of system m a "did you mean" chooses from: "section.key",
+ * or for a system with axes each per-axis field as axis `axis`'s
+ * ("axes.aileron.valve.deadband") beside the shared ones; into buf/paths. */
+typedef char path_buf[HYD_AXIS_NAME_MAX + 80];
+static size_t param_paths(const hyd_model *m, int axis, path_buf *buf, const char **paths,
+                          size_t max)
 {
-    const char *paths[256];
-    char buf[256][64], err[512];
     size_t i, np = 0;
-    lua_Integer k, n;
-    for (i = 0; i < hyd_param_nfields && np < 256; i++) {
-        snprintf(buf[np], sizeof buf[np], "%s.%s", hyd_param_fields[i].section,
-                 hyd_param_fields[i].key);
+    for (i = 0; i < hyd_param_nfields && np < max; i++) {
+        const hyd_param_field *f = &hyd_param_fields[i];
+        if (m->axes && !hyd_axes_shared_section(f->section))
+            snprintf(buf[np], sizeof buf[np], "axes.%s.%s.%s", hyd_sys_axis_name(m, axis),
+                     f->section, f->key);
+        else
+            snprintf(buf[np], sizeof buf[np], "%s.%s", f->section, f->key);
         paths[np] = buf[np];
         np++;
     }
+    return np;
+}
+
+/* Raises "sensitivity: unknown parameter '<path at idx>'; did you mean ...?"
+ * with axis `axis`'s per-axis paths among the names. */
+static int unknown_param(lua_State *L, int idx, const hyd_model *m, int axis)
+{
+    path_buf buf[128];   /* the schema's fields (86 today); param_paths stops at 128 */
+    const char *paths[128];
+    size_t np = param_paths(m, axis, buf, paths, 128);
+    hydL_opts_push_unknown(L, idx, "sensitivity", "parameter", paths, np);
+    return lua_error(L);
+}
+
+/* The axes' names joined by ", " (at most HYD_AXES_MAX of them). */
+static const char *axis_list(lua_State *L, const hyd_model *m)
+{
+    luaL_Buffer b;
+    int a;
+    luaL_buffinit(L, &b);
+    for (a = 0; a < hyd_sys_naxes(m); a++) {
+        if (a) luaL_addstring(&b, ", ");
+        luaL_addstring(&b, hyd_sys_axis_name(m, a));
+    }
+    luaL_pushresult(&b);
+    return lua_tostring(L, -1);
+}
+
+/* params[k] (the string at idx) of a system with axes: "axes.<axis>.<section>.<key>"
+ * for a per-axis section, "<section>.<key>" for a shared one; its field, its axis
+ * into *axis (-1: shared). Raises naming it, with the nearest axis or path. */
+static const hyd_param_field *axes_param(lua_State *L, int idx, int k, const hyd_model *m,
+                                         int *axis)
+{
+    const char *path = lua_tostring(L, idx), *rest, *dot;
+    const hyd_param_field *f;
+    char an[HYD_AXIS_NAME_MAX];
+    if (strncmp(path, "axes.", 5) != 0) {
+        if (!(f = hyd_param_find_path(path))) unknown_param(L, idx, m, 0);
+        if (!hyd_axes_shared_section(f->section))
+            luaL_error(L, "sensitivity: params[%d] = \"%s\": %s is per axis in a system with axes: "
+                       "name its axis, axes.<axis>.%s.%s (axes: %s)", k, path, f->section,
+                       f->section, f->key, axis_list(L, m));
+        *axis = -1;
+        return f;
+    }
+    rest = path + 5;
+    dot = strchr(rest, '.');
+    if (dot && (size_t)(dot - rest) < sizeof an) {
+        memcpy(an, rest, (size_t)(dot - rest));
+        an[dot - rest] = '\0';
+    } else {
+        snprintf(an, sizeof an, "%s", rest);
+    }
+    if ((*axis = hyd_sys_axis_find(m, an)) < 0) {
+        const char *names[HYD_AXES_MAX];
+        int a;
+        char w[64];
+        for (a = 0; a < hyd_sys_naxes(m); a++) names[a] = hyd_sys_axis_name(m, a);
+        snprintf(w, sizeof w, "sensitivity: params[%d]", k);
+        lua_pushstring(L, an);
+        hydL_opts_push_unknown(L, -1, w, "axis", names, (size_t)hyd_sys_naxes(m));
+        return lua_error(L), NULL;
+    }
+    if (!dot || !(f = hyd_param_find_path(dot + 1))) unknown_param(L, idx, m, *axis);
+    if (hyd_axes_shared_section(f->section))
+        luaL_error(L, "sensitivity: params[%d] = \"%s\": %s is shared by every axis (one "
+                   "supply): its path is %s.%s", k, path, f->section, f->section, f->key);
+    return f;
+}
+
+/* params = { "section.key", ... }: each a continuous parameter of the system.
+ * Pushes the list of their paths as the run names them. */
+static void read_params(lua_State *L, int t, const hyd_model *m, hyd_sens_opts *so)
+{
+    char err[512];
+    lua_Integer k, n;
+    int names;
     if (lua_getfield(L, t, "params") != LUA_TTABLE)
         luaL_error(L, "sensitivity: params must be a list of parameter paths "
                    "(\"fluid.bulk_modulus\", ...), got %s", luaL_typename(L, -1));
@@ -40,73 +127,148 @@ static void read_params(lua_State *L, int t, const hyd_model *m, hyd_sens_opts *
     if (n < 1 || n > HYD_SENS_MAXP)
         luaL_error(L, "sensitivity: params must list 1 to %d parameter paths, got %d",
                    HYD_SENS_MAXP, (int)n);
+    lua_createtable(L, (int)n, 0);
+    names = lua_gettop(L);
     so->np = (int)n;
     for (k = 1; k <= n; k++) {
         const hyd_param_field *f;
-        int j;
-        if (lua_rawgeti(L, -1, k) != LUA_TSTRING)
+        int j, axis = 0, a;
+        if (lua_rawgeti(L, names - 1, k) != LUA_TSTRING)
             luaL_error(L, "sensitivity: params[%d] must be a parameter path (a string), got %s",
                        (int)k, luaL_typename(L, -1));
-        f = hyd_param_find_path(lua_tostring(L, -1));
-        if (!f) {   /* "unknown parameter 'x'; did you mean ...?" */
-            hydL_opts_push_unknown(L, -1, "sensitivity", "parameter", paths, np);
-            lua_error(L);
+        if (m->axes) {
+            f = axes_param(L, -1, (int)k, m, &axis);
+        } else if (!(f = hyd_param_find_path(lua_tostring(L, -1)))) {
+            unknown_param(L, -1, m, 0);   /* "unknown parameter 'x'; did you mean ...?" */
         }
+        if (axis >= 0 && m->axes)
+            lua_pushfstring(L, "axes.%s.%s.%s", hyd_sys_axis_name(m, axis), f->section, f->key);
+        else
+            lua_pushfstring(L, "%s.%s", f->section, f->key);
         for (j = 0; j < (int)k - 1; j++)
-            if (so->par[j]->off == f->off)
-                luaL_error(L, "sensitivity: params[%d] = \"%s.%s\" is params[%d] again "
+            if (so->par[j]->off == f->off && so->axis[j] == axis)
+                luaL_error(L, "sensitivity: params[%d] = \"%s\" is params[%d] again "
                            "(valve.tau and valve.bandwidth_hz are one parameter)", (int)k,
-                           f->section, f->key, j + 1);
-        if (hyd_sens_param_check(m, f, err, sizeof err))
-            luaL_error(L, "sensitivity: params[%d] = \"%s.%s\" %s", (int)k, f->section, f->key, err);
+                           lua_tostring(L, -1), j + 1);
+        /* a shared field moves every axis: each must allow it */
+        for (a = axis < 0 ? 0 : axis; a < (axis < 0 ? hyd_sys_naxes(m) : axis + 1); a++)
+            if (hyd_sens_param_check(hyd_sys_axis(m, a), f, err, sizeof err))
+                luaL_error(L, "sensitivity: params[%d] = \"%s\" %s", (int)k, lua_tostring(L, -1),
+                           err);
         so->par[k - 1] = f;
+        so->axis[k - 1] = axis;
+        lua_rawseti(L, names, k);
         lua_pop(L, 1);
     }
-    lua_pop(L, 1);
+    lua_remove(L, names - 1);
+}
+
+/* The column kinds axis k of m shows (hyd_column_shown): a motor's, lines. */
+static int axis_kind(const hyd_model *m, int k)
+{
+    const hyd_model *a = hyd_sys_axis(m, k);
+    return (a->p.kind == HYD_ACT_ROTARY ? HYD_KIND_ROTARY : 0) | (a->nline ? HYD_KIND_LINES : 0);
+}
+
+/* columns[k] = name (at idx) of a system with axes: "aileron.x" (a column of one
+ * axis) or "pacc" (the shared block's: shared columns and the axes' totals). Its
+ * row of hyd_columns; its axis into *axis (-1: shared). */
+static int axes_column(lua_State *L, int idx, int k, const hyd_model *m, int si, int *axis)
+{
+    const char *name = lua_tostring(L, idx), *dot = strchr(name, '.');
+    char an[HYD_AXIS_NAME_MAX];
+    int c;
+    if (!dot) {
+        c = hydL_columns_find(L, name, si, 0, 0, "sensitivity");
+        if (hyd_columns[c].scope == HYD_SCOPE_AXIS)
+            luaL_error(L, "sensitivity: columns[%d] = '%s' is per axis in a system with axes: "
+                       "name its axis, '<axis>.%s' (axes: %s)", k, name, name, axis_list(L, m));
+        *axis = -1;
+        return c;
+    }
+    if ((size_t)(dot - name) < sizeof an) {
+        memcpy(an, name, (size_t)(dot - name));
+        an[dot - name] = '\0';
+    } else {
+        snprintf(an, sizeof an, "%s", name);
+    }
+    if ((*axis = hyd_sys_axis_find(m, an)) < 0) {
+        const char *names[HYD_AXES_MAX];
+        int a;
+        char w[64];
+        for (a = 0; a < hyd_sys_naxes(m); a++) names[a] = hyd_sys_axis_name(m, a);
+        snprintf(w, sizeof w, "sensitivity: columns[%d]", k);
+        lua_pushstring(L, an);
+        hydL_opts_push_unknown(L, -1, w, "axis", names, (size_t)hyd_sys_naxes(m));
+        return lua_error(L);
+    }
+    c = hydL_columns_find(L, dot + 1, si, 0, axis_kind(m, *axis), "sensitivity");
+    if (hyd_columns[c].scope == HYD_SCOPE_SHARED)
+        luaL_error(L, "sensitivity: columns[%d] = '%s': %s is shared by every axis (one supply): "
+                   "its column is '%s'", k, name, dot + 1, dot + 1);
+    return c;
 }
 
 /* columns = { "x", ... } (default: the system's states with a column): stored, state-derived
- * columns that the run shows; rows of hyd_columns into cols. */
+ * columns that the run shows; rows of hyd_columns into rows. Pushes the list of
+ * their names as the run shows them. */
 static int read_columns(lua_State *L, int t, const hyd_model *m, int si, hyd_sens_opts *so,
                         int *rows)
 {
+    const int maxcol = HYD_NCOL * (m->axes ? 1 + hyd_sys_naxes(m) : 1);
     lua_Integer k, n;
+    int names;
     if (lua_getfield(L, t, "columns") == LUA_TNIL) {
-        int i, ns = hyd_model_nstate(m), nc = 0;
+        int i, ns = hyd_sys_nstate(m), nc = 0, axis;
+        char name[HYD_AXIS_NAME_MAX + 32];
+        lua_createtable(L, ns, 0);
         for (i = 0; i < ns; i++) {   /* a segmented line's states have no column */
-            const int c = hyd_column_find(hyd_states[hyd_model_state_of(m, i)].name);
+            const int c = hyd_column_find(hyd_states[hyd_sys_state_of(m, i, &axis)].name);
             if (c < 0) continue;
             rows[nc] = c;
-            so->col[nc++] = hyd_columns[c].src;
+            so->col[nc] = hyd_columns[c].src;
+            so->col_axis[nc] = axis;
+            hyd_sys_state_name(m, i, name, (int)sizeof name);   /* "aileron.x", "pnode" */
+            lua_pushstring(L, m->axes ? name : hyd_columns[c].name);
+            lua_rawseti(L, -2, ++nc);
         }
-        lua_pop(L, 1);
+        lua_remove(L, -2);
         return so->ncol = nc;
     }
     if (!lua_istable(L, -1))
         luaL_error(L, "sensitivity: columns must be a list of column names, got %s",
                    luaL_typename(L, -1));
     n = luaL_len(L, -1);
-    if (n < 1 || n > HYD_NCOL)
-        luaL_error(L, "sensitivity: columns must list 1 to %d columns, got %d", HYD_NCOL, (int)n);
+    if (n < 1 || n > maxcol)
+        luaL_error(L, "sensitivity: columns must list 1 to %d columns, got %d", maxcol, (int)n);
+    lua_createtable(L, (int)n, 0);
+    names = lua_gettop(L);
     for (k = 1; k <= n; k++) {
-        int c;
-        if (lua_rawgeti(L, -1, k) != LUA_TSTRING)
+        int c, axis = 0;
+        if (lua_rawgeti(L, names - 1, k) != LUA_TSTRING)
             luaL_error(L, "sensitivity: columns[%d] must be a column name, got %s", (int)k,
                        luaL_typename(L, -1));
-        c = hydL_columns_find(L, lua_tostring(L, -1), si, 0, (m->p.kind == HYD_ACT_ROTARY)
-                              | (m->nline ? HYD_KIND_LINES : 0),
-                              "sensitivity");
+        if (m->axes)
+            c = axes_column(L, -1, (int)k, m, si, &axis);
+        else
+            c = hydL_columns_find(L, lua_tostring(L, -1), si, 0, (m->p.kind == HYD_ACT_ROTARY)
+                                  | (m->nline ? HYD_KIND_LINES : 0), "sensitivity");
         if (hyd_columns[c].src == HYD_COL_T || hyd_columns[c].src == HYD_COL_YCMD
             || hyd_columns[c].src == HYD_COL_STUCK)
             luaL_error(L, "sensitivity: columns[%d] = '%s' is %s, not a state-derived value",
-                       (int)k, hyd_columns[c].name, hyd_columns[c].src == HYD_COL_T ? "the time"
+                       (int)k, lua_tostring(L, -1), hyd_columns[c].src == HYD_COL_T ? "the time"
                        : hyd_columns[c].src == HYD_COL_YCMD ? "the command (an input)"
                        : "a discrete flag");
         rows[k - 1] = c;
         so->col[k - 1] = hyd_columns[c].src;
-        lua_pop(L, 1);
+        so->col_axis[k - 1] = axis;
+        if (!m->axes) {               /* its name as the table spells it */
+            lua_pop(L, 1);
+            lua_pushstring(L, hyd_columns[c].name);
+        }
+        lua_rawseti(L, names, k);
     }
-    lua_pop(L, 1);
+    lua_remove(L, names - 1);
     return so->ncol = (int)n;
 }
 
@@ -128,9 +290,10 @@ static double param_si_factor(const hyd_model *m, const hyd_param_field *f)
 }
 
 /* The run's sensitivity columns d(col)/d(path), in the run's units: names and
- * units into one block (run->snames), descriptors into run->scol. */
+ * units into one block (run->snames), descriptors into run->scol. The columns'
+ * and parameters' names are the lists at ic and ip (read_columns, read_params). */
 static void sens_columns(lua_State *L, run_box *run, const hyd_model *m, const hyd_sens_opts *so,
-                         const int *rows)
+                         const int *rows, int ic, int ip)
 {
     size_t total = 0, at = 0;
     int q, j, idx = 0, nsc = so->ncol * so->np;
@@ -144,7 +307,11 @@ static void sens_columns(lua_State *L, run_box *run, const hyd_model *m, const h
             const hyd_param_field *f = so->par[j];
             const char *cu = run->si ? h->si_unit : h->unit, *pu = run->si ? f->si_unit : f->unit;
             luaL_Buffer b;
-            lua_pushfstring(L, "d(%s)/d(%s.%s)", h->name, f->section, f->key);
+            lua_rawgeti(L, ic, q + 1);
+            lua_rawgeti(L, ip, j + 1);
+            lua_pushfstring(L, "d(%s)/d(%s)", lua_tostring(L, -2), lua_tostring(L, -1));
+            lua_replace(L, -3);
+            lua_pop(L, 1);
             luaL_buffinit(L, &b);
             if (strcmp(pu, "-") == 0) luaL_addstring(&b, cu);
             else {
@@ -171,33 +338,91 @@ static void sens_columns(lua_State *L, run_box *run, const hyd_model *m, const h
             rc->unit = names + at;
             at += lu + 1;
             rc->src = RUN_SENS_SRC + q * so->np + j;
-            rc->scale = run->si ? h->si_factor / param_si_factor(m, so->par[j]) : 1.0;
+            rc->scale = run->si ? h->si_factor / param_si_factor(hyd_sys_axis(m, m->axes
+                        && so->axis[j] >= 0 ? so->axis[j] : 0), so->par[j]) : 1.0;
         }
     run->nscol = nsc;
     lua_settop(L, top);
 }
 
+/* The run on top (its sensitivities computed): run.sensitivity = { params,
+ * columns (the lists at ip and ic), sens_rhs_evals, jumps, nondiff }. */
+static void sens_table(lua_State *L, run_box *run, int ip, int ic)
+{
+    lua_getiuservalue(L, -1, 1);
+    lua_createtable(L, 0, 5);
+    lua_pushvalue(L, ip);
+    lua_setfield(L, -2, "params");
+    lua_pushvalue(L, ic);
+    lua_setfield(L, -2, "columns");
+    hydL_setint(L, "sens_rhs_evals", run->sens.sens_rhs_evals);
+    hydL_setint(L, "jumps", run->sens.jumps);
+    hydL_setint(L, "nondiff", run->sens.nondiff);
+    lua_setfield(L, -2, "sensitivity");
+    lua_pop(L, 1);
+}
+
+/* sys:sensitivity of a system with axes, its options read up to the inputs
+ * (ip, ic: the parameters' and columns' names): each axis's command and load
+ * by axis name, as sys:simulate takes them (l_axes.c). */
+static int axes_sensitivity(lua_State *L, const hyd_model *m, int si, hyd_sim_opts *o,
+                            const hyd_sens_opts *so, const int *rows, int ip, int ic)
+{
+    const int n = hyd_sys_naxes(m);
+    hydL_axes_inputs *ai;
+    run_box *run;
+    int irun, k;
+    const char *err;
+    run = hydL_run_push(L, NULL);
+    irun = lua_gettop(L);
+    run->si = si;
+    run->sigs = calloc((size_t)(2 * n), sizeof *run->sigs);
+    if (!run->sigs) luaL_error(L, "not enough memory");
+    run->nsigs = 2 * n;
+    ai = hydL_axes_read(L, 2, "sensitivity", m, si, o, run->sigs);
+    sens_columns(L, run, m, so, rows, ic, ip);
+    hydL_axes_ref(L, ai);
+    hydL_interrupt_begin(L);
+    hyd_sensitivity(m, ai->in, o, so, &run->r, &run->sens);
+    hydL_axes_unref(L, ai);
+    if (hydL_interrupt_end(L)) {
+        run->r.status = HYD_STATUS_INTERRUPTED;
+        for (k = 0; k < n; k++) ai->c[k].err[0] = ai->lc[k].err[0] = '\0';
+    }
+    if (run->sens.nrows < run->r.nrows) run->r.nrows = run->sens.nrows;  /* rows of both */
+    err = hydL_axes_error(ai);
+    if (err) {
+        hyd_result_free(&run->r);
+        return luaL_error(L, "sensitivity: %s", err);
+    }
+    lua_settop(L, irun);     /* the inputs' names and values above it: done with */
+    hydL_run_axes_columns(L, run, m);
+    hydL_run_finish(L, run, o->t_end);
+    sens_table(L, run, ip, ic);
+    return 1;
+}
+
 /* sys:sensitivity{ command, params = { paths }, columns = { names }, t_end,
  * output_dt, solver, load_force | load_torque } -> a hyd.Run with the columns
  * d(col)/d(path) and run.sensitivity = { params, columns, sens_rhs_evals,
- * jumps, nondiff }. Open loop; BDF or Adams. */
+ * jumps, nondiff }. Open loop; BDF or Adams; a system with axes takes its
+ * inputs by axis name. */
 static int system_sensitivity(lua_State *L)
 {
-    int si, rotary, src, iload, rows[HYD_NCOL], q, j;
+    int si, rotary, src, iload, ip, ic;
     const hyd_model *m = hydL_system_model(L, 1, &si);
     hyd_sim_opts o;
-    hyd_sens_opts so;
     cmd_ctx c, lc;
     hyd_input in, lin;
     run_box *run;
+    /* (hyd_sens_opts and the rows: some 9 KB with HYD_AXES_MAX axes' columns) */
+    struct { hyd_sens_opts so; int rows[HYD_SENS_MAXCOL]; } *w;
     rotary = m->p.kind == HYD_ACT_ROTARY;
 
-    if (m->axes)
-        return luaL_error(L, "sensitivity: a system with axes (several axes on one supply) is not "
-                          "supported yet: CVODES' sensitivities run a system of one axis");
     luaL_checktype(L, 2, LUA_TTABLE);
     hydL_opts_check_keys(L, 2, "sensitivity", sens_keys);
-    hydL_opts_read_run(L, 2, "sensitivity", &o);
+    if (m->axes) hydL_axes_read_run(L, "sensitivity", m, &o);   /* solver.atol["aileron.x"] */
+    else hydL_opts_read_run(L, 2, "sensitivity", &o);
     if (o.method == HYD_METHOD_RK4 || o.method == HYD_METHOD_ERK)
         luaL_error(L, "sensitivity: solver.method = \"%s\": expected \"bdf\" or \"adams\" "
                    "(CVODES integrates the sensitivities with the states)",
@@ -210,9 +435,13 @@ static int system_sensitivity(lua_State *L)
         luaL_error(L, "sensitivity: a closed loop (reference, controller) has no sensitivities "
                    "yet: the controller's samples would need their own jump conditions");
     lua_pop(L, 2);
-    memset(&so, 0, sizeof so);
-    read_params(L, 2, m, &so);
-    read_columns(L, 2, m, si, &so, rows);
+    w = lua_newuserdatauv(L, sizeof *w, 0);
+    memset(w, 0, sizeof *w);
+    read_params(L, 2, m, &w->so);
+    ip = lua_gettop(L);
+    read_columns(L, 2, m, si, &w->so, w->rows);
+    ic = lua_gettop(L);
+    if (m->axes) return axes_sensitivity(L, m, si, &o, &w->so, w->rows, ip, ic);
     if (lua_getfield(L, 2, "command") == LUA_TNIL)
         luaL_error(L, "sensitivity: command is required (a signal, number or function; "
                    "a closed loop has no sensitivities yet)");
@@ -237,11 +466,11 @@ static int system_sensitivity(lua_State *L)
         run->load = lc.sig;
         o.load = &lin;
     }
-    sens_columns(L, run, m, &so, rows);
+    sens_columns(L, run, m, &w->so, w->rows, ic, ip);
     hydL_cmd_ref(L, &c);
     if (o.load) hydL_cmd_ref(L, &lc);
     hydL_interrupt_begin(L);
-    hyd_sensitivity(m, &in, &o, &so, &run->r, &run->sens);
+    hyd_sensitivity(m, &in, &o, &w->so, &run->r, &run->sens);
     hydL_cmd_unref(L, &c);
     if (o.load) hydL_cmd_unref(L, &lc);
     if (hydL_interrupt_end(L)) {
@@ -254,26 +483,7 @@ static int system_sensitivity(lua_State *L)
         return luaL_error(L, "sensitivity: %s", c.err[0] ? c.err : lc.err);
     }
     hydL_run_finish(L, run, o.t_end);
-    /* run.sensitivity: what was differentiated, and the work it took */
-    lua_getiuservalue(L, -1, 1);
-    lua_createtable(L, 0, 5);
-    lua_createtable(L, so.np, 0);
-    for (j = 0; j < so.np; j++) {
-        lua_pushfstring(L, "%s.%s", so.par[j]->section, so.par[j]->key);
-        lua_rawseti(L, -2, j + 1);
-    }
-    lua_setfield(L, -2, "params");
-    lua_createtable(L, so.ncol, 0);
-    for (q = 0; q < so.ncol; q++) {
-        lua_pushstring(L, hyd_columns[rows[q]].name);
-        lua_rawseti(L, -2, q + 1);
-    }
-    lua_setfield(L, -2, "columns");
-    hydL_setint(L, "sens_rhs_evals", run->sens.sens_rhs_evals);
-    hydL_setint(L, "jumps", run->sens.jumps);
-    hydL_setint(L, "nondiff", run->sens.nondiff);
-    lua_setfield(L, -2, "sensitivity");
-    lua_pop(L, 1);
+    sens_table(L, run, ip, ic);
     return 1;
 }
 

@@ -479,6 +479,21 @@ int hyd_sys_refresh(const hyd_model *m, hyd_mode *mode, double *y, const double 
     return axes_update(m->axes, mode, y, u, NULL);
 }
 
+int hyd_sys_event_axis(const hyd_model *m, hyd_mode *mode, double *y, const double *u, int k,
+                       const int *dir)
+{
+    const hyd_axes *ax = m->axes;
+    double s[HYD_NSTATE];
+    int changes;
+    if (!ax) return hyd_model_event(m, mode, y, u[0], dir);
+    sync_modes(ax, mode);   /* axis k sees the supply's modes as axis 0 has them */
+    gather(ax, k, y, delvol_total(ax, y), s);
+    changes = hyd_model_event(&ax->ax[k], &mode[k], s, u[k], dir + k * HYD_NROOT);
+    scatter(ax, k, s, y);
+    sync_modes(ax, mode);
+    return changes;
+}
+
 void hyd_sys_outputs(const hyd_model *m, const hyd_mode *mode, double t, const double *y,
                      const double *u, double *row)
 {

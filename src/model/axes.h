@@ -147,6 +147,12 @@ void hyd_sys_root_dirs(const hyd_model *m, const hyd_mode *mode, int *dir);
 int hyd_sys_event(const hyd_model *m, hyd_mode *mode, double *y, const double *u,
                   const int *dir);
 int hyd_sys_refresh(const hyd_model *m, hyd_mode *mode, double *y, const double *u);
+/* The event of axis k's roots in dir (the system's, hyd_sys_nroot long) on axis k
+ * alone, the other axes as they are (hyd_sys_event refreshes them): each axis's
+ * event on its own, for the sensitivities' jumps (sens.c) when several axes cross
+ * roots at one time. The supply's modes then follow axis 0's. */
+int hyd_sys_event_axis(const hyd_model *m, hyd_mode *mode, double *y, const double *u, int k,
+                       const int *dir);
 void hyd_sys_outputs(const hyd_model *m, const hyd_mode *mode, double t, const double *y,
                      const double *u, double *row);
 /* For a difference-quotient Jacobian with several axes: a column of an axis's

@@ -3,22 +3,35 @@
  * recomputed for each perturbed value) and stored output columns, integrated
  * by CVODES beside the states, with the jump conditions at events (docs/MODEL.md
  * section 12). Open loop, BDF or Adams. Knows SUNDIALS, not Lua; never prints.
- * Implemented by sens.c, a sibling of cvode.c over drive.h. */
+ * Implemented by sens.c, a sibling of cvode.c over drive.h.
+ * A system with several axes (axes.h): a parameter is one axis's field or a
+ * shared one (the supply's sections: every axis's copy moves together), and a
+ * column one axis's block or the shared one (hyd_sys_col). */
 #ifndef HYD_SENS_H
 #define HYD_SENS_H
 
 #include <stddef.h>
 
+#include "../model/axes.h"
 #include "../model/schema.h"
 #include "simulate.h"
 
 #define HYD_SENS_MAXP 32   /* parameters of one run */
+/* columns of one run: every stored column of the shared block and of each axis's */
+#define HYD_SENS_MAXCOL (HYD_NCOL * (1 + HYD_AXES_MAX))
 
 typedef struct hyd_sens_opts {
     int np;                                  /* 1 .. HYD_SENS_MAXP */
     const hyd_param_field *par[HYD_SENS_MAXP];
-    int ncol;                                /* 1 .. HYD_NCOL */
-    int col[HYD_NCOL];                       /* stored columns, HYD_COL_* */
+    /* several axes: the axis whose field par[j] is, or -1 for a field of the
+     * supply's sections, which every axis shares (hyd_axes_shared_section);
+     * ignored for a model built by hyd_model_init (0 there) */
+    int axis[HYD_SENS_MAXP];
+    int ncol;                                /* 1 .. HYD_SENS_MAXCOL */
+    int col[HYD_SENS_MAXCOL];                /* stored columns, HYD_COL_* */
+    /* several axes: col[q] of this axis's block, or -1 of the shared block
+     * (hyd_sys_col); ignored (0) for a model built by hyd_model_init */
+    int col_axis[HYD_SENS_MAXCOL];
 } hyd_sens_opts;
 
 typedef struct hyd_sens_result {
@@ -36,7 +49,7 @@ typedef struct hyd_sens_result {
                                     * perturbation (one-sided or no jump used) */
 } hyd_sens_result;
 
-/* Whether field f of model m may be a sensitivity parameter: a numeric field
+/* Whether field f of model m (one axis: hyd_sys_axis) may be a sensitivity parameter: a numeric field
  * (not an enum, not valve.order), not at a value where the schema says 0 is a
  * switch ("0 = none"), and whose perturbation keeps the state layout. 0, or -1
  * with the reason in err (size n), without the field's name. */
@@ -45,7 +58,9 @@ int hyd_sens_param_check(const hyd_model *m, const hyd_param_field *f, char *err
 /* Runs the simulation into r (as hyd_simulate, which it does not call) and the
  * sensitivities into sr (both initialised here; free both, whatever it returns).
  * o->method must be BDF or Adams (not RK4 or ERK) and o->ctl NULL (the binding
- * refuses the rest).
+ * refuses the rest); the linear solver is the dense one whatever o->linsol says.
+ * With several axes, cmd and o->load are arrays of naxes inputs, as for
+ * hyd_simulate, and the error norm and Jacobian are a run's with axes (linsol.h).
  * Returns r->status. */
 int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
                     const hyd_sens_opts *so, hyd_result *r, hyd_sens_result *sr);

@@ -405,7 +405,7 @@ describe("studies of a set with axes", function()
       vary = { ["controller.kp"] = { 1, 2 } } })
   end)
 
-  it("hyd.fit estimates per-axis and shared parameters from noise-free data, by differences", function()
+  it("hyd.fit estimates per-axis and shared parameters from noise-free data, by sensitivities and by differences", function()
     local function set(coulomb, bulk, flow)
       return hyd.merge(P, { fluid = { bulk_modulus = bulk }, axes = {
         { name = "a", valve = { rated_flow = flow } },
@@ -420,12 +420,19 @@ describe("studies of a set with axes", function()
       match = { ["a.x"] = 100, ["b.x"] = 100, ["a.pcap"] = 0.01, pacc = 0.01 },
       estimate = { ["axes.b.actuator.coulomb"] = { 10, 74 }, ["fluid.bulk_modulus"] = { 5e4, 3e5 },
         ["axes.a.valve.rated_flow"] = { 20, 60 } } }
+    -- the default Jacobian: CVODES's sensitivities of the set with axes (one run)
     local f = hyd.fit(o)
     assert.equal("ok", f.status)
-    assert.equal("fd", f.jacobian)
-    assert.truthy(f.jacobian_note:find("sensitivities take one axis", 1, true))
+    assert.equal("sensitivity", f.jacobian)
+    assert.is_nil(f.jacobian_note)
     for path, v in pairs(truth) do assert.is.near(v, f.estimates[path], 1e-6 * v) end
     assert.is_true(f.rms["b.x"] < 1e-6 * data:max("b.x"))
+    o.jacobian = "fd"
+    local g = hyd.fit(o)
+    assert.equal("ok", g.status)
+    assert.equal("fd", g.jacobian)
+    for path, v in pairs(truth) do assert.is.near(v, g.estimates[path], 1e-6 * v) end
+    o.jacobian = nil
     -- channels: "<axis>.<column>", shared ones plain
     local function bad(frag, match)
       o.match = match
@@ -434,16 +441,10 @@ describe("studies of a set with axes", function()
     bad("match: unknown column \"x\"", { x = 1 })
     bad("match: unknown column \"c.x\"", { ["c.x"] = 1 })
     bad("match: unknown column \"a.pacc\"", { ["a.pacc"] = 1 })
-    o.match = { ["a.x"] = 1 }
-    o.jacobian = "sensitivity"
-    helpers.raises("jacobian = \"sensitivity\": sensitivities take one axis", hyd.fit, o)
   end)
 
-  it("the FMU export and sensitivities refuse them by name", function()
+  it("the FMU export refuses them by name", function()
     helpers.raises("an FMU holds one axis", hyd.fmu.export, p, helpers.tmpdir() .. "/x.fmu")
-    local sys = hyd.system(p)
-    helpers.raises("sensitivity: a system with axes", sys.sensitivity, sys, { command = { a1 = CASE1 },
-      params = { "fluid.bulk_modulus" } })
   end)
 end)
 
