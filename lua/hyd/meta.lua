@@ -31,8 +31,12 @@ M.runs = setmetatable({}, { __mode = "k" })
 
 M.format = "hydlua run metadata 1"
 
+-- The inputs of sys:simulate that are signals, numbers or functions (a motor's
+-- load is load_torque, a cylinder's load_force).
+M.INPUTS = { "command", "reference", "load_force", "load_torque" }
 
--- One input (command, reference, load_force) as it can be written: a number, or
+
+-- One input (one of M.INPUTS) as it can be written: a number, or
 -- the signal's expression; a function is not reproducible.
 local function input(v)
   if v == nil or type(v) == "number" then return v, true end
@@ -61,7 +65,7 @@ end
 -- What sys:simulate(opts) was given, as plain values.
 function M.describe_options(opts)
   local d, ok = {}, true
-  for _, k in ipairs { "command", "reference", "load_force" } do
+  for _, k in ipairs(M.INPUTS) do
     local v, r = input(opts[k])
     d[k] = v
     ok = ok and r
@@ -99,7 +103,8 @@ function M.record(run, sys, opts)
   M.runs[run] = { params = M.systems[sys], simulate = d, reproducible = ok,
     -- the inputs themselves, for hyd.fit{ data = run } without a command
     inputs = { command = opts.command, reference = opts.reference, controller = opts.controller,
-      load_force = opts.load_force, t_end = opts.t_end, output_dt = opts.output_dt, solver = opts.solver } }
+      load_force = opts.load_force, load_torque = opts.load_torque, t_end = opts.t_end,
+      output_dt = opts.output_dt, solver = opts.solver } }
 end
 
 -- The sidecar's path: case2.csv -> case2.meta.lua.
@@ -172,7 +177,7 @@ function M.reproduce(m)
   local hyd = require("hyd")
   local s = m.simulate
   local opts = { t_end = s.t_end, output_dt = s.output_dt, solver = s.solver }
-  for _, k in ipairs { "command", "reference", "load_force" } do opts[k] = signal_of(s[k], k) end
+  for _, k in ipairs(M.INPUTS) do opts[k] = signal_of(s[k], k) end
   if type(s.controller) == "table" and s.controller.pid then
     opts.controller = hyd.controller.pid(s.controller.pid)
   elseif type(s.controller) == "table" then   -- by axis name

@@ -64,6 +64,23 @@ describe("run metadata", function()
     same_rows(run, hyd.meta.reproduce(m))
   end)
 
+  it("records a rotary actuator's load_torque and reproduces the run with it", function()
+    local p = hyd.presets.tm101644()
+    p.actuator.kind, p.supply.kind = "rotary", "ideal"
+    p.motor = { displacement = 1.0, inertia = 2.0, viscous = 1.0, coulomb = 20.0, stick_torque = 30.0,
+      volume_a = 5.0, volume_b = 5.0, angle_min = 0.0, angle_max = 0.0, theta0 = 0.0 }
+    local torque = -500 * S.step(0.02)
+    local run = hyd.system(p):simulate { command = 0.5, load_torque = torque, t_end = 0.05 }
+    assert(run:write_csv(dir .. "/motor.csv", nil, { meta = true }))
+    local m = assert(hyd.meta.load(dir .. "/motor.meta.lua"))
+    assert.are.equal(tostring(torque), m.simulate.load_torque)
+    local again = hyd.meta.reproduce(m)
+    same_rows(run, again)
+    -- the torque did act: without it the motor turns otherwise
+    local free = hyd.system(p):simulate { command = 0.5, t_end = 0.05 }
+    assert.is_true(math.abs(free:at(0.05, "omega") - again:at(0.05, "omega")) > 1e-6)
+  end)
+
   it("says when a run cannot be reproduced (a Lua function command)", function()
     local sys = hyd.system(hyd.presets.tm101644())
     local run = sys:simulate { command = function(t) return t > 0.01 and 0.2 or 0 end, t_end = 0.02 }
