@@ -826,9 +826,12 @@ local function run_design(o, what, design, meta)
   until start > #ids
 
   meta.workers, meta.elapsed, meta.note, meta.shard, meta.total = used, elapsed, note, shard, design.n
-  -- what makes two runs of the script the same study: every shard records it
-  meta.digest = digest_of({ what, design.names, design.n, design.definition, base, o.command, o.reference,
-    o.controller, o.t_end, o.output_dt, o.solver, o.outputs })
+  -- what makes two runs of the script the same study: every shard records it. Every
+  -- option that changes a row is in (a key per input, so that a value cannot pass
+  -- for another input's); workers, chunk, shard and progress change none.
+  meta.digest = digest_of({ what, design.names, design.n, design.definition, base, command = o.command,
+    reference = o.reference, controller = o.controller, load_force = o.load_force, t_end = o.t_end,
+    output_dt = o.output_dt, solver = o.solver, outputs = o.outputs })
   meta.outputs, meta.varied = out_names, design.names
   return new_study(columns, units, rows, meta)
 end

@@ -12,7 +12,7 @@ local case1 = hyd.presets.tm101644_cases()[1]
 local VARY = { { "valve.bandwidth_hz", { 15, 20, 25, 30, 35, 40 } }, { "accumulator.volume", { 40, 60, 80, 100 } } }
 
 local function study(o)
-  o.command = o.command or case1.command
+  if o.command == false then o.command = nil else o.command = o.command or case1.command end
   o.t_end = o.t_end or 0.3
   o.output_dt = o.output_dt or 0.01
   o.outputs = o.outputs or { xmax = "max:x" }
@@ -111,6 +111,23 @@ describe("hyd.sweep.merge", function()
     assert.are_not.equal(digest({}), digest({ t_end = 0.31 }))
     assert.are_not.equal(digest({}), digest({ outputs = { xmax = "max:xg" } }))
     assert.are_not.equal(digest({}), digest({ vary = { { "valve.bandwidth_hz", { 15, 20 } } } }))
+    -- every input that changes the rows: two loads, two gains, two axes' commands
+    local one = { { "valve.bandwidth_hz", { 15 } } }
+    assert.are_not.equal(digest({ vary = one }), digest({ vary = one, load_force = 100 }))
+    assert.are_not.equal(digest({ vary = one, load_force = 100 }), digest({ vary = one, load_force = 200 }))
+    local ref = 0.5 + hyd.signal.step(0.01)
+    local function loop(kp) return { vary = one, reference = ref, command = false, controller = hyd.controller.pid{ kp = kp } } end
+    assert.are_not.equal(digest(loop(1)), digest(loop(2)))
+    local P = hyd.presets.tm101644()
+    local two = hyd.merge(P, { axes = { { name = "a1" }, { name = "a2" } } })
+    local function axes(o)
+      o.params, o.vary, o.outputs = two, { { "axes.a1.valve.bandwidth_hz", { 15 } } }, { x = "max:a1.x" }
+      return o
+    end
+    local cmd = case1.command
+    assert.are_not.equal(digest(axes({ command = { a1 = cmd } })), digest(axes({ command = { a2 = cmd } })))
+    assert.are_not.equal(digest(axes({ command = { a1 = cmd }, load_force = { a1 = 50 } })),
+      digest(axes({ command = { a1 = cmd }, load_force = { a2 = 50 } })))
     -- a selection of a shard is not that shard: it writes no shard record
     local part = study({ shard = { 1, 8 } }):where(function(r) return r.i == 1 end)
     local p = dir .. "/part.csv"
