@@ -355,14 +355,14 @@ local function columns()
 end
 
 local function options(sys, run, lin, st)
-  local atol = probe("solver.atol", function(o) return sys:simulate{ command = 0, t_end = 0.01, solver = { atol = o } } end)
-  local states = {}
-  for _, s in ipairs(hyd.states) do states[s.name] = s end
+  -- solver.atol's keys are the states' names (src/lua/l_options.c reads them from
+  -- the same table); its message lists only the nearest few of them
   put("---solver.atol per state (the states of src/model/states.c).")
   put("---@class (exact) hyd.Atol")
-  for _, k in ipairs(atol) do
-    local s = states[k] or error("tools/luals.lua: solver.atol takes " .. k .. ", which hyd.states does not list", 0)
-    put("---@field %s? number %s [%s]", k, text(s.meaning), s.unit)
+  for _, s in ipairs(hyd.states) do
+    local ok, err = pcall(sys.simulate, sys, { command = 0, t_end = 1e-3, solver = { atol = { [s.name] = 1e-6 } } })
+    if not ok then error("tools/luals.lua: solver.atol refuses state " .. s.name .. ": " .. tostring(err), 0) end
+    put("---@field %s? number %s [%s]", s.name, text(s.meaning), s.unit)
   end
   for _, c in ipairs(option_classes(sys, run, lin, st)) do
     local name, what, f, docs = c[1], c[2], c[3], c[4]

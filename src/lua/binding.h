@@ -154,9 +154,13 @@ int hydL_fn_open(lua_State *L);       /* l_command.c: hyd.signal.fn and hyd.Fn, 
 void hydL_opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys);
 /* Pushes the one message for the unknown key at index key of an option table:
  * "<what>: unknown <noun> '<key>'; did you mean <name>?" when a name of keys[0..n)
- * is near (suggest.h), else "... (expected one of <keys>)". Raises only for memory. */
+ * is near (suggest.h), else "... (expected one of <keys>)": all of them when they
+ * are few, else the nearest few, "and N more" and, given see, where the whole
+ * list is ("see hyd.states"). Raises only for memory. */
 const char *hydL_opts_push_unknown(lua_State *L, int key, const char *what, const char *noun,
                               const char *const *keys, size_t n);
+const char *hydL_opts_push_unknown_see(lua_State *L, int key, const char *what, const char *noun,
+                                       const char *const *keys, size_t n, const char *see);
 int hydL_opts_finite(lua_State *L, int t, const char *what, const char *key, double *out);
 int hydL_opts_num(lua_State *L, int t, const char *what, const char *key, int zero_ok, double *out);
 int hydL_opts_count(lua_State *L, int t, const char *what, const char *key, double *out);

@@ -177,7 +177,8 @@ static void read_atol_at(lua_State *L, int idx, const char *who, const hyd_model
             }
             char w[64];
             snprintf(w, sizeof w, "%s: solver.atol", who);
-            hydL_opts_push_unknown(L, lua_gettop(L) - 1, w, "state", list, (size_t)ny);
+            hydL_opts_push_unknown_see(L, lua_gettop(L) - 1, w, "state", list, (size_t)ny,
+                                       "hyd.states, by axis <axis>.<state>");
             lua_error(L);
         }
         if (lua_type(L, -1) != LUA_TNUMBER || !(v > 0) || !isfinite(v))

@@ -28,13 +28,40 @@ static void state_keys(const char *keys[HYD_NSTATE + 1])
     keys[HYD_NSTATE] = NULL;
 }
 
-const char *hydL_opts_push_unknown(lua_State *L, int key, const char *what, const char *noun,
-                              const char *const *keys, size_t n)
+/* A list longer than this shows its LIST_NEAREST names nearest the key: the
+ * atol keys and the parameter paths run to well over a hundred. */
+#define LIST_MAX 24
+#define LIST_NEAREST 6
+
+/* Adds the LIST_NEAREST names of keys nearest to name (by edit distance, ties in
+ * the list's order) to b, comma-separated. */
+static void add_nearest(luaL_Buffer *b, const char *name, const char *const *keys, size_t n)
+{
+    size_t pick[LIST_NEAREST], dist[LIST_NEAREST], np = 0, i, j;
+    for (i = 0; i < n; i++) {
+        size_t d = name ? hyd_edit_distance(name, keys[i]) : (size_t)-1;
+        if (np == LIST_NEAREST && d >= dist[np - 1]) continue;
+        if (np < LIST_NEAREST) np++;
+        for (j = np - 1; j > 0 && dist[j - 1] > d; j--) {   /* insert, keeping ties in order */
+            pick[j] = pick[j - 1];
+            dist[j] = dist[j - 1];
+        }
+        pick[j] = i;
+        dist[j] = d;
+    }
+    for (i = 0; i < np; i++) {
+        if (i) luaL_addstring(b, ", ");
+        luaL_addstring(b, keys[pick[i]]);
+    }
+}
+
+const char *hydL_opts_push_unknown_see(lua_State *L, int key, const char *what, const char *noun,
+                                       const char *const *keys, size_t n, const char *see)
 {
     int top = lua_gettop(L);
-    const char *near = NULL, *k;
+    const char *near = NULL, *k, *name = NULL;
     key = lua_absindex(L, key);
-    if (lua_type(L, key) == LUA_TSTRING) near = hyd_suggest(lua_tostring(L, key), keys, n);
+    if (lua_type(L, key) == LUA_TSTRING) near = hyd_suggest(name = lua_tostring(L, key), keys, n);
     k = luaL_tolstring(L, key, NULL);
     if (near) {
         lua_pushfstring(L, "%s: unknown %s '%s'; did you mean %s?", what, noun, k, near);
@@ -42,9 +69,16 @@ const char *hydL_opts_push_unknown(lua_State *L, int key, const char *what, cons
         luaL_Buffer b;
         size_t i;
         luaL_buffinit(L, &b);
-        for (i = 0; i < n; i++) {
-            if (i) luaL_addstring(&b, ", ");
-            luaL_addstring(&b, keys[i]);
+        if (n <= LIST_MAX) {
+            for (i = 0; i < n; i++) {
+                if (i) luaL_addstring(&b, ", ");
+                luaL_addstring(&b, keys[i]);
+            }
+        } else {
+            add_nearest(&b, name, keys, n);
+            lua_pushfstring(L, " and %d more%s%s", (int)(n - LIST_NEAREST), see ? "; see " : "",
+                            see ? see : "");
+            luaL_addvalue(&b);
         }
         luaL_pushresult(&b);
         lua_pushfstring(L, "%s: unknown %s '%s' (expected one of %s)", what, noun, k,
@@ -53,6 +87,12 @@ const char *hydL_opts_push_unknown(lua_State *L, int key, const char *what, cons
     lua_replace(L, top + 1);
     lua_settop(L, top + 1);
     return lua_tostring(L, -1);
+}
+
+const char *hydL_opts_push_unknown(lua_State *L, int key, const char *what, const char *noun,
+                              const char *const *keys, size_t n)
+{
+    return hydL_opts_push_unknown_see(L, key, what, noun, keys, n, NULL);
 }
 
 /* The first key of table t that is not a string in keys[0..n), pushed; 0 (and
@@ -73,14 +113,20 @@ static int opts_find_unknown(lua_State *L, int t, const char *const *keys, size_
 }
 
 /* Raises on a key of table t not in keys (LuaFileSystem's checkfieldnames). */
-void hydL_opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys)
+static void check_keys_see(lua_State *L, int t, const char *what, const char *const *keys,
+                           const char *see)
 {
     size_t n = 0;
     while (keys[n]) n++;
     if (opts_find_unknown(L, t, keys, n)) {
-        hydL_opts_push_unknown(L, -1, what, "option", keys, n);
+        hydL_opts_push_unknown_see(L, -1, what, "option", keys, n, see);
         lua_error(L);
     }
+}
+
+void hydL_opts_check_keys(lua_State *L, int t, const char *what, const char *const *keys)
+{
+    check_keys_see(L, t, what, keys, NULL);
 }
 
 /* The names a Lua caller allows, from the table at idx: a list of strings (in its
@@ -295,7 +341,7 @@ static void read_solver(lua_State *L, int t, const char *run_what, hyd_sim_opts 
         int i, at = lua_gettop(L);
         const char *keys[HYD_NSTATE + 1];
         state_keys(keys);
-        hydL_opts_check_keys(L, at, atol_what, keys);
+        check_keys_see(L, at, atol_what, keys, "hyd.states");
         for (i = 0; i < HYD_NSTATE; i++) hydL_opts_num(L, at, atol_what, hyd_states[i].name, 0, &o->atol[i]);
     } else if (ty != LUA_TNIL) {
         luaL_error(L, "%s: atol must be a number or a table of per-state values, got %s",

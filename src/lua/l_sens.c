@@ -52,7 +52,7 @@ static int unknown_param(lua_State *L, int idx, const hyd_model *m, int axis)
     path_buf buf[128];   /* the schema's fields (86 today); param_paths stops at 128 */
     const char *paths[128];
     size_t np = param_paths(m, axis, buf, paths, 128);
-    hydL_opts_push_unknown(L, idx, "sensitivity", "parameter", paths, np);
+    hydL_opts_push_unknown_see(L, idx, "sensitivity", "parameter", paths, np, "hyd.params.schema");
     return lua_error(L);
 }
 

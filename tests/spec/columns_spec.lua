@@ -129,7 +129,12 @@ describe("the state table", function()
     assert.are.equal("ok", sys:simulate{ command = 0.1, t_end = 0.01, solver = { atol = atol } }.status)
     local ok, err = pcall(sys.simulate, sys, { command = 0.1, t_end = 0.01, solver = { atol = { ycmd = 1 } } })
     assert.is_false(ok)
-    assert.truthy(tostring(err):find("yv, x, xdot, pcap, prod, delvol, yvdot, pnode, pdisp", 1, true), tostring(err))
+    -- the nearest few of the table's names and where the rest are (unknown_names_spec)
+    local listed = tostring(err):match("unknown option 'ycmd' %(expected one of (.-) and %d+ more; see hyd%.states%)")
+    assert.truthy(listed, tostring(err))
+    local known = {}
+    for _, n in ipairs(names) do known[n] = true end
+    for n in listed:gmatch("[^, ]+") do assert.truthy(known[n], n) end
     -- a system has the table's first hyd_model_nstate states: the paper's six, and
     -- yvdot with a second-order spool (valve_spec), pnode with a pump (pump_spec)
     local six = { table.unpack(names, 1, 6) }
