@@ -857,6 +857,15 @@ function hyd.sweep.parse_csv(s, path) end
 ---@return string? message
 function hyd.sweep.core_set(p, si) end
 
+---core.sweep(sets, copts): its rows and info, or nil and the message of its argument
+---checks under the study's name what (raised by the caller at its caller).
+---@param sets table[]
+---@param copts table
+---@param what string the study, for messages ("hyd.fit")
+---@return table[]|nil rows
+---@return table|string info, or the message
+function hyd.sweep.run_core(sets, copts, what) end
+
 ---Joins shard files into the unsharded study (written to out when given).
 ---@param paths string[]
 ---@param out? string

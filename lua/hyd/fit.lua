@@ -179,6 +179,10 @@ local function fit(o)
         .. "unless data is a run, whose inputs are used", 0)
     end
     for k, v in pairs(rec.inputs) do if inputs[k] == nil then inputs[k] = v end end
+    if inputs.load_torque ~= nil then   -- its runs go through core.sweep, which has no load_torque
+      error("hyd.fit: data is a run with a load_torque (a rotary actuator's), which hyd.fit does not take; "
+        .. "give command (or reference and controller) without it, or fit a linear actuator", 0)
+    end
   end
   if o.data == nil then error("hyd.fit: data is required (a run or a CSV path)", 0) end
   local get, data_names, where = data_source(o.data)
@@ -308,7 +312,8 @@ local function fit(o)
       if ctls then ctls[k] = paths.controller(inputs.controller, names, x) end
     end
     copts.controllers = ctls
-    local res = core.sweep(sets, copts)
+    local res, err = sweep.run_core(sets, copts, "hyd.fit")
+    if not res then error(err, 0) end
     local out = {}
     for k, r in ipairs(res) do
       if r.status ~= "ok" then
@@ -492,8 +497,19 @@ end
 function M.fit(o)
   local ok, res = pcall(fit, o)
   if ok then return res end
-  if type(res) == "string" then error((res:gsub("^[^\n]-fit%.lua:%d+: ", "", 1)), 2) end
-  error(res, 0)
+  if type(res) ~= "string" then error(res, 0) end
+  res = res:gsub("^[^\n]-fit%.lua:%d+: ", "", 1)
+  if res:find("^hyd%.fit: ") then
+    -- one of hyd.fit's messages, raised inside core.lsq's callback, which appends
+    -- a traceback (the last one: a failed run's message may hold its function's)
+    local at, from = nil, 1
+    repeat
+      local k = res:find("\nstack traceback:\n", from, true)
+      if k then at, from = k, k + 1 end
+    until not k
+    if at then res = res:sub(1, at - 1) end
+  end
+  error(res, 2)
 end
 
 return M

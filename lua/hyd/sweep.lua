@@ -681,6 +681,20 @@ end
 
 M.core_set = core_set   -- for hyd.fit, which runs its sets through core.sweep too
 
+-- core.sweep(sets, copts): res, info, or nil and the message of its checks of
+-- the inputs (command, load_force, solver, controller: sys:simulate's readers),
+-- which are the study's misuse. Called through pcall, so the message carries no
+-- location in this file, and worded under the study's name (what) for the caller
+-- to raise at its own caller. Other errors (memory) pass unchanged.
+local function run_core(sets, copts, what)
+  local ok, res, info = pcall(core.sweep, sets, copts)
+  if ok then return res, info end
+  if type(res) ~= "string" then error(res, 0) end
+  return nil, what .. ": " .. res:gsub("^hyd%.sweep: ", "", 1):gsub("^simulate: ", "", 1)
+end
+
+M.run_core = run_core   -- hyd.fit's runs, likewise
+
 -- The part of hyd.sweep and hyd.montecarlo after the design: names (columns of the
 -- varied values), n (rows in all), value(i) (the values of row i).
 local function run_design(o, what, design, meta)
@@ -808,7 +822,8 @@ local function run_design(o, what, design, meta)
       copts.progress = { before = start - 1 + nchunk - #sets, total = #ids, elapsed = elapsed,
         lines = o.progress == true, printed = printed }
     end
-    local res, info = core.sweep(sets, copts)
+    local res, info = run_core(sets, copts, what)
+    if not res then bad("%s", info) end
     for k, r in ipairs(res) do
       local row = map[k]
       row.status = r.status
