@@ -1025,6 +1025,13 @@ function hyd.fit(o) end
 ---@field pid_keys string[] the PID's option names (hyd.core.pid_keys)
 hyd.paths = {}
 
+---The axis (false for "controller.kp") and the key of a controller path
+---("axes.aileron.controller.kp": "aileron", "kp"); nil for another path.
+---@param path string
+---@return string|false|nil axis
+---@return string? key
+function hyd.paths.controller_of(path) end
+
 ---"controller" or "param", or nil and the message for an unknown path.
 ---@param path string
 ---@param what string the caller, for messages
@@ -1038,12 +1045,15 @@ function hyd.paths.kind(path, what) end
 ---@return string
 function hyd.paths.controller_unit(path, si) end
 
----nil, or the message when controller paths are named without a hyd.controller.pid.
+---nil, or the message when controller paths are named without a hyd.controller.pid
+---to vary (a set p with axes: controller[axis] for "axes.<axis>.controller.<key>",
+---and no plain "controller.<key>").
 ---@param names string[]
 ---@param controller any
 ---@param what string
+---@param p? hyd.Params the study's set
 ---@return string|nil
-function hyd.paths.check_controller(names, controller, what) end
+function hyd.paths.check_controller(names, controller, what, p) end
 
 ---The section and key of a parameter path's field ("axes.aileron.actuator.bore":
 ---"actuator", "bore").
@@ -1066,11 +1076,12 @@ function hyd.paths.get_param(p, path) end
 ---@param v any
 function hyd.paths.set_param(p, path, v) end
 
----The PID with the values of the controller paths among names put in.
----@param base hyd.PID
+---The PID with the values of the controller paths among names put in (a set with
+---axes: a copy of the table by axis name, a new PID for each axis named).
+---@param base hyd.PID|table<string, hyd.PID|hyd.LuaController>
 ---@param names string[]
 ---@param values number[]
----@return hyd.PID
+---@return hyd.PID|table<string, hyd.PID|hyd.LuaController>
 function hyd.paths.controller(base, names, values) end
 
 ---A copy of the set with the values of the parameter paths among names.

@@ -146,8 +146,9 @@ local function named(t, what)
 end
 
 local function value_at(p, ctl, path)
-  local s, k = path:match("^([^.]+)%.(.+)$")
-  if s == "controller" then return ctl and ctl[k] end
+  local axis, k = paths.controller_of(path)
+  if axis then return ctl and ctl[axis] and ctl[axis][k] end   -- "axes.aileron.controller.kp"
+  if axis == false then return ctl and ctl[k] end
   return paths.get_param(p, path)   -- "axes.aileron.actuator.bore" reads that axis
 end
 
@@ -203,7 +204,7 @@ local function fit(o)
     end
     lo[j], hi[j] = b[1], b[2]
   end
-  local cmsg = paths.check_controller(names, inputs.controller, "hyd.fit")
+  local cmsg = paths.check_controller(names, inputs.controller, "hyd.fit", base)
   if cmsg then error(cmsg, 0) end
   for j, path in ipairs(names) do
     local v = value_at(base, inputs.controller, path)
@@ -292,7 +293,7 @@ local function fit(o)
     load_force = inputs.load_force, t_end = t_end, output_dt = output_dt, solver = inputs.solver,
     keep = keep, workers = o.workers or core.cpu_count(), units = si and "si" or nil, axes = axis_names }
   local vary_ctl = false
-  for _, path in ipairs(names) do if path:match("^controller%.") then vary_ctl = true end end
+  for _, path in ipairs(names) do if paths.controller_of(path) ~= nil then vary_ctl = true end end
 
   local function describe(x)
     local parts = {}

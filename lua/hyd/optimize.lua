@@ -52,13 +52,13 @@ local function study(o)
     local kind, msg = paths.kind(name, what .. ": paths")
     if not kind then error(msg, 3) end
   end
-  local msg = paths.check_controller(names, o.controller, what)
+  local hyd = require("hyd")
+  local base = o.params or hyd.presets.tm101644()
+  local msg = paths.check_controller(names, o.controller, what, base)
   if msg then error(msg, 3) end
   if type(o.x0) == "table" and #o.x0 ~= #names then
     error(string.format("%s: x0 has %d entries, paths %d", what, #o.x0, #names), 3)
   end
-  local hyd = require("hyd")
-  local base = o.params or hyd.presets.tm101644()
   local sim = { command = o.command, reference = o.reference, load_force = o.load_force,
     t_end = o.t_end, output_dt = o.output_dt, solver = o.solver }
   -- One run per point: COBYLA asks for f and every constraint at the same x.

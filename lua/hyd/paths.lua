@@ -3,7 +3,9 @@
 -- list core.pid_keys), so hyd.sweep, hyd.montecarlo, hyd.optimize and hyd.fit can
 -- vary controller gains beside the hardware. A study that names controller paths
 -- needs a hyd.controller.pid as its controller; each row gets its own PID, built by
--- the C constructor from the study's PID with the row's values put in.
+-- the C constructor from the study's PID with the row's values put in. A set with
+-- axes has a controller per axis (controller = { aileron = pid }): its gains are
+-- "axes.aileron.controller.kp".
 local core = require("hyd.core")
 local params = require("hyd.params")
 
@@ -20,6 +22,22 @@ end
 
 local axis_kind
 
+--- The axis (false for "controller.kp") and the key of a controller path
+--- ("axes.aileron.controller.kp": "aileron", "kp"), or nil for another path.
+function M.controller_of(path)
+  local k = type(path) == "string" and path:match("^controller%.(.+)$")
+  if k then return false, k end
+  local a, ak = path:match("^axes%.([^.]+)%.controller%.(.+)$")
+  if a then return a, ak end
+  return nil
+end
+
+local function unknown_controller(path, what, k)
+  return nil, string.format("%s: unknown controller path %s (expected %s<key> with <key> an "
+    .. "option of hyd.controller.pid: %s%s)", what, show(path), path:match("^(.-controller%.)"),
+    table.concat(core.pid_keys, ", "), params.suggest(k or "", core.pid_keys))
+end
+
 --- "controller" for a controller path, "param" for a parameter path, or nil and
 --- the message for an unknown one ("<what>: unknown parameter ...; did you mean ...").
 function M.kind(path, what)
@@ -27,11 +45,10 @@ function M.kind(path, what)
     return nil, string.format("%s: parameter path must be a string, got %s", what, type(path))
   end
   local s, k = path:match("^([^.]+)%.(.+)$")
-  if s == "controller" then
-    if PID_KEY[k] then return "controller" end
-    return nil, string.format("%s: unknown controller path %s (expected controller.<key> with <key> an "
-      .. "option of hyd.controller.pid: %s%s)", what, show(path), table.concat(core.pid_keys, ", "),
-      params.suggest(k or "", core.pid_keys))
+  local axis, ck = M.controller_of(path)
+  if axis ~= nil then
+    if PID_KEY[ck] then return "controller" end
+    return unknown_controller(path, what, ck)
   end
   if s == "axes" then return axis_kind(path, what) end
   if s and params.field(s, k) then return "param" end
@@ -59,18 +76,46 @@ end
 --- The unit of a controller path's values: the gains per unit of the set's
 --- length (in, or m for an SI set).
 function M.controller_unit(path, si)
-  local k = path:match("^controller%.(.+)$")
+  local _, k = M.controller_of(path)
   return (core.pid_units[k]:gsub("L", si and "m" or "in"))
 end
 
---- Checks that a study naming controller paths (kinds[path] == "controller") has
---- a hyd.controller.pid; nil or the message.
-function M.check_controller(names, controller, what)
+local function what_is(c)
+  if c == nil then return "no controller" end
+  if type(c) == "table" then return c.update and "a Lua controller" or "a table" end
+  return type(c)
+end
+
+--- Checks that the controller paths among names have a hyd.controller.pid to vary:
+--- the study's controller, or for a set p with axes its controller[axis] (the path
+--- "axes.<axis>.controller.<key>"); nil or the message.
+function M.check_controller(names, controller, what, p)
+  local axes = require("hyd.axes")
+  local axis_names = axes.names(p)
   for _, name in ipairs(names) do
-    if M.kind(name, what) == "controller" and not (type(controller) == "userdata" and controller.kind == "pid") then
+    local axis, k = M.controller_of(name)
+    if axis == false and axis_names then
+      return string.format("%s: %s: a set with axes has a controller per axis: its gains are "
+        .. "axes.<axis>.controller.%s (axes: %s)", what, show(name), k, table.concat(axis_names, ", "))
+    elseif axis and not axis_names then
+      return string.format("%s: %s names an axis, but params has no axes (its gains are controller.%s)",
+        what, show(name), k)
+    elseif axis then
+      local known = false
+      for _, a in ipairs(axis_names) do known = known or a == axis end
+      if not known then
+        return string.format("%s: %s: unknown axis %s (the set's axes: %s)%s", what, show(name), show(axis),
+          table.concat(axis_names, ", "), params.suggest(axis, axis_names))
+      end
+      local by_axis = type(controller) == "table" and controller.update == nil
+      local c = by_axis and controller[axis] or nil
+      if not (type(c) == "userdata" and c.kind == "pid") then
+        return string.format("%s: %s needs controller.%s = hyd.controller.pid{...} (got %s)", what, show(name),
+          axis, by_axis and what_is(c) or "controller = " .. what_is(controller))
+      end
+    elseif axis == false and not (type(controller) == "userdata" and controller.kind == "pid") then
       return string.format("%s: %s needs controller = hyd.controller.pid{...} (got %s)", what, show(name),
-        controller == nil and "no controller" or type(controller) == "table" and "a Lua controller"
-          or type(controller))
+        what_is(controller))
     end
   end
 end
@@ -103,32 +148,45 @@ function M.get_param(p, path)
   return params.get(holder, s, k)
 end
 
---- The PID controller with the values of the controller paths among names put in:
---- base itself when there are none, else a new one from the C constructor (which
---- raises on a bad value, naming it).
-function M.controller(base, names, values)
-  local opts
-  for j, name in ipairs(names) do
-    local k = name:match("^controller%.(.+)$")
-    if k then
-      if not opts then
-        opts = {}
-        for _, key in ipairs(core.pid_keys) do opts[key] = base[key] end
-      end
-      opts[k] = values[j]
-    end
-  end
-  if not opts then return base end
-  local ok, c = pcall(core.pid, opts)
+-- A PID built by the C constructor from base's options with those of opts put in
+-- (it raises on a bad value, naming it, without a location).
+local function pid_with(base, opts)
+  local all = {}
+  for _, key in ipairs(core.pid_keys) do all[key] = base[key] end
+  for key, v in pairs(opts) do all[key] = v end
+  local ok, c = pcall(core.pid, all)
   if not ok then error((tostring(c):gsub("^[^\n]-%.lua:%d+: ", "")), 0) end
   return c
+end
+
+--- The controller with the values of the controller paths among names put in:
+--- base itself when there are none, else a new PID (a set with axes: a copy of
+--- the table by axis name, a new PID for each axis whose gains are among names).
+function M.controller(base, names, values)
+  local per, plain = {}, nil
+  for j, name in ipairs(names) do
+    local axis, k = M.controller_of(name)
+    if axis == false then
+      plain = plain or {}
+      plain[k] = values[j]
+    elseif axis then
+      per[axis] = per[axis] or {}
+      per[axis][k] = values[j]
+    end
+  end
+  if plain then return pid_with(base, plain) end
+  if next(per) == nil then return base end
+  local out = {}
+  for a, c in pairs(base) do out[a] = c end
+  for a, opts in pairs(per) do out[a] = pid_with(base[a], opts) end
+  return out
 end
 
 --- A copy of the parameter set with the values of the parameter paths among names.
 function M.params(base, names, values)
   local p = params.copy(base)
   for j, name in ipairs(names) do
-    if not name:match("^controller%.") then M.set_param(p, name, values[j]) end
+    if M.controller_of(name) == nil then M.set_param(p, name, values[j]) end
   end
   return p
 end

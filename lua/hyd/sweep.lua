@@ -737,24 +737,25 @@ local function run_design(o, what, design, meta)
   local out_names, out_specs = named_list(o.outputs or {}, what .. ": outputs")
   local reductions, columns, units = {}, { "i" }, { i = "-", status = "-", message = "-" }
   local taken = {}
-  if axis_names then
-    for _, name in ipairs(design.names) do
-      if name:match("^controller%.") then
-        bad("%s: vary %s: a study of a set with axes keeps its controllers (one per axis by name)", what,
-          show(name))
-      end
-    end
-  end
-  local msg = hyd_paths.check_controller(design.names, o.controller, what)
+  local msg = hyd_paths.check_controller(design.names, o.controller, what, base)
   if msg then bad("%s", msg) end
   local vary_ctl = false
   for _, name in ipairs(design.names) do
     columns[#columns + 1] = name
-    if name:match("^controller%.") then
+    if hyd_paths.controller_of(name) ~= nil then
       units[name] = hyd_paths.controller_unit(name, si)
       vary_ctl = true
     else
+      -- an axis the set has not, or a per-axis field without its axis: refused
+      -- here, not row by row
+      local axes = require("hyd.axes")
+      local holder, why = axes.locate(base, name)
+      if not holder then bad("%s: %s", what, why) end
       local sec, key = hyd_paths.field_of(name)   -- "axes.aileron.actuator.bore": actuator, bore
+      if axis_names and holder == base and axes.per_axis[sec] then
+        bad("%s: %s: %s is each axis's: its path is axes.<axis>.%s (axes: %s)", what, show(name), sec, name,
+          table.concat(axis_names, ", "))
+      end
       units[name] = si and U().param_unit(sec, key, "si") or UNIT[sec .. "." .. key]
     end
     taken[name] = true

@@ -246,6 +246,75 @@ static void read_controllers(lua_State *L, int idx, const ctl_ctx *cc, hyd_sweep
     }
 }
 
+/* 1 when the value on top is a row's own controller for axis a: not nil, and not
+ * the study's controller.<axis> itself (paths.controller copies the study's table
+ * and replaces the axes whose gains the row varies). */
+static int own_axis_ctl(lua_State *L, const hydL_axes_inputs *ai, int a)
+{
+    int own;
+    if (lua_isnil(L, -1)) return 0;
+    if (!lua_istable(L, ai->ictl)) return 1;   /* no study controllers: refused by the caller */
+    lua_getfield(L, ai->ictl, hyd_sys_axis_name(ai->m, a));
+    own = !lua_rawequal(L, -1, -2);
+    lua_pop(L, 1);
+    return own;
+}
+
+/* The same for a study of a set with axes: controllers = { { aileron = pid, ... },
+ * ... }, each set's controllers by axis name (a study varying
+ * "axes.aileron.controller.kp"). Each job gets its own array of the axes'
+ * controllers, a copy of the study's (ai) with the row's own PIDs put in; an axis
+ * with one must run a hyd.PID in the study too. Contexts only for those (a
+ * context holds a message buffer); all in userdata left on the stack. */
+static void read_axes_controllers(lua_State *L, int idx, const hydL_axes_inputs *ai,
+                                  hyd_sweep_job *jobs, size_t njobs)
+{
+    const int n = ai->n;
+    hyd_controller *ctl;
+    ctl_ctx *ctx;
+    size_t k, nown = 0, used = 0;
+    int a;
+    if (!lua_istable(L, idx) || (size_t)luaL_len(L, idx) != njobs)
+        luaL_error(L, "hyd.sweep: controllers must be an array of one table of hyd.PIDs by axis "
+                   "name per set (%d)", (int)njobs);
+    for (k = 0; k < njobs; k++) {
+        if (lua_rawgeti(L, idx, (lua_Integer)k + 1) != LUA_TTABLE)
+            luaL_error(L, "hyd.sweep: controllers[%d] must be a table of hyd.PIDs by axis name",
+                       (int)k + 1);
+        for (a = 0; a < n; a++) {
+            lua_getfield(L, -1, hyd_sys_axis_name(ai->m, a));
+            nown += (size_t)own_axis_ctl(L, ai, a);
+            lua_pop(L, 1);
+        }
+        lua_pop(L, 1);
+    }
+    ctl = lua_newuserdatauv(L, (njobs ? njobs : 1) * (size_t)n * sizeof *ctl, 0);
+    ctx = lua_newuserdatauv(L, (nown ? nown : 1) * sizeof *ctx, 0);
+    for (k = 0; k < njobs; k++) {
+        lua_rawgeti(L, idx, (lua_Integer)k + 1);
+        for (a = 0; a < n; a++) {
+            hyd_controller *c = &ctl[k * (size_t)n + (size_t)a];
+            const char *name = hyd_sys_axis_name(ai->m, a);
+            *c = ai->ctl[a];             /* the study's (update NULL: open loop) */
+            lua_getfield(L, -1, name);
+            if (own_axis_ctl(L, ai, a)) {
+                ctl_ctx *cc = &ctx[used++];
+                memset(cc, 0, sizeof *cc);
+                hydL_ctl_read(L, lua_gettop(L), cc, c);
+                if (!cc->is_pid || !ai->closed[a] || !ai->cc[a].is_pid)
+                    luaL_error(L, "hyd.sweep: controllers[%d].%s: a hyd.PID in place of the "
+                               "study's controller.%s, which must be a hyd.PID", (int)k + 1,
+                               name, name);
+                memcpy(cc->scale, ai->cc[a].scale, sizeof cc->scale);
+                cc->L = L;
+            }
+            lua_pop(L, 1);
+        }
+        lua_pop(L, 1);
+        jobs[k].ctl = &ctl[k * (size_t)n];
+    }
+}
+
 /* --- commands ------------------------------------------------------------------ */
 
 /* --- progress -------------------------------------------------------------------- */
@@ -551,10 +620,7 @@ static int sweep_run(lua_State *L)
     lua_setiuservalue(L, gi, 1);
     g->jobs = jobs;
     g->njobs = njobs;
-    if (ictls && naxes)
-        luaL_error(L, "hyd.sweep: controllers (one hyd.PID per set) take one axis: a study of "
-                   "a set with axes keeps its controllers");
-    if (ictls) read_controllers(L, ictls, cc, jobs, njobs);
+    if (ictls && !naxes) read_controllers(L, ictls, cc, jobs, njobs);
     if (naxes) {   /* the outputs' places in a row: the same layout in every job */
         for (k = 0; k < njobs && jobs[k].skip; k++) {}
         /* the inputs by axis name, read as sys:simulate reads them, with the first
@@ -567,6 +633,7 @@ static int sweep_run(lua_State *L)
                 note = "a command, load or controller is written in Lua, which only the calling "
                        "thread may call: the runs went one by one on that thread";
             }
+            if (ictls) read_axes_controllers(L, ictls, ai, jobs, njobs);
         }
         for (size_t r = 0; k < njobs && r < nred; r++)
             if (red[r].op != HYD_RED_STAT && red[r].col < HYD_NCOL)

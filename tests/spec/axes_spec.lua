@@ -401,7 +401,9 @@ describe("studies of a set with axes", function()
     refused("hyd.sweep: load_force: unknown axis 'b1'; did you mean a1?",
       { command = { a1 = CASE1 }, load_force = { b1 = 1 } })
     refused("controller.a1 needs reference.a1", { controller = { a1 = pid }, command = { a2 = CASE1 } })
-    refused("keeps its controllers", { controller = { a1 = pid }, reference = { a1 = ref },
+    -- a gain of one axis's PID is that axis's path (varied: axes_gains_spec)
+    refused("\"controller.kp\": a set with axes has a controller per axis: its gains are "
+      .. "axes.<axis>.controller.kp (axes: a1, a2)", { controller = { a1 = pid }, reference = { a1 = ref },
       vary = { ["controller.kp"] = { 1, 2 } } })
   end)
 

@@ -65,6 +65,19 @@ describe("a study's argument errors", function()
     local err = message(hyd.sweep, o)
     clean(err, "hyd.sweep")
     assert.truthy(err:find("hyd.sweep: command: unknown axis 'b1'; did you mean a1?", 1, true), err)
+    -- an axis the set has not in a varied path, and a per-axis field without its axis:
+    -- refused before any run (they failed every row)
+    o.command = { a1 = 0.1 }
+    o.vary = { ["axes.b1.actuator.bore"] = { 2 } }
+    err = message(hyd.sweep, o)
+    clean(err, "hyd.sweep")
+    assert.truthy(err:find("axes.b1.actuator.bore: unknown axis \"b1\" (the set's axes: a1, a2); did you mean a1?",
+      1, true), err)
+    o.vary = { ["actuator.coulomb"] = { 40 } }
+    err = message(hyd.sweep, o)
+    clean(err, "hyd.sweep")
+    assert.truthy(err:find("\"actuator.coulomb\": actuator is each axis's: its path is "
+      .. "axes.<axis>.actuator.coulomb (axes: a1, a2)", 1, true), err)
   end)
 
   it("read cleanly from hyd.fit, whose runs go through core.sweep inside the fit", function()
