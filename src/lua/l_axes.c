@@ -356,44 +356,59 @@ void hydL_axes_read_run(lua_State *L, const char *who, const hyd_model *m, hyd_s
     }
 }
 
-int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
+hydL_axes_inputs *hydL_axes_run_begin(lua_State *L, const char *who, const hyd_model *m, int si,
+                                      hyd_sim_opts *o, run_box **run, int *irun)
 {
     const int n = hyd_sys_naxes(m);
-    hyd_sim_opts o;
     hydL_axes_inputs *ai;
-    run_box *run;
-    int irun, k;
-    const char *err;
-
-    luaL_checktype(L, 2, LUA_TTABLE);
-    hydL_opts_check_keys(L, 2, "simulate", sim_keys);
-    hydL_axes_read_run(L, "simulate", m, &o);
     /* The run exists (closed) before any signal is taken: from here on its __gc
      * releases what it owns, whatever raises. */
-    run = hydL_run_push(L, NULL);
-    irun = lua_gettop(L);
-    run->si = si;
-    run->sigs = calloc((size_t)(2 * n), sizeof *run->sigs);
-    if (!run->sigs) luaL_error(L, "not enough memory");
-    run->nsigs = 2 * n;
-    ai = hydL_axes_read(L, 2, "simulate", m, si, &o, run->sigs);
+    *run = hydL_run_push(L, NULL);
+    *irun = lua_gettop(L);
+    (*run)->si = si;
+    (*run)->sigs = calloc((size_t)(2 * n), sizeof *(*run)->sigs);
+    if (!(*run)->sigs) luaL_error(L, "not enough memory");
+    (*run)->nsigs = 2 * n;
+    ai = hydL_axes_read(L, 2, who, m, si, o, (*run)->sigs);
     hydL_axes_ref(L, ai);
     hydL_interrupt_begin(L);
-    hyd_simulate(m, ai->in, &o, &run->r);
+    return ai;
+}
+
+int hydL_axes_run_end(lua_State *L, const char *who, hydL_axes_inputs *ai, run_box *run, int irun,
+                      double t_end)
+{
+    const char *err;
+    int k;
     hydL_axes_unref(L, ai);
     if (hydL_interrupt_end(L)) {
         run->r.status = HYD_STATUS_INTERRUPTED;
-        for (k = 0; k < n; k++) ai->c[k].err[0] = ai->lc[k].err[0] = ai->cc[k].err[0] = '\0';
+        for (k = 0; k < ai->n; k++) ai->c[k].err[0] = ai->lc[k].err[0] = ai->cc[k].err[0] = '\0';
     }
     err = hydL_axes_error(ai);
     if (err) {
         hyd_result_free(&run->r);
-        return luaL_error(L, "simulate: %s", err);
+        return luaL_error(L, "%s: %s", who, err);
     }
     lua_settop(L, irun);     /* the inputs' names and values above it: done with */
-    hydL_run_axes_columns(L, run, m);
-    hydL_run_finish(L, run, o.t_end);
+    hydL_run_axes_columns(L, run, ai->m);
+    hydL_run_finish(L, run, t_end);
     return 1;
+}
+
+int hydL_axes_simulate(lua_State *L, const hyd_model *m, int si)
+{
+    hyd_sim_opts o;
+    hydL_axes_inputs *ai;
+    run_box *run;
+    int irun;
+
+    luaL_checktype(L, 2, LUA_TTABLE);
+    hydL_opts_check_keys(L, 2, "simulate", sim_keys);
+    hydL_axes_read_run(L, "simulate", m, &o);
+    ai = hydL_axes_run_begin(L, "simulate", m, si, &o, &run, &irun);
+    hyd_simulate(m, ai->in, &o, &run->r);
+    return hydL_axes_run_end(L, "simulate", ai, run, irun, o.t_end);
 }
 
 /* --- trim and linearisation ------------------------------------------------ */

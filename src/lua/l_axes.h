@@ -38,6 +38,16 @@ hydL_axes_inputs *hydL_axes_read(lua_State *L, int t, const char *who, const hyd
  * o->atol_at: the stack is cut to 2 and that array (or nil) left at 3, where it
  * must stay while the run goes. May raise. */
 void hydL_axes_read_run(lua_State *L, const char *who, const hyd_model *m, hyd_sim_opts *o);
+/* A run of a system with axes around the driver's call (sys:simulate's, and
+ * sys:sensitivity's): _begin pushes the run (closed; at *irun), reads the inputs
+ * of the option table at 2 into it (hydL_axes_read), references them and lets
+ * SIGINT in; _end stops that, raises "<who>: <an input's failure>", else opens
+ * the run with the system's columns, left on top (returns 1). Both may raise. */
+struct run_box;
+hydL_axes_inputs *hydL_axes_run_begin(lua_State *L, const char *who, const hyd_model *m, int si,
+                                      hyd_sim_opts *o, struct run_box **run, int *irun);
+int hydL_axes_run_end(lua_State *L, const char *who, hydL_axes_inputs *ai, struct run_box *run,
+                      int irun, double t_end);
 /* 1 when an input or controller is Lua's: only the calling thread may run them. */
 int hydL_axes_lua(const hydL_axes_inputs *ai);
 /* Before each run: clears the messages, references the Lua functions and gives each

@@ -70,6 +70,26 @@ static const char *axis_list(lua_State *L, const hyd_model *m)
     return lua_tostring(L, -1);
 }
 
+/* The axis named by name's first len bytes: its index; raises "sensitivity:
+ * <what>[k]: unknown axis '<name>'; did you mean ...?" when m has none. */
+static int axis_named(lua_State *L, const hyd_model *m, const char *name, size_t len,
+                      const char *what, int k)
+{
+    const char *names[HYD_AXES_MAX];
+    char an[HYD_AXIS_NAME_MAX], w[64];
+    int a;
+    if (len < sizeof an) {
+        memcpy(an, name, len);
+        an[len] = '\0';
+        if ((a = hyd_sys_axis_find(m, an)) >= 0) return a;
+    }
+    for (a = 0; a < hyd_sys_naxes(m); a++) names[a] = hyd_sys_axis_name(m, a);
+    snprintf(w, sizeof w, "sensitivity: %s[%d]", what, k);
+    lua_pushlstring(L, name, len);
+    hydL_opts_push_unknown(L, -1, w, "axis", names, (size_t)hyd_sys_naxes(m));
+    return lua_error(L);
+}
+
 /* params[k] (the string at idx) of a system with axes: "axes.<axis>.<section>.<key>"
  * for a per-axis section, "<section>.<key>" for a shared one; its field, its axis
  * into *axis (-1: shared). Raises naming it, with the nearest axis or path. */
@@ -78,7 +98,6 @@ static const hyd_param_field *axes_param(lua_State *L, int idx, int k, const hyd
 {
     const char *path = lua_tostring(L, idx), *rest, *dot;
     const hyd_param_field *f;
-    char an[HYD_AXIS_NAME_MAX];
     if (strncmp(path, "axes.", 5) != 0) {
         if (!(f = hyd_param_find_path(path))) unknown_param(L, idx, m, 0);
         if (!hyd_axes_shared_section(f->section))
@@ -90,22 +109,7 @@ static const hyd_param_field *axes_param(lua_State *L, int idx, int k, const hyd
     }
     rest = path + 5;
     dot = strchr(rest, '.');
-    if (dot && (size_t)(dot - rest) < sizeof an) {
-        memcpy(an, rest, (size_t)(dot - rest));
-        an[dot - rest] = '\0';
-    } else {
-        snprintf(an, sizeof an, "%s", rest);
-    }
-    if ((*axis = hyd_sys_axis_find(m, an)) < 0) {
-        const char *names[HYD_AXES_MAX];
-        int a;
-        char w[64];
-        for (a = 0; a < hyd_sys_naxes(m); a++) names[a] = hyd_sys_axis_name(m, a);
-        snprintf(w, sizeof w, "sensitivity: params[%d]", k);
-        lua_pushstring(L, an);
-        hydL_opts_push_unknown(L, -1, w, "axis", names, (size_t)hyd_sys_naxes(m));
-        return lua_error(L), NULL;
-    }
+    *axis = axis_named(L, m, rest, dot ? (size_t)(dot - rest) : strlen(rest), "params", k);
     if (!dot || !(f = hyd_param_find_path(dot + 1))) unknown_param(L, idx, m, *axis);
     if (hyd_axes_shared_section(f->section))
         luaL_error(L, "sensitivity: params[%d] = \"%s\": %s is shared by every axis (one "
@@ -176,7 +180,6 @@ static int axis_kind(const hyd_model *m, int k)
 static int axes_column(lua_State *L, int idx, int k, const hyd_model *m, int si, int *axis)
 {
     const char *name = lua_tostring(L, idx), *dot = strchr(name, '.');
-    char an[HYD_AXIS_NAME_MAX];
     int c;
     if (!dot) {
         c = hydL_columns_find(L, name, si, 0, 0, "sensitivity");
@@ -186,22 +189,7 @@ static int axes_column(lua_State *L, int idx, int k, const hyd_model *m, int si,
         *axis = -1;
         return c;
     }
-    if ((size_t)(dot - name) < sizeof an) {
-        memcpy(an, name, (size_t)(dot - name));
-        an[dot - name] = '\0';
-    } else {
-        snprintf(an, sizeof an, "%s", name);
-    }
-    if ((*axis = hyd_sys_axis_find(m, an)) < 0) {
-        const char *names[HYD_AXES_MAX];
-        int a;
-        char w[64];
-        for (a = 0; a < hyd_sys_naxes(m); a++) names[a] = hyd_sys_axis_name(m, a);
-        snprintf(w, sizeof w, "sensitivity: columns[%d]", k);
-        lua_pushstring(L, an);
-        hydL_opts_push_unknown(L, -1, w, "axis", names, (size_t)hyd_sys_naxes(m));
-        return lua_error(L);
-    }
+    *axis = axis_named(L, m, name, (size_t)(dot - name), "columns", k);
     c = hydL_columns_find(L, dot + 1, si, 0, axis_kind(m, *axis), "sensitivity");
     if (hyd_columns[c].scope == HYD_SCOPE_SHARED)
         luaL_error(L, "sensitivity: columns[%d] = '%s': %s is shared by every axis (one supply): "
@@ -368,36 +356,13 @@ static void sens_table(lua_State *L, run_box *run, int ip, int ic)
 static int axes_sensitivity(lua_State *L, const hyd_model *m, int si, hyd_sim_opts *o,
                             const hyd_sens_opts *so, const int *rows, int ip, int ic)
 {
-    const int n = hyd_sys_naxes(m);
-    hydL_axes_inputs *ai;
     run_box *run;
-    int irun, k;
-    const char *err;
-    run = hydL_run_push(L, NULL);
-    irun = lua_gettop(L);
-    run->si = si;
-    run->sigs = calloc((size_t)(2 * n), sizeof *run->sigs);
-    if (!run->sigs) luaL_error(L, "not enough memory");
-    run->nsigs = 2 * n;
-    ai = hydL_axes_read(L, 2, "sensitivity", m, si, o, run->sigs);
-    sens_columns(L, run, m, so, rows, ic, ip);
-    hydL_axes_ref(L, ai);
-    hydL_interrupt_begin(L);
+    int irun;
+    hydL_axes_inputs *ai = hydL_axes_run_begin(L, "sensitivity", m, si, o, &run, &irun);
     hyd_sensitivity(m, ai->in, o, so, &run->r, &run->sens);
-    hydL_axes_unref(L, ai);
-    if (hydL_interrupt_end(L)) {
-        run->r.status = HYD_STATUS_INTERRUPTED;
-        for (k = 0; k < n; k++) ai->c[k].err[0] = ai->lc[k].err[0] = '\0';
-    }
     if (run->sens.nrows < run->r.nrows) run->r.nrows = run->sens.nrows;  /* rows of both */
-    err = hydL_axes_error(ai);
-    if (err) {
-        hyd_result_free(&run->r);
-        return luaL_error(L, "sensitivity: %s", err);
-    }
-    lua_settop(L, irun);     /* the inputs' names and values above it: done with */
-    hydL_run_axes_columns(L, run, m);
-    hydL_run_finish(L, run, o->t_end);
+    hydL_axes_run_end(L, "sensitivity", ai, run, irun, o->t_end);
+    sens_columns(L, run, m, so, rows, ic, ip);
     sens_table(L, run, ip, ic);
     return 1;
 }

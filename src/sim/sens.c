@@ -495,6 +495,16 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     memset(sr, 0, sizeof *sr);
     memset(&lsol, 0, sizeof lsol);
     od.linsol = HYD_LINSOL_DENSE;
+    /* what the binding checks, checked again: the arrays' bounds are these */
+    if (np < 1 || np > HYD_SENS_MAXP || so->ncol < 1 || so->ncol > HYD_SENS_MAXCOL)
+        return hyd_sim_fail(r, 0, 0.0, "sensitivities: %d parameters and %d columns, expected "
+                            "1 to %d and 1 to %d", np, so->ncol, HYD_SENS_MAXP, HYD_SENS_MAXCOL);
+    for (i = 0; m->axes && i < np + so->ncol; i++) {
+        const int a = i < np ? so->axis[i] : so->col_axis[i - np];
+        if (a < -1 || a >= m->axes->n)
+            return hyd_sim_fail(r, 0, 0.0, "sensitivities: %s %d names axis %d of %d",
+                                i < np ? "parameter" : "column", i < np ? i : i - np, a, m->axes->n);
+    }
 #define CHECK(cond, what) do {                                   \
         if (!(cond)) {                                           \
             flag = -1;                                           \

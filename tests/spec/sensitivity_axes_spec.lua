@@ -56,9 +56,9 @@ describe("sys:sensitivity of a system with axes", function()
     -- differences at relative steps 1e-4 and 2.5e-5 of runs at rtol 1e-10 agree to
     -- ~1e-6 of it between events), plus three times the differences' own accuracy
     -- (the two steps' gap) at the few samples next to an event of one axis, where a
-    -- perturbed run is past it and the other not. Measured: at most 2e-6 of the
-    -- size for every pair, 1e-4 once (small.x against big's coulomb, 5e-5 of
-    -- small's own scale: the supply's coupling).
+    -- perturbed run is past it and the other not. Measured: at most 3e-6 of the
+    -- size, but 1e-4 for small's x, xdot, pcap against big's coulomb (which reaches
+    -- small through the supply only: 5e-5 to 7e-3 of big's own), once just past it.
     local p = two("accumulator")
     local params = { "axes.small.valve.rated_flow", "axes.big.actuator.coulomb",
       "accumulator.precharge", "fluid.bulk_modulus" }
