@@ -17,54 +17,97 @@
 
 #include <sunmatrix/sunmatrix_dense.h>
 
-long hyd_lu_factor(realtype **a, sunindextype n, sunindextype *piv)
+/* hyd_lu_factor and hyd_lu_solve for n states, inlined with n a constant where
+ * they pick one (the paper's systems have 6 or 7): the loops then unroll (a
+ * solve of 7 states is 42 products, each b[i] in a register), the same
+ * operations in the same order. */
+#if defined(__GNUC__)
+#define UNROLLED static inline __attribute__((always_inline))
+#define UNROLL _Pragma("GCC unroll 8")
+#else
+#define UNROLLED static
+#define UNROLL
+#endif
+UNROLLED long lu_factor_n(realtype **a, sunindextype n, sunindextype *piv)
 {
     sunindextype i, j, k;
+    UNROLL
     for (k = 0; k < n; k++) {
         realtype *ck = a[k], r;
         sunindextype l = k;
+        UNROLL
         for (i = k + 1; i < n; i++)
             if (fabs(ck[i]) > fabs(ck[l])) l = i;
         piv[k] = l;
         if (ck[l] == 0.0) return (long)k + 1;
-        if (l != k)
+        if (l != k) {
+            UNROLL
             for (j = 0; j < n; j++) {
                 realtype t = a[j][l];
                 a[j][l] = a[j][k];
                 a[j][k] = t;
             }
+        }
         r = 1.0 / ck[k];
+        UNROLL
         for (i = k + 1; i < n; i++) ck[i] *= r;
+        UNROLL
         for (j = k + 1; j < n; j++) {
             realtype *cj = a[j], akj = cj[k];
-            if (akj != 0.0)
+            if (akj != 0.0) {
+                UNROLL
                 for (i = k + 1; i < n; i++) cj[i] -= akj * ck[i];
+            }
         }
     }
     return 0;
 }
 
-/* b and the columns do not overlap (restrict): b[k] stays in a register. */
-void hyd_lu_solve(realtype **a, sunindextype n, const sunindextype *piv, realtype *restrict b)
+long hyd_lu_factor(realtype **a, sunindextype n, sunindextype *piv)
+{
+    switch (n) {
+    case 6: return lu_factor_n(a, 6, piv);
+    case 7: return lu_factor_n(a, 7, piv);
+    default: return lu_factor_n(a, n, piv);
+    }
+}
+
+/* b and the columns do not overlap (restrict). */
+UNROLLED void lu_solve_n(realtype **a, sunindextype n, const sunindextype *piv,
+                         realtype *restrict b)
 {
     sunindextype i, k;
+    UNROLL
     for (k = 0; k < n; k++)
         if (piv[k] != k) {
             realtype t = b[k];
             b[k] = b[piv[k]];
             b[piv[k]] = t;
         }
+    UNROLL
     for (k = 0; k + 1 < n; k++) {   /* L y = P b, L unit lower */
         const realtype *restrict ck = a[k];
         const realtype bk = b[k];
+        UNROLL
         for (i = k + 1; i < n; i++) b[i] -= ck[i] * bk;
     }
+    UNROLL
     for (k = n - 1; k > 0; k--) {   /* U x = y */
         const realtype *restrict ck = a[k];
         const realtype bk = b[k] /= ck[k];
+        UNROLL
         for (i = 0; i < k; i++) b[i] -= ck[i] * bk;
     }
     if (n > 0) b[0] /= a[0][0];
+}
+
+void hyd_lu_solve(realtype **a, sunindextype n, const sunindextype *piv, realtype *restrict b)
+{
+    switch (n) {
+    case 6: lu_solve_n(a, 6, piv, b); break;
+    case 7: lu_solve_n(a, 7, piv, b); break;
+    default: lu_solve_n(a, n, piv, b); break;
+    }
 }
 
 /* --- the SUNLinearSolver ------------------------------------------------------
