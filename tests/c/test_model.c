@@ -7,6 +7,7 @@
 
 #include "check.h"
 #include "model/model.h"
+#include "model/supply.h"
 #include "fixtures.h"
 
 static const double PI = 3.14159265358979323846;
@@ -154,6 +155,32 @@ static void test_accumulator(void)
     md.region = 0; s[HYD_YV] = 0.0;
     hyd_model_rhs(&m, &md, s, 0.0, dydt);
     CHECK(dydt[HYD_DELVOL] == 0.0);
+
+    {   /* supply.c remembers the last power: repeats, and the same DELVOL under
+         * another GAMM or VLN20, give eq. (18)'s bits */
+        const double dv[] = { 0.0, 100.0, 100.0, 0.0, 0.0, -3.5, 100.0, -3.5 };
+        hyd_params q = p;
+        hyd_model m2;
+        int i, bad = 0;
+        q.gamm = 1.3;
+        m2 = model_of(&q);
+        for (i = 0; i < (int)(sizeof dv / sizeof dv[0]); i++) {
+            const hyd_model *mm = i % 3 == 2 ? &m2 : &m;
+            const double want = mm->d.kaccm / pow(mm->d.vln20 + dv[i], mm->p.gamm) - mm->p.atm;
+            const double got = hyd_supply_pressure(&mm->p, &mm->d, dv[i], 0.0);
+            bad += memcmp(&want, &got, sizeof got) != 0;
+        }
+        q = p;
+        q.pn2chg = 1.25 * p.pn2chg;   /* another VLN20 */
+        m2 = model_of(&q);
+        for (i = 0; i < 4; i++) {
+            const hyd_model *mm = i % 2 ? &m2 : &m;
+            const double want = mm->d.kaccm / pow(mm->d.vln20 + 100.0, mm->p.gamm) - mm->p.atm;
+            const double got = hyd_supply_pressure(&mm->p, &mm->d, 100.0, 0.0);
+            bad += memcmp(&want, &got, sizeof got) != 0;
+        }
+        CHECK_INT(0, bad);
+    }
 }
 
 /* ---- servovalve: eq. (10), DEAD, eqs. (11)-(13) --------------------------- */
