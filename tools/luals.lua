@@ -69,7 +69,6 @@ end
 -- each key is (type, meaning [, true: required]). Classes appear in this order.
 local function option_classes(sys, run, lin, st)
   local study_keys = with(with(RUN, STUDY))
-  study_keys.load_torque = nil
   return {
     { "hyd.SimulateOptions", "sys:simulate{...}", function(o) return sys:simulate(o) end, RUN },
     { "hyd.SensitivityOptions", "sys:sensitivity{...}", function(o) return sys:sensitivity(o) end,
@@ -192,7 +191,8 @@ local function option_classes(sys, run, lin, st)
         constraint_tol = { "number", "constraint tolerance (default 0)" },
         paths = { "string[]", "study form: what x is (\"valve.bandwidth_hz\", \"controller.kp\", ...)" },
         params = RUN_PARAMS, command = RUN.command, reference = RUN.reference, controller = RUN.controller,
-        load_force = RUN.load_force, t_end = RUN.t_end, output_dt = RUN.output_dt, solver = RUN.solver,
+        load_force = RUN.load_force, load_torque = RUN.load_torque, t_end = RUN.t_end, output_dt = RUN.output_dt,
+        solver = RUN.solver,
       } },
     { "hyd.FitOptions", "hyd.fit{...}", function(o) return hyd.fit(o) end, {
         data = { "hyd.Run|string", "the measurements: a run, or a CSV path with a time column t", true },
@@ -207,7 +207,8 @@ local function option_classes(sys, run, lin, st)
         jacobian = { "\"sensitivity\"|\"fd\"", "the Jacobian: CVODES sensitivities or central differences (default: the first that applies)" },
         params = { "hyd.Params", "the start (nominal) set (default hyd.presets.tm101644())" },
         command = RUN.command, reference = RUN.reference, controller = RUN.controller,
-        load_force = RUN.load_force, t_end = RUN.t_end, output_dt = RUN.output_dt, solver = RUN.solver,
+        load_force = RUN.load_force, load_torque = RUN.load_torque, t_end = RUN.t_end, output_dt = RUN.output_dt,
+        solver = RUN.solver,
       } },
     { "hyd.WriteCsvOptions", "run:write_csv(path, names, {...})",
       function(o) return run:write_csv(os.tmpname(), nil, o) end, {

@@ -741,6 +741,7 @@
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
 ---@field controller? hyd.PID|hyd.LuaController|table<string, hyd.PID|hyd.LuaController> closed loop: hyd.controller.pid{...} or a Lua controller table (a system with axes: a table by axis name, the others on their command)
 ---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
+---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field outputs? table<string, string> name = reduction spec: "max:xg", "ptp:xg:0.8:1", "final:x", "at:0.5:x", "stat:steps", ...
 ---@field params? hyd.Params the parameter set varied (default hyd.presets.tm101644())
@@ -760,6 +761,7 @@
 ---@field controller? hyd.PID|hyd.LuaController|table<string, hyd.PID|hyd.LuaController> closed loop: hyd.controller.pid{...} or a Lua controller table (a system with axes: a table by axis name, the others on their command)
 ---@field draw? table<hyd.ParamPath, hyd.Dist> [path] = hyd.dist.uniform(lo, hi), .normal, .lognormal, .choice
 ---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
+---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field outputs? table<string, string> name = reduction spec: "max:xg", "ptp:xg:0.8:1", "final:x", "at:0.5:x", "stat:steps", ...
 ---@field params? hyd.Params the parameter set varied (default hyd.presets.tm101644())
@@ -784,6 +786,7 @@
 ---@field hi? number[] upper bounds
 ---@field lo? number[] lower bounds
 ---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
+---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
 ---@field max_evals? integer evaluation budget (default 1000)
 ---@field method? "neldermead"|"bobyqa"|"cobyla" NLopt's algorithm (default "neldermead")
 ---@field output_dt? number sample interval, s (default t_end / 1000)
@@ -806,6 +809,7 @@
 ---@field ftol? number lmder's ftol (default 1e-10)
 ---@field jacobian? "sensitivity"|"fd" the Jacobian: CVODES sensitivities or central differences (default: the first that applies)
 ---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
+---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
 ---@field match table<string, number> [column] = weight (1/sigma of its noise)
 ---@field max_evals? integer residual evaluations (default 200)
 ---@field output_dt? number sample interval, s (default t_end / 1000)

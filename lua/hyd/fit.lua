@@ -48,7 +48,7 @@ local M = {}
 local fmt = string.format
 
 local KEYS = {}
-for _, k in ipairs { "params", "command", "reference", "controller", "load_force", "data", "match",
+for _, k in ipairs { "params", "command", "reference", "controller", "load_force", "load_torque", "data", "match",
   "estimate", "t_window", "t_end", "output_dt", "solver", "fd_step", "max_evals", "ftol", "xtol",
   "progress", "workers", "jacobian" } do KEYS[k] = true end
 
@@ -172,7 +172,7 @@ local function fit(o)
 
   -- the inputs: given, or those of the data's run
   local inputs = { command = o.command, reference = o.reference, controller = o.controller,
-    load_force = o.load_force, solver = o.solver }
+    load_force = o.load_force, load_torque = o.load_torque, solver = o.solver }
   if o.command == nil and o.reference == nil then
     local rec = type(o.data) == "userdata" and require("hyd.meta").runs[o.data]
     if not (rec and rec.inputs) then
@@ -180,10 +180,6 @@ local function fit(o)
         .. "unless data is a run, whose inputs are used", 0)
     end
     for k, v in pairs(rec.inputs) do if inputs[k] == nil then inputs[k] = v end end
-    if inputs.load_torque ~= nil then   -- its runs go through core.sweep, which has no load_torque
-      error("hyd.fit: data is a run with a load_torque (a rotary actuator's), which hyd.fit does not take; "
-        .. "give command (or reference and controller) without it, or fit a linear actuator", 0)
-    end
   end
   if o.data == nil then error("hyd.fit: data is required (a run or a CSV path)", 0) end
   local get, data_names, where = data_source(o.data)
@@ -290,8 +286,9 @@ local function fit(o)
   local keep = { "t" }
   for _, c in ipairs(channels) do keep[#keep + 1] = c end
   local copts = { command = inputs.command, reference = inputs.reference, controller = inputs.controller,
-    load_force = inputs.load_force, t_end = t_end, output_dt = output_dt, solver = inputs.solver,
-    keep = keep, workers = o.workers or core.cpu_count(), units = si and "si" or nil, axes = axis_names }
+    load_force = inputs.load_force, load_torque = inputs.load_torque, t_end = t_end, output_dt = output_dt,
+    solver = inputs.solver, keep = keep, workers = o.workers or core.cpu_count(), units = si and "si" or nil,
+    axes = axis_names }
   local vary_ctl = false
   for _, path in ipairs(names) do if paths.controller_of(path) ~= nil then vary_ctl = true end end
 
@@ -408,8 +405,8 @@ local function fit(o)
   -- residuals (rows in the same order: every time of channels[1], then ...).
   local function sens_jacobian(x)
     local J = sens.jacobian{ params = base, paths = names, x = x, command = inputs.command,
-      load_force = inputs.load_force, t_end = t_end, output_dt = output_dt, solver = inputs.solver,
-      times = ts, columns = channels }
+      load_force = inputs.load_force, load_torque = inputs.load_torque, t_end = t_end, output_dt = output_dt,
+      solver = inputs.solver, times = ts, columns = channels }
     if J.status ~= "ok" then
       error(fmt("hyd.fit: the sensitivity run at %s failed: %s", describe(x), tostring(J.message)), 0)
     end
@@ -487,13 +484,13 @@ local function fit(o)
   if vary_ctl then ctl = paths.controller(inputs.controller, names, res.x) end
   out.controller = ctl
   out.run = hyd.system(out.params):simulate{ command = inputs.command, reference = inputs.reference,
-    controller = ctl, load_force = inputs.load_force, t_end = t_end, output_dt = output_dt,
+    controller = ctl, load_force = inputs.load_force, load_torque = inputs.load_torque, t_end = t_end, output_dt = output_dt,
     solver = inputs.solver }
   return out
 end
 
 --- hyd.fit{ params, command | reference + controller, data, match, estimate,
---- t_window, t_end, output_dt, solver, load_force, fd_step = 1e-4, max_evals = 200,
+--- t_window, t_end, output_dt, solver, load_force | load_torque, fd_step = 1e-4, max_evals = 200,
 --- ftol = 1e-10, xtol = 1e-10, progress, workers } -> the fit (above).
 function M.fit(o)
   local ok, res = pcall(fit, o)

@@ -11,7 +11,7 @@
 -- (parameter paths of hyd.params.schema and controller paths of hyd.paths); each
 -- evaluation builds the system from params with x put in (and the PID from
 -- controller), runs it once (command or reference + controller, t_end, output_dt,
--- solver, load_force: sys:simulate's), and calls f(run, x) and each constraint
+-- solver, load_force or load_torque: sys:simulate's), and calls f(run, x) and each constraint
 -- g(run, x) with that run. The result then also has params, controller and run at
 -- the best x.
 --
@@ -36,7 +36,7 @@ end
 
 local BASE_KEYS = { "f", "x0", "lo", "hi", "method", "constraints", "max_evals", "xtol", "ftol",
   "ftol_abs", "step", "constraint_tol" }
-local STUDY_KEYS = { "paths", "params", "command", "reference", "controller", "load_force", "t_end",
+local STUDY_KEYS = { "paths", "params", "command", "reference", "controller", "load_force", "load_torque", "t_end",
   "output_dt", "solver" }
 local KEYS = {}
 for _, k in ipairs(BASE_KEYS) do KEYS[k] = true end
@@ -59,7 +59,7 @@ local function study(o)
   if type(o.x0) == "table" and #o.x0 ~= #names then
     error(string.format("%s: x0 has %d entries, paths %d", what, #o.x0, #names), 3)
   end
-  local sim = { command = o.command, reference = o.reference, load_force = o.load_force,
+  local sim = { command = o.command, reference = o.reference, load_force = o.load_force, load_torque = o.load_torque,
     t_end = o.t_end, output_dt = o.output_dt, solver = o.solver }
   -- One run per point: COBYLA asks for f and every constraint at the same x.
   local last_x, last = nil, nil

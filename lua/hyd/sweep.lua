@@ -28,7 +28,7 @@
 -- and the outputs are in the units of an SI run (the C column table's); each row's
 -- set is converted to inch-lbf once, as hyd.system converts it.
 --
--- Runs: the command, load_force, t_end, output_dt and solver options are
+-- Runs: the command, load_force (a motor's load_torque), t_end, output_dt and solver options are
 -- sys:simulate's and shared by every run. A signal command runs on `workers` threads (default: the
 -- CPUs online); a Lua function command runs one run after another on the calling
 -- thread, since only it may call into Lua (study.note says so). Each row is ok or
@@ -637,7 +637,7 @@ end
 -- --- running ------------------------------------------------------------------------------------------
 
 local COMMON_KEYS = { "params", "command", "reference", "controller", "t_end", "output_dt", "solver", "outputs", "workers",
-  "shard", "progress", "chunk", "load_force" }
+  "shard", "progress", "chunk", "load_force", "load_torque" }
 local SWEEP_KEYS = set_of(COMMON_KEYS); SWEEP_KEYS.vary = true; SWEEP_KEYS.zip = true
 local MC_KEYS = set_of(COMMON_KEYS); MC_KEYS.samples = true; MC_KEYS.seed = true; MC_KEYS.draw = true
 
@@ -783,6 +783,7 @@ local function run_design(o, what, design, meta)
   for i = first, design.n, step do ids[#ids + 1] = i end
 
   local copts = { command = o.command, reference = o.reference, controller = o.controller, load_force = o.load_force,
+                  load_torque = o.load_torque,
                   t_end = o.t_end, output_dt = o.output_dt, solver = o.solver,
                   outputs = reductions, workers = workers, units = si and "si" or nil, axes = axis_names }
   local rows, elapsed, used, note = {}, 0.0, 1, nil
@@ -846,7 +847,8 @@ local function run_design(o, what, design, meta)
   -- option that changes a row is in (a key per input, so that a value cannot pass
   -- for another input's); workers, chunk, shard and progress change none.
   meta.digest = digest_of({ what, design.names, design.n, design.definition, base, command = o.command,
-    reference = o.reference, controller = o.controller, load_force = o.load_force, t_end = o.t_end,
+    reference = o.reference, controller = o.controller, load_force = o.load_force,
+    load_torque = o.load_torque, t_end = o.t_end,
     output_dt = o.output_dt, solver = o.solver, outputs = o.outputs })
   meta.outputs, meta.varied = out_names, design.names
   return new_study(columns, units, rows, meta)

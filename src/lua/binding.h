@@ -140,12 +140,10 @@ void hydL_cmd_unref(lua_State *L, cmd_ctx *c);
  * (a signal becomes k * signal, a function's values are multiplied). No-op for
  * k == 1. May raise (memory), with c->sig released. */
 void hydL_cmd_scale(lua_State *L, cmd_ctx *c, hyd_input *in, double k);
-/* l_load.c: the run's load_force at idx (nil: none, *in untouched and 0 returned)
- * as hydL_cmd_read reads a command, converted from N to the core's lbf when si. Returns
- * 1 when there is one. Raises, naming load_force, for anything else. */
-int hydL_load_read(lua_State *L, int idx, int si, cmd_ctx *c, hyd_input *in);
-/* The same for the input called name (load_force, or a motor's load_torque), whose
- * SI value is si_factor times the core's (0: not an SI system). */
+/* l_load.c: the run's input called name at idx (load_force, or a motor's load_torque;
+ * nil: none, *in untouched and 0 returned) as hydL_cmd_read reads a command, converted
+ * to the core's units when si_factor > 0 (the SI value is si_factor times the core's).
+ * Returns 1 when there is one. Raises, naming it, for anything else. */
 int hydL_load_read_as(lua_State *L, int idx, const char *name, double si_factor, cmd_ctx *c,
                  hyd_input *in);
 int hydL_fn_open(lua_State *L);       /* l_command.c: hyd.signal.fn and hyd.Fn, after hydL_signal_open */

@@ -8,12 +8,6 @@
 #include <lua.h>
 
 #include "binding.h"
-#include "../model/units.h"
-
-int hydL_load_read(lua_State *L, int idx, int si, cmd_ctx *c, hyd_input *in)
-{
-    return hydL_load_read_as(L, idx, "load_force", si ? HYD_N_PER_LBF : 0, c, in);
-}
 
 /* A rotary actuator's load_torque enters the same slot: the motor is the linear
  * model with force -> torque (docs/MODEL.md section 10), lbf in, N m in SI. */

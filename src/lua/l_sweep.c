@@ -18,6 +18,7 @@
 #include "l_controller.h"
 #include "l_run.h"
 #include "l_axes.h"
+#include "../model/units.h"
 #include "../sim/sweep.h"
 
 #define SWEEP_GUARD_MT "hyd.SweepGuard"
@@ -56,7 +57,7 @@ static int guard_gc(lua_State *L)
 
 static const char *const sweep_keys[] = { "command", "reference", "controller", "t_end",
     "output_dt", "solver",
-    "outputs", "workers", "progress", "units", "load_force", "keep", "controllers", "axes", NULL };
+    "outputs", "workers", "progress", "units", "load_force", "load_torque", "keep", "controllers", "axes", NULL };
 /* --- reductions --------------------------------------------------------------- */
 
 static const char *const op_names[] = { "max", "min", "absmax", "ptp", "mean", "rms",
@@ -315,6 +316,40 @@ static void read_axes_controllers(lua_State *L, int idx, const hydL_axes_inputs 
     }
 }
 
+/* --- loads ---------------------------------------------------------------------- */
+
+/* The load of a study of one axis, as sys:simulate reads it (l_load.c): load_force
+ * for a cylinder, load_torque (lbf in, N m in SI) for a motor, the other refused;
+ * so it is read after the sets, whose actuator says which (rows that mix the two
+ * take neither). Pushes the value (nil: none); 1 when there is one. */
+static int read_load(lua_State *L, const hyd_sweep_job *jobs, size_t njobs, int si, cmd_ctx *c,
+                     hyd_input *in)
+{
+    static const char *const name[] = { "load_force", "load_torque" };
+    int rotary = -1, given[2], r;
+    size_t k;
+    for (k = 0; k < njobs; k++) {
+        if (jobs[k].skip) continue;
+        r = jobs[k].m.p.kind == HYD_ACT_ROTARY;
+        rotary = rotary < 0 || rotary == r ? r : 2;
+    }
+    for (r = 0; r < 2; r++) {
+        given[r] = lua_getfield(L, 2, name[r]) != LUA_TNIL;
+        lua_pop(L, 1);
+    }
+    if (rotary == 2 && (given[0] || given[1]))
+        luaL_error(L, "hyd.sweep: %s: the rows mix linear and rotary actuators (actuator.kind), "
+                   "which take load_force and load_torque", name[given[1]]);
+    if (rotary < 0 || rotary == 2) rotary = given[1];   /* no runs: check what is given */
+    if (given[!rotary])
+        luaL_error(L, rotary ? "hyd.sweep: load_force is for a linear actuator; actuator.kind = "
+                   "\"rotary\" takes load_torque (lbf in, N m in SI)" : "hyd.sweep: load_torque is "
+                   "for a rotary actuator (actuator.kind = \"rotary\"); a linear one takes load_force");
+    lua_getfield(L, 2, name[rotary]);
+    return hydL_load_read_as(L, -1, name[rotary], si ? (rotary ? HYD_N_PER_LBF * HYD_M_PER_IN
+                             : HYD_N_PER_LBF) : 0, c, in);
+}
+
 /* --- commands ------------------------------------------------------------------ */
 
 /* --- progress -------------------------------------------------------------------- */
@@ -547,19 +582,7 @@ static int sweep_run(lua_State *L)
         note = "the command is a Lua function, which only the calling thread may call: "
                "the runs went one by one on that thread";
     }
-    /* load_force, as sys:simulate reads it (l_load.c); it stays on the stack */
     memset(&lc, 0, sizeof lc);
-    lua_getfield(L, 2, "load_force");
-    if (!naxes && hydL_load_read(L, -1, si, &lc, &lin)) {
-        g->load = lc.sig;
-        o.load = &lin;
-        if (!lc.sig) {
-            workers = 1;
-            note = "the load_force is a Lua function, which only the calling thread may "
-                   "call: the runs went one by one on that thread";
-        }
-    }
-
     /* Every set is read here, on the calling thread, before any worker starts. */
     njobs = (size_t)luaL_len(L, 1);
     jobs = lua_newuserdatauv(L, (njobs ? njobs : 1) * sizeof *jobs, 0);
@@ -620,6 +643,15 @@ static int sweep_run(lua_State *L)
     lua_setiuservalue(L, gi, 1);
     g->jobs = jobs;
     g->njobs = njobs;
+    if (!naxes && read_load(L, jobs, njobs, si, &lc, &lin)) {   /* it stays on the stack */
+        g->load = lc.sig;
+        o.load = &lin;
+        if (!lc.sig) {
+            workers = 1;
+            note = "the load is a Lua function, which only the calling thread may "
+                   "call: the runs went one by one on that thread";
+        }
+    }
     if (ictls && !naxes) read_controllers(L, ictls, cc, jobs, njobs);
     if (naxes) {   /* the outputs' places in a row: the same layout in every job */
         for (k = 0; k < njobs && jobs[k].skip; k++) {}

@@ -92,15 +92,5 @@ describe("a study's argument errors", function()
     err = message(hyd.fit, o)
     clean(err, "hyd.fit")
     assert.truthy(err:find("hyd.fit: solver: method must be", 1, true), err)
-    -- a run of a loaded motor as data: its load_torque (hyd.meta records it) is
-    -- refused by name, not dropped from the fit's runs
-    local motor = hyd.merge(P, { actuator = { kind = "rotary" }, supply = { kind = "ideal" },
-      motor = { displacement = 1.0, inertia = 2.0, viscous = 1.0, coulomb = 20.0, stick_torque = 30.0,
-        volume_a = 5.0, volume_b = 5.0, angle_min = 0.0, angle_max = 0.0, theta0 = 0.0 } })
-    local run = hyd.system(motor):simulate{ command = 0.5, load_torque = -500, t_end = 0.02 }
-    err = message(hyd.fit, { params = motor, data = run, match = { theta = 1 }, progress = false,
-      estimate = { ["motor.coulomb"] = { 10, 29 } } })
-    clean(err, "hyd.fit")
-    assert.truthy(err:find("hyd.fit: data is a run with a load_torque", 1, true), err)
   end)
 end)
