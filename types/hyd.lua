@@ -1055,6 +1055,14 @@ function hyd.paths.controller_unit(path, si) end
 ---@return string|nil
 function hyd.paths.check_controller(names, controller, what, p) end
 
+---nil, or the message when the parameter path names a field p has not: an axis it has
+---not, or a per-axis field without its axis in a set with axes.
+---@param p hyd.Params
+---@param path string
+---@param what string the caller, for messages
+---@return string|nil
+function hyd.paths.check_param(p, path, what) end
+
 ---The section and key of a parameter path's field ("axes.aileron.actuator.bore":
 ---"actuator", "bore").
 ---@param path string

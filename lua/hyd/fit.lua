@@ -190,6 +190,8 @@ local function fit(o)
   for j, path in ipairs(names) do
     local kind, kmsg = paths.kind(path, "hyd.fit: estimate")
     if not kind then error(kmsg, 0) end
+    kmsg = kind == "param" and paths.check_param(base, path, "hyd.fit: estimate")
+    if kmsg then error(kmsg, 0) end
     local b = o.estimate[path]
     if type(b) ~= "table" or not finite(b[1]) or not finite(b[2]) then
       error(fmt("hyd.fit: estimate[%s] = %s: expected { lo, hi } (finite numbers)", show(path), show(b)), 0)

@@ -13,7 +13,8 @@
 -- controller), runs it once (command or reference + controller, t_end, output_dt,
 -- solver, load_force or load_torque: sys:simulate's), and calls f(run, x) and each constraint
 -- g(run, x) with that run. The result then also has params, controller and run at
--- the best x.
+-- the best x. The run at x0 goes before NLopt starts, so that the scenario's own
+-- errors are hyd.optimize's ("at x0: ..."), not f's.
 --
 -- Result: x (the best point), f, evals, status ("ok": a tolerance was met;
 -- "max_evals"; "failed": NLopt's failure, message says which), message. An error
@@ -56,6 +57,10 @@ local function study(o)
   local base = o.params or hyd.presets.tm101644()
   local msg = paths.check_controller(names, o.controller, what, base)
   if msg then error(msg, 3) end
+  for _, name in ipairs(names) do
+    msg = paths.kind(name, what) == "param" and paths.check_param(base, name, what .. ": paths")
+    if msg then error(msg, 3) end
+  end
   if type(o.x0) == "table" and #o.x0 ~= #names then
     error(string.format("%s: x0 has %d entries, paths %d", what, #o.x0, #names), 3)
   end
@@ -78,6 +83,13 @@ local function study(o)
   end
   local function wrap(fn)
     return function(x) return fn(at(x).run, x) end
+  end
+  -- The scenario's own misuse (a bad command, load or solver option, a set the
+  -- rules refuse at x0) is hyd.optimize's, raised here at the caller, not "f failed
+  -- (evaluation 1)" from inside NLopt: the run at x0, kept for NLopt's first call.
+  if type(o.x0) == "table" then
+    local ok, err = pcall(at, o.x0)
+    if not ok then error(what .. ": at x0: " .. (tostring(err):gsub("^[^\n]-%.lua:%d+: ", "", 1)), 3) end
   end
   local copts = {}
   for _, k in ipairs(BASE_KEYS) do copts[k] = o[k] end

@@ -111,7 +111,7 @@ function M.check_controller(names, controller, what, p)
       local c = by_axis and controller[axis] or nil
       if not (type(c) == "userdata" and c.kind == "pid") then
         return string.format("%s: %s needs controller.%s = hyd.controller.pid{...} (got %s)", what, show(name),
-          axis, by_axis and what_is(c) or "controller = " .. what_is(controller))
+          axis, (by_axis or controller == nil) and what_is(c) or "controller = " .. what_is(controller))
       end
     elseif axis == false and not (type(controller) == "userdata" and controller.kind == "pid") then
       return string.format("%s: %s needs controller = hyd.controller.pid{...} (got %s)", what, show(name),
@@ -130,6 +130,21 @@ function M.set_param(p, path, v)
   params.set(holder, s, k, v)     -- a dotted key in its sub-table (piping.supply.length)
   local row = params.field(s, k)
   if row and row.alt then holder[s][row.alt] = nil end
+end
+
+--- nil, or the message when the parameter path names a field set p has not: an
+--- axis it has not ("axes.b1.actuator.bore"), or a per-axis field without its axis
+--- in a set with axes ("actuator.bore"). A study checks its paths so before any run.
+function M.check_param(p, path, what)
+  local axes = require("hyd.axes")
+  local holder, why = axes.locate(p, path)
+  if not holder then return string.format("%s: %s", what, why) end
+  local names = axes.names(p)
+  local sec = M.field_of(path)
+  if names and holder == p and axes.per_axis[sec] then
+    return string.format("%s: %s: %s is each axis's: its path is axes.<axis>.%s (axes: %s)", what, show(path),
+      sec, path, table.concat(names, ", "))
+  end
 end
 
 --- The section and key of a parameter path's field: "valve.tau" -> valve, tau;

@@ -746,16 +746,10 @@ local function run_design(o, what, design, meta)
       units[name] = hyd_paths.controller_unit(name, si)
       vary_ctl = true
     else
-      -- an axis the set has not, or a per-axis field without its axis: refused
-      -- here, not row by row
-      local axes = require("hyd.axes")
-      local holder, why = axes.locate(base, name)
-      if not holder then bad("%s: %s", what, why) end
+      -- a field the set has not: refused here, not row by row
+      local pmsg = hyd_paths.check_param(base, name, what)
+      if pmsg then bad("%s", pmsg) end
       local sec, key = hyd_paths.field_of(name)   -- "axes.aileron.actuator.bore": actuator, bore
-      if axis_names and holder == base and axes.per_axis[sec] then
-        bad("%s: %s: %s is each axis's: its path is axes.<axis>.%s (axes: %s)", what, show(name), sec, name,
-          table.concat(axis_names, ", "))
-      end
       units[name] = si and U().param_unit(sec, key, "si") or UNIT[sec .. "." .. key]
     end
     taken[name] = true

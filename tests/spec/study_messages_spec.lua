@@ -78,6 +78,20 @@ describe("a study's argument errors", function()
     clean(err, "hyd.sweep")
     assert.truthy(err:find("\"actuator.coulomb\": actuator is each axis's: its path is "
       .. "axes.<axis>.actuator.coulomb (axes: a1, a2)", 1, true), err)
+    -- hyd.fit's estimate and hyd.optimize's paths alike (they said "no numeric start
+    -- value", or failed in the first evaluation)
+    local data = hyd.system(TWO):simulate{ command = { a1 = 0.1 }, t_end = 0.05 }
+    err = message(hyd.fit, { params = TWO, data = data, match = { ["a1.x"] = 1 }, progress = false,
+      estimate = { ["axes.b1.actuator.coulomb"] = { 10, 100 } } })
+    clean(err, "hyd.fit")
+    assert.truthy(err:find("hyd.fit: estimate: axes.b1.actuator.coulomb: unknown axis \"b1\"", 1, true), err)
+    err = message(hyd.fit, { params = TWO, data = data, match = { ["a1.x"] = 1 }, progress = false,
+      estimate = { ["actuator.coulomb"] = { 10, 100 } } })
+    assert.truthy(err:find("\"actuator.coulomb\": actuator is each axis's", 1, true), err)
+    err = message(hyd.optimize, { params = TWO, paths = { "axes.b1.actuator.coulomb" }, command = { a1 = 0.1 },
+      t_end = 0.05, x0 = { 50 }, lo = { 10 }, hi = { 100 }, f = function(run) return run:max("a1.x") end })
+    assert.truthy(err:find("hyd.optimize: paths: axes.b1.actuator.coulomb: unknown axis \"b1\"", 1, true), err)
+    assert.is_nil(err:find("f failed", 1, true), err)
   end)
 
   it("read cleanly from hyd.fit, whose runs go through core.sweep inside the fit", function()
@@ -92,5 +106,16 @@ describe("a study's argument errors", function()
     err = message(hyd.fit, o)
     clean(err, "hyd.fit")
     assert.truthy(err:find("hyd.fit: solver: method must be", 1, true), err)
+  end)
+
+  it("read cleanly from hyd.optimize's study form, before NLopt's first evaluation", function()
+    local o = { params = TWO, paths = { "fluid.bulk_modulus" }, command = 0.1, t_end = 0.05, x0 = { 1e5 },
+      lo = { 5e4 }, hi = { 3e5 }, f = function(run) return run:max("a1.x") end }
+    local err = message(hyd.optimize, o)
+    clean(err, "hyd.optimize")
+    assert.truthy(err:find("hyd.optimize: at x0: simulate: command = number: a system of 2 axes takes a table "
+      .. "by axis name", 1, true), err)
+    assert.is_nil(err:find("f failed", 1, true), err)
+    assert.is_nil(err:find("init.lua:", 1, true), err)
   end)
 end)
