@@ -160,6 +160,11 @@ static int drive_signal(hyd_drive *d, double t, double *v)
 {
     if (d->in_const) { *v = d->in_value; return 0; }
     if (d->cmd->sig && d->in_t == t) { *v = d->in_value; return 0; }
+    if (d->in_seg.n) {
+        *v = d->in_value = hyd_signal_seg_eval(&d->in_seg, t);
+        d->in_t = t;
+        return 0;
+    }
     if (input_value(d, d->cmd, d->bnext, t, v) == 0) {
         if (d->cmd->sig) { d->in_t = t; d->in_value = *v; }
         return 0;
@@ -167,12 +172,15 @@ static int drive_signal(hyd_drive *d, double t, double *v)
     return drive_fail(d, 1, t, input_name(d));
 }
 
-/* A new segment from d->ts: a piecewise-constant signal input has one value in it. */
+/* A new segment from d->ts: a piecewise-constant signal input has one value in
+ * it, another signal its program there (hyd_signal_seg). */
 static void drive_segment(hyd_drive *d)
 {
     d->in_t = NAN;
     d->in_const = d->cmd->sig && hyd_signal_piecewise_constant(d->cmd->sig);
+    d->in_seg.n = 0;
     if (d->in_const) d->in_value = hyd_signal_eval_seg(d->cmd->sig, d->ts, d->ts);
+    else if (d->cmd->sig) hyd_signal_seg_make(d->cmd->sig, d->ts, &d->in_seg);
 }
 
 /* The load force at t into the run's model (nothing without one). */

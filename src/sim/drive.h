@@ -39,6 +39,7 @@ typedef struct hyd_drive {
     double in_value;
     double in_t;           /* a signal that is not: its value in_value at in_t,
                             * the last time asked (NAN: none in this segment) */
+    hyd_signal_seg in_seg; /* and its program in this segment (n = 0: the tree's walk) */
     hyd_model mload;       /* with o->load: the run's copy of the model, whose fext
                             * the load force sets before each evaluation (d->m) */
     long kc;               /* next controller sample */

@@ -577,6 +577,97 @@ double hyd_signal_eval(const hyd_signal *s, double t)
     return ev(s, t, t, 0.0);
 }
 
+/* --- a segment's program (hyd_signal_seg) ------------------------------------ */
+
+enum { S_CONST, S_TMINUS, S_ADD, S_SUB, S_MUL, S_NEG, S_WALK };
+
+static int seg_put(hyd_signal_seg *g, int op, double c, const hyd_signal *node)
+{
+    if (g->n == HYD_SIGNAL_SEG_MAX) return -1;
+    g->code[g->n].op = op;
+    g->code[g->n].c = c;
+    g->code[g->n].node = node;
+    g->n++;
+    return 0;
+}
+
+/* Two constants on top fold into one: the operation ev would do, done now.
+ * A right operand that gives x for every x (x - +0, x + -0, x * 1: a step or
+ * ramp not yet started) is dropped. */
+static int seg_binary(hyd_signal_seg *g, int op)
+{
+    if (g->n >= 2 && g->code[g->n - 1].op == S_CONST && g->code[g->n - 2].op == S_CONST) {
+        const double a = g->code[g->n - 2].c, b = g->code[g->n - 1].c;
+        g->n--;
+        g->code[g->n - 1].c = op == S_ADD ? a + b : op == S_SUB ? a - b : a * b;
+        return 0;
+    }
+    if (g->code[g->n - 1].op == S_CONST) {
+        const double b = g->code[g->n - 1].c;
+        if ((op == S_SUB && b == 0.0 && !signbit(b)) || (op == S_ADD && b == 0.0 && signbit(b))
+            || (op == S_MUL && b == 1.0)) {
+            g->n--;
+            return 0;
+        }
+    }
+    return seg_put(g, op, 0.0, NULL);
+}
+
+/* Appends s's program as ev(s, t, g->ts, off) would evaluate it. */
+static int seg_emit(hyd_signal_seg *g, const hyd_signal *s, double off)
+{
+    const double *p = s->p, ts = g->ts;
+    switch (s->kind) {
+    case K_CONST: return seg_put(g, S_CONST, p[0], NULL);
+    case K_STEP: return seg_put(g, S_CONST, ts >= p[0] + off ? 1.0 : 0.0, NULL);
+    case K_RAMP:
+        return ts >= p[0] + off ? seg_put(g, S_TMINUS, p[0] + off, NULL)
+                                : seg_put(g, S_CONST, 0.0, NULL);
+    case K_PULSE:
+        return seg_put(g, S_CONST, ts >= p[0] + off && ts < p[3] + off ? p[2] : 0.0, NULL);
+    case K_ADD: case K_SUB: case K_MUL:
+        if (seg_emit(g, s->arg[0], off) || seg_emit(g, s->arg[1], off)) return -1;
+        return seg_binary(g, s->kind == K_ADD ? S_ADD : s->kind == K_SUB ? S_SUB : S_MUL);
+    case K_NEG:
+        if (seg_emit(g, s->arg[0], off)) return -1;
+        if (g->code[g->n - 1].op == S_CONST) {
+            g->code[g->n - 1].c = -g->code[g->n - 1].c;
+            return 0;
+        }
+        return seg_put(g, S_NEG, 0.0, NULL);
+    case K_DELAY: return seg_emit(g, s->arg[0], off + p[0]);
+    default: return seg_put(g, S_WALK, off, s);
+    }
+}
+
+int hyd_signal_seg_make(const hyd_signal *s, double ts, hyd_signal_seg *g)
+{
+    g->n = 0;
+    g->ts = ts;
+    if (seg_emit(g, s, 0.0) == 0) return 0;
+    g->n = 0;
+    return -1;
+}
+
+double hyd_signal_seg_eval(const hyd_signal_seg *g, double t)
+{
+    double st[HYD_SIGNAL_SEG_MAX];
+    int i, k = 0;
+    for (i = 0; i < g->n; i++) {
+        const double c = g->code[i].c;
+        switch (g->code[i].op) {
+        case S_CONST: st[k++] = c; break;
+        case S_TMINUS: st[k++] = t - c; break;
+        case S_ADD: k--; st[k - 1] = st[k - 1] + st[k]; break;
+        case S_SUB: k--; st[k - 1] = st[k - 1] - st[k]; break;
+        case S_MUL: k--; st[k - 1] = st[k - 1] * st[k]; break;
+        case S_NEG: st[k - 1] = -st[k - 1]; break;
+        default: st[k++] = ev(g->code[i].node, t, g->ts, c); break;
+        }
+    }
+    return st[0];
+}
+
 /* --- breakpoints ------------------------------------------------------------- */
 
 static void lower(double *best, double b, double after)

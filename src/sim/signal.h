@@ -29,6 +29,28 @@ void hyd_signal_release(hyd_signal *s);          /* NULL is a no-op */
  * limit. This keeps the right-hand side smooth up to and including a stop time. */
 double hyd_signal_eval_seg(const hyd_signal *s, double t, double ts);
 
+/* A signal as it stands in the segment that starts at ts (issue 17: the tree
+ * walk was a twentieth of a BDF run of a ramp command): its discrete choices
+ * made for ts and its constant parts folded, the rest a postfix program of
+ * t - c, +, -, *, negation and, for the other kinds (sine, table, clamp, rate
+ * limit ...), the subtree's walk. hyd_signal_seg_eval(g, t) gives
+ * hyd_signal_eval_seg(s, t, ts)'s bits for every t: the same operations in
+ * the same order. The caller's storage, no references held (keep s). */
+#define HYD_SIGNAL_SEG_MAX 32
+typedef struct hyd_signal_seg {
+    int n;                 /* instructions; 0: the tree did not fit */
+    double ts;
+    struct {
+        int op;
+        double c;          /* the constant, the ramp's start, or the walk's delay */
+        const hyd_signal *node;
+    } code[HYD_SIGNAL_SEG_MAX];
+} hyd_signal_seg;
+/* Builds g for s from ts: 0, or -1 (g->n = 0) when s needs more than
+ * HYD_SIGNAL_SEG_MAX instructions there. */
+int hyd_signal_seg_make(const hyd_signal *s, double ts, hyd_signal_seg *g);
+double hyd_signal_seg_eval(const hyd_signal_seg *g, double t);
+
 /* Plain value at t (ACSL semantics: STEP(t0) is 1 at t == t0). */
 double hyd_signal_eval(const hyd_signal *s, double t);
 

@@ -696,6 +696,66 @@ static void test_bound(void)
     hyd_signal_release(late);
 }
 
+/* A segment's program (hyd_signal_seg) gives the tree walk's bits at every t
+ * of the segment, for every kind: folded constants, dropped x - 0 and x * 1,
+ * zeros of both signs (a negated ramp at its start is -0), delays, and walked
+ * subtrees (clamp, table, sine, rate limit, square); a tree that does not fit
+ * says so. */
+static void test_segments(void)
+{
+    hyd_signal *c1 = case1(), *c2 = trapezoid(1.5, 0.2, 0.4, 0.6, 0.8),
+               *c3 = trapezoid(0.6, 0.1, 0.6, 0.7, 1.2), *r = hyd_signal_ramp(0.5),
+               *nr = hyd_signal_neg(r), *st = hyd_signal_step(0.25), *nst = hyd_signal_neg(st),
+               *z = hyd_signal_const(0.0), *one = hyd_signal_const(1.0),
+               *a1 = hyd_signal_add(nr, nst), *a2 = hyd_signal_sub(a1, z),
+               *a3 = hyd_signal_mul(a2, one), *a4 = hyd_signal_sub(z, nr),
+               *a5 = hyd_signal_add(a4, nst), *cl = hyd_signal_clamp(c3, 0.05, 0.2),
+               *dl = hyd_signal_delay(c2, 0.15), *sn = hyd_signal_sine(0.5, 3.0, 0.1, 0.2),
+               *ps = hyd_signal_pulse(0.3, 0.4, -2.0), *m1 = hyd_signal_mul(sn, r),
+               *m2 = hyd_signal_add(m1, ps), *rl = hyd_signal_rate_limit(c2, 0.7),
+               *sq = hyd_signal_square(1.0, 4.0, 0.5, 0.1), *m3 = hyd_signal_sub(sq, cl),
+               *b1 = hyd_signal_sub(nr, z), *b2 = hyd_signal_add(nr, z),
+               *big = hyd_signal_ramp(0.0);
+    const double tk[] = { 0.1, 0.3, 0.7, 1.1 }, vk[] = { 0.0, 1.0, -0.5, 0.25 };
+    hyd_signal *tb = hyd_signal_table(tk, vk, 4), *m4 = hyd_signal_mul(tb, dl);
+    hyd_signal *list[] = { c1, c2, c3, r, nr, a1, a2, a3, a4, a5, b1, b2, cl, dl, m2, rl, m3, m4 };
+    const double starts[] = { 0.0, 0.1, 0.15, 0.2, 0.25, 0.35, 0.4, 0.5, 0.55, 0.6, 0.7,
+                              0.75, 0.8, 0.95, 1.2, 2.0 };
+    hyd_signal_seg g;
+    int i, j, k, bad = 0, count = 0;
+    for (i = 0; i < (int)(sizeof list / sizeof list[0]); i++)
+        for (j = 0; j < (int)(sizeof starts / sizeof starts[0]); j++) {
+            const double ts = starts[j];
+            CHECK(hyd_signal_seg_make(list[i], ts, &g) == 0 && g.n > 0);
+            for (k = 0; k <= 40; k++) {
+                const double t = ts + 0.0125 * k, want = hyd_signal_eval_seg(list[i], t, ts);
+                const double got = hyd_signal_seg_eval(&g, t);
+                bad += memcmp(&want, &got, sizeof got) != 0;
+                count++;
+            }
+        }
+    CHECK_INT(0, bad);
+    CHECK(count > 0);
+    /* -ramp(0.5) at its start is -0: minus 0 keeps it (the - 0 dropped), plus 0
+     * makes it +0 (the + 0 kept) */
+    CHECK(hyd_signal_seg_make(b1, 0.5, &g) == 0 && g.n == 2);
+    CHECK(signbit(hyd_signal_seg_eval(&g, 0.5)) && signbit(hyd_signal_eval_seg(b1, 0.5, 0.5)));
+    CHECK(hyd_signal_seg_make(b2, 0.5, &g) == 0 && g.n == 4);
+    CHECK(!signbit(hyd_signal_seg_eval(&g, 0.5)) && !signbit(hyd_signal_eval_seg(b2, 0.5, 0.5)));
+    for (i = 0; i < HYD_SIGNAL_SEG_MAX; i++) {   /* ramp + ramp + ...: too long */
+        hyd_signal *rr = hyd_signal_ramp(0.01 * i), *sum = hyd_signal_add(big, rr);
+        hyd_signal_release(rr);
+        hyd_signal_release(big);
+        big = sum;
+    }
+    CHECK(hyd_signal_seg_make(big, 1.0, &g) == -1 && g.n == 0);
+    for (i = 0; i < (int)(sizeof list / sizeof list[0]); i++) hyd_signal_release(list[i]);
+    hyd_signal_release(st); hyd_signal_release(nst); hyd_signal_release(z);
+    hyd_signal_release(one); hyd_signal_release(sn); hyd_signal_release(ps);
+    hyd_signal_release(m1); hyd_signal_release(sq); hyd_signal_release(big);
+    hyd_signal_release(tb);
+}
+
 int main(void)
 {
     test_leaves();
@@ -716,5 +776,6 @@ int main(void)
     test_format_library();
     test_depth();
     test_bound();
+    test_segments();
     return check_summary();
 }
