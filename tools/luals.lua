@@ -101,7 +101,7 @@ local function option_classes(sys, run, lin, st)
         hmax = { "number", "largest step, s (CVODE, erk)" },
         max_order = { "integer", "largest order (CVODE: 5 BDF, 12 Adams)" },
         dt = { "number", "rk4: the fixed step, s (default 1e-4)" },
-        linear_solver = { "\"auto\"|\"dense\"|\"band\"|\"sparse\"", "bdf/adams: the Newton iteration's linear solver (default \"auto\": dense below 24 states, sparse KLU from there)" },
+        linear_solver = { "\"auto\"|\"dense\"|\"band\"|\"sparse\"", "bdf/adams: the Newton iteration's linear solver (default \"auto\": dense below 24 states, sparse KLU from there; sys:sensitivity's \"auto\": dense)" },
       } },
     { "hyd.TrimOptions", "sys:trim{...}", function(o) o.x = 8.5 return sys:trim(o) end, {
         x = { "number", "position, in (m in SI)", true },

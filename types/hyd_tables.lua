@@ -655,7 +655,7 @@
 ---@field max_order? integer largest order (CVODE: 5 BDF, 12 Adams)
 ---@field dt? number rk4: the fixed step, s (default 1e-4)
 ---@field pair? "bs3"|"dp5" erk: Bogacki-Shampine 3(2) (default) or Dormand-Prince 5(4)
----@field linear_solver? "auto"|"dense"|"band"|"sparse" bdf/adams: the Newton iteration's linear solver (default "auto": dense below 24 states, sparse KLU from there)
+---@field linear_solver? "auto"|"dense"|"band"|"sparse" bdf/adams: the Newton iteration's linear solver (default "auto": dense below 24 states, sparse KLU from there; sys:sensitivity's "auto": dense)
 
 ---The options of sys:trim{...} (keys from its checker).
 ---@class (exact) hyd.TrimOptions

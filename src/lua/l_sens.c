@@ -392,10 +392,6 @@ static int system_sensitivity(lua_State *L)
         luaL_error(L, "sensitivity: solver.method = \"%s\": expected \"bdf\" or \"adams\" "
                    "(CVODES integrates the sensitivities with the states)",
                    hyd_method_names[o.method]);
-    if (o.linsol != HYD_LINSOL_AUTO && o.linsol != HYD_LINSOL_DENSE)
-        luaL_error(L, "sensitivity: solver.linear_solver = \"%s\": expected \"auto\" or \"dense\" "
-                   "(CVODES solves the states and sensitivities with the dense LU)",
-                   hyd_linsol_names[o.linsol]);
     if (lua_getfield(L, 2, "controller") != LUA_TNIL || lua_getfield(L, 2, "reference") != LUA_TNIL)
         luaL_error(L, "sensitivity: a closed loop (reference, controller) has no sensitivities "
                    "yet: the controller's samples would need their own jump conditions");

@@ -487,14 +487,16 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     int rootdir[HYD_SYS_NROOT], flag = 0, i, j, began = 0, axis;
     const int n = hyd_sys_nstate(m), np = so->np;
     hyd_mode modem[HYD_AXES_MAX];
-    hyd_sim_opts od = *o;            /* the dense solver: CVODES' staggered corrector's */
+    hyd_sim_opts od = *o;            /* o with "auto" made dense (below) */
     hyd_linsol_ctx lsol;
     const char *what = "";
 
     memset(r, 0, sizeof *r);
     memset(sr, 0, sizeof *sr);
     memset(&lsol, 0, sizeof lsol);
-    od.linsol = HYD_LINSOL_DENSE;
+    /* "auto" is dense at any size: with axes, N identical axes then step as one,
+     * their sensitivities the one axis's (band and sparse: within the tolerance) */
+    if (od.linsol == HYD_LINSOL_AUTO) od.linsol = HYD_LINSOL_DENSE;
     /* what the binding checks, checked again: the arrays' bounds are these */
     if (np < 1 || np > HYD_SENS_MAXP || so->ncol < 1 || so->ncol > HYD_SENS_MAXCOL)
         return hyd_sim_fail(r, 0, 0.0, "sensitivities: %d parameters and %d columns, expected "
@@ -650,6 +652,7 @@ fail:
 done:
 #undef CHECK
 #undef DRIVE
+    r->stats.lin_rhs_evals += lsol.nfe;   /* band/sparse: their Jacobians' (CVODES counts none) */
     if (began) hyd_drive_end(&c->d);
     if (r->interrupted) {           /* as hyd_simulate: the poll stopped it */
         r->status = HYD_STATUS_INTERRUPTED;

@@ -58,7 +58,8 @@ int hyd_sens_param_check(const hyd_model *m, const hyd_param_field *f, char *err
 /* Runs the simulation into r (as hyd_simulate, which it does not call) and the
  * sensitivities into sr (both initialised here; free both, whatever it returns).
  * o->method must be BDF or Adams (not RK4 or ERK) and o->ctl NULL (the binding
- * refuses the rest); the linear solver is the dense one whatever o->linsol says.
+ * refuses the rest); o->linsol AUTO is the dense solver at any size (N identical
+ * axes step as one there), BAND and SPARSE as cvode.c takes them (linsol.h).
  * With several axes, cmd and o->load are arrays of naxes inputs, as for
  * hyd_simulate, and the error norm and Jacobian are a run's with axes (linsol.h).
  * Returns r->status. */

@@ -73,9 +73,9 @@ describe("solver.linear_solver", function()
       sim { linear_solver = 1 })
     helpers.raises("unknown option 'linear_solvr'; did you mean linear_solver?",
       sim { linear_solvr = "band" })
-    helpers.raises('sensitivity: solver.linear_solver = "sparse": expected "auto" or "dense"',
-      sys.sensitivity, sys, { command = case1, t_end = 0.01, params = { "fluid.bulk_modulus" },
-                              solver = { linear_solver = "sparse" } })
+    helpers.raises('sensitivity: solver: linear_solver must be "auto", "dense", "band" or "sparse", '
+      .. 'got spars; did you mean sparse?', sys.sensitivity, sys, { command = case1, t_end = 0.01,
+        params = { "fluid.bulk_modulus" }, solver = { linear_solver = "spars" } })
     for _, m in ipairs { "rk4", "erk" } do
       helpers.raises('solver: linear_solver is used only by methods "bdf" and "adams" (method "'
         .. m .. '" solves no linear systems)', sim { method = m, linear_solver = "band" })

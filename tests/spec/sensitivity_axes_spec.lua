@@ -217,6 +217,43 @@ describe("sys:sensitivity of a system with axes", function()
     assert.is_true(J.jac[2][1] ~= 0 and J.jac[4][1] ~= 0)   -- at 0.5 s small.pcap and pacc both move
   end)
 
+  it("runs on the band and sparse solvers when asked, within the tolerance of dense", function()
+    -- three axes with segmented supply and cap lines (54 states): "auto" stays dense for
+    -- sensitivities (the identical-axes identity above is dense's), "band" and "sparse"
+    -- by name take the Jacobian's structure as sys:simulate does. At rtol 1e-7 the runs
+    -- differ by their integration errors: measured 1.2e-5 of the sensitivity's size at
+    -- most (band's pcap against the bulk modulus)
+    local line = { length = 60, diameter = 0.5, segments = 3 }
+    local list, cmd = {}, {}
+    for k = 1, 3 do
+      list[k] = { name = "a" .. k, piping = { supply = line, cap = line } }
+      cmd["a" .. k] = (1 - 0.1 * k) * CASE1
+    end
+    local sys = hyd.system(hyd.merge(P, { axes = list }))
+    local cols = { "a1.x", "a2.x", "a2.pcap" }
+    local function run(ls)
+      local r = sys:sensitivity{ command = cmd, t_end = 0.6, params = { "fluid.bulk_modulus",
+        "axes.a2.valve.rated_flow" }, columns = cols, solver = { rtol = 1e-7, linear_solver = ls } }
+      assert.are.equal("ok", r.status)
+      return r
+    end
+    local dense = run("dense")
+    for _, ls in ipairs { "band", "sparse" } do
+      local r = run(ls)
+      assert.is_true(r.stats.lin_rhs_evals > 0)   -- the coloured differences' own
+      for _, c in ipairs(cols) do
+        for _, path in ipairs { "fluid.bulk_modulus", "axes.a2.valve.rated_flow" } do
+          local name = "d(" .. c .. ")/d(" .. path .. ")"
+          local size = size_of(dense, c, path)
+          for _, t in ipairs { 0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6 } do
+            assert(math.abs(r:at(t, name) - dense:at(t, name)) <= 1e-4 * size,
+              ("%s %s at %g: %.9g vs dense %.9g"):format(ls, name, t, r:at(t, name), dense:at(t, name)))
+          end
+        end
+      end
+    end
+  end)
+
   it("takes solver.atol by entry, as a run with axes does", function()
     local sys = hyd.system(two("accumulator"))
     local o = { command = CMD, t_end = 0.5, output_dt = DT, params = { "fluid.bulk_modulus" }, columns = { "big.x" } }
@@ -261,8 +298,6 @@ describe("sys:sensitivity of a system with axes", function()
       { command = CASE1 })
     raises("a closed loop (reference, controller) has no sensitivities yet",
       { command = nil, controller = { big = hyd.controller.pid{ kp = 1 } }, reference = { big = 1 } })
-    raises("solver.linear_solver = \"sparse\": expected \"auto\" or \"dense\"",
-      { solver = { linear_solver = "sparse" } })
     -- a system without axes has no per-axis paths
     local one = hyd.system(P)
     helpers.raises("unknown parameter 'axes.big.valve.rated_flow'", one.sensitivity, one,
