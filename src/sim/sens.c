@@ -207,9 +207,10 @@ static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
     return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), NULL);
 }
 
+/* the live switching functions only, as cvode.c gives CVODE (hyd_sys_live_roots) */
 static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 {
-    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), NULL, g);
+    return hyd_drive_live_roots(ud, t, N_VGetArrayPointer(y), g);
 }
 
 /* ds_j/dt = J s_j + df/dp_j, one central difference along (s_j, e_j). */
@@ -484,7 +485,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     const double eps = 1e-12 * o->t_end;
     const size_t nsamp = hyd_sim_sample_count(o);
     size_t k = 0;
-    int rootdir[HYD_SYS_NROOT], flag = 0, i, j, began = 0, axis;
+    int rootdir[HYD_SYS_NROOT], livedir[HYD_SYS_NROOT], flag = 0, i, j, began = 0, axis;
     const int n = hyd_sys_nstate(m), np = so->np;
     hyd_mode modem[HYD_AXES_MAX];
     hyd_sim_opts od = *o;            /* o with "auto" made dense (below) */
@@ -573,9 +574,10 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     CHECK(CVodeSetLinearSolver(mem, LS, A) == 0, "CVodeSetLinearSolver");
     /* several axes: each axis's Jacobian columns as a one-axis run has them */
     CHECK(hyd_linsol_attach(&lsol, mem, &c->d) == 0, "CVodeSetJacFn");
-    CHECK(CVodeRootInit(mem, c->d.nroot, f_roots) == 0, "CVodeRootInit");
+    CHECK(CVodeRootInit(mem, c->d.nlive, f_roots) == 0, "CVodeRootInit");
     CVodeSetNoInactiveRootWarn(mem);
-    CHECK(CVodeSetRootDirection(mem, c->d.rootdir) == 0, "CVodeSetRootDirection");
+    hyd_drive_live_dirs(&c->d, livedir);
+    CHECK(CVodeSetRootDirection(mem, livedir) == 0, "CVodeSetRootDirection");
     CHECK(CVodeSetMaxNumSteps(mem, o->max_steps) == 0, "CVodeSetMaxNumSteps");
     if (hyd_drive_hmax(&c->d) > 0)
         CHECK(CVodeSetMaxStep(mem, hyd_drive_hmax(&c->d)) == 0, "CVodeSetMaxStep");
@@ -621,7 +623,10 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
             if (at_root || at_stop) break;
         }
         t = at_root ? tret : tstop;
-        if (at_root) CHECK(CVodeGetRootInfo(mem, rootdir) == 0, "CVodeGetRootInfo");
+        if (at_root) {
+            CHECK(CVodeGetRootInfo(mem, livedir) == 0, "CVodeGetRootInfo");
+            hyd_drive_full_dirs(&c->d, livedir, rootdir);
+        }
         CHECK(CVodeGetSens(mem, &tret, yS) == 0, "CVodeGetSens");
         memcpy(ym, N_VGetArrayPointer(y), sizeof(double) * n);
         memcpy(modem, c->d.mode, sizeof *modem * (size_t)c->na);
@@ -638,7 +643,8 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
         CHECK(CVodeReInit(mem, t, y) == 0, "CVodeReInit");
         CHECK(CVodeSensReInit(mem, CV_STAGGERED, yS) == 0, "CVodeSensReInit");
         /* the crossings that are events in the new mode, as cvode.c */
-        CHECK(CVodeSetRootDirection(mem, c->d.rootdir) == 0, "CVodeSetRootDirection");
+        hyd_drive_live_dirs(&c->d, livedir);
+        CHECK(CVodeSetRootDirection(mem, livedir) == 0, "CVodeSetRootDirection");
     }
     add_stats(mem, &r->stats);
     flag = 0;
