@@ -579,7 +579,11 @@ double hyd_signal_eval(const hyd_signal *s, double t)
 
 /* --- a segment's program (hyd_signal_seg) ------------------------------------ */
 
-enum { S_CONST, S_TMINUS, S_ADD, S_SUB, S_MUL, S_NEG, S_WALK };
+/* The instructions: push c, push t - c, the binary operations on the top two,
+ * the same with the constant c as right operand (x + c, x - c, x * c) or as
+ * left one (c - x; c + x and c x are x + c and x c), negation, and the walk of
+ * a subtree (c its delay). */
+enum { S_CONST, S_TMINUS, S_ADD, S_SUB, S_MUL, S_ADDC, S_SUBC, S_MULC, S_RSUBC, S_NEG, S_WALK };
 
 static int seg_put(hyd_signal_seg *g, int op, double c, const hyd_signal *node)
 {
@@ -591,24 +595,37 @@ static int seg_put(hyd_signal_seg *g, int op, double c, const hyd_signal *node)
     return 0;
 }
 
-/* Two constants on top fold into one: the operation ev would do, done now.
- * A right operand that gives x for every x (x - +0, x + -0, x * 1: a step or
- * ramp not yet started) is dropped. */
-static int seg_binary(hyd_signal_seg *g, int op)
+/* The operation op on the programs of its left operand (from code[a0]) and its
+ * right one (from code[a1] to the end). Two constants fold into one, the
+ * operation ev would do, done now; a constant operand becomes the
+ * instruction's own, and one that gives x for every x (x - +0, x + -0, x 1,
+ * 1 x: a step or ramp not yet started) is dropped. */
+static int seg_binary(hyd_signal_seg *g, int op, int a0, int a1)
 {
-    if (g->n >= 2 && g->code[g->n - 1].op == S_CONST && g->code[g->n - 2].op == S_CONST) {
-        const double a = g->code[g->n - 2].c, b = g->code[g->n - 1].c;
+    const int lconst = a1 - a0 == 1 && g->code[a0].op == S_CONST;
+    const int rconst = g->n - a1 == 1 && g->code[a1].op == S_CONST;
+    if (lconst && rconst) {
+        const double a = g->code[a0].c, b = g->code[a1].c;
         g->n--;
-        g->code[g->n - 1].c = op == S_ADD ? a + b : op == S_SUB ? a - b : a * b;
+        g->code[a0].c = op == S_ADD ? a + b : op == S_SUB ? a - b : a * b;
         return 0;
     }
-    if (g->code[g->n - 1].op == S_CONST) {
-        const double b = g->code[g->n - 1].c;
+    if (rconst) {
+        const double b = g->code[a1].c;
         if ((op == S_SUB && b == 0.0 && !signbit(b)) || (op == S_ADD && b == 0.0 && signbit(b))
             || (op == S_MUL && b == 1.0)) {
             g->n--;
             return 0;
         }
+        g->code[a1].op = op == S_ADD ? S_ADDC : op == S_SUB ? S_SUBC : S_MULC;
+        return 0;
+    }
+    if (lconst) {
+        const double a = g->code[a0].c;
+        memmove(&g->code[a0], &g->code[a1], (size_t)(g->n - a1) * sizeof g->code[0]);
+        g->n--;
+        if (op == S_MUL && a == 1.0) return 0;
+        return seg_put(g, op == S_ADD ? S_ADDC : op == S_SUB ? S_RSUBC : S_MULC, a, NULL);
     }
     return seg_put(g, op, 0.0, NULL);
 }
@@ -625,9 +642,14 @@ static int seg_emit(hyd_signal_seg *g, const hyd_signal *s, double off)
                                 : seg_put(g, S_CONST, 0.0, NULL);
     case K_PULSE:
         return seg_put(g, S_CONST, ts >= p[0] + off && ts < p[3] + off ? p[2] : 0.0, NULL);
-    case K_ADD: case K_SUB: case K_MUL:
-        if (seg_emit(g, s->arg[0], off) || seg_emit(g, s->arg[1], off)) return -1;
-        return seg_binary(g, s->kind == K_ADD ? S_ADD : s->kind == K_SUB ? S_SUB : S_MUL);
+    case K_ADD: case K_SUB: case K_MUL: {
+        const int a0 = g->n;
+        int a1;
+        if (seg_emit(g, s->arg[0], off)) return -1;
+        a1 = g->n;
+        if (seg_emit(g, s->arg[1], off)) return -1;
+        return seg_binary(g, s->kind == K_ADD ? S_ADD : s->kind == K_SUB ? S_SUB : S_MUL, a0, a1);
+    }
     case K_NEG:
         if (seg_emit(g, s->arg[0], off)) return -1;
         if (g->code[g->n - 1].op == S_CONST) {
@@ -661,6 +683,10 @@ double hyd_signal_seg_eval(const hyd_signal_seg *g, double t)
         case S_ADD: k--; st[k - 1] = st[k - 1] + st[k]; break;
         case S_SUB: k--; st[k - 1] = st[k - 1] - st[k]; break;
         case S_MUL: k--; st[k - 1] = st[k - 1] * st[k]; break;
+        case S_ADDC: st[k - 1] = st[k - 1] + c; break;
+        case S_SUBC: st[k - 1] = st[k - 1] - c; break;
+        case S_MULC: st[k - 1] = st[k - 1] * c; break;
+        case S_RSUBC: st[k - 1] = c - st[k - 1]; break;
         case S_NEG: st[k - 1] = -st[k - 1]; break;
         default: st[k++] = ev(g->code[i].node, t, g->ts, c); break;
         }

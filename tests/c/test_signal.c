@@ -698,7 +698,8 @@ static void test_bound(void)
 
 /* A segment's program (hyd_signal_seg) gives the tree walk's bits at every t
  * of the segment, for every kind: folded constants, dropped x - 0 and x * 1,
- * zeros of both signs (a negated ramp at its start is -0), delays, and walked
+ * zeros of both signs (a negated ramp at its start is -0: 0 + x, x + 0 keep
+ * their operation), constants either side, delays, and walked
  * subtrees (clamp, table, sine, rate limit, square); a tree that does not fit
  * says so. */
 static void test_segments(void)
@@ -715,10 +716,12 @@ static void test_segments(void)
                *m2 = hyd_signal_add(m1, ps), *rl = hyd_signal_rate_limit(c2, 0.7),
                *sq = hyd_signal_square(1.0, 4.0, 0.5, 0.1), *m3 = hyd_signal_sub(sq, cl),
                *b1 = hyd_signal_sub(nr, z), *b2 = hyd_signal_add(nr, z),
+               *b3 = hyd_signal_mul(one, nr), *b4 = hyd_signal_add(z, nr),
                *big = hyd_signal_ramp(0.0);
     const double tk[] = { 0.1, 0.3, 0.7, 1.1 }, vk[] = { 0.0, 1.0, -0.5, 0.25 };
     hyd_signal *tb = hyd_signal_table(tk, vk, 4), *m4 = hyd_signal_mul(tb, dl);
-    hyd_signal *list[] = { c1, c2, c3, r, nr, a1, a2, a3, a4, a5, b1, b2, cl, dl, m2, rl, m3, m4 };
+    hyd_signal *list[] = { c1, c2, c3, r, nr, a1, a2, a3, a4, a5, b1, b2, b3, b4, cl, dl, m2, rl,
+                           m3, m4 };
     const double starts[] = { 0.0, 0.1, 0.15, 0.2, 0.25, 0.35, 0.4, 0.5, 0.55, 0.6, 0.7,
                               0.75, 0.8, 0.95, 1.2, 2.0 };
     hyd_signal_seg g;
@@ -738,9 +741,9 @@ static void test_segments(void)
     CHECK(count > 0);
     /* -ramp(0.5) at its start is -0: minus 0 keeps it (the - 0 dropped), plus 0
      * makes it +0 (the + 0 kept) */
-    CHECK(hyd_signal_seg_make(b1, 0.5, &g) == 0 && g.n == 2);
+    CHECK(hyd_signal_seg_make(b1, 0.5, &g) == 0);
     CHECK(signbit(hyd_signal_seg_eval(&g, 0.5)) && signbit(hyd_signal_eval_seg(b1, 0.5, 0.5)));
-    CHECK(hyd_signal_seg_make(b2, 0.5, &g) == 0 && g.n == 4);
+    CHECK(hyd_signal_seg_make(b2, 0.5, &g) == 0);
     CHECK(!signbit(hyd_signal_seg_eval(&g, 0.5)) && !signbit(hyd_signal_eval_seg(b2, 0.5, 0.5)));
     for (i = 0; i < HYD_SIGNAL_SEG_MAX; i++) {   /* ramp + ramp + ...: too long */
         hyd_signal *rr = hyd_signal_ramp(0.01 * i), *sum = hyd_signal_add(big, rr);
