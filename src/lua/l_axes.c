@@ -118,7 +118,7 @@ static void push_copy(lua_State *L, int idx)
  * 2 is replaced by a copy whose solver.atol keeps the state table's keys (x: every
  * axis's) only, for hydL_opts_read_run, and the per-entry ones are pushed as a
  * table at 3 (nil when there are none). */
-static void split_atol(lua_State *L)
+void hydL_axes_atol_split(lua_State *L)
 {
     int sol = 3, at = 4, named = 5, copy = 6, any;
     if (lua_getfield(L, 2, "solver") != LUA_TTABLE || lua_getfield(L, sol, "atol") != LUA_TTABLE) {
@@ -157,8 +157,8 @@ static void split_atol(lua_State *L)
 
 /* Fills atol_at (hyd_sys_nstate entries) from o's by-table tolerances and the
  * per-entry table at idx ("aileron.x" = 1e-9); raises for a name the system has not. */
-static void read_atol_at(lua_State *L, int idx, const char *who, const hyd_model *m,
-                         const hyd_sim_opts *o, double *atol_at)
+void hydL_axes_atol_at(lua_State *L, int idx, const char *who, const hyd_model *m,
+                       const hyd_sim_opts *o, double *atol_at)
 {
     const int ny = hyd_sys_nstate(m);
     int i, axis;
@@ -346,11 +346,11 @@ const char *hydL_axes_error(const hydL_axes_inputs *ai)
 void hydL_axes_read_run(lua_State *L, const char *who, const hyd_model *m, hyd_sim_opts *o)
 {
     lua_settop(L, 2);
-    split_atol(L);                       /* 3: solver.atol's per-entry keys, or nil */
+    hydL_axes_atol_split(L);             /* 3: solver.atol's per-entry keys, or nil */
     hydL_opts_read_run(L, 2, who, o);
     if (!lua_isnil(L, 3)) {
         double *atol_at = lua_newuserdatauv(L, sizeof(double) * (size_t)hyd_sys_nstate(m), 0);
-        read_atol_at(L, 3, who, m, o, atol_at);
+        hydL_axes_atol_at(L, 3, who, m, o, atol_at);
         lua_replace(L, 3);               /* stays at 3, alive for the run */
         o->atol_at = atol_at;
     }

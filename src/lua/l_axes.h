@@ -38,6 +38,13 @@ hydL_axes_inputs *hydL_axes_read(lua_State *L, int t, const char *who, const hyd
  * o->atol_at: the stack is cut to 2 and that array (or nil) left at 3, where it
  * must stay while the run goes. May raise. */
 void hydL_axes_read_run(lua_State *L, const char *who, const hyd_model *m, hyd_sim_opts *o);
+/* Its two halves, for a study whose rows are several systems: _split replaces the
+ * option table at 2 (the stack cut to 2) by a copy without solver.atol's per-entry
+ * keys, pushed as a table at 3 (nil: none); _at fills atol_at (hyd_sys_nstate(m)
+ * entries) from o and the per-entry table at idx. Both may raise. */
+void hydL_axes_atol_split(lua_State *L);
+void hydL_axes_atol_at(lua_State *L, int idx, const char *who, const hyd_model *m,
+                       const hyd_sim_opts *o, double *atol_at);
 /* A run of a system with axes around the driver's call (sys:simulate's, and
  * sys:sensitivity's): _begin pushes the run (closed; at *irun), reads the inputs
  * of the option table at 2 into it (hydL_axes_read), references them and lets

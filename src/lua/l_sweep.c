@@ -465,7 +465,7 @@ static int sweep_run(lua_State *L)
     progress_ctx pc;
     const char *note = NULL;
     static const char *const unit_names[] = { "in-lbf", "si" };
-    int workers = 1, ictl, ictls = 0, si, closed, gi, naxes = 0, *red_axis, *keep_axis;
+    int workers = 1, ictl, ictls = 0, iatol = 0, si, closed, gi, naxes = 0, *red_axis, *keep_axis;
     ctl_ctx *cc = NULL;
     hyd_controller ctl;
     const char *anames[HYD_AXES_MAX];
@@ -476,6 +476,15 @@ static int sweep_run(lua_State *L)
     luaL_checktype(L, 2, LUA_TTABLE);
     lua_settop(L, 2);
     hydL_opts_check_keys(L, 2, "hyd.sweep", sweep_keys);
+    /* sets with axes: solver.atol's per-entry keys ("aileron.x") at 3 (nil: none),
+     * put in each row's own vector once its system is read */
+    if (lua_getfield(L, 2, "axes") == LUA_TTABLE) {
+        lua_pop(L, 1);
+        hydL_axes_atol_split(L);
+        iatol = 3;
+    } else {
+        lua_pop(L, 1);
+    }
     hydL_opts_read_run(L, 2, "hyd.sweep", &o);
     /* units = "si": the sets are in inch-lbf (sweep.lua converted them), their
      * runs shown in SI, as a system built from an SI set shows them. */
@@ -677,6 +686,18 @@ static int sweep_run(lua_State *L)
             else if (keep_axis[r] > 0) keep[r].col += keep_axis[r] * HYD_NXCOL;
     }
 
+    if (iatol && !lua_isnil(L, iatol)) {   /* each row's tolerances, by its own vector */
+        size_t total = 0, off = 0;
+        double *at;
+        for (k = 0; k < njobs; k++) total += jobs[k].skip ? 0 : (size_t)hyd_sys_nstate(&jobs[k].m);
+        at = lua_newuserdatauv(L, (total ? total : 1) * sizeof *at, 0);   /* stays on the stack */
+        for (k = 0; k < njobs; k++) {
+            if (jobs[k].skip) continue;
+            hydL_axes_atol_at(L, iatol, "hyd.sweep", &jobs[k].m, &o, at + off);
+            jobs[k].atol_at = at + off;
+            off += (size_t)hyd_sys_nstate(&jobs[k].m);
+        }
+    }
     memset(&s, 0, sizeof s);
     s.cmd = ai ? ai->in : &in;
     s.opts = &o;

@@ -146,9 +146,10 @@ void hyd_sweep_job_run(const hyd_sweep *s, hyd_sweep_job *j)
     hyd_sim_opts own;
     const hyd_sim_opts *o = s->opts;
     if (hyd_interrupted()) { job_interrupted(j); return; }
-    if (j->ctl) {       /* this run's own controller */
+    if (j->ctl || j->atol_at) {   /* this run's own controller, tolerances */
         own = *s->opts;
-        own.ctl = j->ctl;
+        if (j->ctl) own.ctl = j->ctl;
+        if (j->atol_at) own.atol_at = j->atol_at;
         o = &own;
     }
     hyd_simulate(&j->m, s->cmd, o, &r);

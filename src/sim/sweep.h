@@ -70,6 +70,9 @@ typedef struct hyd_sweep_job {
     /* This run's controller in place of opts->ctl (a study varying controller
      * gains gives each run its own), or NULL. */
     const hyd_controller *ctl;
+    /* This run's per-entry tolerances in place of opts->atol_at (a study of sets
+     * with axes: its own system's vector), or NULL. */
+    const double *atol_at;
     /* With hyd_sweep.nkeep: nrows x nkeep samples of the kept columns, row-major,
      * malloc'd by the run (status 0 only); the caller frees it. */
     double *series;
