@@ -264,7 +264,7 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c)
     hyd_sim_defaults(&o);
     o.rtol = f->rtol;
     hyd_sim_atol_for(o.rtol, o.atol);
-    f->s = hyd_session_new(&m, &o, f->t0, f->in[HYD_FMU_IN_YCMD], f->in[HYD_FMU_IN_LOAD],
+    f->s = hyd_session_new(&m, &o, f->t0, &f->in[HYD_FMU_IN_YCMD], &f->in[HYD_FMU_IN_LOAD],
                            err, sizeof err);
     if (!f->s) return error(f, "fmi2ExitInitializationMode: %s", err);
     f->params_changed = 0;
@@ -349,8 +349,8 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
             return error(f, "fmi2SetReal: %s = %g: expected a finite number", v->name, value[i]);
         if (v->kind == HYD_FMU_INPUT) {
             f->in[v->index] = value[i];
-            if (f->s && v->index == HYD_FMU_IN_YCMD) hyd_session_set_command(f->s, value[i]);
-            if (f->s && v->index == HYD_FMU_IN_LOAD) hyd_session_set_load(f->s, value[i]);
+            if (f->s && v->index == HYD_FMU_IN_YCMD) hyd_session_set_command(f->s, 0, value[i]);
+            if (f->s && v->index == HYD_FMU_IN_LOAD) hyd_session_set_load(f->s, 0, value[i]);
         } else {
             const hyd_param_field *pf = &hyd_param_fields[v->index];
             if (!hyd_rule_ok(pf->rule, value[i])) {

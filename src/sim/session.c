@@ -5,7 +5,10 @@
  * cvode.c: both only call drive.c. A step whose inputs (or model) are those of
  * the step before continues the integration (its stop time only ends it
  * there); a change restarts it at the step's start, as a breakpoint does in
- * hyd_simulate. */
+ * hyd_simulate. A system with several axes (axes.h) runs as cvode.c runs it:
+ * the hyd_sys_* maps (drive.c), the axes' error norm on the vectors (nvec.h)
+ * and the linear solver of linsol.c (dense unless asked: each axis's Jacobian
+ * columns as a one-axis run has them), one held command and load per axis. */
 #include "session.h"
 
 #include <float.h>
@@ -16,19 +19,22 @@
 
 #include <cvodes/cvodes.h>
 #include <cvodes/cvodes_ls.h>
-#include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
 
 #include "drive.h"
+#include "linsol.h"
+#include "nvec.h"
 
 struct hyd_session {
     hyd_model m;
+    hyd_axes *axes;        /* several axes: the session's copy (m.axes points to it) */
+    int naxes;             /* hyd_sys_naxes */
     hyd_sim_opts o;        /* the caller's, with the horizon below */
-    hyd_input cmd, load;   /* callbacks giving the held values ustep, fstep */
-    double u, f;           /* the inputs set for the next step */
-    double ustep, fstep;   /* the inputs of the segment under way */
+    /* per axis: callbacks giving the held values ustep[k], fstep[k] (a one-axis
+     * model's are entry 0, drive.c's cmd and o->load) */
+    hyd_input cmd[HYD_AXES_MAX], load[HYD_AXES_MAX];
+    double u[HYD_AXES_MAX], f[HYD_AXES_MAX];          /* the inputs set for the next step */
+    double ustep[HYD_AXES_MAX], fstep[HYD_AXES_MAX];  /* those of the segment under way */
     long max_events;       /* per step (o.max_events is moved on each step) */
     hyd_result r;          /* message and counters; drive.c's row at t0 */
     hyd_drive d;
@@ -41,38 +47,33 @@ struct hyd_session {
     N_Vector y, atol;
     SUNMatrix A;
     SUNLinearSolver LS;
+    hyd_linsol_ctx lsol;
     void *mem;
 };
 
-static int held_command(void *ctx, double t, double *v)
+/* an input held over the step: ctx is its entry of ustep or fstep */
+static int held(void *ctx, double t, double *v)
 {
     (void)t;
-    *v = ((hyd_session *)ctx)->ustep;
-    return 0;
-}
-
-static int held_load(void *ctx, double t, double *v)
-{
-    (void)t;
-    *v = ((hyd_session *)ctx)->fstep;
+    *v = *(const double *)ctx;
     return 0;
 }
 
 static int f_rhs(realtype t, N_Vector y, N_Vector ydot, void *ud)
 {
-    return hyd_drive_eval(ud, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), NULL);
+    return hyd_drive_eval(ud, t, HYD_NVEC_DATA(y), HYD_NVEC_DATA(ydot), NULL);
 }
 
 /* the live switching functions only, as cvode.c gives CVODE (hyd_sys_live_roots) */
 static int f_roots(realtype t, N_Vector y, realtype *g, void *ud)
 {
-    return hyd_drive_live_roots(ud, t, N_VGetArrayPointer(y), g);
+    return hyd_drive_live_roots(ud, t, HYD_NVEC_DATA(y), g);
 }
 
-/* the crossings that are events in the current mode (hyd_model_root_dirs) */
+/* the crossings that are events in the current mode (hyd_sys_root_dirs) */
 static int set_dirs(hyd_session *s)
 {
-    int dir[HYD_NROOT];
+    int dir[HYD_SYS_NROOT];
     hyd_drive_live_dirs(&s->d, dir);
     return CVodeSetRootDirection(s->mem, dir);
 }
@@ -105,15 +106,21 @@ static int fail(hyd_session *s, double t, const char *fmt, const char *what)
     return -1;
 }
 
+/* The inputs set become those of the segment that starts. */
+static void hold_inputs(hyd_session *s)
+{
+    memcpy(s->ustep, s->u, sizeof s->u);
+    memcpy(s->fstep, s->f, sizeof s->f);
+}
+
 /* drive.c's start: the INITIAL state with the held inputs, the row at t0. */
 static int begin(hyd_session *s, double t0)
 {
-    double *y = N_VGetArrayPointer(s->y);
-    s->ustep = s->u;
-    s->fstep = s->f;
+    hold_inputs(s);
     s->begun = 1;
-    if (hyd_drive_begin(&s->d, &s->m, &s->cmd, &s->o, &s->r, y) != 0)
+    if (hyd_drive_begin(&s->d, &s->m, s->cmd, &s->o, &s->r, HYD_NVEC_DATA(s->y)) != 0)
         return fail(s, t0, NULL, "the start");
+    s->d.jac = &s->lsol;   /* hyd_drive_begin cleared d: linsol.c's Jacobian reads it */
     set_eps(s, t0);
     s->t = t0;
     s->dirty = 0;
@@ -121,52 +128,62 @@ static int begin(hyd_session *s, double t0)
 }
 
 hyd_session *hyd_session_new(const hyd_model *m, const hyd_sim_opts *o, double t0,
-                             double u0, double f0, char *err, size_t n)
+                             const double *u0, const double *f0, char *err, size_t n)
 {
-    hyd_session *s;
+    hyd_session *s = calloc(1, sizeof *s);
     const char *what = "";
-    int i;
-    if (m->axes) {   /* one command, one load force, one output row of HYD_NCOL */
-        snprintf(err, n, "a session (FMU) of a system with several axes is not supported "
-                 "(%d axes)", m->axes->n);
-        return NULL;
-    }
-    s = calloc(1, sizeof *s);
+    int k;
     if (!s) {
         snprintf(err, n, "out of memory (the session)");
         return NULL;
     }
     s->m = *m;
+    if (m->axes) {   /* the caller's axes may go: the session keeps its own */
+        s->axes = malloc(sizeof *s->axes);
+        if (!s->axes) {
+            free(s);
+            snprintf(err, n, "out of memory (the session's axes)");
+            return NULL;
+        }
+        *s->axes = *m->axes;
+        s->m.axes = s->axes;
+    }
+    s->naxes = hyd_sys_naxes(m);
     s->o = *o;
     s->o.t_end = s->o.output_dt = DBL_MAX;
     s->o.ctl = NULL;
-    s->o.load = &s->load;
+    s->o.load = s->load;
+    s->o.atol_at = NULL;   /* the caller's, read below only */
+    /* dense unless asked, as sys:sensitivity: N identical axes then step as one */
+    if (s->o.linsol == HYD_LINSOL_AUTO) s->o.linsol = HYD_LINSOL_DENSE;
     s->max_events = o->max_events;
-    s->cmd.fn = held_command;
-    s->cmd.ctx = s;
-    s->cmd.max_step = DBL_MAX;
-    s->load.fn = held_load;
-    s->load.ctx = s;
-    s->load.max_step = DBL_MAX;
-    s->u = u0;
-    s->f = f0;
-    s->n = hyd_model_nstate(m);
+    for (k = 0; k < s->naxes; k++) {
+        s->cmd[k].fn = s->load[k].fn = held;
+        s->cmd[k].ctx = &s->ustep[k];
+        s->load[k].ctx = &s->fstep[k];
+        s->cmd[k].max_step = s->load[k].max_step = DBL_MAX;
+        s->u[k] = u0 ? u0[k] : 0.0;
+        s->f[k] = f0 ? f0[k] : 0.0;
+    }
+    s->n = hyd_sys_nstate(m);
 
 #define NEW(var, call) do { what = #call; if (!((var) = (call))) goto oom; } while (0)
 #define OK(call) do { what = #call; if ((call) < 0) goto bad; } while (0)
     if (SUNContext_Create(NULL, &s->ctx) != 0) { what = "SUNContext_Create"; goto oom; }
-    NEW(s->y, N_VNew_Serial(s->n, s->ctx));
-    NEW(s->atol, N_VNew_Serial(s->n, s->ctx));
-    for (i = 0; i < s->n; i++) NV_Ith_S(s->atol, i) = o->atol[hyd_model_state_of(m, i)];
+    NEW(s->y, hyd_nvec_new(s->n, s->ctx));
+    NEW(s->atol, hyd_nvec_new(s->n, s->ctx));
+    if (s->naxes > 1)   /* the axes' norm (nvec.h): CVODE clones y */
+        ((hyd_nvec_content *)s->y->content)->axes = s->axes;
+    hyd_drive_atol(m, o, HYD_NVEC_DATA(s->atol));
     if (begin(s, t0)) goto bad;
     NEW(s->mem, CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, s->ctx));
     CVodeSetErrHandlerFn(s->mem, hyd_sim_cvode_err, &s->r);
     OK(CVodeInit(s->mem, f_rhs, t0, s->y));
     OK(CVodeSVtolerances(s->mem, o->rtol, s->atol));
     OK(CVodeSetUserData(s->mem, &s->d));
-    NEW(s->A, SUNDenseMatrix(s->n, s->n, s->ctx));
-    NEW(s->LS, SUNLinSol_Dense(s->y, s->A, s->ctx));
+    if (hyd_linsol_make(&s->lsol, &s->m, &s->o, s->ctx, &s->A, &s->LS, &what)) goto oom;
     OK(CVodeSetLinearSolver(s->mem, s->LS, s->A));
+    OK(hyd_linsol_attach(&s->lsol, s->mem, &s->d));
     OK(CVodeRootInit(s->mem, s->d.nlive, f_roots));
     CVodeSetNoInactiveRootWarn(s->mem);
     OK(set_dirs(s));   /* and again after every restart, as cvode.c does */
@@ -194,43 +211,77 @@ void hyd_session_free(hyd_session *s)
     CVodeFree(&s->mem);
     SUNLinSolFree(s->LS);
     SUNMatDestroy(s->A);
+    hyd_linsol_free(&s->lsol);
     N_VDestroy(s->atol);
     N_VDestroy(s->y);
     SUNContext_Free(&s->ctx);
+    free(s->axes);
     free(s);
 }
 
-void hyd_session_set_command(hyd_session *s, double u)
+/* 1 when k is one of s's axes, else 0 and the message */
+static int axis_ok(hyd_session *s, int k, const char *what)
 {
-    if (u != s->u) s->dirty = 1;
-    s->u = u;
+    if (k >= 0 && k < s->naxes) return 1;
+    hyd_sim_setmsg(&s->r, "the %s of axis %d: the session has axes 0 to %d", what, k,
+                   s->naxes - 1);
+    return 0;
 }
 
-void hyd_session_set_load(hyd_session *s, double f)
+int hyd_session_set_command(hyd_session *s, int k, double u)
 {
-    if (f != s->f) s->dirty = 1;
-    s->f = f;
+    if (!axis_ok(s, k, "command")) return -1;
+    if (u != s->u[k]) s->dirty = 1;
+    s->u[k] = u;
+    return 0;
 }
 
-double hyd_session_command(const hyd_session *s) { return s->u; }
-double hyd_session_load(const hyd_session *s) { return s->f; }
+int hyd_session_set_load(hyd_session *s, int k, double f)
+{
+    if (!axis_ok(s, k, "load")) return -1;
+    if (f != s->f[k]) s->dirty = 1;
+    s->f[k] = f;
+    return 0;
+}
+
+double hyd_session_command(const hyd_session *s, int k)
+{
+    return k >= 0 && k < s->naxes ? s->u[k] : 0.0;
+}
+
+double hyd_session_load(const hyd_session *s, int k)
+{
+    return k >= 0 && k < s->naxes ? s->f[k] : 0.0;
+}
+
+int hyd_session_naxes(const hyd_session *s) { return s->naxes; }
 
 int hyd_session_set_model(hyd_session *s, const hyd_model *m)
 {
     double fext = s->d.mload.fext;
-    if (m->axes) {
-        hyd_sim_setmsg(&s->r, "a session (FMU) of a system with several axes is not supported");
+    if (hyd_sys_naxes(m) != s->naxes || !m->axes != !s->axes) {
+        hyd_sim_setmsg(&s->r, "the new parameters give %d axes%s, the session has %d%s",
+                       hyd_sys_naxes(m), m->axes ? "" : " (no axes table)", s->naxes,
+                       s->axes ? "" : " (no axes table)");
         return -1;
     }
-    if (hyd_model_nstate(m) != s->n) {
+    if (hyd_sys_nstate(m) != s->n) {
         hyd_sim_setmsg(&s->r, "the new parameters give %d states, the session has %d "
                        "(a change of valve.order or supply.kind needs a new session)",
-                       hyd_model_nstate(m), s->n);
+                       hyd_sys_nstate(m), s->n);
         return -1;
     }
     s->m = *m;
-    s->d.mload = *m;            /* the copy drive.c evaluates (its fext: the load) */
-    s->d.mload.fext = fext;
+    if (s->axes) {   /* the session's axes, and drive.c's copy whose fext the loads set */
+        *s->axes = *m->axes;
+        s->m.axes = s->axes;
+        *s->d.axload = *m->axes;
+        s->d.mload = *m;
+        s->d.mload.axes = s->d.axload;
+    } else {
+        s->d.mload = *m;        /* the copy drive.c evaluates (its fext: the load) */
+        s->d.mload.fext = fext;
+    }
     s->dirty = 1;
     return 0;
 }
@@ -239,9 +290,8 @@ int hyd_session_set_model(hyd_session *s, const hyd_model *m)
  * consistent with them (drive.c's refresh at a stop time), CVODE restarted. */
 static int restart(hyd_session *s)
 {
-    s->ustep = s->u;
-    s->fstep = s->f;
-    if (hyd_drive_restart(&s->d, s->t, N_VGetArrayPointer(s->y), NULL) != 0)
+    hold_inputs(s);
+    if (hyd_drive_restart(&s->d, s->t, HYD_NVEC_DATA(s->y), NULL) != 0)
         return fail(s, s->t, NULL, "the restart");
     fold_stats(s);
     s->r.stats.restarts++;
@@ -278,11 +328,11 @@ int hyd_session_advance(hyd_session *s, double tout)
         }
         if (hyd_drive_poll(&s->d, tret, ++steps)) return fail(s, s->t, NULL, "the step");
         if (flag == CV_ROOT_RETURN) {
-            int live[HYD_NROOT], dir[HYD_NROOT];
+            int live[HYD_SYS_NROOT], dir[HYD_SYS_NROOT];
             if (CVodeGetRootInfo(s->mem, live) < 0) return fail(s, tret, NULL, "CVodeGetRootInfo");
             hyd_drive_full_dirs(&s->d, live, dir);
             s->t = tret;
-            if (hyd_drive_restart(&s->d, tret, N_VGetArrayPointer(s->y), dir) != 0)
+            if (hyd_drive_restart(&s->d, tret, HYD_NVEC_DATA(s->y), dir) != 0)
                 return fail(s, tret, NULL, "the event");
             fold_stats(s);
             s->r.stats.restarts++;
@@ -317,11 +367,15 @@ int hyd_session_reset(hyd_session *s, double t0)
 
 double hyd_session_time(const hyd_session *s) { return s->t; }
 
-void hyd_session_outputs(hyd_session *s, double row[HYD_NCOL])
+void hyd_session_outputs(hyd_session *s, double *row)
 {
-    hyd_model m = s->d.mload;
-    m.fext = s->f;
-    hyd_model_outputs(&m, s->d.mode, s->t, N_VGetArrayPointer(s->y), s->u, row);
+    hyd_model m = s->d.mload;   /* with the loads now set: one axis's in its copy's */
+    int k;
+    if (s->axes)   /* drive.c's axes, whose fext every evaluation sets from fstep */
+        for (k = 0; k < s->naxes; k++) s->d.axload->ax[k].fext = s->f[k];
+    else
+        m.fext = s->f[0];
+    hyd_sys_outputs(&m, s->d.mode, s->t, HYD_NVEC_DATA(s->y), s->u, row);
 }
 
 const char *hyd_session_message(const hyd_session *s) { return s->r.msg; }

@@ -26,7 +26,7 @@ static int step_case(hyd_session *s, const hyd_signal *sig, double *out)
     int k;
     hyd_session_outputs(s, out);
     for (k = 1; k <= NSTEP; k++) {
-        hyd_session_set_command(s, hyd_signal_eval(sig, (k - 1) * DT));
+        hyd_session_set_command(s, 0, hyd_signal_eval(sig, (k - 1) * DT));
         if (hyd_session_advance(s, k * DT)) return -1;
         hyd_session_outputs(s, out + (size_t)k * HYD_NCOL);
     }
@@ -59,6 +59,7 @@ int main(void)
     size_t i;
     int k;
     double d6[sizeof cols / sizeof *cols];
+    const double u03 = 0.3;
 
     CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
     hyd_sim_defaults(&o);
@@ -75,7 +76,7 @@ int main(void)
         ot.rtol = k ? 1e-9 : 1e-6;
         hyd_sim_atol_for(ot.rtol, ot.atol);
         CHECK(hyd_simulate(&m, &in, &ot, &rt) == 0);
-        s = hyd_session_new(&m, &ot, 0.0, 0.0, 0.0, err, sizeof err);
+        s = hyd_session_new(&m, &ot, 0.0, NULL, NULL, err, sizeof err);
         CHECK(s != NULL);
         CHECK(step_case(s, sig, a) == 0);
         for (i = 0; i < sizeof cols / sizeof *cols; i++) {
@@ -99,18 +100,18 @@ int main(void)
 
     /* reset: the same run again, bit for bit */
     CHECK(hyd_session_reset(s, 0.0) == 0);
-    hyd_session_set_command(s, 0.0);
+    hyd_session_set_command(s, 0, 0.0);
     CHECK(step_case(s, sig, b) == 0);
     CHECK(memcmp(a, b, sizeof(double) * HYD_NCOL * (NSTEP + 1)) == 0);
 
     /* two sessions stepped in turn, one with another command: each is itself */
     CHECK(hyd_session_reset(s, 0.0) == 0);
-    hyd_session_set_command(s, 0.0);
-    s2 = hyd_session_new(&m, &o, 0.0, 0.0, 0.0, err, sizeof err);
+    hyd_session_set_command(s, 0, 0.0);
+    s2 = hyd_session_new(&m, &o, 0.0, NULL, NULL, err, sizeof err);
     CHECK(s2 != NULL);
     for (k = 1; k <= NSTEP; k++) {
-        hyd_session_set_command(s, hyd_signal_eval(sig, (k - 1) * DT));
-        hyd_session_set_command(s2, -0.5 * hyd_signal_eval(sig, (k - 1) * DT));
+        hyd_session_set_command(s, 0, hyd_signal_eval(sig, (k - 1) * DT));
+        hyd_session_set_command(s2, 0, -0.5 * hyd_signal_eval(sig, (k - 1) * DT));
         CHECK(hyd_session_advance(s2, k * DT) == 0 || k > 1);
         if (hyd_session_advance(s, k * DT)) break;
         hyd_session_outputs(s, b + (size_t)k * HYD_NCOL);
@@ -124,7 +125,7 @@ int main(void)
     CHECK(strstr(hyd_session_message(s), "cannot step back") != NULL);
     hyd_session_free(s2);
     o.max_steps = 1;
-    s2 = hyd_session_new(&m, &o, 0.0, 0.3, 0.0, err, sizeof err);
+    s2 = hyd_session_new(&m, &o, 0.0, &u03, NULL, err, sizeof err);
     CHECK(s2 != NULL);
     CHECK(hyd_session_advance(s2, 0.5) == -1);
     CHECK(strstr(hyd_session_message(s2), "max_steps") != NULL);
