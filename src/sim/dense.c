@@ -18,9 +18,9 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 /* hyd_lu_factor and hyd_lu_solve for n states, inlined with n a constant where
- * they pick one (the paper's systems have 6 or 7): the loops then unroll (a
- * solve of 7 states is 42 products, each b[i] in a register), the same
- * operations in the same order. */
+ * they pick one (the paper's systems: 6 states, 7 with a second-order valve):
+ * the loops then unroll (a solve of 6 states is 30 products, each b[i] in a
+ * register), the same operations in the same order. */
 #if defined(__GNUC__)
 #define UNROLLED static inline __attribute__((always_inline))
 #define UNROLL _Pragma("GCC unroll 8")

@@ -67,7 +67,7 @@ static sunindextype nv_length(N_Vector v) { return LEN(v); }
  * may be x or y (CVODE passes the same vector or distinct ones, never a partial
  * overlap) and GCC pairs the two into one SSE2 product and sum, which round as
  * the two scalar ones do (no contraction into an FMA: -std=c99 keeps
- * -ffp-contract=off). For n = 7, 3 passes and one entry. */
+ * -ffp-contract=off). The paper's 6 states: 3 passes; 7 (order 2): and one entry. */
 
 /* z = a x + y */
 static void k_axpy(sunindextype n, realtype a, const realtype *x, const realtype *y, realtype *z)
