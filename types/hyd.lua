@@ -1329,15 +1329,22 @@ hyd.fmu = {}
 ---@return integer? nvars_or_errno
 function hyd.fmu.export(p, path, opts) end
 
----Every column an open-loop run of p's system shows but t and ycmd.
+---Every column an open-loop run of p's system shows but t and ycmd. With axes (names and
+---each axis's complete set, hyd.axes.check's): the shared and total columns plain, then
+---each axis's own and total ones as "<axis>.<column>".
 ---@param p hyd.Params
+---@param names? string[]
+---@param sets? hyd.Params[]
 ---@return string[]
-function hyd.fmu.default_outputs(p) end
+function hyd.fmu.default_outputs(p, names, sets) end
 
 ---Every numeric field of the schema (not a kind, nor valve.order), of two alternatives the one p gives.
+---With axes: the shared sections' fields once, then each axis's own as "axes.<axis>.<path>".
 ---@param p hyd.Params
+---@param names? string[]
+---@param sets? hyd.Params[]
 ---@return hyd.ParamPath[]
-function hyd.fmu.default_parameters(p) end
+function hyd.fmu.default_parameters(p, names, sets) end
 
 ---The command line `hydlua --fmu out.fmu [--params file] [--name id] [--outputs a,b]
 ---[--parameters a,b] [--tolerance rtol]`.

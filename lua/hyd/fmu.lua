@@ -3,6 +3,10 @@
 --     -> true, guid, nvars, or nil, "path: reason", errno (an I/O failure, as the
 --     other writers); a bad field, name or option raises naming it.
 --   hyd.fmu.main(args): the command line `hydlua --fmu out.fmu [options]`.
+-- A set with axes (several axes on one supply) gives one FMU of the whole system,
+-- its variables named as a run's columns: inputs "<axis>.ycmd", "<axis>.load_force";
+-- outputs "<axis>.x" per axis and "pacc", "qsup" for the supply and the totals;
+-- parameters "axes.<axis>.<section>.<key>" per axis and "<section>.<key>" shared.
 -- The archive, modelDescription.xml and the resource file are written in C
 -- (src/lua/l_fmu.c, src/fmu/); the lists of names they accept come from the C
 -- tables (hyd.column_table, hyd.core.schema()), and so do the defaults below.
@@ -15,14 +19,31 @@ M.default_name = "TM101644Actuator"
 M.default_inputs = { "ycmd", "load_force" }
 
 -- Every column an open-loop run of the system shows, but t (the importer's time)
--- and ycmd (an input).
-function M.default_outputs(p)
+-- and ycmd (an input). With axes (names, sets: hyd.axes.check's) the shared and
+-- total columns unprefixed, then each axis's own and total ones "<axis>.<col>".
+local function shows(c, p)
   local rotary = type(p) == "table" and type(p.actuator) == "table" and p.actuator.kind == "rotary"
+  return (c.when == "always" or (rotary and c.when == "rotary")) and c.name ~= "t" and c.name ~= "ycmd"
+end
+
+function M.default_outputs(p, names, sets)
   local out = {}
   for _, c in ipairs(core.column_table) do
-    if (c.when == "always" or (rotary and c.when == "rotary")) and c.name ~= "t" and c.name ~= "ycmd" then
-      out[#out + 1] = c.name
+    if shows(c, p) and (not names or c.scope ~= "axis") then out[#out + 1] = c.name end
+  end
+  for i, a in ipairs(names or {}) do
+    for _, c in ipairs(core.column_table) do
+      if shows(c, sets[i]) and c.scope ~= "shared" then out[#out + 1] = a .. "." .. c.name end
     end
+  end
+  return out
+end
+
+local function default_inputs_of(names)
+  if not names then return M.default_inputs end
+  local out = {}
+  for _, a in ipairs(names) do
+    for _, k in ipairs(M.default_inputs) do out[#out + 1] = a .. "." .. k end
   end
   return out
 end
@@ -30,13 +51,28 @@ end
 -- Every numeric field of the schema (not a kind, nor valve.order: they change the
 -- state vector; nor a table, valve.lap, valve.flow_curve), and of two alternatives
 -- (valve.tau, valve.bandwidth_hz) the one p gives.
+-- With axes: the shared sections' fields once, then each axis's own as
+-- "axes.<axis>.<path>".
 local TABLE_RULE = { lap = true, curve = true }
-function M.default_parameters(p)
+local function numeric_fields(p, keep)
   local out = {}
   for _, f in ipairs(core.schema().params) do
     local given = type(p[f.section]) == "table" and p[f.section][f.key] ~= nil
-    if f.rule ~= "enum" and f.rule ~= "order" and not TABLE_RULE[f.rule] and (not f.alt or given) then
+    if f.rule ~= "enum" and f.rule ~= "order" and not TABLE_RULE[f.rule] and (not f.alt or given)
+      and keep(f) then
       out[#out + 1] = f.path
+    end
+  end
+  return out
+end
+
+function M.default_parameters(p, names, sets)
+  if not names then return numeric_fields(p, function() return true end) end
+  local axes = require("hyd.axes")
+  local out = numeric_fields(sets[1], function(f) return not axes.per_axis[f.section] end)
+  for i, a in ipairs(names) do
+    for _, path in ipairs(numeric_fields(sets[i], function(f) return axes.per_axis[f.section] end)) do
+      out[#out + 1] = "axes." .. a .. "." .. path
     end
   end
   return out
@@ -66,14 +102,15 @@ function M.export(p, path, opts)
     end
   end
   local sys = require("hyd").system(p)   -- every field checked, an SI set converted
-  if #sys:axes() > 0 then
-    error("hyd.fmu.export: a set with axes (several axes on one supply): an FMU holds one axis "
-      .. "(ycmd, load_force); export each axis's set", 2)
-  end
   local ip = sys:params()                -- the in-lbf set the system was built from
-  return core.fmu_export(ip, path, name, opts.inputs or M.default_inputs,
-    opts.outputs or M.default_outputs(ip), opts.parameters or M.default_parameters(ip), tol,
-    opts.binary)
+  local names, sets
+  if #sys:axes() > 0 then                -- each axis's complete set, as the core's system
+    names, sets = require("hyd.axes").check(ip)
+    if not names then error("hyd.fmu.export: " .. sets, 2) end
+  end
+  return core.fmu_export(sets or ip, path, name, opts.inputs or default_inputs_of(names),
+    opts.outputs or M.default_outputs(ip, names, sets),
+    opts.parameters or M.default_parameters(ip, names, sets), tol, opts.binary, names)
 end
 
 M.usage = "usage: hydlua --fmu out.fmu [--params file] [--name id] [--outputs a,b,...] "

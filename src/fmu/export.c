@@ -69,14 +69,15 @@ static const si_dim si_dims[] = {
 
 /* The SI unit (its leading words: "Pa (gauge)" is Pa) and factor of unit u:
  * the tables' own, with the set's gallon (si_per) where they use it, and the
- * three the tables keep as they are (g, rpm, deg) converted here. 0 when u has
+ * three the tables keep as they are (g, rpm, deg) converted here (constants:
+ * a section the axes share, so axis 0's set says it). 0 when u has
  * no SI base units (a dimensionless "-", a ratio of gallons). */
 static const si_dim *unit_si(const hyd_fmu_desc *d, const char *u, double *factor)
 {
     char si[32];
     size_t i;
     const char *s = NULL;
-    if (strcmp(u, "g") == 0) { *factor = d->p.accg * HYD_M_PER_IN; s = "m/s^2"; }
+    if (strcmp(u, "g") == 0) { *factor = d->p[0].accg * HYD_M_PER_IN; s = "m/s^2"; }
     else if (strcmp(u, "rpm") == 0) { *factor = 2 * 3.14159265358979323846 / 60; s = "rad/s"; }
     else if (strcmp(u, "deg") == 0) { *factor = 3.14159265358979323846 / 180; s = "rad"; }
     for (i = 0; !s && i < hyd_param_nfields; i++) {
@@ -84,7 +85,7 @@ static const si_dim *unit_si(const hyd_fmu_desc *d, const char *u, double *facto
         if (strcmp(f->unit, u) != 0) continue;
         s = f->si_unit;
         *factor = f->si_factor;
-        if (f->si_per) *factor *= hyd_param_load(&d->p, hyd_param_find_path(f->si_per));
+        if (f->si_per) *factor *= hyd_param_load(&d->p[0], hyd_param_find_path(f->si_per));
     }
     for (i = 0; !s && i < HYD_NCOLUMN; i++)
         if (hyd_columns[i].unit && strcmp(hyd_columns[i].unit, u) == 0
@@ -169,7 +170,7 @@ static void variable(buf *b, const hyd_fmu_desc *d, const hyd_fmu_var *v)
     }
     if (v->kind != HYD_FMU_OUTPUT) {   /* inputs and parameters: start values */
         str(b, " start=\"");
-        num(b, v->kind == HYD_FMU_PARAM ? hyd_param_load(&d->p, &hyd_param_fields[v->index]) : 0.0);
+        num(b, v->kind == HYD_FMU_PARAM ? hyd_param_load(&d->p[HYD_FMU_VAR_AXIS(v)], &hyd_param_fields[v->index]) : 0.0);
         str(b, "\"");
     }
     str(b, "/>\n    </ScalarVariable>\n");

@@ -13,6 +13,7 @@
 
 #include "fmi2Functions.h"
 #include "describe.h"
+#include "../model/axes.h"
 #include "../model/model.h"
 #include "../model/schema.h"
 #include "../sim/session.h"
@@ -26,9 +27,12 @@ typedef struct fmu {
     int logging;
     int state;
     hyd_fmu_desc desc;     /* the export: variables and start values */
-    hyd_params p;          /* the parameters now */
+    int nsets;             /* parameter sets: one per axis (1 without axes) */
+    hyd_params p[HYD_AXES_MAX];   /* the parameters now, each axis's */
     int params_changed;    /* since the session's model was built */
-    double in[HYD_FMU_NIN];
+    double in[HYD_AXES_MAX][HYD_FMU_NIN];   /* each axis's inputs (HYD_FMU_IN_*) */
+    hyd_model m;           /* the model last built (build_model), its axes in *ax */
+    hyd_axes *ax;          /* a set with axes: the storage the model is built in */
     double t0, tstop, rtol;
     int stop_defined;
     double last_ok;        /* fmi2LastSuccessfulTime */
@@ -164,7 +168,7 @@ static int read_resource(fmu *f, const char *location)
 
 static void start_values(fmu *f)
 {
-    f->p = f->desc.p;
+    memcpy(f->p, f->desc.p, sizeof f->p);
     f->params_changed = 0;
     memset(f->in, 0, sizeof f->in);
     f->t0 = 0.0;
@@ -200,6 +204,11 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
               f->desc.guid, HYD_FMU_RESOURCE);
         goto fail;
     }
+    f->nsets = f->desc.naxes ? f->desc.naxes : 1;
+    if (f->desc.naxes && !(f->ax = malloc(sizeof *f->ax))) {
+        error(f, "fmi2Instantiate: out of memory (the axes)");
+        goto fail;
+    }
     start_values(f);
     f->state = ST_INSTANTIATED;
     logf_(f, fmi2OK, "fmi2Instantiate: %s, %zu variables", f->desc.name, f->desc.nvar);
@@ -215,6 +224,7 @@ void fmi2FreeInstance(fmi2Component c)
     fmu *f = c;
     if (!f) return;
     hyd_session_free(f->s);
+    free(f->ax);
     free(f->name);
     free(f);
 }
@@ -244,28 +254,42 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component c)
     return fmi2OK;
 }
 
-/* The model of the parameters now: 0, or -1 with the message logged. */
-static int build_model(fmu *f, const char *fn, hyd_model *m)
+/* The model of the parameters now into f->m: 0, or -1 with the message logged. */
+static int build_model(fmu *f, const char *fn)
 {
     char err[512];
-    if (hyd_model_init(m, &f->p, err, sizeof err) == 0) return 0;
+    const char *names[HYD_AXES_MAX];
+    int k;
+    for (k = 0; k < f->desc.naxes; k++) names[k] = f->desc.axis[k];
+    if ((f->desc.naxes ? hyd_model_init_axes(&f->m, f->ax, f->desc.naxes, f->p, names, err,
+                                             sizeof err)
+                       : hyd_model_init(&f->m, &f->p[0], err, sizeof err)) == 0)
+        return 0;
     error(f, "%s: %s", fn, err);
     return -1;
+}
+
+/* Each axis's input i (HYD_FMU_IN_*) into v. */
+static void inputs_of(const fmu *f, int i, double *v)
+{
+    int k;
+    for (k = 0; k < f->nsets; k++) v[k] = f->in[k][i];
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component c)
 {
     fmu *f = c;
-    hyd_model m;
     hyd_sim_opts o;
+    double u[HYD_AXES_MAX], load[HYD_AXES_MAX];
     char err[512];
     if (!usable(f, "fmi2ExitInitializationMode", 1u << ST_INIT)) return fmi2Error;
-    if (build_model(f, "fmi2ExitInitializationMode", &m)) return fmi2Error;
+    if (build_model(f, "fmi2ExitInitializationMode")) return fmi2Error;
     hyd_sim_defaults(&o);
     o.rtol = f->rtol;
     hyd_sim_atol_for(o.rtol, o.atol);
-    f->s = hyd_session_new(&m, &o, f->t0, &f->in[HYD_FMU_IN_YCMD], &f->in[HYD_FMU_IN_LOAD],
-                           err, sizeof err);
+    inputs_of(f, HYD_FMU_IN_YCMD, u);
+    inputs_of(f, HYD_FMU_IN_LOAD, load);
+    f->s = hyd_session_new(&f->m, &o, f->t0, u, load, err, sizeof err);
     if (!f->s) return error(f, "fmi2ExitInitializationMode: %s", err);
     f->params_changed = 0;
     f->last_ok = f->t0;
@@ -294,18 +318,21 @@ fmi2Status fmi2Reset(fmi2Component c)
 
 /* --- values ---------------------------------------------------------------------- */
 
-/* The output column col before the session exists (initialization mode): the
- * INITIAL state's row. */
-static int initial_output(fmu *f, int col, double *v)
+/* The output row before the session exists (initialization mode): the INITIAL
+ * state's, each axis's load balanced. */
+static int initial_row(fmu *f, double *row)
 {
-    hyd_model m;
-    hyd_mode mode;
-    double y[HYD_NSTATE], row[HYD_NCOL];
-    if (build_model(f, "fmi2GetReal", &m)) return -1;
-    m.fext = f->in[HYD_FMU_IN_LOAD];
-    hyd_model_initial(&m, f->in[HYD_FMU_IN_YCMD], y, &mode);
-    hyd_model_outputs(&m, &mode, f->t0, y, f->in[HYD_FMU_IN_YCMD], row);
-    *v = row[col];
+    hyd_mode mode[HYD_AXES_MAX];
+    double y[HYD_SYS_NSTATE], u[HYD_AXES_MAX];
+    int k;
+    if (build_model(f, "fmi2GetReal")) return -1;
+    if (f->desc.naxes)
+        for (k = 0; k < f->nsets; k++) f->ax->ax[k].fext = f->in[k][HYD_FMU_IN_LOAD];
+    else
+        f->m.fext = f->in[0][HYD_FMU_IN_LOAD];
+    inputs_of(f, HYD_FMU_IN_YCMD, u);
+    hyd_sys_initial(&f->m, u, y, mode);
+    hyd_sys_outputs(&f->m, mode, f->t0, y, u, row);
     return 0;
 }
 
@@ -313,21 +340,30 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
                        fmi2Real value[])
 {
     fmu *f = c;
-    double row[HYD_NCOL];
+    double row[(1 + HYD_AXES_MAX) * HYD_NCOL];
+    int have_row = 0;
     size_t i;
     if (!usable(f, "fmi2GetReal", (1u << ST_INIT) | (1u << ST_STEP) | (1u << ST_TERMINATED)
                 | (1u << ST_ERROR)))
         return fmi2Error;
     if (nvr && (!vr || !value)) return error(f, "fmi2GetReal: NULL array");
-    if (f->s) hyd_session_outputs(f->s, row);
+    if (f->s) {
+        hyd_session_outputs(f->s, row);
+        have_row = 1;
+    }
     for (i = 0; i < nvr; i++) {
         const hyd_fmu_var *v = hyd_fmu_var_of(&f->desc, vr[i]);
         if (!v) return error(f, "fmi2GetReal: no variable has value reference %u", vr[i]);
-        if (v->kind == HYD_FMU_INPUT) value[i] = f->in[v->index];
-        else if (v->kind == HYD_FMU_PARAM)
-            value[i] = hyd_param_load(&f->p, &hyd_param_fields[v->index]);
-        else if (f->s) value[i] = row[v->index];
-        else if (initial_output(f, v->index, &value[i])) return fmi2Error;
+        if (v->kind == HYD_FMU_INPUT) {
+            value[i] = f->in[HYD_FMU_VAR_AXIS(v)][v->index];
+        } else if (v->kind == HYD_FMU_PARAM) {
+            value[i] = hyd_param_load(&f->p[HYD_FMU_VAR_AXIS(v)], &hyd_param_fields[v->index]);
+        } else {
+            if (!have_row && initial_row(f, row)) return fmi2Error;
+            have_row = 1;
+            /* where the column sits in the row (axes.h): -1 the shared block */
+            value[i] = row[hyd_sys_col(&f->m, f->desc.naxes ? v->axis : 0, v->index)];
+        }
     }
     return fmi2OK;
 }
@@ -348,9 +384,10 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
         if (!isfinite(value[i]))
             return error(f, "fmi2SetReal: %s = %g: expected a finite number", v->name, value[i]);
         if (v->kind == HYD_FMU_INPUT) {
-            f->in[v->index] = value[i];
-            if (f->s && v->index == HYD_FMU_IN_YCMD) hyd_session_set_command(f->s, 0, value[i]);
-            if (f->s && v->index == HYD_FMU_IN_LOAD) hyd_session_set_load(f->s, 0, value[i]);
+            const int k = HYD_FMU_VAR_AXIS(v);
+            f->in[k][v->index] = value[i];
+            if (f->s && v->index == HYD_FMU_IN_YCMD) hyd_session_set_command(f->s, k, value[i]);
+            if (f->s && v->index == HYD_FMU_IN_LOAD) hyd_session_set_load(f->s, k, value[i]);
         } else {
             const hyd_param_field *pf = &hyd_param_fields[v->index];
             if (!hyd_rule_ok(pf->rule, value[i])) {
@@ -358,7 +395,10 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
                 return error(f, "fmi2SetReal: %s = %g: expected %s", v->name, value[i],
                              hyd_param_rule_text(pf, rule, sizeof rule));
             }
-            hyd_param_store(&f->p, pf, value[i]);
+            int k;
+            /* a shared field (axis -1) is every axis's: their sets must agree */
+            for (k = 0; k < f->nsets; k++)
+                if (v->axis < 0 || v->axis == k) hyd_param_store(&f->p[k], pf, value[i]);
             f->params_changed = 1;   /* checked as a set where it is used */
         }
     }
@@ -513,9 +553,8 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
     if (f->stop_defined && tend > f->tstop + eps)
         return error(f, "fmi2DoStep: a step to t = %.17g passes stopTime = %.17g", tend, f->tstop);
     if (f->params_changed) {
-        hyd_model m;
-        if (build_model(f, "fmi2DoStep", &m)) return fmi2Error;
-        if (hyd_session_set_model(f->s, &m))
+        if (build_model(f, "fmi2DoStep")) return fmi2Error;
+        if (hyd_session_set_model(f->s, &f->m))
             return error(f, "fmi2DoStep: %s", hyd_session_message(f->s));
         f->params_changed = 0;
     }

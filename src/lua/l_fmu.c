@@ -81,13 +81,17 @@ static unsigned char *slurp(const char *path, size_t *n)
     return data;
 }
 
-/* core.fmu_export(params, path, name, inputs, outputs, parameters, rtol [, binary])
- * params: an in-lbf set hyd.system has validated (sys:params()). Returns true,
- * or nil, "path: reason", errno on an I/O failure; raises on a bad name. */
+/* core.fmu_export(params, path, name, inputs, outputs, parameters, rtol [, binary
+ * [, axes]]) params: an in-lbf set hyd.system has validated (sys:params()), or
+ * with axes (the list of axis names) the list of each axis's complete set
+ * (hyd.axes.check's). Returns true, or nil, "path: reason", errno on an I/O
+ * failure; raises on a bad name. */
 static int fmu_export(lua_State *L)
 {
-    hyd_params p;
+    hyd_params *p;
     hyd_fmu_desc *d;
+    const char **axes = lua_isnoneornil(L, 9) ? NULL : names_of(L, 9, "axes");
+    int naxes = 0, k;
     char err[512], msg[600], where[HYD_FMU_NAME_MAX + 32];
     const char *path = hydL_fs_check_path(L, 2, "hyd.fmu.export");
     const char *name = luaL_checkstring(L, 3);
@@ -102,10 +106,20 @@ static int fmu_export(lua_State *L)
     int e;
     hyd_zip_entry ent[3];
     luaL_checktype(L, 1, LUA_TTABLE);
-    if (hydL_params_check(L, 1, &p) != 0)
-        return luaL_error(L, "hyd.fmu.export: %s", lua_tostring(L, -1));
+    while (axes && axes[naxes]) naxes++;
+    if (naxes > HYD_AXES_MAX || (int)luaL_len(L, 1) != naxes)
+        return luaL_error(L, "hyd.fmu.export: %d axis names for %d sets (at most %d axes)", naxes,
+                          (int)luaL_len(L, 1), HYD_AXES_MAX);
+    p = lua_newuserdatauv(L, sizeof *p * HYD_AXES_MAX, 0);
+    for (k = 0; k < (naxes ? naxes : 1); k++) {
+        if (naxes) lua_geti(L, 1, k + 1);
+        else lua_pushvalue(L, 1);
+        if (hydL_params_check(L, lua_gettop(L), &p[k]) != 0)
+            return luaL_error(L, "hyd.fmu.export: %s", lua_tostring(L, -1));
+        lua_pop(L, 1);
+    }
     d = lua_newuserdatauv(L, sizeof *d, 0);
-    if (hyd_fmu_desc_make(d, name, &p, rtol, in, out, par, err, sizeof err) != 0)
+    if (hyd_fmu_desc_make(d, name, naxes, p, axes, rtol, in, out, par, err, sizeof err) != 0)
         return luaL_error(L, "hyd.fmu.export: %s", err);
     so = slurp(binary, &nso);
     if (!so) {

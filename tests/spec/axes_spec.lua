@@ -445,9 +445,6 @@ describe("studies of a set with axes", function()
     bad("match: unknown column \"a.pacc\"", { ["a.pacc"] = 1 })
   end)
 
-  it("the FMU export refuses them by name", function()
-    helpers.raises("an FMU holds one axis", hyd.fmu.export, p, helpers.tmpdir() .. "/x.fmu")
-  end)
 end)
 
 describe("a closed loop on a system with axes", function()

@@ -93,6 +93,67 @@ describe("hyd.fmu.export", function()
     assert.is_nil(io.open(path, "rb"))   -- nothing written
   end)
 
+  -- a set with axes: one FMU of the system, its names a run's (stepping it is
+  -- tests/fmu/test_fmu_axes.c's)
+  local two = hyd.merge(p, { axes = { aileron = {}, elevator = { actuator = { bore = 2.5 } } } })
+  it("exports a set with axes, its variables named as the run's columns", function()
+    local path = helpers.tmpdir() .. "/two.fmu"
+    assert.is_true((hyd.fmu.export(two, path)))
+    local xml, res = member(path, "modelDescription.xml"), member(path, "resources/hydfmu.txt")
+    local run = hyd.system(two):simulate{ command = { aileron = 0 }, t_end = 0.01 }
+    local names, vrs = {}, {}
+    for name, vr in xml:gmatch('name="([^"]+)" valueReference="(%d+)"') do
+      assert.is_nil(names[name], name)
+      assert.is_nil(vrs[vr], vr)
+      names[name], vrs[vr] = true, true
+    end
+    -- every output is a column of the run; the inputs are each axis's
+    for name, causality in xml:gmatch('name="([^"]+)" valueReference="%d+" causality="(%a+)"') do
+      if causality == "output" then assert.truthy(run:get(name), name) end
+      if causality == "input" then assert.truthy(name:match("^%a+%.ycmd$") or name:match("^%a+%.load_force$"), name) end
+    end
+    for _, n in ipairs { "aileron.ycmd", "elevator.load_force", "aileron.x", "elevator.pcap", "pacc", "qsup",
+      "aileron.qsup", "axes.elevator.actuator.bore", "supply.pressure" } do
+      assert.is_true(names[n], n)
+    end
+    for _, n in ipairs { "x", "ycmd", "aileron.pacc", "actuator.bore", "axes.aileron.supply.pressure" } do
+      assert.is_nil(names[n], n)
+    end
+    assert.truthy(xml:find('name="axes.elevator.actuator.bore" valueReference="%d+" causality="parameter"'
+      .. '[^>]*>%s*<Real unit="in" start="2.5"'))
+    assert.truthy(res:find("\naxis aileron\naxis elevator\n", 1, true))
+    -- the defaults: each per-axis column and input once per axis, the shared ones once
+    local outs = hyd.fmu.default_outputs(two, { "aileron", "elevator" }, { p, p })
+    local n = 0
+    for _, name in ipairs(outs) do n = n + (name:match("^aileron%.") and 1 or 0) end
+    local per_axis = 0
+    for _, c in ipairs(hyd.column_table) do
+      if c.when == "always" and c.name ~= "t" and c.name ~= "ycmd" and c.scope ~= "shared" then
+        per_axis = per_axis + 1
+      end
+    end
+    assert.are.equal(per_axis, n)
+  end)
+
+  it("refuses names a set with axes has not, naming them", function()
+    local path = helpers.tmpdir() .. "/two_bad.fmu"
+    local function bad(frag, o) helpers.raises(frag, hyd.fmu.export, two, path, o) end
+    bad("output 'rudder.x': no axis 'rudder' (the set's axes: aileron, elevator)", { outputs = { "rudder.x" } })
+    bad("output 'x': a column of each axis: expected '<axis>.x'", { outputs = { "x" } })
+    bad("output 'aileron.pacc': pacc is the supply's", { outputs = { "aileron.pacc" } })
+    bad("input 'ycmd': expected '<axis>.ycmd'", { inputs = { "ycmd" } })
+    bad("input 'rudder.ycmd': no axis 'rudder'", { inputs = { "rudder.ycmd" } })
+    bad("parameter 'actuator.bore': actuator is a section of each axis: expected "
+      .. "'axes.<axis>.actuator.bore'", { parameters = { "actuator.bore" } })
+    bad("parameter 'axes.aileron.supply.pressure': supply is a section the axes share: expected "
+      .. "'supply.pressure'", { parameters = { "axes.aileron.supply.pressure" } })
+    bad("parameter 'axes.rudder.valve.tau': no axis 'rudder'", { parameters = { "axes.rudder.valve.tau" } })
+    bad("'aileron.x' given twice", { outputs = { "aileron.x", "aileron.x" } })
+    helpers.raises("axes.elevator.actuator.rod = 3", hyd.fmu.export,
+      hyd.merge(two, { axes = { elevator = { actuator = { rod = 3 } } } }), path)
+    assert.is_nil(io.open(path, "rb"))   -- nothing written
+  end)
+
   it("returns nil, message, errno when it cannot write", function()
     local ok, msg, err = hyd.fmu.export(p, helpers.tmpdir() .. "/no/such/dir/x.fmu")
     assert.is_nil(ok)
