@@ -119,10 +119,21 @@ describe("the state table", function()
     end
     assert.are.same({ "yv", "x", "xdot", "pcap", "prod", "delvol", "yvdot", "pnode", "pdisp" },
       { table.unpack(names, 1, 9) })
-    -- then 16 segments of each segmented line (line_spec): <line>_p<j>, <line>_q<j>
-    assert.are.equal(9 + 4 * 2 * 16, #names)
-    assert.are.same({ "supply_p1", "supply_q1", "supply_p2" }, { table.unpack(names, 10, 12) })
-    assert.are.equal("rod_q16", names[#names])
+    -- then each line that may be segmented (line_spec), as many segments as its
+    -- schema row allows: <line>_p<j>, <line>_q<j>
+    local lines, nseg = {}, nil
+    for _, row in ipairs(hyd.params.schema) do
+      local line = row.path:match("^piping%.(%w+)%.segments$")
+      if line then
+        lines[#lines + 1] = line
+        nseg = tonumber(row.rule_text:match("%[1, (%d+)%]"))
+      end
+    end
+    assert.truthy(#lines > 0 and nseg and nseg > 1)
+    assert.are.equal(9 + #lines * 2 * nseg, #names)
+    local first = lines[1]
+    assert.are.same({ first .. "_p1", first .. "_q1", first .. "_p2" }, { table.unpack(names, 10, 12) })
+    assert.are.equal(lines[#lines] .. "_q" .. nseg, names[#names])
     local sys = hyd.system(hyd.presets.tm101644())
     local atol = {}
     for _, s in ipairs(hyd.states) do atol[s.name] = 1e-6 * s.scale end
