@@ -6,8 +6,11 @@
 #ifndef HYD_TEST_FIXTURES_H
 #define HYD_TEST_FIXTURES_H
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "model/axes.h"
 #include "model/params.h"
 #include "sim/signal.h"
 #include "sim/simulate.h"
@@ -42,6 +45,19 @@ static inline hyd_params listing(void)
     hyd_params p = table1();
     p.kqact = 0.01; p.wactr = 500.0; p.tau = 0.006;
     return p;
+}
+
+/* A system of n axes with the sets p[] and names[] into m, its axes' storage on
+ * the heap (the caller frees it); NULL, the reason on stderr, when refused. */
+static inline hyd_axes *axes_new(hyd_model *m, int n, const hyd_params *p,
+                                 const char *const *names)
+{
+    hyd_axes *ax = malloc(sizeof *ax);
+    char err[512] = "out of memory";
+    if (ax && hyd_model_init_axes(m, ax, n, p, names, err, sizeof err) == 0) return ax;
+    fprintf(stderr, "  axes_new: %s\n", err);
+    free(ax);
+    return NULL;
 }
 
 /* A signal as the solver's input (the driver finds its breakpoints itself). */

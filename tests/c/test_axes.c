@@ -25,14 +25,8 @@ static const char *const NAMES[HYD_AXES_MAX] = {
 /* A system of n axes, each with p[k]; the axes' storage on the heap. */
 static hyd_axes *build(hyd_model *m, int n, const hyd_params *p)
 {
-    hyd_axes *ax = malloc(sizeof *ax);
-    char err[512] = "";
-    if (!ax) return NULL;
-    if (!CHECK(hyd_model_init_axes(m, ax, n, p, NAMES, err, sizeof err) == 0)) {
-        fprintf(stderr, "  %s\n", err);
-        free(ax);
-        return NULL;
-    }
+    hyd_axes *ax = axes_new(m, n, p, NAMES);
+    CHECK(ax != NULL);
     return ax;
 }
 

@@ -220,6 +220,34 @@ static inline fmi2Component instantiate(const char *name)
     return c;
 }
 
+/* A CSV of make_fmu.lua: the columns names[0 .. nc) (nc <= 32; "name [unit]"
+ * headers) of its first nrows rows into v (row k at v + k nc). 0, or -1. */
+static int read_csv_cols(const char *path, const char *const *names, int nc, double *v, int nrows)
+{
+    FILE *f = fopen(path, "r");
+    char line[8192], *tok, *save;
+    int col[32], ncol = 0, k = 0, i, j;
+    if (nc > 32 || !f || !fgets(line, sizeof line, f)) {
+        if (f) fclose(f);
+        return -1;
+    }
+    for (tok = strtok_r(line, ",\n", &save), j = 0; tok; tok = strtok_r(NULL, ",\n", &save), j++)
+        for (i = 0; i < nc; i++)
+            if (strncmp(tok, names[i], strlen(names[i])) == 0 && tok[strlen(names[i])] == ' ') {
+                col[i] = j;
+                ncol++;
+            }
+    if (ncol != nc) { fclose(f); return -1; }
+    while (k < nrows && fgets(line, sizeof line, f)) {
+        for (tok = strtok_r(line, ",\n", &save), j = 0; tok; tok = strtok_r(NULL, ",\n", &save), j++)
+            for (i = 0; i < nc; i++)
+                if (col[i] == j) v[(size_t)k * nc + i] = strtod(tok, NULL);
+        k++;
+    }
+    fclose(f);
+    return k == nrows ? 0 : -1;
+}
+
 /* Unzips the FMU at fmu into dir (an empty directory), reads and checks its
  * modelDescription.xml into md, dlopens its binary and looks up fmi's
  * functions; the handle, or NULL (checks failed). */

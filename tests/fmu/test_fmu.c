@@ -66,28 +66,10 @@ static int run_case1(fmi2Component c, run *r)
     return 0;
 }
 
-/* A CSV of make_fmu.lua into r: "name [unit]" headers, rows at 0, 1 ms, ... 1 s. */
+/* make_fmu.lua's CSV of the columns compared into r: rows at 0, 1 ms, ... 1 s */
 static int read_csv(const char *path, run *r)
 {
-    FILE *f = fopen(path, "r");
-    char line[4096], *tok, *save;
-    int col[NC], ncol = 0, k = 0, i, j;
-    if (!f || !fgets(line, sizeof line, f)) return -1;
-    for (tok = strtok_r(line, ",\n", &save), j = 0; tok; tok = strtok_r(NULL, ",\n", &save), j++)
-        for (i = 0; i < NC; i++)
-            if (strncmp(tok, names[i], strlen(names[i])) == 0 && tok[strlen(names[i])] == ' ') {
-                col[i] = j;
-                ncol++;
-            }
-    if (ncol != NC) { fclose(f); return -1; }
-    while (k <= NSTEP && fgets(line, sizeof line, f)) {
-        for (tok = strtok_r(line, ",\n", &save), j = 0; tok; tok = strtok_r(NULL, ",\n", &save), j++)
-            for (i = 0; i < NC; i++)
-                if (col[i] == j) r->v[k][i] = strtod(tok, NULL);
-        k++;
-    }
-    fclose(f);
-    return k == NSTEP + 1 ? 0 : -1;
+    return read_csv_cols(path, names, NC, &r->v[0][0], NSTEP + 1);
 }
 
 /* max over the run of |a - b| / atol, per column; the largest of them */
