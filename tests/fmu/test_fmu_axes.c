@@ -5,7 +5,9 @@
  *    aileron.x, shared pacc, no plain x); each axis's command and the elevator's
  *    load held over 1 ms steps give sys:simulate's run (DIR/axes.csv) to solver
  *    tolerance, per axis and in pacc; fmi2Reset gives the run again bit for bit;
- *    a per-axis parameter a set would refuse is fmi2Error naming the axis's field;
+ *    a per-axis parameter set between steps keeps the run bit for bit up to there
+ *    and moves that axis after; one a set would refuse is fmi2Error naming the
+ *    axis's field;
  *  - DIR/ideal3.fmu (three identical axes on an ideal supply): every axis's
  *    outputs are the one-axis FMU's (DIR/ideal1.fmu), bit for bit, and a
  *    parameter of axis b set through fmi2SetReal moves axis b alone. */
@@ -103,6 +105,26 @@ static void test_two(const char *dirarg)
     CHECK(fmi.Reset(a) == fmi2OK && start(a));
     CHECK(run_two(a, &r2) == 0);
     CHECK(memcmp(&r1, &r2, sizeof r1) == 0);
+
+    /* a per-axis parameter set between steps: the run is the first up to there, bit
+     * for bit, then that axis goes its own way (a lighter load: it rises faster) */
+    CHECK(fmi.Reset(a) == fmi2OK && start(a) && fmi.ExitInitializationMode(a) == fmi2OK);
+    {
+        fmi2ValueReference vr[NC];
+        for (i = 0; i < NC; i++) vr[i] = vr_of(names[i]);
+        CHECK(fmi.GetReal(a, vr, NC, r2.v[0]) == fmi2OK);
+        for (k = 0; k < NSTEP; k++) {
+            if (k == 400) CHECK(set(a, "axes.elevator.actuator.weight_load", 500.0));
+            CHECK(set(a, "aileron.ycmd", case1(k)) && set(a, "elevator.ycmd", pulse(k))
+                  && set(a, "elevator.load_force", load(k)));
+            CHECK(fmi.DoStep(a, k * DT, DT, fmi2True) == fmi2OK);
+            CHECK(fmi.GetReal(a, vr, NC, r2.v[k + 1]) == fmi2OK);
+        }
+    }
+    CHECK(memcmp(&r1, &r2, sizeof r1.v[0] * 401) == 0);
+    printf("elevator's weight_load 2000 -> 500 lb at 0.4 s: elevator.x at 0.7 s %.4f in (was %.4f)\n",
+           r2.v[700][7], r1.v[700][7]);
+    CHECK(r2.v[700][7] > r1.v[700][7] + 0.01);
 
     /* a per-axis parameter a set would refuse: fmi2Error at the next step, by name */
     CHECK(fmi.GetReal(a, (fmi2ValueReference[]){ vr_of("axes.elevator.actuator.bore") }, 1, &bore)
