@@ -73,10 +73,10 @@ local function option_classes(sys, run, lin, st)
     { "hyd.SimulateOptions", "sys:simulate{...}", function(o) return sys:simulate(o) end, RUN },
     { "hyd.SensitivityOptions", "sys:sensitivity{...}", function(o) return sys:sensitivity(o) end,
       with(RUN, {
-        params = { "hyd.ParamPath[]", "the parameters, by path (\"fluid.bulk_modulus\", ...; a system with axes: \"axes.<axis>.<section>.<key>\" per axis, the supply's sections plain)", true },
-        columns = { "hyd.Column[]", "the columns differentiated (default: the system's states; a system with axes: \"aileron.x\", \"pacc\")" },
-        reference = { "nil", "refused: a closed loop has no sensitivities yet" },
-        controller = { "nil", "refused: a closed loop has no sensitivities yet" },
+        params = { "hyd.ParamPath[]", "the parameters, by path (\"fluid.bulk_modulus\", ...; a closed loop's gains \"controller.kp\", \"controller.ki\", \"controller.kd\"; a system with axes: \"axes.<axis>.<section>.<key>\" per axis, the supply's sections plain)", true },
+        columns = { "hyd.Column[]", "the columns differentiated (default: the system's states; a closed loop's \"ycmd\" too; a system with axes: \"aileron.x\", \"pacc\")" },
+        reference = { "hyd.Input", "closed loop: the position reference (with controller; one axis)" },
+        controller = { "hyd.PID", "closed loop: hyd.controller.pid{...} (a Lua controller, a system with axes: refused)" },
       }) },
     { "hyd.JacobianOptions", "hyd.sensitivity.jacobian{...}",
       function(o) return hyd.sensitivity.jacobian(o) end, {
@@ -84,6 +84,8 @@ local function option_classes(sys, run, lin, st)
         paths = { "hyd.ParamPath[]", "the parameters differentiated", true },
         x = { "number[]", "their values, put into params (default: params' own)" },
         command = RUN.command, load_force = RUN.load_force, load_torque = RUN.load_torque,
+        reference = { "hyd.Input", "closed loop: the position reference (with controller)" },
+        controller = { "hyd.PID", "closed loop: hyd.controller.pid{...}; its gains' paths \"controller.kp\" take their values from x" },
         t_end = { "number", "end time, s (default: the last of times)" },
         output_dt = RUN.output_dt, solver = RUN.solver,
         times = { "number[]", "sample times, s (exact on the output_dt grid)", true },

@@ -266,7 +266,8 @@ local System = {}
 function System:simulate(opts) end
 
 ---A run of simulate's options plus forward sensitivities (CVODES): the columns
----`d(<col>)/d(<section.key>)` and `run.sensitivity` (docs/MODEL.md section 12); a
+---`d(<col>)/d(<section.key>)` and `run.sensitivity` (docs/MODEL.md section 12); open
+---loop, or closed by a hyd.controller.pid (its gains `controller.kp` ... as paths); a
 ---system with axes: `d(aileron.x)/d(axes.aileron.valve.rated_flow)`, `d(pacc)/d(fluid.bulk_modulus)`.
 ---@param opts hyd.SensitivityOptions
 ---@return hyd.Run

@@ -24,7 +24,7 @@
 -- src/sim/lsq.h (p = lo + (hi - lo)(1 + sin u)/2, as MINUIT), the start must lie
 -- strictly inside. Jacobian (jacobian = "sensitivity" | "fd"; default: the first
 -- where it applies): CVODES's forward sensitivities (hyd.sensitivity.jacobian, one
--- run: open loop, BDF/Adams, the paths it accepts), or central finite differences
+-- run: open loop or closed by one hyd.controller.pid, BDF/Adams, the paths it accepts), or central finite differences
 -- (relative step fd_step, default 1e-4, one-sided within a bound's reach), all 2n
 -- runs of one Jacobian at once on the sweep's thread pool (core.sweep with keep).
 -- The two agree to ~1e-5 of a column's norm (fit_spec); jacobian_note says why a
@@ -369,7 +369,11 @@ local function fit(o)
   local has_sens, sens = pcall(require, "hyd.sensitivity")
   local why_not   -- why sensitivities cannot serve this fit
   if not has_sens then why_not = "hyd.sensitivity is not available"
-  elseif inputs.controller ~= nil then why_not = "sensitivities are open loop, this fit is a closed loop"
+  elseif inputs.controller ~= nil and (getmetatable(inputs.controller) or {}).__name ~= "hyd.PID" then
+    -- a Lua controller's law has no derivative; a set with axes has one per axis
+    why_not = "closed-loop sensitivities take one hyd.controller.pid, this fit's controller is "
+      .. (type(inputs.controller) == "table" and inputs.controller.update and "a Lua controller"
+        or "one per axis")
   elseif type(inputs.solver) == "table" and inputs.solver.method ~= nil and inputs.solver.method ~= "bdf"
       and inputs.solver.method ~= "adams" then
     why_not = "sensitivities need solver.method bdf or adams, not " .. tostring(inputs.solver.method)
@@ -407,7 +411,7 @@ local function fit(o)
   -- residuals (rows in the same order: every time of channels[1], then ...).
   local function sens_jacobian(x)
     local J = sens.jacobian{ params = base, paths = names, x = x, command = inputs.command,
-      load_force = inputs.load_force, load_torque = inputs.load_torque, t_end = t_end, output_dt = output_dt,
+      reference = inputs.reference, controller = inputs.controller, load_force = inputs.load_force, load_torque = inputs.load_torque, t_end = t_end, output_dt = output_dt,
       solver = inputs.solver, times = ts, columns = channels }
     if J.status ~= "ok" then
       error(fmt("hyd.fit: the sensitivity run at %s failed: %s", describe(x), tostring(J.message)), 0)

@@ -13,6 +13,8 @@
 -- A set with axes takes its paths as the studies name them ("axes.aileron.valve.
 -- rated_flow", "fluid.bulk_modulus"), columns "aileron.x" / "pacc" and its inputs by
 -- axis name, as sys:sensitivity does.
+-- A closed loop takes reference and controller (a hyd.controller.pid) instead of
+-- command, and its gains as paths "controller.kp" (ki, kd) with their values in x.
 -- Values are those run:at gives: exact at multiples of output_dt, linear between.
 -- A failed or interrupted run comes back with its status and message and without
 -- y, jac or cols; misuse raises, naming the field.
@@ -22,8 +24,8 @@ local options = require("hyd.options")
 
 local M = {}
 
-local KEYS = { "params", "paths", "x", "command", "load_force", "load_torque", "t_end",
-  "output_dt", "solver", "times", "columns" }
+local KEYS = { "params", "paths", "x", "command", "reference", "controller", "load_force",
+  "load_torque", "t_end", "output_dt", "solver", "times", "columns" }
 
 local function bad(fmt, ...) error(string.format("hyd.sensitivity.jacobian: " .. fmt, ...), 3) end
 
@@ -48,10 +50,8 @@ function M.jacobian(o)
   for _, name in ipairs(names) do
     local kind, err = paths.kind(name, "hyd.sensitivity.jacobian")
     if not kind then error(err, 2) end
-    if kind == "controller" then
-      bad("paths: %s is a controller gain: sensitivities are open loop (use finite differences)", name)
-    end
   end
+  local controller = o.controller
   if o.x ~= nil then
     if type(o.x) ~= "table" or #o.x ~= #names then
       bad("x must list one value per path (%d), got %s", #names, type(o.x) == "table" and #o.x or type(o.x))
@@ -60,6 +60,9 @@ function M.jacobian(o)
       if type(v) ~= "number" then bad("x[%d] must be a number, got %s", j, type(v)) end
     end
     p = paths.params(p, names, o.x)
+    -- a gain's value goes into a copy of the PID (sys:sensitivity refuses a gain
+    -- without one, by name)
+    if controller ~= nil then controller = paths.controller(controller, names, o.x) end
   else
     p = params.copy(p)
   end
@@ -72,7 +75,8 @@ function M.jacobian(o)
   if type(t_end) == "number" and t_last > t_end then
     bad("times reach %s s, past t_end = %s s", tostring(t_last), tostring(t_end))
   end
-  local run = hyd.system(p):sensitivity{ command = o.command, load_force = o.load_force,
+  local run = hyd.system(p):sensitivity{ command = o.command, reference = o.reference,
+    controller = controller, load_force = o.load_force,
     load_torque = o.load_torque, t_end = t_end, output_dt = o.output_dt, solver = o.solver,
     params = names, columns = columns }
   local J = { run = run, status = run.status, message = run.message, rows = {} }

@@ -16,6 +16,7 @@
 
 #include "binding.h"
 #include "l_axes.h"
+#include "l_controller.h"
 #include "l_run.h"
 #include "../model/schema.h"
 #include "../model/units.h"
@@ -117,6 +118,29 @@ static const hyd_param_field *axes_param(lua_State *L, int idx, int k, const hyd
     return f;
 }
 
+/* The PID's gains a sensitivity takes, HYD_PID_KP + i, and their units in
+ * in-lbf and SI (l_controller.c's pid_units, with the length). */
+static const char *const gain_keys[] = { "kp", "ki", "kd" };
+static const char *const gain_units[2][3] = { { "1/in", "1/(in s)", "s/in" },
+                                              { "1/m", "1/(m s)", "s/m" } };
+
+/* params[k] = path: "controller.kp" (ki, kd) is a gain of the closed loop's PID,
+ * HYD_PID_KP ..; 0 for a path that is not the controller's. Raises for another
+ * controller key, or without a PID. */
+static int gain_param(lua_State *L, const char *path, int k, const hyd_sens_opts *so)
+{
+    int g;
+    if (strncmp(path, "controller.", 11) != 0) return 0;
+    if (!so->pid)
+        luaL_error(L, "sensitivity: params[%d] = \"%s\" is a controller gain: it needs a closed "
+                   "loop (reference and controller = hyd.controller.pid{...})", k, path);
+    for (g = 0; g < 3; g++)
+        if (strcmp(path + 11, gain_keys[g]) == 0) return HYD_PID_KP + g;
+    return luaL_error(L, "sensitivity: params[%d] = \"%s\": expected controller.kp, "
+                      "controller.ki or controller.kd (rate_hz moves the samples; the limits "
+                      "and the filter are not sensitivity parameters)", k, path);
+}
+
 /* params = { "section.key", ... }: each a continuous parameter of the system.
  * Pushes the list of their paths as the run names them. */
 static void read_params(lua_State *L, int t, const hyd_model *m, hyd_sens_opts *so)
@@ -136,10 +160,20 @@ static void read_params(lua_State *L, int t, const hyd_model *m, hyd_sens_opts *
     so->np = (int)n;
     for (k = 1; k <= n; k++) {
         const hyd_param_field *f;
-        int j, axis = 0, a;
+        int j, axis = 0, a, g;
         if (lua_rawgeti(L, names - 1, k) != LUA_TSTRING)
             luaL_error(L, "sensitivity: params[%d] must be a parameter path (a string), got %s",
                        (int)k, luaL_typename(L, -1));
+        if (!m->axes && (g = gain_param(L, lua_tostring(L, -1), (int)k, so)) != 0) {
+            for (j = 0; j < (int)k - 1; j++)
+                if (so->gain[j] == g)
+                    luaL_error(L, "sensitivity: params[%d] = \"%s\" is params[%d] again",
+                               (int)k, lua_tostring(L, -1), j + 1);
+            so->par[k - 1] = NULL;
+            so->gain[k - 1] = g;
+            lua_rawseti(L, names, k);
+            continue;
+        }
         if (m->axes) {
             f = axes_param(L, -1, (int)k, m, &axis);
         } else if (!(f = hyd_param_find_path(lua_tostring(L, -1)))) {
@@ -150,7 +184,7 @@ static void read_params(lua_State *L, int t, const hyd_model *m, hyd_sens_opts *
         else
             lua_pushfstring(L, "%s.%s", f->section, f->key);
         for (j = 0; j < (int)k - 1; j++)
-            if (so->par[j]->off == f->off && so->axis[j] == axis)
+            if (so->par[j] && so->par[j]->off == f->off && so->axis[j] == axis)
                 luaL_error(L, "sensitivity: params[%d] = \"%s\" is params[%d] again "
                            "(valve.tau and valve.bandwidth_hz are one parameter)", (int)k,
                            lua_tostring(L, -1), j + 1);
@@ -241,7 +275,8 @@ static int read_columns(lua_State *L, int t, const hyd_model *m, int si, hyd_sen
         else
             c = hydL_columns_find(L, lua_tostring(L, -1), si, 0, (m->p.kind == HYD_ACT_ROTARY)
                                   | (m->nline ? HYD_KIND_LINES : 0), "sensitivity");
-        if (hyd_columns[c].src == HYD_COL_T || hyd_columns[c].src == HYD_COL_YCMD
+        /* a closed loop's ycmd is the PID's held output, which moves with p */
+        if (hyd_columns[c].src == HYD_COL_T || (hyd_columns[c].src == HYD_COL_YCMD && !so->pid)
             || hyd_columns[c].src == HYD_COL_STUCK)
             luaL_error(L, "sensitivity: columns[%d] = '%s' is %s, not a state-derived value",
                        (int)k, lua_tostring(L, -1), hyd_columns[c].src == HYD_COL_T ? "the time"
@@ -293,7 +328,9 @@ static void sens_columns(lua_State *L, run_box *run, const hyd_model *m, const h
         for (j = 0; j < so->np; j++) {
             const hyd_column *h = &hyd_columns[rows[q]];
             const hyd_param_field *f = so->par[j];
-            const char *cu = run->si ? h->si_unit : h->unit, *pu = run->si ? f->si_unit : f->unit;
+            const char *cu = run->si ? h->si_unit : h->unit;
+            const char *pu = !f ? gain_units[run->si != 0][so->gain[j] - HYD_PID_KP]
+                           : run->si ? f->si_unit : f->unit;
             luaL_Buffer b;
             lua_rawgeti(L, ic, q + 1);
             lua_rawgeti(L, ip, j + 1);
@@ -326,8 +363,10 @@ static void sens_columns(lua_State *L, run_box *run, const hyd_model *m, const h
             rc->unit = names + at;
             at += lu + 1;
             rc->src = RUN_SENS_SRC + q * so->np + j;
-            rc->scale = run->si ? h->si_factor / param_si_factor(hyd_sys_axis(m, m->axes
-                        && so->axis[j] >= 0 ? so->axis[j] : 0), so->par[j]) : 1.0;
+            /* a gain is in the system's own units already */
+            rc->scale = !run->si ? 1.0 : !so->par[j] ? h->si_factor
+                      : h->si_factor / param_si_factor(hyd_sys_axis(m, m->axes
+                        && so->axis[j] >= 0 ? so->axis[j] : 0), so->par[j]);
         }
     run->nscol = nsc;
     lua_settop(L, top);
@@ -367,17 +406,54 @@ static int axes_sensitivity(lua_State *L, const hyd_model *m, int si, hyd_sim_op
     return 1;
 }
 
-/* sys:sensitivity{ command, params = { paths }, columns = { names }, t_end,
- * output_dt, solver, load_force | load_torque } -> a hyd.Run with the columns
- * d(col)/d(path) and run.sensitivity = { params, columns, sens_rhs_evals,
- * jumps, nondiff }. Open loop; BDF or Adams; a system with axes takes its
- * inputs by axis name. */
+/* The closed loop's controller at ictl (not nil), for a one-axis system: a
+ * hyd.controller.pid, read into cc and ctl as sys:simulate reads it; o->ctl set.
+ * Raises for a set with axes, a Lua controller, a command beside it. */
+static ctl_ctx *read_pid(lua_State *L, const hyd_model *m, int si, int ictl, hyd_sim_opts *o,
+                         hyd_controller *ctl)
+{
+    ctl_ctx *cc;
+    if (m->axes)
+        luaL_error(L, "sensitivity: controller: a set with axes in closed loop has no "
+                   "sensitivities yet (each axis's samples would carry their own); open "
+                   "loop (command by axis) has");
+    if (lua_getfield(L, 2, "command") != LUA_TNIL)
+        luaL_error(L, "sensitivity: give either command (open loop) or reference and "
+                   "controller (closed loop), not both");
+    if (lua_getfield(L, 2, "reference") == LUA_TNIL)
+        luaL_error(L, "sensitivity: a controller needs a reference (the position to follow: "
+                   "a signal, number or function)");
+    lua_pop(L, 2);
+    cc = lua_newuserdatauv(L, sizeof *cc, 0);   /* the GC's, whatever raises later */
+    memset(cc, 0, sizeof *cc);
+    cc->L = L;
+    hyd_columns_scale(si, cc->scale);
+    hydL_ctl_read(L, ictl, cc, ctl);
+    if (!cc->is_pid)
+        luaL_error(L, "sensitivity: controller: a Lua controller's law is a Lua function, "
+                   "which has no derivative to carry through its samples: use "
+                   "hyd.controller.pid{...}");
+    if (o->t_end * ctl->rate_hz > 1e7)
+        luaL_error(L, "sensitivity: t_end * controller rate_hz = %f samples is more than 1e7",
+                   (lua_Number)(o->t_end * ctl->rate_hz));
+    o->ctl = ctl;
+    return cc;
+}
+
+/* sys:sensitivity{ command | reference + controller, params = { paths }, columns
+ * = { names }, t_end, output_dt, solver, load_force | load_torque } -> a hyd.Run
+ * with the columns d(col)/d(path) and run.sensitivity = { params, columns,
+ * sens_rhs_evals, jumps, nondiff }. Open loop, or closed by a hyd.controller.pid
+ * (its gains "controller.kp" among the params); BDF or Adams; a system with axes
+ * takes its inputs by axis name (open loop). */
 static int system_sensitivity(lua_State *L)
 {
-    int si, rotary, src, iload, ip, ic;
+    int si, rotary, src, iload, ip, ic, ictl;
     const hyd_model *m = hydL_system_model(L, 1, &si);
     hyd_sim_opts o;
     cmd_ctx c, lc;
+    ctl_ctx *cc = NULL;
+    hyd_controller ctl;
     hyd_input in, lin;
     run_box *run;
     /* (hyd_sens_opts and the rows: some 9 KB with HYD_AXES_MAX axes' columns) */
@@ -392,20 +468,27 @@ static int system_sensitivity(lua_State *L)
         luaL_error(L, "sensitivity: solver.method = \"%s\": expected \"bdf\" or \"adams\" "
                    "(CVODES integrates the sensitivities with the states)",
                    hyd_method_names[o.method]);
-    if (lua_getfield(L, 2, "controller") != LUA_TNIL || lua_getfield(L, 2, "reference") != LUA_TNIL)
-        luaL_error(L, "sensitivity: a closed loop (reference, controller) has no sensitivities "
-                   "yet: the controller's samples would need their own jump conditions");
-    lua_pop(L, 2);
+    if (lua_getfield(L, 2, "controller") != LUA_TNIL) {
+        ictl = lua_gettop(L);
+        cc = read_pid(L, m, si, ictl, &o, &ctl);
+    } else if (lua_getfield(L, 2, "reference") != LUA_TNIL) {
+        luaL_error(L, "sensitivity: reference needs a controller (closed loop); an open loop "
+                   "takes command");
+    }
     w = lua_newuserdatauv(L, sizeof *w, 0);
     memset(w, 0, sizeof *w);
+    if (cc) {
+        w->so.pid = &cc->pid;
+        w->so.pid_xscale = cc->scale[HYD_COL_X];
+    }
     read_params(L, 2, m, &w->so);
     ip = lua_gettop(L);
     read_columns(L, 2, m, si, &w->so, w->rows);
     ic = lua_gettop(L);
     if (m->axes) return axes_sensitivity(L, m, si, &o, &w->so, w->rows, ip, ic);
-    if (lua_getfield(L, 2, "command") == LUA_TNIL)
-        luaL_error(L, "sensitivity: command is required (a signal, number or function; "
-                   "a closed loop has no sensitivities yet)");
+    if (lua_getfield(L, 2, cc ? "reference" : "command") == LUA_TNIL)
+        luaL_error(L, "sensitivity: command is required (a signal, number or function), or "
+                   "reference and controller");
     src = lua_gettop(L);
     if (lua_getfield(L, 2, rotary ? "load_force" : "load_torque") != LUA_TNIL)
         luaL_error(L, rotary ? "sensitivity: load_force (%s) is for a linear actuator; "
@@ -413,7 +496,9 @@ static int system_sensitivity(lua_State *L)
                    : "sensitivity: load_torque (%s) is for a rotary actuator; a linear one "
                    "takes load_force", luaL_typename(L, -1));
     lua_pop(L, 1);
-    hydL_cmd_read(L, src, "command", &c, &in);
+    hydL_cmd_read(L, src, cc ? "reference" : "command", &c, &in);
+    /* a reference is a position: into the core's inches, as sys:simulate */
+    if (cc) hydL_cmd_scale(L, &c, &in, 1.0 / cc->scale[HYD_COL_X]);
     lua_getfield(L, 2, rotary ? "load_torque" : "load_force");
     iload = lua_gettop(L);
 

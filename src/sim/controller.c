@@ -47,26 +47,62 @@ static double clamp(double v, double lo, double hi)
     return v < lo ? lo : v > hi ? hi : v;
 }
 
-double hyd_pid_step(const hyd_pid_cfg *c, hyd_pid_state *s, double e, double x)
+/* One sample's terms before the clamp, with the anti-windup's decision (held):
+ * shared by the step and its derivative, so both take the same branches. */
+typedef struct pid_terms {
+    double p, integ, d, v, a;
+    int held;
+} pid_terms;
+
+static void pid_terms_of(const hyd_pid_cfg *c, const hyd_pid_state *s, double e, double x,
+                         pid_terms *k)
 {
     const double T = 1.0 / c->rate_hz;
-    const double p = c->kp * e;
-    double integ = s->integ + c->ki * T * e, d = 0.0, v;
+    k->p = c->kp * e;
+    k->integ = s->integ + c->ki * T * e;
+    k->d = 0.0;
+    k->a = 0.0;
     if (s->started) {
         const double tf = c->d_filter_hz > 0 ? 1.0 / (2.0 * 3.14159265358979323846 * c->d_filter_hz) : 0.0;
-        const double a = tf / (tf + T);
-        d = a * s->deriv - c->kd * (1.0 - a) * (x - s->xprev) / T;
+        k->a = tf / (tf + T);
+        k->d = k->a * s->deriv - c->kd * (1.0 - k->a) * (x - s->xprev) / T;
     }
-    v = p + integ + d;
-    if (c->anti_windup && ((v > c->out_max && e > 0) || (v < c->out_min && e < 0))) {
-        integ = s->integ;               /* conditional integration */
-        v = p + integ + d;
+    k->v = k->p + k->integ + k->d;
+    k->held = c->anti_windup && ((k->v > c->out_max && e > 0) || (k->v < c->out_min && e < 0));
+    if (k->held) {
+        k->integ = s->integ;            /* conditional integration */
+        k->v = k->p + k->integ + k->d;
     }
-    s->integ = integ;
-    s->deriv = d;
+}
+
+double hyd_pid_step(const hyd_pid_cfg *c, hyd_pid_state *s, double e, double x)
+{
+    pid_terms k;
+    pid_terms_of(c, s, e, x, &k);
+    s->integ = k.integ;
+    s->deriv = k.d;
     s->xprev = x;
     s->started = 1;
-    return clamp(v, c->out_min, c->out_max);
+    return clamp(k.v, c->out_min, c->out_max);
+}
+
+double hyd_pid_step_sens(const hyd_pid_cfg *c, const hyd_pid_state *s, hyd_pid_dstate *ds,
+                         double e, double x, double de, double dx, int gain)
+{
+    const double T = 1.0 / c->rate_hz;
+    pid_terms k;
+    double dp, di, dd = 0.0;
+    pid_terms_of(c, s, e, x, &k);
+    dp = (gain == HYD_PID_KP ? e : 0.0) + c->kp * de;
+    di = k.held ? ds->integ : ds->integ + (gain == HYD_PID_KI ? T * e : 0.0) + c->ki * T * de;
+    if (s->started)
+        dd = k.a * ds->deriv - (1.0 - k.a) * ((gain == HYD_PID_KD ? x - s->xprev : 0.0)
+                                              + c->kd * (dx - ds->xprev)) / T;
+    ds->integ = di;
+    ds->deriv = dd;
+    ds->xprev = dx;
+    /* a clamped output sits on a limit that no parameter moves */
+    return k.v < c->out_min || k.v > c->out_max ? 0.0 : dp + di + dd;
 }
 
 static int pid_start(const void *ctx, void *state)

@@ -70,6 +70,22 @@ int hyd_pid_check(const hyd_pid_cfg *c, char *err, int n);
 /* One sample: updates s and returns u_k for error e and measurement x. */
 double hyd_pid_step(const hyd_pid_cfg *c, hyd_pid_state *s, double e, double x);
 
+/* Forward sensitivities of the PID (sens.c, closed loop): the derivatives of its
+ * state along one parameter, and the parameters that are its own gains. */
+typedef struct hyd_pid_dstate {
+    double integ, deriv, xprev;   /* dI_{k-1}, dD_{k-1}, dx_{k-1} */
+} hyd_pid_dstate;
+
+enum { HYD_PID_KP = 1, HYD_PID_KI = 2, HYD_PID_KD = 3 };
+
+/* The derivative of u_k = hyd_pid_step(c, s, e, x) along one parameter: de, dx
+ * those of the error and the measurement, gain the parameter when it is one of
+ * the gains (HYD_PID_KP ..), else 0. s is the state before the step (left as
+ * it is), ds its derivatives, updated to the step's. The branches (anti-windup,
+ * clamp) are the step's own: a clamped output has du = 0. Returns du_k. */
+double hyd_pid_step_sens(const hyd_pid_cfg *c, const hyd_pid_state *s, hyd_pid_dstate *ds,
+                         double e, double x, double de, double dx, int gain);
+
 /* A hyd_controller running the PID c (which must outlive the controller): the
  * error is m->ref - m->x. */
 void hyd_pid_controller(const hyd_pid_cfg *c, hyd_controller *ctl);

@@ -312,6 +312,11 @@ int hyd_drive_input(hyd_drive *d, double t, double *u)
     return drive_input(d, t, u);
 }
 
+int hyd_drive_reference(hyd_drive *d, double t, double *ref)
+{
+    return drive_signal(d, t, ref);
+}
+
 /* What a controller sees of one axis at state s (its one-axis view) with the
  * command u held, and the reference ref. */
 static void measure(const hyd_model *m, const hyd_mode *mode, const double *s, double u,

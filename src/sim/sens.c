@@ -5,6 +5,9 @@
  * right-hand side along (s_j, e_j), with the model rebuilt for the perturbed
  * parameter (hyd_params_initial: every derived quantity follows it), and at
  * each event the jump conditions for a moving switching time and a state reset.
+ * A closed loop (the built-in PID): the held output's sensitivity du/dp, set at
+ * each sample by the PID law's derivative (hyd_pid_step_sens), moves u in every
+ * perturbed evaluation beside y and p; the open loop's evaluations are untouched.
  * A system with several axes (axes.h) runs through the hyd_sys_* maps: a
  * per-axis parameter moves that axis's model, a shared one every axis's; the
  * vectors, their norm and the Jacobian are cvode.c's (nvec.h, linsol.h). */
@@ -44,6 +47,13 @@ typedef struct sens {
     int entry[HYD_SENS_MAXCOL];     /* column q's state entry, or -1: an output */
     int off[HYD_SENS_MAXCOL];       /* column q's place in a stored row */
     double op[OUTN], om[OUTN];      /* the two sides of a difference */
+    /* closed loop (so->pid): the held output's sensitivity du[j] since the last
+     * sample, the PID's state as the driver's before the next sample, and its
+     * sensitivities */
+    int closed;
+    double du[HYD_SENS_MAXP];
+    hyd_pid_state pid;
+    hyd_pid_dstate dpid[HYD_SENS_MAXP];
 } sens;
 
 /* Where one map is evaluated: modes (one per axis), state, commands (one per
@@ -108,7 +118,7 @@ static const hyd_model *axes_at(sens *c, int j, double e)
  * its load force included), derived quantities recomputed. */
 static const hyd_model *model_at(sens *c, int j, double e)
 {
-    if (j < 0 || e == 0) return c->d.m;
+    if (j < 0 || e == 0 || c->so->gain[j]) return c->d.m;   /* a gain moves u alone */
     if (c->axt) return axes_at(c, j, e);
     c->mt = *c->d.m;
     hyd_param_store(&c->mt.p, c->so->par[j], c->sr->value[j] + e);
@@ -121,9 +131,14 @@ static int map_eval(sens *c, int kind, const at *a, const double *v, int j, doub
                     double *out, hyd_mode *mo)
 {
     const hyd_model *m = model_at(c, j, e);
-    double yb[HYD_SYS_NSTATE];
+    double yb[HYD_SYS_NSTATE], ub[HYD_AXES_MAX];
+    const double *u = a->u;
     hyd_mode md[HYD_AXES_MAX];
     int i, k, st = 0;
+    if (c->closed && j >= 0 && u) {   /* the held output moves with p: u + e du/dp */
+        ub[0] = u[0] + e * c->du[j];
+        u = ub;
+    }
     for (i = 0; i < c->n; i++) yb[i] = a->y ? a->y[i] + (v ? e * v[i] : 0.0) : 0.0;
     for (; i < HYD_NSTATE; i++) yb[i] = 0.0;   /* a one-axis model's view is HYD_NSTATE long */
     memcpy(md, a->mode, sizeof *md * (size_t)c->na);
@@ -133,19 +148,19 @@ static int map_eval(sens *c, int kind, const at *a, const double *v, int j, doub
         if (md[k].fasf != 0) md[k].fasf = copysign(hyd_sys_axis(m, k)->d.fkin, md[k].fasf);
     c->sr->sens_rhs_evals++;
     switch (kind) {
-    case MAP_RHS: st = hyd_sys_rhs(m, md, yb, a->u, out); break;
-    case MAP_ROOTS: st = hyd_sys_roots(m, md, yb, a->u, out); break;
+    case MAP_RHS: st = hyd_sys_rhs(m, md, yb, u, out); break;
+    case MAP_ROOTS: st = hyd_sys_roots(m, md, yb, u, out); break;
     case MAP_EVENT:
-        if (a->axis >= 0) hyd_sys_event_axis(m, md, yb, a->u, a->axis, a->dir);
-        else hyd_sys_event(m, md, yb, a->u, a->dir);
+        if (a->axis >= 0) hyd_sys_event_axis(m, md, yb, u, a->axis, a->dir);
+        else hyd_sys_event(m, md, yb, u, a->dir);
         memcpy(out, yb, sizeof *yb * (size_t)c->n);
         break;
     case MAP_REFRESH:
-        hyd_sys_refresh(m, md, yb, a->u);
+        hyd_sys_refresh(m, md, yb, u);
         memcpy(out, yb, sizeof *yb * (size_t)c->n);
         break;
-    case MAP_OUTPUTS: hyd_sys_outputs(m, md, a->t, yb, a->u, out); break;
-    default: hyd_sys_initial(m, a->u, out, md); break;
+    case MAP_OUTPUTS: hyd_sys_outputs(m, md, a->t, yb, u, out); break;
+    default: hyd_sys_initial(m, u, out, md); break;
     }
     if (mo) memcpy(mo, md, sizeof *md * (size_t)c->na);
     return st;
@@ -171,6 +186,7 @@ static double step_for(const sens *c, const double *y, const double *v, int j, i
         s = fmax(fabs(y[i]), c->scale[i]);
         r = fmax(r, fabs(v[i]) / s);
     }
+    if (c->closed && j >= 0) r = fmax(r, fabs(c->du[j]));   /* u's scale: 1, full opening */
     return r > 0 && isfinite(r) ? DELTA / r : 0.0;
 }
 
@@ -378,6 +394,27 @@ static int jump_one(sens *c, double t, const double *u, const double *ym, const 
     return 0;
 }
 
+/* The controller's sample at t, which the driver has just taken (state y): the
+ * held output's new sensitivities du_j = dPID/dx s_j[x] + dPID/d(gain_j), the
+ * PID's own state's carried from sample to sample. The sample instants do not
+ * move with p, so the states' sensitivities are continuous there. */
+static int sens_sample(sens *c, double t, const double *y, N_Vector *yS)
+{
+    const hyd_sens_opts *so = c->so;
+    const double sx = so->pid_xscale, xs = y[HYD_X] * sx;
+    double ref, e;
+    int j;
+    if (hyd_drive_reference(&c->d, t, &ref)) return -1;
+    e = ref * sx - xs;                  /* as the controller (l_controller.c) */
+    for (j = 0; j < so->np; j++) {
+        const double dx = N_VGetArrayPointer(yS[j])[HYD_X] * sx;
+        c->du[j] = hyd_pid_step_sens(so->pid, &c->pid, &c->dpid[j], e, xs, -dx, dx, so->gain[j]);
+    }
+    /* the mirror steps as the driver's PID did: the same output, else a bug */
+    if (hyd_pid_step(so->pid, &c->pid, e, xs) != c->d.u) c->sr->nondiff++;
+    return 0;
+}
+
 /* The jump of the sensitivities at a restart at t: ym, modem before, the
  * driver's y+ (y) and modes after, dir the roots crossed (NULL: a stop time).
  * Several axes whose roots were crossed at once (identical axes, one command)
@@ -517,9 +554,17 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     } while (0)
 #define DRIVE(call) do { if ((call) != 0) { flag = -1; goto fail; } } while (0)
     sr->width = so->ncol * np;
+    if (o->ctl && (m->axes || !so->pid))
+        return hyd_sim_fail(r, 0, 0.0, "sensitivities: a closed loop needs one axis and the "
+                            "built-in PID");
     for (j = 0; j < np; j++) {   /* a shared field has one value in every axis */
         const hyd_model *mj = hyd_sys_axis(m, m->axes && so->axis[j] >= 0 ? so->axis[j] : 0);
-        sr->value[j] = hyd_param_load(&mj->p, so->par[j]);
+        const int g = o->ctl ? so->gain[j] : 0;
+        if (so->gain[j] && !o->ctl)
+            return hyd_sim_fail(r, 0, 0.0, "sensitivities: parameter %d is a gain of no "
+                                "controller", j);
+        sr->value[j] = g == HYD_PID_KP ? so->pid->kp : g == HYD_PID_KI ? so->pid->ki
+                     : g == HYD_PID_KD ? so->pid->kd : hyd_param_load(&mj->p, so->par[j]);
         sr->pbar[j] = sr->value[j] != 0 ? fabs(sr->value[j]) : 1.0;
     }
     c = calloc(1, sizeof *c);
@@ -531,6 +576,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     }
     c->so = so;
     c->sr = sr;
+    c->closed = o->ctl != NULL;
     c->n = n;
     c->na = hyd_sys_naxes(m);
     for (i = 0; i < n; i++) {
@@ -559,6 +605,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     if (c->axt) *c->axt = *c->d.m->axes;   /* the run's (with their loads: drive.c's copy) */
     DRIVE(hyd_drive_input(&c->d, 0.0, u0));
     sens_initial(c, N_VGetArrayPointer(y), u0, yS);
+    if (c->closed) DRIVE(sens_sample(c, 0.0, N_VGetArrayPointer(y), yS));   /* begin's */
     sens_row(c, N_VGetArrayPointer(y), yS);
 
     mem = CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx);
@@ -591,6 +638,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
 
     while (k < nsamp || t < o->t_end - eps) {
         double tstop = hyd_drive_tstop(&c->d), tret = t;
+        const long kc = c->d.kc;
         int at_stop, at_root;
         if (o->h0 > 0) CVodeSetInitStep(mem, o->h0);
         CHECK(CVodeSetStopTime(mem, tstop) == 0, "CVodeSetStopTime");
@@ -631,6 +679,8 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
         memcpy(ym, N_VGetArrayPointer(y), sizeof(double) * n);
         memcpy(modem, c->d.mode, sizeof *modem * (size_t)c->na);
         DRIVE(hyd_drive_restart(&c->d, t, N_VGetArrayPointer(y), at_root ? rootdir : NULL));
+        /* a sample: the new output's du first, as the jump sees the new output */
+        if (c->closed && c->d.kc != kc) DRIVE(sens_sample(c, t, N_VGetArrayPointer(y), yS));
         DRIVE(sens_jump(c, t, ym, modem, N_VGetArrayPointer(y), at_root ? rootdir : NULL, yS));
         while (k < nsamp && hyd_sim_sample_time(o, k, nsamp) <= t + eps) {
             DRIVE(hyd_drive_push(&c->d, hyd_sim_sample_time(o, k, nsamp), N_VGetArrayPointer(y)));

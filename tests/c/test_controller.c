@@ -76,6 +76,51 @@ static void test_pid_equations(void)
     CHECK(hyd_pid_step(&c, &s, -1.0, 0.0) == -0.5);
 }
 
+/* hyd_pid_step_sens: the derivative of a run of samples (a measurement x_k(p)
+ * = p x_k, with a filter and each gain) against central differences of
+ * hyd_pid_step, and 0 while the output is clamped. */
+static void test_pid_sens(void)
+{
+    static const double xs[] = { 0.0, 0.1, 0.25, 0.3, 0.28, 0.35, 0.5, 0.45 };
+    const int ns = (int)(sizeof xs / sizeof xs[0]);
+    int gain;
+    for (gain = 0; gain <= HYD_PID_KD; gain++) {
+        hyd_pid_cfg c, cp, cm;
+        hyd_pid_state s, sp, sm;
+        hyd_pid_dstate ds = { 0, 0, 0 };
+        const double p = 1.3, h = 1e-6, ref = 0.6;
+        int k;
+        hyd_pid_defaults(&c);
+        c.kp = 2.0; c.ki = 5.0; c.kd = 0.02; c.rate_hz = 100.0; c.d_filter_hz = 20.0;
+        c.out_min = -10; c.out_max = 10;
+        memset(&s, 0, sizeof s);
+        sp = sm = s;
+        for (k = 0; k < ns; k++) {
+            /* the parameter: a gain (moved by h in cp, cm), else the measurement's factor */
+            const double x = p * xs[k], dx = gain ? 0.0 : xs[k];
+            const double xp = gain ? x : (p + h) * xs[k], xm = gain ? x : (p - h) * xs[k];
+            double du, fd;
+            cp = cm = c;
+            if (gain == HYD_PID_KP) { cp.kp += h; cm.kp -= h; }
+            if (gain == HYD_PID_KI) { cp.ki += h; cm.ki -= h; }
+            if (gain == HYD_PID_KD) { cp.kd += h; cm.kd -= h; }
+            du = hyd_pid_step_sens(&c, &s, &ds, ref - x, x, -dx, dx, gain);
+            hyd_pid_step(&c, &s, ref - x, x);
+            fd = (hyd_pid_step(&cp, &sp, ref - xp, xp) - hyd_pid_step(&cm, &sm, ref - xm, xm)) / (2 * h);
+            CHECK(fabs(du - fd) <= 1e-7 * (1 + fabs(fd)));
+        }
+    }
+    {   /* clamped: no derivative */
+        hyd_pid_cfg c;
+        hyd_pid_state s;
+        hyd_pid_dstate ds = { 0, 0, 0 };
+        hyd_pid_defaults(&c);
+        c.kp = 100.0;
+        memset(&s, 0, sizeof s);
+        CHECK(hyd_pid_step_sens(&c, &s, &ds, 1.0, 0.0, -1.0, 1.0, HYD_PID_KP) == 0.0);
+    }
+}
+
 static void test_pid_check(void)
 {
     hyd_pid_cfg c;
@@ -194,6 +239,7 @@ int main(void)
     char err[128];
     test_pid_equations();
     test_pid_check();
+    test_pid_sens();
     CHECK(hyd_model_init(&m, &p, err, sizeof err) == 0);
     test_closed_loop(&m);
     return check_summary();

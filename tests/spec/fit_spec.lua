@@ -108,8 +108,8 @@ describe("hyd.fit", function()
       controller = hyd.controller.pid{ kp = 0.5, ki = 0.5, kd = 0.001, rate_hz = 500 },
       match = { x = 1 }, estimate = { ["controller.kp"] = { 0.1, 1.0 } } }
     assert.is.near(0.35, f.estimates["controller.kp"], 1e-6 * 0.35)
-    assert.are.equal("fd", f.jacobian)        -- sensitivities are open loop
-    assert.matches("^finite differences: sensitivities are open loop", f.jacobian_note)
+    assert.are.equal("sensitivity", f.jacobian)   -- the PID's: closed-loop sensitivities
+    assert.is_nil(f.jacobian_note)
     assert.are.equal(f.estimates["controller.kp"], f.controller.kp)
   end)
 

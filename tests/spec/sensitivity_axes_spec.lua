@@ -296,7 +296,7 @@ describe("sys:sensitivity of a system with axes", function()
     raises("sensitivity: command: unknown axis 'bgi'; did you mean big?", { command = { bgi = CASE1 } })
     raises("sensitivity: command = userdata: a system of 2 axes takes a table by axis name",
       { command = CASE1 })
-    raises("a closed loop (reference, controller) has no sensitivities yet",
+    raises("a set with axes in closed loop has no sensitivities yet",
       { command = nil, controller = { big = hyd.controller.pid{ kp = 1 } }, reference = { big = 1 } })
     -- a system without axes has no per-axis paths
     local one = hyd.system(P)
