@@ -619,15 +619,15 @@
 ---The options of sys:sensitivity{...} (keys from its checker).
 ---@class (exact) hyd.SensitivityOptions
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
----@field params hyd.ParamPath[] the parameters, by path ("fluid.bulk_modulus", ...; a closed loop's gains "controller.kp", "controller.ki", "controller.kd"; a system with axes: "axes.<axis>.<section>.<key>" per axis, the supply's sections plain)
+---@field params hyd.ParamPath[] the parameters, by path ("fluid.bulk_modulus", ...; a closed loop's gains "controller.kp", "controller.ki", "controller.kd" ("axes.<axis>.controller.kp"); a system with axes: "axes.<axis>.<section>.<key>" per axis, the supply's sections plain)
 ---@field columns? hyd.Column[] the columns differentiated (default: the system's states; a closed loop's "ycmd" too; a system with axes: "aileron.x", "pacc")
 ---@field t_end? number end time, s (default 1)
 ---@field output_dt? number sample interval, s (default t_end / 1000)
 ---@field solver? hyd.SolverOptions integrator and tolerances
 ---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
 ---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
----@field reference? hyd.Input closed loop: the position reference (with controller; one axis)
----@field controller? hyd.PID closed loop: hyd.controller.pid{...} (a Lua controller, a system with axes: refused)
+---@field reference? hyd.Input|table<string, hyd.Input> closed loop: the position reference (with controller; by axis name for a system with axes)
+---@field controller? hyd.PID|table<string, hyd.PID> closed loop: hyd.controller.pid{...} (by axis name for a system with axes; a Lua controller is refused)
 
 ---The options of hyd.sensitivity.jacobian{...} (keys from its checker).
 ---@class (exact) hyd.JacobianOptions
@@ -635,8 +635,8 @@
 ---@field paths hyd.ParamPath[] the parameters differentiated
 ---@field x? number[] their values, put into params (default: params' own)
 ---@field command? hyd.Input|table<string, hyd.Input> servovalve command, fraction of full opening (a signal, number or function(t); open loop; a system with axes: a table by axis name, an axis left out at neutral)
----@field reference? hyd.Input closed loop: the position reference (with controller)
----@field controller? hyd.PID closed loop: hyd.controller.pid{...}; its gains' paths "controller.kp" take their values from x
+---@field reference? hyd.Input|table<string, hyd.Input> closed loop: the position reference (with controller)
+---@field controller? hyd.PID|table<string, hyd.PID> closed loop: hyd.controller.pid{...} (by axis name for a system with axes); its gains' paths "controller.kp" take their values from x
 ---@field load_force? hyd.Input|table<string, hyd.Input> external force on the rod, lbf (N in SI), + along +x (by axis name for a system with axes)
 ---@field load_torque? hyd.Input|table<string, hyd.Input> rotary actuator: external torque, lbf in (N m in SI), + along +theta (by axis name for a system with axes)
 ---@field t_end? number end time, s (default: the last of times)

@@ -24,7 +24,7 @@
 -- src/sim/lsq.h (p = lo + (hi - lo)(1 + sin u)/2, as MINUIT), the start must lie
 -- strictly inside. Jacobian (jacobian = "sensitivity" | "fd"; default: the first
 -- where it applies): CVODES's forward sensitivities (hyd.sensitivity.jacobian, one
--- run: open loop or closed by one hyd.controller.pid, BDF/Adams, the paths it accepts), or central finite differences
+-- run: open loop or closed by hyd.controller.pid's, BDF/Adams, the paths it accepts), or central finite differences
 -- (relative step fd_step, default 1e-4, one-sided within a bound's reach), all 2n
 -- runs of one Jacobian at once on the sweep's thread pool (core.sweep with keep).
 -- The two agree to ~1e-5 of a column's norm (fit_spec); jacobian_note says why a
@@ -57,6 +57,17 @@ local function show(v)
   return tostring(v)
 end
 
+local function is_pid(c) return (getmetatable(c) or {}).__name == "hyd.PID" end
+-- A Lua controller, alone or on an axis (controller = { aileron = ... }): its law has
+-- no derivative for the sensitivities to carry.
+local function lua_controller(c)
+  if c == nil or is_pid(c) then return false end
+  if type(c) ~= "table" or c.update then return true end
+  for _, v in pairs(c) do
+    if not is_pid(v) then return true end
+  end
+  return false
+end
 local function finite(v) return type(v) == "number" and v == v and v ~= math.huge and v ~= -math.huge end
 
 -- --- data -------------------------------------------------------------------------------
@@ -369,11 +380,8 @@ local function fit(o)
   local has_sens, sens = pcall(require, "hyd.sensitivity")
   local why_not   -- why sensitivities cannot serve this fit
   if not has_sens then why_not = "hyd.sensitivity is not available"
-  elseif inputs.controller ~= nil and (getmetatable(inputs.controller) or {}).__name ~= "hyd.PID" then
-    -- a Lua controller's law has no derivative; a set with axes has one per axis
-    why_not = "closed-loop sensitivities take one hyd.controller.pid, this fit's controller is "
-      .. (type(inputs.controller) == "table" and inputs.controller.update and "a Lua controller"
-        or "one per axis")
+  elseif lua_controller(inputs.controller) then
+    why_not = "closed-loop sensitivities take hyd.controller.pid controllers, this fit has a Lua one"
   elseif type(inputs.solver) == "table" and inputs.solver.method ~= nil and inputs.solver.method ~= "bdf"
       and inputs.solver.method ~= "adams" then
     why_not = "sensitivities need solver.method bdf or adams, not " .. tostring(inputs.solver.method)

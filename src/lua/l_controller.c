@@ -42,6 +42,12 @@ static pid_box *pid_check(lua_State *L, int idx)
     return b;
 }
 
+const hyd_pid_cfg *hydL_pid_cfg(lua_State *L, int idx)
+{
+    pid_box *b = luaL_testudata(L, idx, HYD_PID_MT);
+    return b && b->open ? &b->c : NULL;
+}
+
 /* hyd.controller.pid{ kp, ki = 0, kd = 0, rate_hz = 1000, out_min = -1, out_max = 1,
  * anti_windup = true, d_filter_hz } (controller.h gives the algorithm). */
 static int pid_new(lua_State *L)

@@ -22,6 +22,10 @@ typedef struct {
  * to run it through c. Raises on a bad controller, before anything is acquired. */
 void hydL_ctl_read(lua_State *L, int idx, ctl_ctx *c, hyd_controller *ctl);
 
+/* The configuration of the hyd.PID at idx, or NULL for anything else (a Lua
+ * controller, nil). Lives as long as the PID. Does not raise. */
+const hyd_pid_cfg *hydL_pid_cfg(lua_State *L, int idx);
+
 /* A Lua controller's functions and a fresh state table, referenced for one run;
  * hydL_ctl_unref lets them go. Neither raises but for memory. */
 void hydL_ctl_ref(lua_State *L, int idx, ctl_ctx *c);

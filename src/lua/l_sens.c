@@ -124,18 +124,36 @@ static const char *const gain_keys[] = { "kp", "ki", "kd" };
 static const char *const gain_units[2][3] = { { "1/in", "1/(in s)", "s/in" },
                                               { "1/m", "1/(m s)", "s/m" } };
 
-/* params[k] = path: "controller.kp" (ki, kd) is a gain of the closed loop's PID,
- * HYD_PID_KP ..; 0 for a path that is not the controller's. Raises for another
+/* params[k] = path: "controller.kp" (ki, kd; a set with axes: "axes.<axis>.
+ * controller.kp") is a gain of the closed loop's PID (that axis's, into *axis),
+ * HYD_PID_KP ..; 0 for a path that is not a controller's. Raises for another
  * controller key, or without a PID. */
-static int gain_param(lua_State *L, const char *path, int k, const hyd_sens_opts *so)
+static int gain_param(lua_State *L, const char *path, int k, const hyd_model *m,
+                      const hyd_sens_opts *so, int *axis)
 {
+    const char *key;
     int g;
-    if (strncmp(path, "controller.", 11) != 0) return 0;
-    if (!so->pid)
+    if (m->axes && strncmp(path, "axes.", 5) == 0) {
+        const char *rest = path + 5, *dot = strchr(rest, '.');
+        if (!dot || strncmp(dot + 1, "controller.", 11) != 0) return 0;
+        *axis = axis_named(L, m, rest, (size_t)(dot - rest), "params", k);
+        key = dot + 12;
+    } else if (strncmp(path, "controller.", 11) == 0) {
+        if (m->axes)
+            luaL_error(L, "sensitivity: params[%d] = \"%s\": a set with axes has a controller per "
+                       "axis: its gains are axes.<axis>.%s (axes: %s)", k, path, path,
+                       axis_list(L, m));
+        *axis = 0;
+        key = path + 11;
+    } else {
+        return 0;
+    }
+    if (!so->pid[*axis])
         luaL_error(L, "sensitivity: params[%d] = \"%s\" is a controller gain: it needs a closed "
-                   "loop (reference and controller = hyd.controller.pid{...})", k, path);
+                   "loop (reference and controller = hyd.controller.pid{...}%s)", k, path,
+                   m->axes ? " for its axis" : "");
     for (g = 0; g < 3; g++)
-        if (strcmp(path + 11, gain_keys[g]) == 0) return HYD_PID_KP + g;
+        if (strcmp(key, gain_keys[g]) == 0) return HYD_PID_KP + g;
     return luaL_error(L, "sensitivity: params[%d] = \"%s\": expected controller.kp, "
                       "controller.ki or controller.kd (rate_hz moves the samples; the limits "
                       "and the filter are not sensitivity parameters)", k, path);
@@ -164,13 +182,14 @@ static void read_params(lua_State *L, int t, const hyd_model *m, hyd_sens_opts *
         if (lua_rawgeti(L, names - 1, k) != LUA_TSTRING)
             luaL_error(L, "sensitivity: params[%d] must be a parameter path (a string), got %s",
                        (int)k, luaL_typename(L, -1));
-        if (!m->axes && (g = gain_param(L, lua_tostring(L, -1), (int)k, so)) != 0) {
+        if ((g = gain_param(L, lua_tostring(L, -1), (int)k, m, so, &axis)) != 0) {
             for (j = 0; j < (int)k - 1; j++)
-                if (so->gain[j] == g)
+                if (so->gain[j] == g && so->axis[j] == axis)
                     luaL_error(L, "sensitivity: params[%d] = \"%s\" is params[%d] again",
                                (int)k, lua_tostring(L, -1), j + 1);
             so->par[k - 1] = NULL;
             so->gain[k - 1] = g;
+            so->axis[k - 1] = axis;
             lua_rawseti(L, names, k);
             continue;
         }
@@ -276,7 +295,8 @@ static int read_columns(lua_State *L, int t, const hyd_model *m, int si, hyd_sen
             c = hydL_columns_find(L, lua_tostring(L, -1), si, 0, (m->p.kind == HYD_ACT_ROTARY)
                                   | (m->nline ? HYD_KIND_LINES : 0), "sensitivity");
         /* a closed loop's ycmd is the PID's held output, which moves with p */
-        if (hyd_columns[c].src == HYD_COL_T || (hyd_columns[c].src == HYD_COL_YCMD && !so->pid)
+        if (hyd_columns[c].src == HYD_COL_T
+            || (hyd_columns[c].src == HYD_COL_YCMD && !so->pid[axis < 0 ? 0 : axis])
             || hyd_columns[c].src == HYD_COL_STUCK)
             luaL_error(L, "sensitivity: columns[%d] = '%s' is %s, not a state-derived value",
                        (int)k, lua_tostring(L, -1), hyd_columns[c].src == HYD_COL_T ? "the time"
@@ -408,15 +428,10 @@ static int axes_sensitivity(lua_State *L, const hyd_model *m, int si, hyd_sim_op
 
 /* The closed loop's controller at ictl (not nil), for a one-axis system: a
  * hyd.controller.pid, read into cc and ctl as sys:simulate reads it; o->ctl set.
- * Raises for a set with axes, a Lua controller, a command beside it. */
-static ctl_ctx *read_pid(lua_State *L, const hyd_model *m, int si, int ictl, hyd_sim_opts *o,
-                         hyd_controller *ctl)
+ * Raises for a Lua controller, a command beside it. */
+static ctl_ctx *read_pid(lua_State *L, int si, int ictl, hyd_sim_opts *o, hyd_controller *ctl)
 {
     ctl_ctx *cc;
-    if (m->axes)
-        luaL_error(L, "sensitivity: controller: a set with axes in closed loop has no "
-                   "sensitivities yet (each axis's samples would carry their own); open "
-                   "loop (command by axis) has");
     if (lua_getfield(L, 2, "command") != LUA_TNIL)
         luaL_error(L, "sensitivity: give either command (open loop) or reference and "
                    "controller (closed loop), not both");
@@ -440,15 +455,34 @@ static ctl_ctx *read_pid(lua_State *L, const hyd_model *m, int si, int ictl, hyd
     return cc;
 }
 
+/* A set with axes in closed loop: controller = { <axis> = hyd.controller.pid{...} }
+ * at ictl, each axis's PID into so->pid (NULL: that axis open). Raises for a Lua
+ * controller, by axis; the rest hydL_axes_read checks, as sys:simulate's. */
+static void axes_pids(lua_State *L, const hyd_model *m, int ictl, hyd_sens_opts *so)
+{
+    int k;
+    if (!lua_istable(L, ictl)) return;
+    for (k = 0; k < hyd_sys_naxes(m); k++) {
+        lua_getfield(L, ictl, hyd_sys_axis_name(m, k));
+        so->pid[k] = hydL_pid_cfg(L, -1);
+        if (!so->pid[k] && lua_istable(L, -1))
+            luaL_error(L, "sensitivity: controller.%s: a Lua controller's law is a Lua function, "
+                       "which has no derivative to carry through its samples: use "
+                       "hyd.controller.pid{...}", hyd_sys_axis_name(m, k));
+        lua_pop(L, 1);
+    }
+}
+
 /* sys:sensitivity{ command | reference + controller, params = { paths }, columns
  * = { names }, t_end, output_dt, solver, load_force | load_torque } -> a hyd.Run
  * with the columns d(col)/d(path) and run.sensitivity = { params, columns,
  * sens_rhs_evals, jumps, nondiff }. Open loop, or closed by a hyd.controller.pid
  * (its gains "controller.kp" among the params); BDF or Adams; a system with axes
- * takes its inputs by axis name (open loop). */
+ * takes its inputs by axis name, a closed loop its PIDs by axis. */
 static int system_sensitivity(lua_State *L)
 {
-    int si, rotary, src, iload, ip, ic, ictl;
+    int si, rotary, src, iload, ip, ic, ictl = 0;
+    double xs[HYD_NCOL];
     const hyd_model *m = hydL_system_model(L, 1, &si);
     hyd_sim_opts o;
     cmd_ctx c, lc;
@@ -470,17 +504,17 @@ static int system_sensitivity(lua_State *L)
                    hyd_method_names[o.method]);
     if (lua_getfield(L, 2, "controller") != LUA_TNIL) {
         ictl = lua_gettop(L);
-        cc = read_pid(L, m, si, ictl, &o, &ctl);
+        if (!m->axes) cc = read_pid(L, si, ictl, &o, &ctl);
     } else if (lua_getfield(L, 2, "reference") != LUA_TNIL) {
         luaL_error(L, "sensitivity: reference needs a controller (closed loop); an open loop "
                    "takes command");
     }
     w = lua_newuserdatauv(L, sizeof *w, 0);
     memset(w, 0, sizeof *w);
-    if (cc) {
-        w->so.pid = &cc->pid;
-        w->so.pid_xscale = cc->scale[HYD_COL_X];
-    }
+    if (cc) w->so.pid[0] = &cc->pid;
+    else if (ictl) axes_pids(L, m, ictl, &w->so);
+    hyd_columns_scale(si, xs);   /* the controllers' measurements: the system's units */
+    w->so.pid_xscale = xs[HYD_COL_X];
     read_params(L, 2, m, &w->so);
     ip = lua_gettop(L);
     read_columns(L, 2, m, si, &w->so, w->rows);

@@ -312,9 +312,10 @@ int hyd_drive_input(hyd_drive *d, double t, double *u)
     return drive_input(d, t, u);
 }
 
-int hyd_drive_reference(hyd_drive *d, double t, double *ref)
+int hyd_drive_reference(hyd_drive *d, double t, int axis, double *ref)
 {
-    return drive_signal(d, t, ref);
+    if (!d->naxes) return drive_signal(d, t, ref);
+    return slot_value(d, &d->ax_in[axis], t, ref) ? slot_fail(d, axis, t) : 0;
 }
 
 /* What a controller sees of one axis at state s (its one-axis view) with the

@@ -125,9 +125,10 @@ int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g
  * model). 0, or -1 (the input failed). */
 int hyd_drive_input(hyd_drive *d, double t, double *u);
 
-/* A one-axis closed loop's reference at t, as the controller's sample there
- * saw it (sens.c differentiates the sample). 0, or -1 (the input failed). */
-int hyd_drive_reference(hyd_drive *d, double t, double *ref);
+/* A closed loop's reference at t (axis `axis`'s; 0 for a one-axis model), as the
+ * controller's sample there saw it (sens.c differentiates the sample). 0, or -1
+ * (the input failed). */
+int hyd_drive_reference(hyd_drive *d, double t, int axis, double *ref);
 
 /* CVODE's switching functions: only the d->nlive live ones (d->live), whose
  * values hyd_drive_live_roots gives, in order, at (t, y) (hyd_drive_eval's

@@ -47,13 +47,13 @@ typedef struct sens {
     int entry[HYD_SENS_MAXCOL];     /* column q's state entry, or -1: an output */
     int off[HYD_SENS_MAXCOL];       /* column q's place in a stored row */
     double op[OUTN], om[OUTN];      /* the two sides of a difference */
-    /* closed loop (so->pid): the held output's sensitivity du[j] since the last
-     * sample, the PID's state as the driver's before the next sample, and its
-     * sensitivities */
+    /* closed loop (so->pid): each axis's held output's sensitivity du[j][k]
+     * since its last sample, its PID's state as the driver's before the next
+     * sample, and that state's sensitivities */
     int closed;
-    double du[HYD_SENS_MAXP];
-    hyd_pid_state pid;
-    hyd_pid_dstate dpid[HYD_SENS_MAXP];
+    double du[HYD_SENS_MAXP][HYD_AXES_MAX];
+    hyd_pid_state pid[HYD_AXES_MAX];
+    hyd_pid_dstate dpid[HYD_SENS_MAXP][HYD_AXES_MAX];
 } sens;
 
 /* Where one map is evaluated: modes (one per axis), state, commands (one per
@@ -135,8 +135,8 @@ static int map_eval(sens *c, int kind, const at *a, const double *v, int j, doub
     const double *u = a->u;
     hyd_mode md[HYD_AXES_MAX];
     int i, k, st = 0;
-    if (c->closed && j >= 0 && u) {   /* the held output moves with p: u + e du/dp */
-        ub[0] = u[0] + e * c->du[j];
+    if (c->closed && j >= 0 && u) {   /* the held outputs move with p: u + e du/dp */
+        for (k = 0; k < c->na; k++) ub[k] = c->so->pid[k] ? u[k] + e * c->du[j][k] : u[k];
         u = ub;
     }
     for (i = 0; i < c->n; i++) yb[i] = a->y ? a->y[i] + (v ? e * v[i] : 0.0) : 0.0;
@@ -186,7 +186,8 @@ static double step_for(const sens *c, const double *y, const double *v, int j, i
         s = fmax(fabs(y[i]), c->scale[i]);
         r = fmax(r, fabs(v[i]) / s);
     }
-    if (c->closed && j >= 0) r = fmax(r, fabs(c->du[j]));   /* u's scale: 1, full opening */
+    for (i = 0; c->closed && j >= 0 && i < c->na; i++)
+        r = fmax(r, fabs(c->du[j][i]));       /* u's scale: 1, full opening */
     return r > 0 && isfinite(r) ? DELTA / r : 0.0;
 }
 
@@ -394,24 +395,39 @@ static int jump_one(sens *c, double t, const double *u, const double *ym, const 
     return 0;
 }
 
-/* The controller's sample at t, which the driver has just taken (state y): the
- * held output's new sensitivities du_j = dPID/dx s_j[x] + dPID/d(gain_j), the
- * PID's own state's carried from sample to sample. The sample instants do not
- * move with p, so the states' sensitivities are continuous there. */
-static int sens_sample(sens *c, double t, const double *y, N_Vector *yS)
+/* Axis k's controller sample at t, which the driver has just taken (state y):
+ * the held output's new sensitivities du_j = dPID/dx s_j[x] + dPID/d(gain_j),
+ * the PID's own state's carried from sample to sample. The sample instants do
+ * not move with p, so the states' sensitivities are continuous there. */
+static int sens_sample(sens *c, double t, const double *y, N_Vector *yS, int k)
 {
     const hyd_sens_opts *so = c->so;
-    const double sx = so->pid_xscale, xs = y[HYD_X] * sx;
+    const int ix = c->d.m->axes ? hyd_sys_state_at(c->d.m, k, HYD_X) : HYD_X;
+    const double sx = so->pid_xscale, xs = y[ix] * sx;
     double ref, e;
     int j;
-    if (hyd_drive_reference(&c->d, t, &ref)) return -1;
+    if (hyd_drive_reference(&c->d, t, k, &ref)) return -1;
     e = ref * sx - xs;                  /* as the controller (l_controller.c) */
     for (j = 0; j < so->np; j++) {
-        const double dx = N_VGetArrayPointer(yS[j])[HYD_X] * sx;
-        c->du[j] = hyd_pid_step_sens(so->pid, &c->pid, &c->dpid[j], e, xs, -dx, dx, so->gain[j]);
+        const double dx = N_VGetArrayPointer(yS[j])[ix] * sx;
+        const int g = so->axis[j] == k || !c->d.m->axes ? so->gain[j] : 0;   /* its own gain */
+        c->du[j][k] = hyd_pid_step_sens(so->pid[k], &c->pid[k], &c->dpid[j][k], e, xs, -dx, dx, g);
     }
     /* the mirror steps as the driver's PID did: the same output, else a bug */
-    if (hyd_pid_step(so->pid, &c->pid, e, xs) != c->d.u) c->sr->nondiff++;
+    if (hyd_pid_step(so->pid[k], &c->pid[k], e, xs) != (c->d.m->axes ? c->d.ax_u[k] : c->d.u))
+        c->sr->nondiff++;
+    return 0;
+}
+
+/* The samples the driver took at t: each closed axis whose sample counter moved
+ * from kc (the counters before; NULL: begin's first samples, every closed axis). */
+static int sens_samples(sens *c, double t, const double *y, N_Vector *yS, const long *kc)
+{
+    int k;
+    for (k = 0; k < c->na; k++) {
+        const long now = c->d.m->axes ? c->d.ax_kc[k] : c->d.kc;
+        if (c->so->pid[k] && (!kc || now != kc[k]) && sens_sample(c, t, y, yS, k)) return -1;
+    }
     return 0;
 }
 
@@ -554,17 +570,20 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     } while (0)
 #define DRIVE(call) do { if ((call) != 0) { flag = -1; goto fail; } } while (0)
     sr->width = so->ncol * np;
-    if (o->ctl && (m->axes || !so->pid))
-        return hyd_sim_fail(r, 0, 0.0, "sensitivities: a closed loop needs one axis and the "
-                            "built-in PID");
+    for (i = 0; i < hyd_sys_naxes(m); i++)   /* a closed axis runs so->pid[i]; an open one none */
+        if ((o->ctl && o->ctl[i].update) != (so->pid[i] != NULL))
+            return hyd_sim_fail(r, 0, 0.0, "sensitivities: axis %d's controller is %s", i,
+                                so->pid[i] ? "absent" : "not the built-in PID");
     for (j = 0; j < np; j++) {   /* a shared field has one value in every axis */
-        const hyd_model *mj = hyd_sys_axis(m, m->axes && so->axis[j] >= 0 ? so->axis[j] : 0);
-        const int g = o->ctl ? so->gain[j] : 0;
-        if (so->gain[j] && !o->ctl)
+        const int aj = m->axes && so->axis[j] >= 0 ? so->axis[j] : 0;
+        const hyd_model *mj = hyd_sys_axis(m, aj);
+        const hyd_pid_cfg *pj = so->pid[aj];
+        const int g = so->gain[j];
+        if (g && (!pj || (m->axes && so->axis[j] < 0)))
             return hyd_sim_fail(r, 0, 0.0, "sensitivities: parameter %d is a gain of no "
                                 "controller", j);
-        sr->value[j] = g == HYD_PID_KP ? so->pid->kp : g == HYD_PID_KI ? so->pid->ki
-                     : g == HYD_PID_KD ? so->pid->kd : hyd_param_load(&mj->p, so->par[j]);
+        sr->value[j] = g == HYD_PID_KP ? pj->kp : g == HYD_PID_KI ? pj->ki
+                     : g == HYD_PID_KD ? pj->kd : hyd_param_load(&mj->p, so->par[j]);
         sr->pbar[j] = sr->value[j] != 0 ? fabs(sr->value[j]) : 1.0;
     }
     c = calloc(1, sizeof *c);
@@ -605,7 +624,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
     if (c->axt) *c->axt = *c->d.m->axes;   /* the run's (with their loads: drive.c's copy) */
     DRIVE(hyd_drive_input(&c->d, 0.0, u0));
     sens_initial(c, N_VGetArrayPointer(y), u0, yS);
-    if (c->closed) DRIVE(sens_sample(c, 0.0, N_VGetArrayPointer(y), yS));   /* begin's */
+    if (c->closed) DRIVE(sens_samples(c, 0.0, N_VGetArrayPointer(y), yS, NULL));   /* begin's */
     sens_row(c, N_VGetArrayPointer(y), yS);
 
     mem = CVodeCreate(o->method == HYD_METHOD_ADAMS ? CV_ADAMS : CV_BDF, ctx);
@@ -638,7 +657,7 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
 
     while (k < nsamp || t < o->t_end - eps) {
         double tstop = hyd_drive_tstop(&c->d), tret = t;
-        const long kc = c->d.kc;
+        long kc[HYD_AXES_MAX];
         int at_stop, at_root;
         if (o->h0 > 0) CVodeSetInitStep(mem, o->h0);
         CHECK(CVodeSetStopTime(mem, tstop) == 0, "CVodeSetStopTime");
@@ -678,9 +697,10 @@ int hyd_sensitivity(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts
         CHECK(CVodeGetSens(mem, &tret, yS) == 0, "CVodeGetSens");
         memcpy(ym, N_VGetArrayPointer(y), sizeof(double) * n);
         memcpy(modem, c->d.mode, sizeof *modem * (size_t)c->na);
+        for (i = 0; c->closed && i < c->na; i++) kc[i] = c->d.m->axes ? c->d.ax_kc[i] : c->d.kc;
         DRIVE(hyd_drive_restart(&c->d, t, N_VGetArrayPointer(y), at_root ? rootdir : NULL));
         /* a sample: the new output's du first, as the jump sees the new output */
-        if (c->closed && c->d.kc != kc) DRIVE(sens_sample(c, t, N_VGetArrayPointer(y), yS));
+        if (c->closed) DRIVE(sens_samples(c, t, N_VGetArrayPointer(y), yS, kc));
         DRIVE(sens_jump(c, t, ym, modem, N_VGetArrayPointer(y), at_root ? rootdir : NULL, yS));
         while (k < nsamp && hyd_sim_sample_time(o, k, nsamp) <= t + eps) {
             DRIVE(hyd_drive_push(&c->d, hyd_sim_sample_time(o, k, nsamp), N_VGetArrayPointer(y)));

@@ -34,11 +34,12 @@ typedef struct hyd_sens_opts {
     /* several axes: col[q] of this axis's block, or -1 of the shared block
      * (hyd_sys_col); ignored (0) for a model built by hyd_model_init */
     int col_axis[HYD_SENS_MAXCOL];
-    /* closed loop (o->ctl running the built-in PID): the PID as the controller
-     * runs it, its measurements x times pid_xscale (the binding's core -> the
-     * system's units); gain[j] = HYD_PID_KP, _KI or _KD when parameter j is that
-     * gain (par[j] NULL then), else 0. NULL with o->ctl: refused. */
-    const hyd_pid_cfg *pid;
+    /* closed loop (o->ctl running the built-in PID): each closed axis's PID as
+     * its controller runs it (pid[0] for a one-axis model; NULL: open loop, and
+     * refused for a closed axis), its measurements x times pid_xscale (the
+     * binding's core -> the system's units); gain[j] = HYD_PID_KP, _KI or _KD
+     * when parameter j is that gain of axis axis[j]'s PID (par[j] NULL), else 0. */
+    const hyd_pid_cfg *pid[HYD_AXES_MAX];
     double pid_xscale;
     int gain[HYD_SENS_MAXP];
 } hyd_sens_opts;
@@ -66,9 +67,9 @@ int hyd_sens_param_check(const hyd_model *m, const hyd_param_field *f, char *err
 
 /* Runs the simulation into r (as hyd_simulate, which it does not call) and the
  * sensitivities into sr (both initialised here; free both, whatever it returns).
- * o->method must be BDF or Adams (not RK4 or ERK); a closed loop (o->ctl) only a
- * one-axis system's running so->pid (the binding refuses the rest); the held
- * output's sensitivity jumps at each sample by the PID's law (docs/MODEL.md 12); o->linsol AUTO is the dense solver at any size (N identical
+ * o->method must be BDF or Adams (not RK4 or ERK); a closed axis (o->ctl) must
+ * run so->pid (the binding refuses the rest); the held output's sensitivity
+ * jumps at each sample by the PID's law (docs/MODEL.md 12); o->linsol AUTO is the dense solver at any size (N identical
  * axes step as one there), BAND and SPARSE as cvode.c takes them (linsol.h).
  * With several axes, cmd and o->load are arrays of naxes inputs, as for
  * hyd_simulate, and the error norm and Jacobian are a run's with axes (linsol.h).

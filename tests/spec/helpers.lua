@@ -28,6 +28,14 @@ function helpers.raises(fragment, f, ...)
   return err
 end
 
+-- A shallow copy of the option table o with o[k] = v (a refusal's one bad key).
+function helpers.with(o, k, v)
+  local t = {}
+  for key, val in pairs(o) do t[key] = val end
+  t[k] = v
+  return t
+end
+
 -- The largest |a - b| over column name of two runs with the same rows.
 function helpers.maxdiff(a, b, name)
   local A, B = a:get(name), b:get(name)

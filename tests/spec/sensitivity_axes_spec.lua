@@ -296,8 +296,9 @@ describe("sys:sensitivity of a system with axes", function()
     raises("sensitivity: command: unknown axis 'bgi'; did you mean big?", { command = { bgi = CASE1 } })
     raises("sensitivity: command = userdata: a system of 2 axes takes a table by axis name",
       { command = CASE1 })
-    raises("a set with axes in closed loop has no sensitivities yet",
-      { command = nil, controller = { big = hyd.controller.pid{ kp = 1 } }, reference = { big = 1 } })
+    -- (a closed loop: sensitivity_closed_spec.lua)
+    raises("sensitivity: controller.big: a Lua controller's law is a Lua function",
+      { controller = { big = { update = function() return 0 end } }, reference = { big = 1 } })
     -- a system without axes has no per-axis paths
     local one = hyd.system(P)
     helpers.raises("unknown parameter 'axes.big.valve.rated_flow'", one.sensitivity, one,

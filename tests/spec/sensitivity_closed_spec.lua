@@ -143,6 +143,77 @@ describe("sys:sensitivity in closed loop (hyd.controller.pid)", function()
       solver = SOLVER, times = times, columns = { "x" } }.y[1])
   end)
 
+  it("a set with axes: one axis closed, one open on the same supply", function()
+    -- a1 follows REF under its PID, a2 (a smaller bore) runs open loop; they share the
+    -- accumulator, so a1's gain moves a2 through pacc (cross-axis). The cross-axis
+    -- sensitivities are small (d(a2.x)/d(kp) 2e-3 of d(a1.x)/d(kp)): atol 1e-11 keeps
+    -- their error test below what is compared (at the default atol they are off by
+    -- 3e-4 of their size, within CVODES's atol/|p|). (a2's friction moves a1 by 8e-9
+    -- in/lbf, below what differences of runs resolve: not compared.)
+    local SET = hyd.merge(base, { axes = { { name = "a1" }, { name = "a2", actuator = { bore = 2.5 } } } })
+    local CMD = 0.3 * (S.step(0.1) - S.step(0.4))
+    local AP = { "axes.a1.controller.kp", "axes.a1.valve.rated_flow", "fluid.bulk_modulus" }
+    local SA = { rtol = 1e-10, atol = 1e-11 }
+    local AC = { "a1.x", "a1.ycmd", "a1.pcap", "a2.x", "pacc" }
+    local TA = 0.5
+    local function sim(set, kp)
+      return hyd.system(set):simulate{ controller = { a1 = pid{ kp = kp } }, reference = { a1 = REF },
+        command = { a2 = CMD }, t_end = TA, output_dt = DT, solver = SA }
+    end
+    local run = hyd.system(SET):sensitivity{ controller = { a1 = pid() }, reference = { a1 = REF },
+      command = { a2 = CMD }, t_end = TA, output_dt = DT, solver = SA, params = AP, columns = AC }
+    assert.are.equal("ok", run.status)
+    assert.are.equal(0, run.sensitivity.nondiff)
+    local function fd(path, rel)
+      -- (a1's and a2's sections are base's but for a2's bore)
+      local s, k = path:match("([^.]+)%.([^.]+)$")
+      local v = s == "controller" and KP or base[s][k]
+      local h = rel * v
+      local rp, rm
+      if path == "axes.a1.controller.kp" then rp, rm = sim(SET, KP + h), sim(SET, KP - h)
+      else rp, rm = sim(hyd.merge(SET, { [path] = v + h }), KP), sim(hyd.merge(SET, { [path] = v - h }), KP) end
+      return function(c, t) return (rp:at(t, c) - rm:at(t, c)) / (2 * h) end
+    end
+    for _, path in ipairs(AP) do
+      local f1, f2 = fd(path, 1e-4), fd(path, 2.5e-5)
+      for _, c in ipairs(AC) do
+        local size = 0
+        for i = 1, 100 do size = math.max(size, math.abs(f1(c, i * TA / 100))) end
+        assert.is_true(size > 0, c .. "/" .. path)
+        for i = 1, 100 do
+          local t = i * TA / 100
+          local s, d = run:at(t, "d(" .. c .. ")/d(" .. path .. ")"), f1(c, t)
+          assert(math.abs(s - d) <= 1e-4 * size + 3 * math.abs(d - f2(c, t)),
+            ("d(%s)/d(%s) at t = %g: %.9g vs FD %.9g (size %.3g)"):format(c, path, t, s, d, size))
+        end
+      end
+    end
+    local sys = hyd.system(SET)
+    local o = { controller = { a1 = pid() }, reference = { a1 = REF }, command = { a2 = CMD }, t_end = 0.1,
+      params = { "fluid.bulk_modulus" } }
+    local function with(k, v) return helpers.with(o, k, v) end
+    helpers.raises("params[1] = \"controller.kp\": a set with axes has a controller per axis: its gains "
+      .. "are axes.<axis>.controller.kp", sys.sensitivity, sys, with("params", { "controller.kp" }))
+    helpers.raises("params[1] = \"axes.a2.controller.kp\" is a controller gain: it needs a closed loop",
+      sys.sensitivity, sys, with("params", { "axes.a2.controller.kp" }))
+    helpers.raises("columns[1] = 'a2.ycmd' is the command (an input)", sys.sensitivity, sys,
+      with("columns", { "a2.ycmd" }))
+  end)
+
+  it("hyd.fit estimates one axis's gain through the sensitivities", function()
+    local SET = hyd.merge(base, { axes = { { name = "a1" }, { name = "a2", actuator = { bore = 2.5 } } } })
+    local CMD = 0.3 * (S.step(0.1) - S.step(0.4))
+    local o = { reference = { a1 = REF }, command = { a2 = CMD }, t_end = 0.3, output_dt = 2e-3,
+      solver = { rtol = 1e-9 } }
+    o.controller = { a1 = pid{ kp = 0.35 } }
+    local data = hyd.system(SET):simulate(o)
+    local f = hyd.fit{ params = SET, data = data, reference = o.reference, command = o.command,
+      controller = { a1 = pid() }, solver = o.solver, progress = false, match = { ["a1.x"] = 1 },
+      estimate = { ["axes.a1.controller.kp"] = { 0.1, 1.0 } } }
+    assert.are.equal("sensitivity", f.jacobian)
+    assert.is.near(0.35, f.estimates["axes.a1.controller.kp"], 1e-6 * 0.35)
+  end)
+
   it("refuses what it cannot differentiate, by name", function()
     local sys = hyd.system(base)
     local function opts(o)

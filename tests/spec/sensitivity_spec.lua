@@ -273,12 +273,7 @@ describe("hyd.sensitivity.jacobian (for hyd.fit)", function()
 
   it("refuses bad input by name", function()
     local o = { params = base, paths = names, command = case.command, times = times, columns = { "x" } }
-    local function with(k, v)
-      local t = {}
-      for key, val in pairs(o) do t[key] = val end
-      t[k] = v
-      return t
-    end
+    local function with(k, v) return helpers.with(o, k, v) end
     local J = hyd.sensitivity.jacobian
     helpers.raises("unknown option 'time'", J, with("time", 1))
     helpers.raises("x must list one value per path (2)", J, with("x", { 1 }))
