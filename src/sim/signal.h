@@ -29,13 +29,13 @@ void hyd_signal_release(hyd_signal *s);          /* NULL is a no-op */
  * limit. This keeps the right-hand side smooth up to and including a stop time. */
 double hyd_signal_eval_seg(const hyd_signal *s, double t, double ts);
 
-/* A signal as it stands in the segment that starts at ts (issue 17: the tree
- * walk was a twentieth of a BDF run of a ramp command): its discrete choices
- * made for ts and its constant parts folded, the rest a postfix program of
- * t - c, +, -, *, negation and, for the other kinds (sine, table, clamp, rate
- * limit ...), the subtree's walk. hyd_signal_seg_eval(g, t) gives
- * hyd_signal_eval_seg(s, t, ts)'s bits for every t: the same operations in
- * the same order. The caller's storage, no references held (keep s). */
+/* A signal as it stands in the segment that starts at ts (signal_seg.c; issue
+ * 17: the tree walk was a twentieth of a BDF run of a ramp command): its
+ * discrete choices made for ts and its constant parts folded, the rest a
+ * postfix program of t - c, +, -, *, negation and, for the other kinds (sine,
+ * table, clamp, rate limit ...), the subtree's walk. hyd_signal_seg_eval(g, t)
+ * gives hyd_signal_eval_seg(s, t, ts)'s bits for every t: the same operations
+ * in the same order. The caller's storage, no references held (keep s). */
 #define HYD_SIGNAL_SEG_MAX 32
 typedef struct hyd_signal_seg {
     int n;                 /* instructions; 0: the tree did not fit */
