@@ -289,7 +289,8 @@ int hyd_erk_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         hm.n = e.n;
         if (o->pair == HYD_ERK_DP5) { dp5_dense(&e); hm.r5 = e.r5; }
         ds.t0 = t; ds.h = hs; ds.at = hyd_hermite_at; ds.ctx = &hm; ds.dir = e.d.rootdir;
-        ds.nroot = e.d.nroot;
+        ds.live = e.d.live;   /* only these can cross */
+        ds.nlive = e.d.nlive;
         st = hyd_explicit_cross(&e.d, &ds, g0, g1);
         if (st < 0) goto fail;
         if (st) {

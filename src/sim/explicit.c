@@ -42,9 +42,11 @@ static int crossed(double ga, double gb, int dir)
 
 int hyd_explicit_any(const hyd_dense *s, const double *ga, const double *gb)
 {
-    int i;
-    for (i = 0; i < s->nroot; i++)
+    int j;
+    for (j = 0; j < s->nlive; j++) {
+        const int i = s->live[j];
         if (crossed(ga[i], gb[i], s->dir[i])) return 1;
+    }
     return 0;
 }
 
@@ -54,19 +56,20 @@ int hyd_explicit_any(const hyd_dense *s, const double *ga, const double *gb)
 static int sides(hyd_drive *d, const hyd_dense *s, double *g0)
 {
     double y[HYD_SYS_NSTATE], gs[HYD_SYS_NROOT], tz = s->t0 + 1e-6 * s->h;
-    int i;
+    int j;
     memset(y, 0, sizeof(double) * (size_t)hyd_sys_nstate(d->m));
     s->at(s->ctx, tz, y);
     if (roots(d, tz, y, gs)) return -1;
-    for (i = 0; i < d->nroot; i++)
-        if (g0[i] == 0.0) g0[i] = gs[i];
+    for (j = 0; j < s->nlive; j++)
+        if (g0[s->live[j]] == 0.0) g0[s->live[j]] = gs[s->live[j]];
     return 0;
 }
 
 int hyd_explicit_cross(hyd_drive *d, const hyd_dense *s, double *g0, const double *g1)
 {
-    int i, zero = 0, any = 0;
-    for (i = 0; i < d->nroot; i++) {   /* one pass: crossed(0, g) is never true */
+    int j, zero = 0, any = 0;
+    for (j = 0; j < s->nlive; j++) {   /* one pass: crossed(0, g) is never true */
+        const int i = s->live[j];
         zero |= g0[i] == 0.0;
         any |= crossed(g0[i], g1[i], s->dir[i]);
     }
@@ -81,18 +84,20 @@ int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, cons
     double ga[HYD_SYS_NROOT], gb[HYD_SYS_NROOT], gm[HYD_SYS_NROOT];
     double ta = s->t0, tb = s->t0 + s->h, alpha = 1.0;
     const double ttol = 100.0 * DBL_EPSILON * (fabs(s->t0) + s->h);
-    int side = 0, sideprev = -1, it, i;
+    int side = 0, sideprev = -1, it, i, j;
 
     hyd_drive_gcopy(d, ga, g0);
     hyd_drive_gcopy(d, gb, g1);
     for (it = 0; it < 200 && tb - ta > ttol; it++) {
         double tm, maxfrac = -1.0;
         int imax = 0;
-        for (i = 0; i < d->nroot; i++)
+        for (j = 0; j < s->nlive; j++) {
+            i = s->live[j];
             if (crossed(ga[i], gb[i], s->dir[i])) {
                 double frac = fabs(gb[i] / (gb[i] - ga[i]));
                 if (frac > maxfrac) { maxfrac = frac; imax = i; }
             }
+        }
         if (sideprev == side) alpha = side == 2 ? 2.0 * alpha : 0.5 * alpha;
         else alpha = 1.0;
         tm = tb - (tb - ta) * gb[imax] / (gb[imax] - alpha * ga[imax]);
@@ -110,8 +115,11 @@ int hyd_explicit_locate(hyd_drive *d, const hyd_dense *s, const double *g0, cons
         if (hyd_explicit_any(s, ga, gm)) { tb = tm; hyd_drive_gcopy(d, gb, gm); side = 1; }
         else { ta = tm; hyd_drive_gcopy(d, ga, gm); side = 2; }
     }
-    for (i = 0; i < d->nroot; i++)
+    memset(dir, 0, sizeof(int) * (size_t)d->nroot);
+    for (j = 0; j < s->nlive; j++) {
+        i = s->live[j];
         dir[i] = crossed(ga[i], gb[i], s->dir[i]) ? (gb[i] > ga[i] ? 1 : -1) : 0;
+    }
     *troot = tb;
     s->at(s->ctx, tb, yr);
     return 0;

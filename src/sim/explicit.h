@@ -17,7 +17,10 @@ typedef struct hyd_dense {
     void (*at)(const void *ctx, double t, double *y);
     const void *ctx;
     const int *dir;
-    int nroot;             /* the switching functions: the drive's nroot (hyd_sys_nroot) */
+    /* the live switching functions (the drive's live, nlive: hyd_sys_live_roots),
+     * in order: the others are 1 in every mode and state, they never cross */
+    const int *live;
+    int nlive;
 } hyd_dense;
 
 /* A step's dense output from its ends: the cubic Hermite of y0, f0 at t0 and

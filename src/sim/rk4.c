@@ -110,7 +110,8 @@ int hyd_rk4_run(const hyd_model *m, const hyd_input *cmd, const hyd_sim_opts *o,
         s.n = n; s.t0 = t; s.h = h; s.y0 = y; s.f0 = f0; s.y1 = y1; s.f1 = f1; s.r5 = NULL;
         ds.t0 = t; ds.h = h; ds.at = hyd_hermite_at; ds.ctx = &s;
         ds.dir = k.d.rootdir;   /* the crossings that are events in this mode */
-        ds.nroot = k.d.nroot;
+        ds.live = k.d.live;   /* only these can cross */
+        ds.nlive = k.d.nlive;
         st = hyd_explicit_cross(&k.d, &ds, g0, g1);
         if (st < 0) goto fail;
         if (st) {
