@@ -282,7 +282,11 @@ NOINLINE static int axes_input(hyd_drive *d, double t, double *u)
     return 0;
 }
 
-/* A new segment from d->ts: each piecewise-constant signal has one value in it. */
+/* A new segment from d->ts: each piecewise-constant signal has one value in it;
+ * when every axis is open, its command constant or absent and no load force
+ * acts, the commands are one vector for the whole segment (ax_fixed), as a
+ * legacy run's in_const (callgrind: RK4 on case 1 as a one-axis set paid 4 %
+ * for asking each slot at every evaluation). */
 static void axes_segment(hyd_drive *d)
 {
     int i;
@@ -290,6 +294,12 @@ static void axes_segment(hyd_drive *d)
         hyd_drive_in *s = &d->ax_in[i];
         s->is_const = s->in && s->in->sig && hyd_signal_piecewise_constant(s->in->sig);
         if (s->is_const) s->value = hyd_signal_eval_seg(s->in->sig, d->ts, d->ts);
+    }
+    d->ax_fixed = !d->axload;
+    for (i = 0; i < d->naxes && d->ax_fixed; i++) {
+        const hyd_drive_in *s = &d->ax_in[i];
+        d->ax_fixed = !ax_closed(d, i) && (s->is_const || !s->in || (!s->in->sig && !s->in->fn));
+        d->ax_fixed_u[i] = s->is_const ? s->value : 0.0;   /* slot_value's */
     }
 }
 
@@ -301,7 +311,12 @@ __attribute__((always_inline))
 #endif
 static inline int drive_input(hyd_drive *d, double t, double *u)
 {
-    if (d->naxes) return axes_input(d, t, u);
+    if (d->naxes) {
+        int k;
+        if (!d->ax_fixed) return axes_input(d, t, u);
+        for (k = 0; k < d->naxes; k++) u[k] = d->ax_fixed_u[k];   /* no call (callgrind) */
+        return 0;
+    }
     if (drive_load(d, t)) return -1;
     if (d->o->ctl) { *u = d->u; return 0; }
     return drive_signal(d, t, u);
@@ -338,6 +353,7 @@ NOINLINE static double axes_next_sample(const hyd_drive *d)
 {
     double t = HUGE_VAL;
     int k;
+    if (!d->o->ctl) return t;   /* open loop: no samples (asked at every step) */
     for (k = 0; k < d->naxes; k++)
         if (ax_closed(d, k) && hyd_ctl_sample_time(d->o->ctl[k].rate_hz, d->ax_kc[k]) < t)
             t = hyd_ctl_sample_time(d->o->ctl[k].rate_hz, d->ax_kc[k]);

@@ -57,6 +57,9 @@ typedef struct hyd_drive {
     int naxes;
     hyd_drive_in ax_in[2 * HYD_AXES_MAX];
     hyd_axes *axload;
+    int ax_fixed;          /* 1: every axis open, its command constant in this segment
+                            * (or absent: 0) and no load forces: the commands ax_fixed_u */
+    double ax_fixed_u[HYD_AXES_MAX];
     /* Several axes in closed loop (o->ctl: one controller per axis, update
      * NULL: that axis open loop): each one's next sample, held output, state. */
     long ax_kc[HYD_AXES_MAX];
