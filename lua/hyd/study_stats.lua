@@ -1,5 +1,5 @@
 -- hyd.study_stats: statistics and figures of a study's columns (methods of
--- hyd.Study, added when hyd.sweep is loaded).
+-- hyd.Study, added when lua/hyd/study.lua is loaded).
 --
 --   st:stats(col [, { percentiles = { 5, 25, 50, 75, 95 } }]) -> {
 --       n (rows with a finite value), missing (rows without: failed runs, NaN),

@@ -1,7 +1,8 @@
 /* l_sweep.c: core.sweep(sets, opts), the C half of hyd.sweep and hyd.montecarlo:
  * reads every parameter set and option on the calling thread, runs the sets on
  * the thread pool of src/sim/sweep.c and returns one result table per set.
- * lua/hyd/sweep.lua expands the design, validates each set and builds the rows.
+ * lua/hyd/sweep.lua expands the design, lua/hyd/study_run.lua validates each set
+ * and builds the rows.
  * A study of a set with axes (opts.axes: the names) has each set as the list of
  * its axes' complete sets, laid out per job by hyd_model_init_axes. What a row
  * has of its own beyond its set (PIDs, tolerances, the load): l_sweep_rows.c.
@@ -72,7 +73,7 @@ static int find_name(const char *s, const char *const *names, int n)
     return -1;
 }
 
-/* outputs = { { op = "max", col = "xg" [, t0 =, t1 =] }, ... } as sweep.lua
+/* outputs = { { op = "max", col = "xg" [, t0 =, t1 =] }, ... } as study_options.lua
  * parses them from "max:xg:t0:t1"; checked again here. A column is one the runs
  * show (si: the sets' runs are SI; closed: a closed loop), reduced in the units
  * the run shows it in (the column table's factor). */
@@ -222,7 +223,7 @@ static hyd_reduction *read_keep(lua_State *L, int t, int si, int closed, size_t 
 
 /* --- progress -------------------------------------------------------------------- */
 
-/* Progress covers the whole sweep, which sweep.lua runs in chunks: it passes
+/* Progress covers the whole sweep, which study_run.lua runs in chunks: it passes
  * the runs done before this chunk, the grand total and the time they took. */
 /* on: 1 a terminal (one line rewritten in place), 2 lines (stderr is a file or a
  * pipe and progress = true was asked for: a line each time another ~10 % is done;
@@ -354,7 +355,7 @@ static int sweep_run(lua_State *L)
         lua_pop(L, 1);
     }
     hydL_opts_read_run(L, 2, "hyd.sweep", &o);
-    /* units = "si": the sets are in inch-lbf (sweep.lua converted them), their
+    /* units = "si": the sets are in inch-lbf (study_run.lua converted them), their
      * runs shown in SI, as a system built from an SI set shows them. */
     lua_getfield(L, 2, "units");
     si = lua_isnil(L, -1) ? 0 : lua_type(L, -1) == LUA_TSTRING

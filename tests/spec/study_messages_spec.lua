@@ -21,6 +21,7 @@ end
 local function clean(err, study)
   assert.matches("^[^\n]*study_messages_spec%.lua:%d+: " .. study:gsub("%.", "%%.") .. ": ", err)
   assert.is_nil(err:find("sweep.lua:", 1, true), err)
+  assert.is_nil(err:find("hyd/study_[%w_]*%.lua:"), err)   -- lua/hyd/study_run.lua, study_options.lua ...
   assert.is_nil(err:find("fit.lua:", 1, true), err)
   assert.is_nil(err:find("stack traceback", 1, true), err)
 end
