@@ -433,17 +433,19 @@ void hyd_sys_initial(const hyd_model *m, const double *u, double *y, hyd_mode *m
 int hyd_axes_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
                   const double *u, double *dydt, double *g)
 {
-    const hyd_model *m0 = &m->axes->ax[0];
-    /* One axis without a pump: axes_eval would evaluate it in place, its DELVOL
-     * the supply's, and supply_rhs would change nothing; the single-axis model
-     * gives the same bits without the bookkeeping (callgrind: RK4 on case 1 paid
-     * 12 % for it). ax[0], not m: a load force sets the run's copy's fext. */
-    if (m->axes->n == 1 && m0->p.supply_kind != HYD_SUPPLY_PUMP) {
+    const hyd_model *m0 = hyd_sys_one_axis(m);
+    if (m0) {   /* the same bits, without the bookkeeping */
         if (dydt && g) return hyd_model_rhs_roots(m0, mode, y, u[0], dydt, g);
         if (dydt) return hyd_model_rhs(m0, mode, y, u[0], dydt);
         return hyd_model_roots(m0, mode, y, u[0], g);
     }
     return axes_eval(m->axes, mode, y, u, dydt, g);
+}
+
+const hyd_model *hyd_sys_one_axis(const hyd_model *m)
+{
+    const hyd_model *m0 = m->axes ? &m->axes->ax[0] : NULL;
+    return m0 && m->axes->n == 1 && m0->p.supply_kind != HYD_SUPPLY_PUMP ? m0 : NULL;
 }
 
 void hyd_sys_root_dirs(const hyd_model *m, const hyd_mode *mode, int *dir)

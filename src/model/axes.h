@@ -123,6 +123,14 @@ void hyd_sys_initial(const hyd_model *m, const double *u, double *y, hyd_mode *m
  * NULL): what hyd_sys_rhs, _roots and _rhs_roots call for a model with axes. */
 int hyd_axes_eval(const hyd_model *m, const hyd_mode *mode, const double *y,
                   const double *u, double *dydt, double *g);
+/* One axis without a pump, the axis (NULL otherwise, and without axes):
+ * hyd_axes_eval would evaluate it in place, its DELVOL the supply's, and change
+ * nothing after, so its one-axis model gives the same derivatives, switching
+ * functions and status without the bookkeeping (callgrind: RK4 on case 1 as a
+ * one-axis set paid 12 % for it); hyd_axes_eval takes it, and drive.c
+ * evaluates it as a legacy model. ax[0], not m: a load force sets the run's
+ * copy's fext. */
+const hyd_model *hyd_sys_one_axis(const hyd_model *m);
 /* Inline: a one-axis run's every evaluation passes here (callgrind: the call
  * cost RK4 on case 1 half a percent). */
 static inline int hyd_sys_rhs(const hyd_model *m, const hyd_mode *mode, const double *y,

@@ -432,6 +432,12 @@ void hyd_drive_atol(const hyd_model *m, const hyd_sim_opts *o, double *atol)
     }
 }
 
+/* The model hyd_drive_eval evaluates, once d->m is the run's. */
+static void set_meval(hyd_drive *d)
+{
+    d->meval = hyd_sys_one_axis(d->m) ? hyd_sys_one_axis(d->m) : d->m;
+}
+
 /* hyd_drive_begin for a model with axes: each axis's command and load. */
 static int axes_begin(hyd_drive *d, double *y)
 {
@@ -470,6 +476,7 @@ static int axes_begin(hyd_drive *d, double *y)
         if (c && c->start && c->start(c->ctx, d->ax_cstate[i]) != 0)
             return drive_fail(d, 2, 0.0, "controller");
     }
+    set_meval(d);
     axes_segment(d);
     if (axes_input(d, 0.0, u0)) return -1;
     hyd_sys_initial(d->m, u0, y, d->mode);   /* balances each axis's load at t = 0 */
@@ -505,6 +512,7 @@ int hyd_drive_begin(hyd_drive *d, const hyd_model *m, const hyd_input *cmd,
         d->m = &d->mload;
         if (drive_load(d, 0.0)) return -1;
     }
+    set_meval(d);
     if (o->ctl) {
         if (o->ctl->state_size) {
             d->cstate = hyd_sim_fault() ? NULL : calloc(1, o->ctl->state_size);
@@ -580,9 +588,9 @@ int hyd_drive_eval(hyd_drive *d, double t, const double *y, double *f, double *g
     double u[HYD_AXES_MAX];
     int status;
     if (drive_input(d, t, u)) return -1;
-    if (f && g) status = hyd_sys_rhs_roots(d->m, d->mode, y, u, f, g);
-    else if (f) status = hyd_sys_rhs(d->m, d->mode, y, u, f);
-    else status = hyd_sys_roots(d->m, d->mode, y, u, g);
+    if (f && g) status = hyd_sys_rhs_roots(d->meval, d->mode, y, u, f, g);
+    else if (f) status = hyd_sys_rhs(d->meval, d->mode, y, u, f);
+    else status = hyd_sys_roots(d->meval, d->mode, y, u, g);
     if (status == HYD_RHS_NO_GAS) d->no_gas = 1;
     return status;
 }
@@ -622,6 +630,7 @@ int hyd_drive_restart(hyd_drive *d, double t, double *y, const int *dir)
     double u[HYD_AXES_MAX];
     int i;
     d->ts = t;
+    set_meval(d);   /* a session may have set new parameters (session.c) */
     if (d->naxes) axes_segment(d);
     else drive_segment(d);
     if (drive_input(d, t, u)) return -1;

@@ -42,6 +42,9 @@ typedef struct hyd_drive {
     hyd_signal_seg in_seg; /* and its program in this segment (n = 0: the tree's walk) */
     hyd_model mload;       /* with o->load: the run's copy of the model, whose fext
                             * the load force sets before each evaluation (d->m) */
+    const hyd_model *meval;  /* what hyd_drive_eval evaluates: m, or a one-axis set's
+                              * axis as a legacy model (hyd_sys_one_axis: the same
+                              * bits), set at the start and at each restart */
     long kc;               /* next controller sample */
     double u;              /* closed loop: the output held since the last sample */
     void *cstate;          /* closed loop: the controller's per-run state */

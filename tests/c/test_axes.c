@@ -589,6 +589,61 @@ static void test_trim(void)
     free(ax);
 }
 
+/* A one-axis set is the legacy set, bit for bit: its axis's block of every row
+ * is the legacy row, and the steps and events are the same, for each method, on
+ * each supply, with and without a load force (drive.c evaluates a one-axis set
+ * without a pump as the legacy model: hyd_sys_one_axis; with a load force, the
+ * run's copy's fext). */
+static void test_one_axis_bits(void)
+{
+    static const int methods[] = { HYD_METHOD_BDF, HYD_METHOD_RK4, HYD_METHOD_ERK };
+    static const int supplies[] = { HYD_SUPPLY_ACCUMULATOR, HYD_SUPPLY_IDEAL, HYD_SUPPLY_PUMP };
+    hyd_signal *s = case1(), *k = hyd_signal_const(-500.0), *st = hyd_signal_step(0.3);
+    hyd_signal *f = hyd_signal_mul(k, st);
+    hyd_input cmd = sig_input(s), load = sig_input(f);
+    int mi, si, li, pair;
+    hyd_signal_release(k);
+    hyd_signal_release(st);
+    for (mi = 0; mi < 3; mi++)
+    for (si = 0; si < 3; si++)
+    for (li = 0; li < 2; li++)
+    for (pair = 0; pair < (methods[mi] == HYD_METHOD_ERK ? 2 : 1); pair++) {
+        hyd_params p = table1();
+        hyd_model m1, m;
+        hyd_axes *ax;
+        hyd_sim_opts o;
+        hyd_result r1, r;
+        char err[256];
+        size_t i, bad = 0;
+        int c;
+        p.supply_kind = supplies[si];
+        if (!CHECK(hyd_model_init(&m1, &p, err, sizeof err) == 0)) continue;
+        if (!(ax = build(&m, 1, &p))) continue;
+        opts(&o, methods[mi]);
+        o.pair = pair;
+        o.load = li ? &load : NULL;
+        CHECK(hyd_simulate(&m1, &cmd, &o, &r1) == 0);
+        CHECK(hyd_simulate(&m, &cmd, &o, &r) == 0);
+        CHECK_INT(r1.stats.steps, r.stats.steps);
+        CHECK_INT(r1.stats.events, r.stats.events);
+        CHECK_INT((long)r1.nrows, (long)r.nrows);
+        for (i = 0; i < r.nrows && i < r1.nrows; i++)
+            for (c = 0; c < HYD_NCOL; c++)
+                bad += memcmp(&r.data[i * (size_t)r.stride + hyd_sys_col(&m, 0, c)],
+                              &r1.data[i * HYD_NCOL + c], sizeof(double)) != 0;
+        if (!CHECK_INT(0, (long)bad))
+            fprintf(stderr, "  method %d pair %d supply %d load %d: %zu values differ\n",
+                    methods[mi], pair, supplies[si], li, bad);
+        /* the piston moved: not two runs at rest */
+        CHECK(r1.data[(r1.nrows - 1) * HYD_NCOL + HYD_COL_X] > 1.0);
+        hyd_result_free(&r1);
+        hyd_result_free(&r);
+        free(ax);
+    }
+    hyd_signal_release(s);
+    hyd_signal_release(f);
+}
+
 /* Out of memory at each allocation a run of several axes makes (its copy of the
  * axes for the load forces, each controller's state, the rows, the solver's):
  * the run fails with the words "out of memory (", no crash, its rows finite. */
@@ -650,6 +705,7 @@ int main(void)
     test_identical(HYD_METHOD_RK4);
     test_identical(HYD_METHOD_ADAMS);
     test_identical(HYD_METHOD_ERK);
+    test_one_axis_bits();
     test_accumulator_oil();
     test_drawdown();
     test_pump_node();
