@@ -70,6 +70,9 @@ int hyd_explicit_cross(hyd_drive *d, const hyd_dense *s, double *g0, const doubl
     int j, zero = 0, any = 0;
     for (j = 0; j < s->nlive; j++) {   /* one pass: crossed(0, g) is never true */
         const int i = s->live[j];
+        /* the common case first: both ends nonzero on one side, no crossing and
+         * no zero (an underflowed product or a NaN takes the exact test) */
+        if (g0[i] * g1[i] > 0.0) continue;
         zero |= g0[i] == 0.0;
         any |= crossed(g0[i], g1[i], s->dir[i]);
     }
