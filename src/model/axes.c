@@ -124,6 +124,15 @@ int hyd_model_init_axes(hyd_model *m, hyd_axes *ax, int n, const hyd_params p[],
         }
     }
     ax->at[n] = at;
+    ax->nsupcol = ax->ntotcol = 0;
+    for (i = 0; i < HYD_NCOL; i++) {   /* hyd_sys_outputs' shared block: each src once */
+        int c, scope = HYD_SCOPE_AXIS;
+        for (c = 0; c < HYD_NCOLUMN; c++)
+            if (hyd_columns[c].src == i && hyd_columns[c].scope != HYD_SCOPE_AXIS)
+                scope = hyd_columns[c].scope;
+        if (scope == HYD_SCOPE_SHARED) ax->supcol[ax->nsupcol++] = i;
+        else if (scope != HYD_SCOPE_AXIS) ax->totcol[ax->ntotcol++] = i;
+    }
     *m = ax->ax[0];
     m->axes = ax;
     return 0;
@@ -526,16 +535,13 @@ void hyd_sys_outputs(const hyd_model *m, const hyd_mode *mode, double t, const d
     /* the shared block: the supply's columns (axis 0 computed them from the
      * shared states) and the totals of the axes' flows; the rest 0 */
     memset(row, 0, sizeof(double) * HYD_NCOL);
-    for (c = 0; c < HYD_NCOLUMN; c++) {   /* the table says which */
-        const hyd_column *col = &hyd_columns[c];
-        if (col->src >= HYD_NCOL || col->scope == HYD_SCOPE_AXIS) continue;
-        if (col->scope == HYD_SCOPE_SHARED) {
-            row[col->src] = row[HYD_NCOL + col->src];
-        } else {
-            double sum = 0.0;
-            for (k = 0; k < ax->n; k++) sum += row[(1 + k) * HYD_NCOL + col->src];
-            row[col->src] = sum;
-        }
+    /* the table says which (hyd_model_init_axes listed them: walking the table
+     * cost each row of a one-axis set as much as its axis's outputs) */
+    for (c = 0; c < ax->nsupcol; c++) row[ax->supcol[c]] = row[HYD_NCOL + ax->supcol[c]];
+    for (c = 0; c < ax->ntotcol; c++) {
+        double sum = 0.0;
+        for (k = 0; k < ax->n; k++) sum += row[(1 + k) * HYD_NCOL + ax->totcol[c]];
+        row[ax->totcol[c]] = sum;
     }
     row[HYD_COL_DELVOL] = tot;   /* the gas's oil: the axes' sum, or the node's state */
 }

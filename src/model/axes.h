@@ -53,6 +53,9 @@ typedef struct hyd_axes {
     int map[HYD_AXES_MAX][HYD_NSTATE];
     int nshared, shared[HYD_NSHARED_MAX];    /* the shared states (table indices) */
     int delvol_own;                          /* 1: each axis has its DELVOL (its oil) */
+    /* the shared block's columns (hyd_columns' src below HYD_NCOL), from the
+     * table once: the supply's (axis 0's value) and the axes' totals */
+    int nsupcol, supcol[HYD_NCOL], ntotcol, totcol[HYD_NCOL];
 } hyd_axes;
 
 /* Builds a system of n axes on one supply into m, with ax as its storage (the
